@@ -1,0 +1,107 @@
+# Global_conformal_parameterization: a header-only CGAL-style package.
+cmake_minimum_required(VERSION 3.16)
+project(Global_conformal_parameterization VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(GCP_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(GCP_BUILD_EXAMPLES "Build the example executables (gcparam among them)" ON)
+option(GCP_BUILD_BENCHMARKS "Build the benchmark executables" ON)
+option(GCP_BUILD_DOC "Add the 'doc' target (needs Doxygen)" ON)
+# Measured with GCC 12 on 2 cores: precompiling the CGAL/Eigen/Catch2 headers
+# costs about 2.5 times parsing them (a 570 MB .gch), and saves about 3 s per
+# test source; with 3 such sources it does not pay, hence OFF by default.
+option(GCP_USE_PCH "Precompile the heavy CGAL/Eigen/Catch2 headers of the test executable" OFF)
+
+# Dependencies, all from Debian packages.
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.66 REQUIRED)
+
+# Optional sparse Cholesky solver (SuiteSparse CHOLMOD). Defines the target
+# Global_conformal_parameterization::CHOLMOD, which carries GCP_HAS_CHOLMOD=1.
+include(GCPFindCHOLMOD)
+option(GCP_WITH_CHOLMOD "Use SuiteSparse CHOLMOD in the tests, examples and benchmarks" ${GCP_CHOLMOD_FOUND})
+if(GCP_WITH_CHOLMOD AND NOT GCP_CHOLMOD_FOUND)
+  message(FATAL_ERROR "GCP_WITH_CHOLMOD is ON but CHOLMOD was not found (install libsuitesparse-dev, or pass -DGCP_WITH_CHOLMOD=OFF)")
+endif()
+if(GCP_WITH_CHOLMOD)
+  message(STATUS "CHOLMOD: ${GCP_CHOLMOD_INCLUDE_DIR}, ${GCP_CHOLMOD_LIBRARIES}")
+else()
+  message(STATUS "CHOLMOD: not used")
+endif()
+
+add_library(Global_conformal_parameterization INTERFACE)
+add_library(Global_conformal_parameterization::Global_conformal_parameterization
+            ALIAS Global_conformal_parameterization)
+target_include_directories(Global_conformal_parameterization INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(Global_conformal_parameterization INTERFACE cxx_std_17)
+target_link_libraries(Global_conformal_parameterization INTERFACE CGAL::CGAL Eigen3::Eigen)
+# Inside this build tree every consumer (tests, examples, benchmarks) gets
+# CHOLMOD and GCP_HAS_CHOLMOD=1 when enabled. The installed target does not
+# force it on users: they link Global_conformal_parameterization::CHOLMOD.
+if(GCP_WITH_CHOLMOD)
+  target_link_libraries(Global_conformal_parameterization INTERFACE
+    $<BUILD_INTERFACE:Global_conformal_parameterization::CHOLMOD>)
+endif()
+
+# Installation: headers, exported target, package configuration.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(GCP_INSTALL_CMAKEDIR "${CMAKE_INSTALL_DATADIR}/cmake/Global_conformal_parameterization"
+    CACHE STRING "Where to install the CMake package configuration (relative to the prefix)")
+mark_as_advanced(GCP_INSTALL_CMAKEDIR)
+
+install(TARGETS Global_conformal_parameterization
+        EXPORT Global_conformal_parameterizationTargets)
+install(DIRECTORY include/ DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
+        FILES_MATCHING PATTERN "*.h")
+install(EXPORT Global_conformal_parameterizationTargets
+        NAMESPACE Global_conformal_parameterization::
+        DESTINATION "${GCP_INSTALL_CMAKEDIR}")
+configure_package_config_file(
+  cmake/Global_conformal_parameterizationConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/Global_conformal_parameterizationConfig.cmake"
+  INSTALL_DESTINATION "${GCP_INSTALL_CMAKEDIR}")
+write_basic_package_version_file(
+  "${CMAKE_CURRENT_BINARY_DIR}/Global_conformal_parameterizationConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION}
+  COMPATIBILITY SameMinorVersion
+  ARCH_INDEPENDENT)
+install(FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/Global_conformal_parameterizationConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/Global_conformal_parameterizationConfigVersion.cmake"
+  cmake/GCPFindCHOLMOD.cmake
+  DESTINATION "${GCP_INSTALL_CMAKEDIR}")
+
+# The data folder, for tests and examples.
+set(GCP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+if(GCP_BUILD_TESTS OR GCP_BUILD_EXAMPLES)
+  enable_testing()
+endif()
+if(GCP_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(GCP_BUILD_TESTS)
+  add_subdirectory(test)
+endif()
+if(GCP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
+
+# Reference manual: the 'doc' target (Doxygen warnings are errors).
+if(GCP_BUILD_DOC)
+  find_package(Doxygen)
+  if(DOXYGEN_FOUND)
+    add_subdirectory(doc)
+  else()
+    message(STATUS "Doxygen not found: no 'doc' target")
+  endif()
+endif()

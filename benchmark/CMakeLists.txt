@@ -1,0 +1,1 @@
+# Benchmark executables of Global_conformal_parameterization go here.

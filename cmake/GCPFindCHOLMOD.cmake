@@ -1,0 +1,129 @@
+# Locates SuiteSparse CHOLMOD without relying on a CMake package config
+# (Debian 12 ships none) and defines, when it is usable:
+#
+#   Global_conformal_parameterization::CHOLMOD  an INTERFACE IMPORTED target
+#       carrying the include directory of cholmod.h, the libraries to link,
+#       and the compile definition GCP_HAS_CHOLMOD=1;
+#   GCP_CHOLMOD_FOUND                            TRUE or FALSE.
+#
+# A shared libcholmod normally brings its own dependencies (AMD, COLAMD,
+# BLAS, LAPACK, ...). When linking it alone fails (a static libcholmod, or a
+# build without recorded dependencies), the SuiteSparse companions and
+# BLAS/LAPACK are added and the link is tried again.
+#
+# Used by the project's top-level CMakeLists.txt and by the installed
+# Global_conformal_parameterizationConfig.cmake.
+
+if(TARGET Global_conformal_parameterization::CHOLMOD)
+  set(GCP_CHOLMOD_FOUND TRUE)
+  return()
+endif()
+
+set(GCP_CHOLMOD_FOUND FALSE)
+
+find_path(GCP_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(GCP_CHOLMOD_LIBRARY NAMES cholmod libcholmod)
+mark_as_advanced(GCP_CHOLMOD_INCLUDE_DIR GCP_CHOLMOD_LIBRARY)
+
+if(NOT GCP_CHOLMOD_INCLUDE_DIR OR NOT GCP_CHOLMOD_LIBRARY)
+  return()
+endif()
+
+include(CheckCXXSourceCompiles)
+include(CMakePushCheckState)
+
+set(_gcp_cholmod_probe [=[
+extern "C" {
+#include <cholmod.h>
+}
+int main()
+{
+  cholmod_common c;
+  cholmod_start(&c);
+  cholmod_sparse* A = cholmod_speye(2, 2, CHOLMOD_REAL, &c);
+  cholmod_factor* L = cholmod_analyze(A, &c);
+  cholmod_factorize(A, L, &c);
+  cholmod_free_factor(&L, &c);
+  cholmod_free_sparse(&A, &c);
+  cholmod_finish(&c);
+  return 0;
+}
+]=])
+
+# The result variables are cached by check_cxx_source_compiles, keyed on the
+# library path, so a changed GCP_CHOLMOD_LIBRARY is probed again.
+string(MAKE_C_IDENTIFIER "${GCP_CHOLMOD_LIBRARY}" _gcp_cholmod_key)
+
+cmake_push_check_state(RESET)
+set(CMAKE_REQUIRED_QUIET TRUE)
+set(CMAKE_REQUIRED_INCLUDES "${GCP_CHOLMOD_INCLUDE_DIR}")
+set(CMAKE_REQUIRED_LIBRARIES "${GCP_CHOLMOD_LIBRARY}")
+check_cxx_source_compiles("${_gcp_cholmod_probe}" GCP_CHOLMOD_LINKS_ALONE_${_gcp_cholmod_key})
+cmake_pop_check_state()
+
+set(_gcp_cholmod_libs "${GCP_CHOLMOD_LIBRARY}")
+
+if(NOT GCP_CHOLMOD_LINKS_ALONE_${_gcp_cholmod_key})
+  # Add what CHOLMOD itself depends on.
+  set(_gcp_cholmod_deps)
+  foreach(_lib IN ITEMS camd ccolamd colamd amd metis suitesparseconfig)
+    find_library(GCP_SUITESPARSE_${_lib}_LIBRARY NAMES ${_lib})
+    mark_as_advanced(GCP_SUITESPARSE_${_lib}_LIBRARY)
+    if(GCP_SUITESPARSE_${_lib}_LIBRARY)
+      list(APPEND _gcp_cholmod_deps "${GCP_SUITESPARSE_${_lib}_LIBRARY}")
+    endif()
+  endforeach()
+  find_package(LAPACK QUIET)   # also looks for BLAS
+  if(LAPACK_FOUND)
+    list(APPEND _gcp_cholmod_deps ${LAPACK_LIBRARIES})
+  endif()
+  find_package(BLAS QUIET)
+  if(BLAS_FOUND)
+    list(APPEND _gcp_cholmod_deps ${BLAS_LIBRARIES})
+  endif()
+  find_package(Threads QUIET)
+  if(Threads_FOUND)
+    list(APPEND _gcp_cholmod_deps Threads::Threads)
+  endif()
+  find_library(GCP_LIBM_LIBRARY m)
+  mark_as_advanced(GCP_LIBM_LIBRARY)
+  if(GCP_LIBM_LIBRARY)
+    list(APPEND _gcp_cholmod_deps "${GCP_LIBM_LIBRARY}")
+  endif()
+  # gfortran/gomp, needed by static reference LAPACK or by an OpenMP build.
+  foreach(_lib IN ITEMS gfortran gomp)
+    find_library(GCP_${_lib}_LIBRARY NAMES ${_lib} lib${_lib}.so.5 lib${_lib}.so.1)
+    mark_as_advanced(GCP_${_lib}_LIBRARY)
+    if(GCP_${_lib}_LIBRARY)
+      list(APPEND _gcp_cholmod_deps "${GCP_${_lib}_LIBRARY}")
+    endif()
+  endforeach()
+
+  cmake_push_check_state(RESET)
+  set(CMAKE_REQUIRED_QUIET TRUE)
+  set(CMAKE_REQUIRED_INCLUDES "${GCP_CHOLMOD_INCLUDE_DIR}")
+  set(CMAKE_REQUIRED_LIBRARIES "${GCP_CHOLMOD_LIBRARY}" ${_gcp_cholmod_deps})
+  check_cxx_source_compiles("${_gcp_cholmod_probe}" GCP_CHOLMOD_LINKS_WITH_DEPS_${_gcp_cholmod_key})
+  cmake_pop_check_state()
+
+  if(NOT GCP_CHOLMOD_LINKS_WITH_DEPS_${_gcp_cholmod_key})
+    if(NOT GCP_CHOLMOD_FIND_QUIETLY)
+      message(STATUS "CHOLMOD: found ${GCP_CHOLMOD_LIBRARY} but a test program does not link; CHOLMOD disabled")
+    endif()
+    return()
+  endif()
+  list(APPEND _gcp_cholmod_libs ${_gcp_cholmod_deps})
+endif()
+
+add_library(Global_conformal_parameterization::CHOLMOD INTERFACE IMPORTED)
+set_target_properties(Global_conformal_parameterization::CHOLMOD PROPERTIES
+  INTERFACE_INCLUDE_DIRECTORIES "${GCP_CHOLMOD_INCLUDE_DIR}"
+  INTERFACE_LINK_LIBRARIES "${_gcp_cholmod_libs}"
+  INTERFACE_COMPILE_DEFINITIONS "GCP_HAS_CHOLMOD=1")
+set(GCP_CHOLMOD_FOUND TRUE)
+set(GCP_CHOLMOD_LIBRARIES "${_gcp_cholmod_libs}")
+
+unset(_gcp_cholmod_probe)
+unset(_gcp_cholmod_key)
+unset(_gcp_cholmod_libs)
+unset(_gcp_cholmod_deps)

@@ -1,0 +1,300 @@
+// gcparam: global conformal parameterization of a closed triangle mesh.
+//
+//   gcparam INPUT [--report FILE.json] [--uv FILE.obj] [--form K | --form 're,im,...']
+//           [--solver ldlt|cg|cholmod] [--exact-complex-structure] [--verbose]
+//
+// Reads any format CGAL::IO::read_polygon_soup reads, validates it, computes
+// its exact topology and, for a closed surface of genus g >= 1, the
+// holomorphic one-forms, the period matrix and a conformal map.
+// Exit status: 0 on success, 1 on invalid input or failure, 2 when the mesh is
+// valid but has no holomorphic one-form handled by this version (genus 0, or
+// boundary loops): its topology is still printed and reported.
+
+#include <CGAL/global_conformal_parameterization.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/IO/polygon_soup_io.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <complex>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace GCP = CGAL::Global_conformal_parameterization;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_2 Point_2;
+typedef Kernel::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+typedef boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
+
+namespace {
+
+struct Options
+{
+  std::string input, report, uv, form = "1", solver = GCP::default_solver_name();
+  bool exact_complex_structure = false, verbose = false;
+};
+
+template <class Matrix>
+nlohmann::json to_json(const Matrix& a)
+{
+  nlohmann::json rows = nlohmann::json::array();
+  for(Eigen::Index i = 0; i < a.rows(); ++i)
+  {
+    nlohmann::json row = nlohmann::json::array();
+    for(Eigen::Index j = 0; j < a.cols(); ++j)
+      row.push_back(a(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The g complex coefficients of the chosen form: "K" picks Phi_K (1-based),
+// "re,im,re,im,..." gives them all.
+bool parse_form(const std::string& text, int genus, Eigen::VectorXcd& coefficients, std::string& error)
+{
+  coefficients = Eigen::VectorXcd::Zero(genus);
+  if(text.find(',') == std::string::npos)
+  {
+    int k = 0;
+    std::istringstream in(text);
+    if(!(in >> k) || k < 1 || k > genus)
+    {
+      error = "--form K needs 1 <= K <= g = " + std::to_string(genus);
+      return false;
+    }
+    coefficients[k - 1] = 1.;
+    return true;
+  }
+  std::vector<double> values;
+  std::stringstream in(text);
+  for(std::string item; std::getline(in, item, ',');)
+    values.push_back(std::stod(item));
+  if(int(values.size()) != 2 * genus)
+  {
+    error = "--form needs 2g = " + std::to_string(2 * genus) + " comma-separated numbers (re,im per form)";
+    return false;
+  }
+  for(int j = 0; j < genus; ++j)
+    coefficients[j] = std::complex<double>(values[2 * j], values[2 * j + 1]);
+  return true;
+}
+
+// An OBJ file with one `vt` per corner.
+bool write_uv_obj(const std::string& path, const Mesh& mesh,
+                  const Mesh::Property_map<halfedge_descriptor, Point_2>& uv)
+{
+  std::ofstream out(path);
+  if(!out)
+    return false;
+  out.precision(17);
+  for(auto v : vertices(mesh))
+    out << "v " << mesh.point(v) << "\n";
+  for(auto f : faces(mesh))
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh))
+      out << "vt " << uv[h].x() << " " << uv[h].y() << "\n";
+  std::size_t corner = 1;
+  for(auto f : faces(mesh))
+  {
+    out << "f";
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh))
+      out << " " << (std::size_t(target(h, mesh)) + 1) << "/" << corner++;
+    out << "\n";
+  }
+  return bool(out);
+}
+
+void print_topology(const GCP::Surface_topology<Mesh>& topology, nlohmann::json& report)
+{
+  std::vector<double> lengths;
+  for(std::size_t k = 0; k < topology.number_of_generators(); ++k)
+    lengths.push_back(topology.generator_length(k));
+  report["input"]["vertices"] = topology.number_of_vertices();
+  report["input"]["edges"] = topology.number_of_edges();
+  report["input"]["faces"] = topology.number_of_faces();
+  report["input"]["components"] = 1;
+  report["input"]["boundary_loops"] = topology.number_of_boundary_loops();
+  report["input"]["euler_characteristic"] = topology.euler_characteristic();
+  report["input"]["genus"] = topology.genus();
+  report["homology"]["rank"] = topology.number_of_generators();
+  report["homology"]["intersection_form"] = to_json(topology.intersection_form());
+  report["homology"]["generator_lengths"] = lengths;
+  report["homology"]["canonical_cycles"] = to_json(topology.canonical_cycles());
+
+  std::cout << "vertices " << topology.number_of_vertices() << ", edges " << topology.number_of_edges()
+            << ", faces " << topology.number_of_faces() << ", boundary loops "
+            << topology.number_of_boundary_loops() << ", Euler characteristic "
+            << topology.euler_characteristic() << ", genus " << topology.genus() << "\n";
+  std::cout << "homology rank " << topology.number_of_generators() << "\n";
+  if(topology.intersection_form().size() > 0)
+    std::cout << "intersection form K =\n" << topology.intersection_form() << "\n";
+}
+
+template <class Solver>
+int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann::json& report)
+{
+  GCP::Holomorphic_options forms_options;
+  forms_options.exact_complex_structure = options.exact_complex_structure;
+  GCP::Holomorphic_one_forms<Mesh, Solver> forms(mesh, forms_options, solver);
+  print_topology(forms.topology(), report);
+  report["solver"] = options.solver;
+  if(!forms.is_valid())
+  {
+    std::cerr << "gcparam: " << GCP::get_error_message(forms.error_code()) << ": " << forms.error_message() << "\n";
+    report["status"] = GCP::get_error_message(forms.error_code());
+    const bool no_forms = forms.error_code() == GCP::ERROR_NO_HOLOMORPHIC_FORMS ||
+                          forms.error_code() == GCP::ERROR_NOT_CLOSED;
+    return no_forms ? 2 : 1;
+  }
+
+  const int g = forms.genus();
+  const Eigen::MatrixXcd& omega = forms.period_matrix();
+  report["harmonic_gram"] = to_json(forms.harmonic_gram());
+  report["conjugate"] = to_json(forms.conjugate());
+  report["period_matrix"]["re"] = to_json(Eigen::MatrixXd(omega.real()));
+  report["period_matrix"]["im"] = to_json(Eigen::MatrixXd(omega.imag()));
+  if(g == 1)
+  {
+    const std::complex<double> tau = forms.reduced_modulus();
+    report["tau"] = {{"re", tau.real()}, {"im", tau.imag()}};
+  }
+  if(g <= 6)
+    report["lattice_minima"] = forms.lattice_minima(8);
+  const GCP::Form_residuals& r = forms.residuals();
+  report["residuals"] = {{"closedness", r.closedness}, {"coclosedness", r.coclosedness},
+                         {"intersection_form", r.intersection_form}, {"conjugate", r.conjugate},
+                         {"period_symmetry", r.period_symmetry},
+                         {"im_period_min_eigenvalue", r.im_period_min_eigenvalue}};
+
+  Eigen::VectorXcd coefficients;
+  std::string error;
+  if(!parse_form(options.form, g, coefficients, error))
+  {
+    std::cerr << "gcparam: " << error << "\n";
+    return 1;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  Mesh::Property_map<halfedge_descriptor, Point_2> uv =
+    mesh.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
+  const GCP::Map_distortion d = forms.integrate(coefficients, uv);
+  const double integration_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  report["form"] = options.form;
+  report["distortion"] = {{"angle_mean_deg", d.angle_mean_deg}, {"angle_max_deg", d.angle_max_deg},
+                          {"qc_mean", d.qc_mean}, {"qc_max", d.qc_max},
+                          {"area_scale_min", d.area_scale_min}, {"area_scale_max", d.area_scale_max},
+                          {"log_area_scale_std", d.log_area_scale_std}, {"flipped_faces", d.flipped_faces}};
+  const GCP::Stage_timings t = forms.timings();
+  report["timings_ms"] = {{"validation", t.validation_ms}, {"topology", t.topology_ms},
+                          {"assembly", t.assembly_ms}, {"factorization", t.factorization_ms},
+                          {"solves", t.solves_ms}, {"periods", t.periods_ms},
+                          {"integration", integration_ms}};
+
+  std::cout.precision(10);
+  std::cout << "period matrix Omega =\n" << omega << "\n";
+  if(g == 1)
+    std::cout << "modulus tau (reduced) = " << forms.reduced_modulus() << "\n";
+  std::cout.precision(3);
+  std::cout << "residuals: closedness " << r.closedness << ", co-closedness " << r.coclosedness
+            << ", |W-K| " << r.intersection_form << ", |Lambda^2+I| " << r.conjugate << ", |Omega-Omega^T|/|Omega| "
+            << r.period_symmetry << ", min eig Im Omega " << r.im_period_min_eigenvalue << "\n";
+  std::cout << "map of form " << options.form << ": mean angle error " << d.angle_mean_deg << " deg, max "
+            << d.angle_max_deg << " deg, mean sigma1/sigma2 " << d.qc_mean << "\n";
+  if(options.verbose)
+    std::cout << "timings (ms): validation " << t.validation_ms << ", topology " << t.topology_ms << ", assembly "
+              << t.assembly_ms << ", factorization " << t.factorization_ms << ", solves " << t.solves_ms
+              << ", periods " << t.periods_ms << ", integration " << integration_ms << "\n";
+
+  if(!options.uv.empty())
+  {
+    if(!write_uv_obj(options.uv, mesh, uv))
+    {
+      std::cerr << "gcparam: cannot write " << options.uv << "\n";
+      return 1;
+    }
+    std::cout << "UV map written to " << options.uv << "\n";
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options options;
+  CLI::App app{"Global conformal parameterization of a closed triangle mesh (Gu & Yau 2003)"};
+  app.add_option("input", options.input, "Input mesh (OFF, OBJ, PLY, STL, ...)")->required();
+  app.add_option("--report", options.report, "Write a JSON report to this file");
+  app.add_option("--uv", options.uv, "Write an OBJ with one vt per corner to this file");
+  app.add_option("--form", options.form, "Form to integrate: K (the K-th normalized form) or re,im,... (g coefficients)");
+  app.add_option("--solver", options.solver, "Sparse solver")->check(CLI::IsMember({"ldlt", "cg", "cholmod"}));
+  app.add_flag("--exact-complex-structure", options.exact_complex_structure,
+               "Use the exact complex structure Lambda(-Lambda^2)^(-1/2)");
+  app.add_flag("--verbose", options.verbose, "Print the stage timings");
+  CLI11_PARSE(app, argc, argv);
+
+  nlohmann::json report;
+  report["input"]["file"] = options.input;
+  auto write_report = [&](int status) {
+    if(!options.report.empty())
+    {
+      std::ofstream out(options.report);
+      out << report.dump(2) << "\n";
+      if(!out)
+      {
+        std::cerr << "gcparam: cannot write " << options.report << "\n";
+        return 1;
+      }
+    }
+    return status;
+  };
+
+  std::vector<Point_3> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  if(!CGAL::IO::read_polygon_soup(options.input, points, polygons))
+  {
+    std::cerr << "gcparam: cannot read " << options.input << "\n";
+    return 1;
+  }
+  const GCP::Validation_report validation = GCP::validate_polygon_soup(points, polygons);
+  if(!validation.is_valid())
+  {
+    std::cerr << "gcparam: " << GCP::get_error_message(validation.code) << ": " << validation.message << "\n";
+    report["status"] = GCP::get_error_message(validation.code);
+    report["message"] = validation.message;
+    return write_report(1);
+  }
+  Mesh mesh;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+
+  int status = 1;
+  if(options.solver == "ldlt")
+    status = run_forms(mesh, options, GCP::LDLT_solver_traits(), report);
+  else if(options.solver == "cg")
+  {
+    GCP::CG_solver_traits cg;
+    cg.solver().setTolerance(1e-12);
+    status = run_forms(mesh, options, cg, report);
+  }
+  else
+  {
+#if defined(GCP_HAS_CHOLMOD)
+    status = run_forms(mesh, options, GCP::Cholmod_solver_traits(), report);
+#else
+    std::cerr << "gcparam: this build has no CHOLMOD (install libsuitesparse-dev and reconfigure)\n";
+    return 1;
+#endif
+  }
+  if(status == 0 || status == 2)
+    report["status"] = status == 0 ? "Success" : report["status"];
+  if(!options.report.empty())
+    std::cout << "report written to " << options.report << "\n";
+  return write_report(status);
+}

@@ -1,0 +1,66 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_ERROR_CODE_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_ERROR_CODE_H
+
+namespace CGAL {
+namespace Global_conformal_parameterization {
+
+/// \ingroup PkgGlobalConformalParameterizationEnums
+///
+/// Errors a caller can cause. Every function of the package that can fail on
+/// its input returns one of these codes (never asserts on input), together
+/// with a message that names the offending element.
+enum Error_code
+{
+  OK,                              ///< Success.
+  ERROR_EMPTY_MESH,                ///< The input has no face.
+  ERROR_NON_TRIANGLE_FACE,         ///< A face does not have exactly three vertices.
+  ERROR_INVALID_VERTEX_INDEX,      ///< A polygon of a soup refers to a point that does not exist.
+  ERROR_NON_FINITE_COORDINATE,     ///< A point has a NaN or infinite coordinate.
+  ERROR_DEGENERATE_FACE,           ///< A face is collinear (zero area, decided with exact predicates) or repeats a vertex.
+  ERROR_NON_MANIFOLD_EDGE,         ///< An edge is shared by more than two faces.
+  ERROR_NON_MANIFOLD_VERTEX,       ///< The faces around a vertex form more than one fan.
+  ERROR_INCONSISTENT_ORIENTATION,  ///< Orientable, but two faces traverse a shared edge in the same direction.
+  ERROR_NON_ORIENTABLE,            ///< The surface admits no consistent orientation (e.g. a Möbius strip).
+  ERROR_DISCONNECTED,              ///< The mesh has more than one connected component (or an isolated vertex).
+  ERROR_NOT_CLOSED,                ///< The operation needs a closed surface, and the mesh has boundary loops.
+  ERROR_NO_HOLOMORPHIC_FORMS,      ///< The surface has genus 0 (closed), so it has no holomorphic one-form.
+  ERROR_CANNOT_SOLVE_LINEAR_SYSTEM,///< The sparse solver failed to factor or solve.
+  ERROR_TOPOLOGY_CHECK_FAILED,     ///< An exact topological identity failed on a validated mesh (a bug: please report the mesh).
+  ERROR_WRONG_PARAMETER            ///< A function received an argument outside its documented range.
+};
+
+/// \ingroup PkgGlobalConformalParameterizationEnums
+/// \brief returns a short English description of an `Error_code`.
+/// \param error_code a value of `Error_code` (any other integer gives "Unknown error").
+/// \return a static, null-terminated string.
+inline const char* get_error_message(int error_code)
+{
+  switch(error_code)
+  {
+    case OK: return "Success";
+    case ERROR_EMPTY_MESH: return "The input mesh is empty";
+    case ERROR_NON_TRIANGLE_FACE: return "The input has a face that is not a triangle";
+    case ERROR_INVALID_VERTEX_INDEX: return "A face refers to a vertex that does not exist";
+    case ERROR_NON_FINITE_COORDINATE: return "A vertex has a NaN or infinite coordinate";
+    case ERROR_DEGENERATE_FACE: return "A face is degenerate (collinear or repeated vertices)";
+    case ERROR_NON_MANIFOLD_EDGE: return "An edge is shared by more than two faces";
+    case ERROR_NON_MANIFOLD_VERTEX: return "A vertex is non-manifold (its faces form more than one fan)";
+    case ERROR_INCONSISTENT_ORIENTATION: return "The faces are not consistently oriented";
+    case ERROR_NON_ORIENTABLE: return "The surface is not orientable";
+    case ERROR_DISCONNECTED: return "The mesh has more than one connected component";
+    case ERROR_NOT_CLOSED: return "The operation needs a closed surface";
+    case ERROR_NO_HOLOMORPHIC_FORMS: return "A closed genus-0 surface has no holomorphic one-form";
+    case ERROR_CANNOT_SOLVE_LINEAR_SYSTEM: return "The sparse linear solver failed";
+    case ERROR_TOPOLOGY_CHECK_FAILED: return "An exact topological check failed";
+    case ERROR_WRONG_PARAMETER: return "A parameter is out of range";
+    default: return "Unknown error";
+  }
+}
+
+} // namespace Global_conformal_parameterization
+} // namespace CGAL
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_ERROR_CODE_H

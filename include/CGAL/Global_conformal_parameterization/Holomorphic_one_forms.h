@@ -1,0 +1,218 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_HOLOMORPHIC_ONE_FORMS_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_HOLOMORPHIC_ONE_FORMS_H
+
+#include <CGAL/Global_conformal_parameterization/Surface_topology.h>
+#include <CGAL/Global_conformal_parameterization/quality_measures.h>
+#include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
+#include <CGAL/Global_conformal_parameterization/internal/holomorphic_basis.h>
+#include <CGAL/Global_conformal_parameterization/internal/lattice.h>
+#include <CGAL/Global_conformal_parameterization/internal/uv_map.h>
+
+#include <CGAL/Default.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <complex>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Global_conformal_parameterization {
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// Options of `Holomorphic_one_forms`.
+struct Holomorphic_options
+{
+  /// How the homology basis is built.
+  Topology_options topology;
+  /// Replace the Galerkin conjugate \f$\Lambda\f$ (which squares to \f$-I\f$
+  /// only in the limit of refinement) by the exact complex structure
+  /// \f$\Lambda(-\Lambda^2)^{-1/2}\f$; the period matrix is then exactly symmetric.
+  bool exact_complex_structure = false;
+};
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+///
+/// The holomorphic one-forms of a closed triangle mesh of genus g >= 1
+/// (Gu and Yau, SGP 2003): the harmonic basis, its conjugates, the period
+/// matrix, and conformal maps obtained by integrating a holomorphic form over
+/// the fundamental domain.
+///
+/// The constructor validates the mesh, computes its exact topology, factors
+/// the cotangent Laplacian once, and solves 2g times:
+/// \f$\omega_k = \zeta_k - d_0 f_k\f$ with \f$L f_k = d_0^T \star_1 \zeta_k\f$,
+/// so that \f$\omega_k(\gamma_j) = \delta_{kj}\f$ exactly. The conjugates are
+/// \f$\star\omega_i = \sum_j \Lambda_{ji}\omega_j\f$ with \f$K\Lambda = G\f$,
+/// \f$G_{ij} = \omega_i^T \star_1 \omega_j\f$. The normalized holomorphic forms
+/// \f$\Phi_1..\Phi_g\f$ have \f$\int_{a_i}\Phi_j = \delta_{ij}\f$ on the canonical
+/// cycles of `Surface_topology`, and \f$\Omega_{ij} = \int_{b_i}\Phi_j\f$.
+///
+/// One-form convention: a form is one value per edge, its integral along
+/// `halfedge(e, tm)`. UV convention: one point per halfedge, the corner at
+/// `target(h)` inside `face(h)`; border halfedges are not written.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`.
+/// \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`;
+///         default `Default_solver_traits` (CHOLMOD when available, else Eigen's LDLT).
+template <class TriangleMesh, class SolverTraits = CGAL::Default>
+class Holomorphic_one_forms
+{
+public:
+  /// The solver type.
+  typedef typename CGAL::Default::Get<SolverTraits, Default_solver_traits>::type Solver_traits;
+  /// Halfedge descriptor of the mesh.
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+
+  /// Computes everything listed above; `tm` must outlive this object and is not modified.
+  /// \param tm the mesh.
+  /// \param options topology and conjugate options.
+  /// \param solver the sparse solver (copied; pass one with its tolerance set for CG).
+  /// \param np named parameters `vertex_point_map` and `geom_traits`, as in `Surface_topology`.
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  explicit Holomorphic_one_forms(const TriangleMesh& tm,
+                                 const Holomorphic_options& options = Holomorphic_options(),
+                                 const Solver_traits& solver = Solver_traits(),
+                                 const NamedParameters& np = CGAL::parameters::default_values())
+    : tm_(tm), topology_(tm, options.topology, np), solver_(solver)
+  {
+    if(!topology_.is_valid())
+    {
+      code_ = topology_.error_code();
+      message_ = topology_.error_message();
+      return;
+    }
+    if(!topology_.is_closed())
+    {
+      code_ = ERROR_NOT_CLOSED;
+      message_ = "the mesh has " + std::to_string(topology_.number_of_boundary_loops()) +
+                 " boundary loop(s): holomorphic forms of bordered surfaces come from the double cover";
+      return;
+    }
+    if(topology_.genus() == 0)
+    {
+      code_ = ERROR_NO_HOLOMORPHIC_FORMS;
+      message_ = "the mesh is a closed surface of genus 0, which has no holomorphic one-form; "
+                 "map it to the sphere instead";
+      return;
+    }
+    code_ = internal::compute_holomorphic_basis(topology_.data(), solver_, 0, options.exact_complex_structure,
+                                                basis_, message_);
+  }
+
+  /// \name Status
+  /// @{
+  /// `OK`, or why nothing was computed.
+  Error_code error_code() const { return code_; }
+  /// Empty on success; otherwise what went wrong.
+  const std::string& error_message() const { return message_; }
+  /// `true` on success.
+  bool is_valid() const { return code_ == OK; }
+  /// Time spent in each stage.
+  Stage_timings timings() const
+  {
+    Stage_timings t = basis_.timings;
+    t.validation_ms = topology_.timings().validation_ms;
+    t.topology_ms = topology_.timings().topology_ms;
+    return t;
+  }
+  /// The exact topology (valid whenever the input mesh was valid).
+  const Surface_topology<TriangleMesh>& topology() const { return topology_; }
+  /// Genus g.
+  int genus() const { return topology_.genus(); }
+  /// @}
+
+  /// \name Forms and periods
+  /// @{
+
+  /// Writes harmonic form \f$\omega_k\f$ (k < 2g, dual to generator k) into an edge map of `double`.
+  /// \param k the form index.
+  /// \param form_map a writable property map from edges to `double`.
+  template <class EdgeDoubleMap>
+  void harmonic_form(std::size_t k, EdgeDoubleMap form_map) const
+  {
+    const auto& d = topology_.descriptors();
+    for(std::size_t e = 0; e < d.edges.size(); ++e)
+      put(form_map, d.edges[e], d.edge_orientation[e] * basis_.harmonic(Eigen::Index(e), Eigen::Index(k)));
+  }
+
+  /// Writes the holomorphic form \f$\sum_j c_j \Phi_j\f$ into an edge map of `std::complex<double>`.
+  /// \param coefficients g complex coefficients on the normalized basis.
+  /// \param form_map a writable property map from edges to `std::complex<double>`.
+  template <class EdgeComplexMap>
+  void holomorphic_form(const Eigen::VectorXcd& coefficients, EdgeComplexMap form_map) const
+  {
+    const Eigen::VectorXcd form = basis_.normalized * coefficients;
+    const auto& d = topology_.descriptors();
+    for(std::size_t e = 0; e < d.edges.size(); ++e)
+      put(form_map, d.edges[e], double(d.edge_orientation[e]) * form[Eigen::Index(e)]);
+  }
+
+  /// Gram matrix \f$G_{ij} = \omega_i^T \star_1 \omega_j\f$ of the harmonic basis (2g x 2g).
+  const Eigen::MatrixXd& harmonic_gram() const { return basis_.gram; }
+  /// Wedge matrix \f$W_{ij} = \int \omega_i \wedge \omega_j\f$ (equals K up to round-off).
+  const Eigen::MatrixXd& wedge_matrix() const { return basis_.wedge; }
+  /// Conjugate coefficients \f$\Lambda\f$: \f$\star\omega_i = \sum_j \Lambda_{ji}\omega_j\f$.
+  const Eigen::MatrixXd& conjugate() const { return basis_.conjugate; }
+  /// Period matrix \f$\Omega\f$ (g x g) on the canonical cycles.
+  const Eigen::MatrixXcd& period_matrix() const { return basis_.period_matrix; }
+
+  /// For genus 1: the modulus \f$\tau = \Omega_{11}\f$ reduced to the fundamental
+  /// domain of SL(2,Z) (\f$|\mathrm{Re}\,\tau| \le 1/2\f$, \f$|\tau| \ge 1\f$).
+  std::complex<double> reduced_modulus() const { return internal::reduce_modulus(basis_.period_matrix(0, 0)); }
+
+  /// The `count` smallest Dirichlet energies \f$n^T G n\f$ of harmonic forms with
+  /// integer periods (n non-zero, n and -n once), in increasing order: a conformal
+  /// invariant that does not depend on the homology basis. For g <= 6.
+  std::vector<double> lattice_minima(std::size_t count = 8) const
+  {
+    return internal::lattice_minima(basis_.gram, count);
+  }
+
+  /// Residuals and consistency checks.
+  const Form_residuals& residuals() const { return basis_.residuals; }
+  /// @}
+
+  /// \name Conformal maps
+  /// @{
+
+  /// Integrates \f$\sum_j c_j \Phi_j\f$ over the fundamental domain (the mesh cut
+  /// along `Surface_topology::cut_graph()`) and writes one UV point per face
+  /// halfedge: the image of the corner at `target(h)` in `face(h)`. Across a cut
+  /// edge the two sides differ by a period of the form.
+  /// \tparam HalfedgeUVMap a writable property map from halfedges to a 2D point type.
+  /// \param coefficients g complex coefficients on the normalized basis.
+  /// \param uv_map the output map.
+  /// \return the distortion of the map.
+  template <class HalfedgeUVMap>
+  Map_distortion integrate(const Eigen::VectorXcd& coefficients, HalfedgeUVMap uv_map) const
+  {
+    typedef typename boost::property_traits<HalfedgeUVMap>::value_type Point_2;
+    const internal::Indexed_mesh& m = topology_.data().mesh;
+    const std::vector<std::complex<double> > uv =
+      internal::integrate_over_fundamental_domain(m, topology_.data().cut, basis_.normalized * coefficients);
+    const auto& d = topology_.descriptors();
+    for(std::size_t h = 0; h < uv.size(); ++h)
+    {
+      const std::complex<double>& z = uv[internal::Indexed_mesh::next(int(h))];
+      put(uv_map, d.halfedges[h], Point_2(z.real(), z.imag()));
+    }
+    return internal::measure_distortion(m, uv);
+  }
+  /// @}
+
+private:
+  const TriangleMesh& tm_;
+  Surface_topology<TriangleMesh> topology_;
+  Solver_traits solver_;
+  Error_code code_ = OK;
+  std::string message_;
+  internal::Holomorphic_basis basis_;
+};
+
+} // namespace Global_conformal_parameterization
+} // namespace CGAL
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_HOLOMORPHIC_ONE_FORMS_H

@@ -1,0 +1,119 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_TOPOLOGY_DATA_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_TOPOLOGY_DATA_H
+
+#include <CGAL/Global_conformal_parameterization/internal/Indexed_mesh.h>
+#include <CGAL/Global_conformal_parameterization/internal/integer_topology.h>
+#include <CGAL/Global_conformal_parameterization/internal/tree_cotree.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Global_conformal_parameterization {
+namespace internal {
+
+// Everything exact that the package knows of a valid mesh's topology, on its
+// indexed copy. Shared by `Surface_topology` and the form solvers.
+struct Topology_data
+{
+  Indexed_mesh mesh;
+  Tree_cotree tree_cotree;
+  std::size_t boundary_loops = 0;
+  long long euler_characteristic = 0;
+  int genus = 0;
+  std::vector<std::vector<int> > generators;           // directed edges (see tree_cotree.h)
+  std::vector<double> generator_lengths;
+  std::vector<std::vector<signed char> > cocycles;    // per generator, per edge
+  Integer_matrix_type intersection_form;               // exact K
+  Symplectic_reduction symplectic;                      // closed meshes only
+  std::vector<char> cut;                               // per edge
+  std::string failure;                                 // non-empty if an exactness check failed
+};
+
+// Milliseconds since `start`.
+inline double elapsed_ms(const std::chrono::steady_clock::time_point& start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Number of boundary loops: cycles of the permutation that sends a border
+// halfedge (a -> b) to the border halfedge leaving b.
+inline std::size_t count_boundary_loops(const Indexed_mesh& m)
+{
+  std::vector<int> border_out(m.number_of_vertices, no_index);
+  for(std::size_t h = 0; h < 3 * m.number_of_faces; ++h)
+    if(m.twin[h] == no_index)
+      border_out[m.source(int(h))] = int(h);
+  std::vector<char> seen(3 * m.number_of_faces, 0);
+  std::size_t loops = 0;
+  for(std::size_t h = 0; h < 3 * m.number_of_faces; ++h)
+  {
+    if(m.twin[h] != no_index || seen[h])
+      continue;
+    ++loops;
+    for(int c = int(h); !seen[c]; c = border_out[m.target(c)])
+      seen[c] = 1;
+  }
+  return loops;
+}
+
+inline double loop_length(const Indexed_mesh& m, const std::vector<int>& loop)
+{
+  double length = 0.;
+  for(int de : loop)
+    length += std::sqrt(m.squared_length(edge_of(de)));
+  return length;
+}
+
+// Computes the exact topology of the (already indexed, valid) mesh.
+inline void compute_topology(Topology_data& data, int root_vertex, bool shortest_loops)
+{
+  const Indexed_mesh& m = data.mesh;
+  data.boundary_loops = count_boundary_loops(m);
+  data.euler_characteristic = (long long)(m.number_of_vertices) - (long long)(m.number_of_edges) +
+                              (long long)(m.number_of_faces);
+  data.genus = int((2 - data.euler_characteristic - (long long)(data.boundary_loops)) / 2);
+
+  compute_tree_cotree(m, root_vertex, shortest_loops, data.tree_cotree);
+  const std::vector<int>& leftovers = data.tree_cotree.leftovers;
+  data.generators.clear();
+  data.generator_lengths.clear();
+  data.cocycles.clear();
+  for(int e : leftovers)
+  {
+    data.generators.push_back(generator_loop(m, data.tree_cotree, e));
+    data.generator_lengths.push_back(loop_length(m, data.generators.back()));
+    data.cocycles.push_back(dual_cocycle(m, data.tree_cotree, e));
+  }
+
+  // On a bordered mesh the wedge of cocycles depends on their representatives:
+  // its intersection form comes from the double cover instead.
+  const bool closed = data.boundary_loops == 0;
+  data.intersection_form.resize(0, 0);
+  data.symplectic = Symplectic_reduction();
+  if(closed)
+  {
+    const Integer_matrix_type six_k = six_times_wedge_matrix(m, data.cocycles);
+    data.intersection_form = six_k / 6;
+    if(data.intersection_form * 6 != six_k)
+      data.failure = "the wedge of two integer cocycles is not an integer";
+  }
+  if(closed && data.failure.empty())
+  {
+    data.symplectic = symplectic_reduction(data.intersection_form);
+    if(!data.symplectic.success)
+      data.failure = "the intersection form is not unimodular";
+  }
+  data.cut = cut_graph(m, data.tree_cotree, closed);
+}
+
+} // namespace internal
+} // namespace Global_conformal_parameterization
+} // namespace CGAL
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_TOPOLOGY_DATA_H

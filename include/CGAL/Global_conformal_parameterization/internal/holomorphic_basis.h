@@ -1,0 +1,188 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_HOLOMORPHIC_BASIS_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_HOLOMORPHIC_BASIS_H
+
+#include <CGAL/Global_conformal_parameterization/Error_code.h>
+#include <CGAL/Global_conformal_parameterization/quality_measures.h>
+#include <CGAL/Global_conformal_parameterization/internal/Topology_data.h>
+#include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Global_conformal_parameterization {
+namespace internal {
+
+// The harmonic and holomorphic forms of a closed mesh of genus g >= 1.
+struct Holomorphic_basis
+{
+  std::vector<double> star;        // *1 per edge
+  Eigen::MatrixXd harmonic;        // E x 2g, column k is omega_k, omega_k(gamma_j) = delta_kj
+  Eigen::MatrixXd gram;            // G = H^T *1 H
+  Eigen::MatrixXd wedge;           // W_ij = ∫ omega_i ∧ omega_j
+  Eigen::MatrixXd conjugate;       // Lambda: *omega_i = sum_j Lambda_ji omega_j, K Lambda = G
+  Eigen::MatrixXd symplectic_conjugate; // P^-1 Lambda P, the same in the symplectic basis
+  Eigen::MatrixXcd period_matrix;  // g x g
+  Eigen::MatrixXcd normalized;     // E x g, holomorphic forms with a-periods delta_ij
+  Form_residuals residuals;
+  Stage_timings timings;           // the assembly, factorization, solves and periods stages
+};
+
+// Replaces the Galerkin conjugate Lambda by the nearest exact complex
+// structure Lambda (-Lambda^2)^(-1/2) (it squares to -I exactly). Lambda is
+// skew-adjoint for the inner product G, so the square root is taken in the
+// G-orthonormal frame where it becomes a symmetric eigenproblem.
+inline Eigen::MatrixXd exact_complex_structure(const Eigen::MatrixXd& lambda, const Eigen::MatrixXd& gram)
+{
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> g_eigen(gram);
+  const Eigen::MatrixXd root = g_eigen.operatorSqrt(), inverse_root = g_eigen.operatorInverseSqrt();
+  Eigen::MatrixXd s = root * lambda * inverse_root;
+  s = 0.5 * (s - s.transpose()).eval();   // skew in that frame, up to round-off
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> m_eigen(-(s * s));
+  return inverse_root * s * m_eigen.operatorInverseSqrt() * root;
+}
+
+// Solves for the harmonic basis with one factorization of the Laplacian and
+// 2g back-solves, then the conjugates, the period matrix and the residuals.
+// `pinned` is the vertex whose potential is fixed to 0 (removing the
+// constant kernel exactly; no regularisation).
+template <class SolverTraits>
+Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits& solver, int pinned,
+                                     bool exact_structure, Holomorphic_basis& basis, std::string& message)
+{
+  typedef typename SolverTraits::Matrix Matrix;
+  typedef typename SolverTraits::Vector Vector;
+  typedef typename SolverTraits::NT NT;
+
+  const Indexed_mesh& m = topology.mesh;
+  const Eigen::Index ne = Eigen::Index(m.number_of_edges);
+  const int n = int(m.number_of_vertices) - 1;
+  const int rank = int(topology.cocycles.size());
+  const int g = rank / 2;
+  auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
+
+  auto clock = std::chrono::steady_clock::now();
+  basis.star = hodge_star_1(m);
+  Matrix laplacian(n, n);
+  for(Eigen::Index e = 0; e < ne; ++e)
+  {
+    const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
+    const double w = basis.star[e];
+    if(a != pinned) laplacian.add_coef(reduced(a), reduced(a), w);
+    if(b != pinned) laplacian.add_coef(reduced(b), reduced(b), w);
+    if(a != pinned && b != pinned)
+    {
+      laplacian.add_coef(reduced(a), reduced(b), -w);
+      laplacian.add_coef(reduced(b), reduced(a), -w);
+    }
+  }
+  basis.timings.assembly_ms = elapsed_ms(clock);
+  clock = std::chrono::steady_clock::now();
+  NT denominator = 1;
+  const bool factored = solver.factor(laplacian, denominator);
+  basis.timings.factorization_ms = elapsed_ms(clock);
+  clock = std::chrono::steady_clock::now();
+  if(!factored)
+  {
+    message = "the factorization of the cotangent Laplacian failed";
+    return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+  }
+
+  basis.harmonic.resize(ne, rank);
+  Vector rhs(n), potential(n);
+  Eigen::VectorXd flux(ne);
+  for(int k = 0; k < rank; ++k)
+  {
+    for(Eigen::Index e = 0; e < ne; ++e)
+      flux[e] = basis.star[e] * topology.cocycles[k][e];
+    const Eigen::VectorXd divergence = codifferential_sum(m, flux);
+    for(int v = 0; v <= n; ++v)
+      if(v != pinned)
+        rhs[reduced(v)] = divergence[v];
+    if(!solver.linear_solver(rhs, potential))
+    {
+      message = "a back-solve with the cotangent Laplacian failed";
+      return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    }
+    auto f = [&](int v) { return v == pinned ? 0. : double(potential[reduced(v)] / denominator); };
+    for(Eigen::Index e = 0; e < ne; ++e)
+      basis.harmonic(e, k) = topology.cocycles[k][e] - (f(m.edge_vertices[e][1]) - f(m.edge_vertices[e][0]));
+  }
+
+  basis.timings.solves_ms = elapsed_ms(clock);
+  clock = std::chrono::steady_clock::now();
+
+  // Gram and wedge matrices of the harmonic forms.
+  basis.gram = basis.harmonic.transpose() *
+               (Eigen::Map<const Eigen::VectorXd>(basis.star.data(), ne).asDiagonal() * basis.harmonic);
+  basis.wedge = Eigen::MatrixXd::Zero(rank, rank);
+  std::vector<std::array<double, 3> > local(rank);
+  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+  {
+    for(int k = 0; k < rank; ++k)
+      local[k] = along_face(m, basis.harmonic.col(k), int(f));
+    for(int i = 0; i < rank; ++i)
+      for(int j = i + 1; j < rank; ++j)
+      {
+        const double w = face_wedge(local[i], local[j]);
+        basis.wedge(i, j) += w;
+        basis.wedge(j, i) -= w;
+      }
+  }
+  const Eigen::MatrixXd K = topology.intersection_form.cast<double>();
+  basis.conjugate = K.partialPivLu().solve(basis.gram);
+  if(exact_structure)
+    basis.conjugate = exact_complex_structure(basis.conjugate, basis.gram);
+
+  // Symplectic basis: omega'_m = sum_k P_km omega_k has periods delta on (a, b).
+  const Eigen::MatrixXd P = topology.symplectic.P.cast<double>();
+  const Eigen::MatrixXd P_inv = topology.symplectic.P_inverse.cast<double>();
+  basis.symplectic_conjugate = P_inv * basis.conjugate * P;
+  const std::complex<double> I(0., 1.);
+  const Eigen::MatrixXd& L = basis.symplectic_conjugate;
+  // a- and b-periods of phi'_m = omega'_m + i *omega'_m, m = 1..g.
+  const Eigen::MatrixXcd A = Eigen::MatrixXcd::Identity(g, g) + I * L.topLeftCorner(g, g).cast<std::complex<double> >();
+  const Eigen::MatrixXcd B = I * L.bottomLeftCorner(g, g).cast<std::complex<double> >();
+  const Eigen::MatrixXcd A_inv = A.inverse();
+  basis.period_matrix = B * A_inv;
+
+  const Eigen::MatrixXd symplectic_forms = basis.harmonic * P;
+  const Eigen::MatrixXd conjugate_forms = symplectic_forms * L.leftCols(g);
+  basis.normalized = (symplectic_forms.leftCols(g).cast<std::complex<double> >() +
+                      I * conjugate_forms.cast<std::complex<double> >()) * A_inv;
+
+  // Residuals.
+  Form_residuals& r = basis.residuals;
+  r = Form_residuals();
+  for(int k = 0; k < rank; ++k)
+  {
+    r.closedness = std::max(r.closedness, closedness_residual(m, basis.harmonic.col(k)));
+    r.coclosedness = std::max(r.coclosedness, coclosedness_residual(m, basis.star, basis.harmonic.col(k)));
+  }
+  r.intersection_form = (basis.wedge - K).cwiseAbs().maxCoeff();
+  // Relative to |I|_F = sqrt(2g), so that the figure does not grow with the genus.
+  r.conjugate = (basis.conjugate * basis.conjugate + Eigen::MatrixXd::Identity(rank, rank)).norm() /
+                std::sqrt(double(rank));
+  const Eigen::MatrixXcd& omega = basis.period_matrix;
+  r.period_symmetry = (omega - omega.transpose()).norm() / omega.norm();
+  const Eigen::MatrixXd im = omega.imag();
+  r.im_period_min_eigenvalue =
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (im + im.transpose())).eigenvalues().minCoeff();
+  basis.timings.periods_ms = elapsed_ms(clock);
+  return OK;
+}
+
+} // namespace internal
+} // namespace Global_conformal_parameterization
+} // namespace CGAL
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_HOLOMORPHIC_BASIS_H

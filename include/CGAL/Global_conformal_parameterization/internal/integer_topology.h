@@ -1,0 +1,212 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_INTEGER_TOPOLOGY_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_INTEGER_TOPOLOGY_H
+
+#include <CGAL/Global_conformal_parameterization/internal/Indexed_mesh.h>
+
+#include <CGAL/Exact_integer.h>
+
+#include <Eigen/Core>
+
+#include <cstdlib>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Global_conformal_parameterization {
+namespace internal {
+
+typedef Eigen::Matrix<long long, Eigen::Dynamic, Eigen::Dynamic> Integer_matrix_type;
+
+// 6 ∫_M a ∧ b for integer cochains with the per-face wedge of Gu & Yau
+// (SGP 2003, eq. 10): on a face with oriented edges d0, d1, d2,
+// 6 ∫_T a ∧ b = det [a(d); b(d); 1 1 1]. The sum is taken over the faces where
+// some cochain is non-zero only, so the cost is the total support size times
+// the number of cochains meeting in a face.
+inline Integer_matrix_type six_times_wedge_matrix(const Indexed_mesh& m,
+                                                  const std::vector<std::vector<signed char> >& cochains)
+{
+  const int n = int(cochains.size());
+  Integer_matrix_type six_k = Integer_matrix_type::Zero(n, n);
+  // Faces touched by each cochain, then cochains touching each face.
+  std::vector<std::vector<int> > face_cochains(m.number_of_faces);
+  for(int k = 0; k < n; ++k)
+  {
+    std::vector<int> touched;
+    for(std::size_t e = 0; e < m.number_of_edges; ++e)
+      if(cochains[k][e] != 0)
+      {
+        const int h = m.edge_halfedge[e];
+        touched.push_back(Indexed_mesh::face_of(h));
+        if(m.twin[h] != no_index)
+          touched.push_back(Indexed_mesh::face_of(m.twin[h]));
+      }
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    for(int f : touched)
+      face_cochains[f].push_back(k);
+  }
+  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+  {
+    const std::vector<int>& ks = face_cochains[f];
+    for(std::size_t a = 0; a < ks.size(); ++a)
+      for(std::size_t b = a + 1; b < ks.size(); ++b)
+      {
+        long long x[3], y[3];
+        for(int i = 0; i < 3; ++i)
+        {
+          const int h = int(3 * f) + i;
+          x[i] = m.halfedge_sign[h] * cochains[ks[a]][m.halfedge_edge[h]];
+          y[i] = m.halfedge_sign[h] * cochains[ks[b]][m.halfedge_edge[h]];
+        }
+        const long long det = x[0] * (y[1] - y[2]) - x[1] * (y[0] - y[2]) + x[2] * (y[0] - y[1]);
+        six_k(ks[a], ks[b]) += det;
+        six_k(ks[b], ks[a]) -= det;
+      }
+  }
+  return six_k;
+}
+
+// Exact determinant by fraction-free (Bareiss) elimination with GMP integers.
+inline CGAL::Exact_integer exact_determinant(const Integer_matrix_type& a)
+{
+  typedef CGAL::Exact_integer NT;
+  const int n = int(a.rows());
+  if(n == 0)
+    return NT(1);
+  std::vector<std::vector<NT> > w(n, std::vector<NT>(n));
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j)
+      w[i][j] = NT(a(i, j));
+  NT previous(1), sign(1);
+  for(int k = 0; k < n - 1; ++k)
+  {
+    if(w[k][k] == 0)
+    {
+      int p = k + 1;
+      while(p < n && w[p][k] == 0) ++p;
+      if(p == n)
+        return NT(0);
+      std::swap(w[k], w[p]);
+      sign = -sign;
+    }
+    for(int i = k + 1; i < n; ++i)
+      for(int j = k + 1; j < n; ++j)
+        w[i][j] = (w[i][j] * w[k][k] - w[i][k] * w[k][j]) / previous;
+    previous = w[k][k];
+  }
+  return sign * w[n - 1][n - 1];
+}
+
+// Result of the symplectic reduction of a skew integer matrix K.
+struct Symplectic_reduction
+{
+  bool success = false;     // false when K is not skew-symmetric and unimodular, or on overflow
+  Integer_matrix_type P;    // unimodular, P^T K P = J = [[0, I], [-I, 0]]
+  Integer_matrix_type P_inverse;
+};
+
+// Checked 64-bit arithmetic: the reduction reports failure rather than wrap.
+inline bool add_multiple(long long& target, long long factor, long long value)
+{
+  long long product;
+  if(__builtin_mul_overflow(factor, value, &product))
+    return false;
+  return !__builtin_add_overflow(target, product, &target);
+}
+
+// Finds a unimodular integer P with P^T K P = J by congruent elementary
+// operations (a Euclid-like reduction on pairs of rows and columns, as in the
+// proof that every unimodular skew form has a symplectic basis).
+inline Symplectic_reduction symplectic_reduction(const Integer_matrix_type& K)
+{
+  Symplectic_reduction result;
+  const int n = int(K.rows());
+  if(K.cols() != n || n % 2 != 0 || K != -K.transpose())
+    return result;
+  Integer_matrix_type A = K;
+  Integer_matrix_type P = Integer_matrix_type::Identity(n, n);
+  Integer_matrix_type P_inv = Integer_matrix_type::Identity(n, n);
+  bool ok = true;
+
+  // Basis vector k += c * basis vector i: A <- E^T A E, P <- P E, P^-1 <- E^-1 P^-1.
+  auto add_column = [&](int k, int i, long long c) {
+    if(c == 0) return;
+    for(int r = 0; r < n; ++r) ok = ok && add_multiple(A(r, k), c, A(r, i));
+    for(int r = 0; r < n; ++r) ok = ok && add_multiple(A(k, r), c, A(i, r));
+    for(int r = 0; r < n; ++r) ok = ok && add_multiple(P(r, k), c, P(r, i));
+    for(int r = 0; r < n; ++r) ok = ok && add_multiple(P_inv(i, r), -c, P_inv(k, r));
+  };
+  auto swap_basis = [&](int i, int k) {
+    if(i == k) return;
+    A.col(i).swap(A.col(k));
+    A.row(i).swap(A.row(k));
+    P.col(i).swap(P.col(k));
+    P_inv.row(i).swap(P_inv.row(k));
+  };
+  auto floor_div = [](long long a, long long b) {
+    long long q = a / b;
+    if((a % b != 0) && ((a < 0) != (b < 0))) --q;
+    return q;
+  };
+
+  for(int p = 0; p < n && ok; p += 2)
+  {
+    for(;;)
+    {
+      // Smallest non-zero entry of the remaining block, moved to (p, p+1).
+      int bi = -1, bj = -1;
+      for(int i = p; i < n; ++i)
+        for(int j = i + 1; j < n; ++j)
+          if(A(i, j) != 0 && (bi < 0 || std::llabs(A(i, j)) < std::llabs(A(bi, bj))))
+          { bi = i; bj = j; }
+      if(bi < 0)
+        return result; // the remaining block is zero: K is degenerate
+      swap_basis(p, bi);
+      swap_basis(p + 1, bj == p ? bi : bj);
+      if(A(p, p + 1) < 0)
+        swap_basis(p, p + 1);
+      const long long d = A(p, p + 1);
+      bool clean = true;
+      for(int k = p + 2; k < n && ok; ++k)
+      {
+        add_column(k, p + 1, -floor_div(A(p, k), d));
+        add_column(k, p, floor_div(A(p + 1, k), d));
+        clean = clean && A(p, k) == 0 && A(p + 1, k) == 0;
+      }
+      if(!ok)
+        return result;
+      if(clean)
+      {
+        if(d != 1)
+          return result; // not unimodular
+        break;
+      }
+    }
+  }
+  if(!ok)
+    return result;
+  // Order the pairs (e1, f1, e2, f2, ...) as (e1..eg, f1..fg).
+  const int g = n / 2;
+  Integer_matrix_type Q(n, n), Q_inv(n, n);
+  for(int i = 0; i < g; ++i)
+  {
+    Q.col(i) = P.col(2 * i);
+    Q.col(g + i) = P.col(2 * i + 1);
+    Q_inv.row(i) = P_inv.row(2 * i);
+    Q_inv.row(g + i) = P_inv.row(2 * i + 1);
+  }
+  result.P = Q;
+  result.P_inverse = Q_inv;
+  result.success = true;
+  return result;
+}
+
+} // namespace internal
+} // namespace Global_conformal_parameterization
+} // namespace CGAL
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_INTEGER_TOPOLOGY_H

@@ -1,0 +1,134 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_UV_MAP_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_UV_MAP_H
+
+#include <CGAL/Global_conformal_parameterization/quality_measures.h>
+#include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <complex>
+#include <vector>
+
+namespace CGAL {
+namespace Global_conformal_parameterization {
+namespace internal {
+
+// Integrates a closed complex 1-form over the fundamental domain (the faces
+// glued along every edge not in `cut`), by a breadth-first walk from face 0
+// whose corner 0 is placed at the origin. Returns one complex coordinate per
+// corner, indexed like halfedges: corner h is the source of halfedge h.
+inline std::vector<std::complex<double> > integrate_over_fundamental_domain(
+  const Indexed_mesh& m, const std::vector<char>& cut, const Eigen::VectorXcd& form)
+{
+  const std::size_t nf = m.number_of_faces;
+  std::vector<std::complex<double> > uv(3 * nf);
+  std::vector<char> placed(nf, 0);
+  auto along = [&](int h) { return double(m.halfedge_sign[h]) * form[m.halfedge_edge[h]]; };
+  std::vector<int> queue;
+  queue.reserve(nf);
+  uv[0] = 0.;
+  uv[1] = along(0);
+  uv[2] = uv[1] + along(1);
+  placed[0] = 1;
+  queue.push_back(0);
+  for(std::size_t head = 0; head < queue.size(); ++head)
+  {
+    const int f = queue[head];
+    for(int h = 3 * f; h < 3 * f + 3; ++h)
+    {
+      const int t = m.twin[h];
+      if(t == no_index || cut[m.halfedge_edge[h]] || placed[Indexed_mesh::face_of(t)])
+        continue;
+      // t runs target(h) -> source(h): its two ends are already placed.
+      uv[t] = uv[Indexed_mesh::next(h)];
+      uv[Indexed_mesh::next(t)] = uv[h];
+      uv[Indexed_mesh::prev(t)] = uv[Indexed_mesh::next(t)] + along(Indexed_mesh::next(t));
+      placed[Indexed_mesh::face_of(t)] = 1;
+      queue.push_back(Indexed_mesh::face_of(t));
+    }
+  }
+  return uv;
+}
+
+inline double angle_between(double ax, double ay, double bx, double by)
+{
+  return std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by);
+}
+
+inline Map_distortion measure_distortion(const Indexed_mesh& m, const std::vector<std::complex<double> >& uv)
+{
+  const double degrees = 180. / 3.14159265358979323846;
+  Map_distortion d;
+  d.area_scale_min = std::numeric_limits<double>::infinity();
+  d.area_scale_max = 0.;
+  double angle_sum = 0., qc_sum = 0., log_sum = 0., log_square_sum = 0., area_sum = 0.;
+  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+  {
+    // The surface triangle in an orthonormal frame of its plane.
+    const std::array<double, 3>& p0 = m.points[m.face_vertex[3 * f]];
+    const std::array<double, 3> e1 = difference(m.points[m.face_vertex[3 * f + 1]], p0);
+    const std::array<double, 3> e2 = difference(m.points[m.face_vertex[3 * f + 2]], p0);
+    const double l1 = std::sqrt(dot(e1, e1));
+    const double x2 = dot(e1, e2) / l1;
+    const std::array<double, 3> n = cross(e1, e2);
+    const double y2 = std::sqrt(dot(n, n)) / l1;
+    const double surface[3][2] = {{0., 0.}, {l1, 0.}, {x2, y2}};
+    const std::complex<double> q1 = uv[3 * f + 1] - uv[3 * f], q2 = uv[3 * f + 2] - uv[3 * f];
+
+    for(int c = 0; c < 3; ++c)
+    {
+      const int a = (c + 1) % 3, b = (c + 2) % 3;
+      const double surface_angle = angle_between(surface[a][0] - surface[c][0], surface[a][1] - surface[c][1],
+                                                 surface[b][0] - surface[c][0], surface[b][1] - surface[c][1]);
+      const std::complex<double> u = uv[3 * f + a] - uv[3 * f + c], v = uv[3 * f + b] - uv[3 * f + c];
+      const double plane_angle = angle_between(u.real(), u.imag(), v.real(), v.imag());
+      const double error = std::abs(plane_angle - surface_angle) * degrees;
+      angle_sum += error;
+      d.angle_max_deg = std::max(d.angle_max_deg, error);
+    }
+
+    // Jacobian J = [q1 q2] [s1 s2]^-1 with s1 = (l1, 0), s2 = (x2, y2).
+    const double j00 = q1.real() / l1, j10 = q1.imag() / l1;
+    const double j01 = (q2.real() - x2 * j00) / y2, j11 = (q2.imag() - x2 * j10) / y2;
+    const double det = j00 * j11 - j01 * j10;
+    const double frobenius2 = j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11;
+    const double disc = std::sqrt(std::max(frobenius2 * frobenius2 - 4. * det * det, 0.));
+    const double s1 = std::sqrt(0.5 * (frobenius2 + disc)), s2 = std::sqrt(std::max(0.5 * (frobenius2 - disc), 0.));
+    const double qc = s2 > 0. ? s1 / s2 : std::numeric_limits<double>::infinity();
+    qc_sum += qc;
+    d.qc_max = std::max(d.qc_max, qc);
+    if(det < 0.)
+      ++d.flipped_faces;
+    const double scale = std::abs(det);
+    d.area_scale_min = std::min(d.area_scale_min, scale);
+    d.area_scale_max = std::max(d.area_scale_max, scale);
+    const double area = 0.5 * l1 * y2;
+    if(scale > 0.)
+    {
+      log_sum += area * std::log(scale);
+      log_square_sum += area * std::log(scale) * std::log(scale);
+      area_sum += area;
+    }
+  }
+  const double corners = 3. * double(m.number_of_faces);
+  d.angle_mean_deg = angle_sum / corners;
+  d.qc_mean = qc_sum / double(m.number_of_faces);
+  if(area_sum > 0.)
+  {
+    const double mean = log_sum / area_sum;
+    d.log_area_scale_std = std::sqrt(std::max(log_square_sum / area_sum - mean * mean, 0.));
+  }
+  return d;
+}
+
+} // namespace internal
+} // namespace Global_conformal_parameterization
+} // namespace CGAL
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_UV_MAP_H

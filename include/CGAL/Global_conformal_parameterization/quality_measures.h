@@ -1,0 +1,60 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_QUALITY_MEASURES_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_QUALITY_MEASURES_H
+
+#include <cstddef>
+
+namespace CGAL {
+namespace Global_conformal_parameterization {
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// How far the computed forms are from the identities they satisfy in the
+/// smooth setting, so that a caller can see how much to trust a result.
+struct Form_residuals
+{
+  /// Largest \f$|d\omega|\f$ on a face, relative to the largest edge value of the face.
+  double closedness = 0.;
+  /// Largest \f$|d_0^T \star_1 \omega|\f$ at a vertex, relative to the sum of the absolute values of its terms.
+  double coclosedness = 0.;
+  /// \f$\max |W - K|\f$, W the wedge matrix of the harmonic forms, K the exact intersection form.
+  double intersection_form = 0.;
+  /// \f$\|\Lambda^2 + I\|_F / \|I\|_F\f$, \f$\|I\|_F = \sqrt{2g}\f$ (falls at second order under refinement).
+  double conjugate = 0.;
+  /// \f$\|\Omega - \Omega^T\|_F / \|\Omega\|_F\f$.
+  double period_symmetry = 0.;
+  /// Smallest eigenvalue of the symmetric part of \f$\mathrm{Im}\,\Omega\f$ (must be positive).
+  double im_period_min_eigenvalue = 0.;
+};
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// Distortion of a map to the plane given by corner coordinates.
+struct Map_distortion
+{
+  double angle_mean_deg = 0.;     ///< Mean over corners of the angle error, in degrees.
+  double angle_max_deg = 0.;      ///< Largest angle error, in degrees.
+  double qc_mean = 0.;            ///< Mean over faces of the quasi-conformal distortion \f$\sigma_1/\sigma_2\f$.
+  double qc_max = 0.;             ///< Largest \f$\sigma_1/\sigma_2\f$.
+  double area_scale_min = 0.;     ///< Smallest conformal factor (image area / surface area).
+  double area_scale_max = 0.;     ///< Largest conformal factor.
+  double log_area_scale_std = 0.; ///< Area-weighted standard deviation of the log of the conformal factor.
+  std::size_t flipped_faces = 0;  ///< Faces mapped with reversed orientation.
+};
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// Wall-clock time of each stage, in milliseconds (0 for a stage not run).
+struct Stage_timings
+{
+  double validation_ms = 0.;    ///< Input validation.
+  double topology_ms = 0.;      ///< Indexing, tree-cotree, cocycles, intersection form, symplectic basis, cut graph.
+  double assembly_ms = 0.;      ///< Hodge star and Laplacian assembly.
+  double factorization_ms = 0.; ///< Factorization of the Laplacian.
+  double solves_ms = 0.;        ///< The 2g back-solves and the harmonic forms.
+  double periods_ms = 0.;       ///< Gram and wedge matrices, conjugates, period matrix, residuals.
+};
+
+} // namespace Global_conformal_parameterization
+} // namespace CGAL
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_QUALITY_MEASURES_H

@@ -1,0 +1,48 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_SPARSE_SOLVERS_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_SPARSE_SOLVERS_H
+
+#include <CGAL/Eigen_solver_traits.h>
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+#if defined(GCP_HAS_CHOLMOD)
+#include <Eigen/CholmodSupport>
+#endif
+
+namespace CGAL {
+namespace Global_conformal_parameterization {
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// Sparse direct solver: Eigen's simplicial \f$LDL^T\f$ (always available).
+/// A model of `SparseLinearAlgebraWithFactorTraits_d`.
+typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > LDLT_solver_traits;
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// Iterative solver: Eigen's conjugate gradients (lower triangle stored).
+/// Set its tolerance through `solver().setTolerance()`; 1e-12 gives periods
+/// that agree with the direct solvers to about 1e-10.
+typedef CGAL::Eigen_solver_traits<Eigen::ConjugateGradient<Eigen::SparseMatrix<double> > > CG_solver_traits;
+
+#if defined(GCP_HAS_CHOLMOD) || defined(DOXYGEN_RUNNING)
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// SuiteSparse CHOLMOD supernodal Cholesky through Eigen; defined when the
+/// macro `GCP_HAS_CHOLMOD` is (the CMake package does it when CHOLMOD is found).
+typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > > Cholmod_solver_traits;
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// The fastest solver available at build time: CHOLMOD when present, else LDLT.
+typedef Cholmod_solver_traits Default_solver_traits;
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// Name of `Default_solver_traits`, for reports.
+inline const char* default_solver_name() { return "cholmod"; }
+#else
+typedef LDLT_solver_traits Default_solver_traits;
+inline const char* default_solver_name() { return "ldlt"; }
+#endif
+
+} // namespace Global_conformal_parameterization
+} // namespace CGAL
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_SPARSE_SOLVERS_H

@@ -1,0 +1,898 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_VALIDATE_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_VALIDATE_H
+
+/// \file validate.h
+/// Input validation for polygon soups and triangle meshes. Every problem is
+/// returned as an `Error_code` with a message; nothing is asserted, printed,
+/// stored in, or changed in the input.
+
+#include <CGAL/Global_conformal_parameterization/Error_code.h>
+
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/use.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <boost/graph/graph_traits.hpp>
+#include <boost/range/value_type.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <iomanip>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Global_conformal_parameterization {
+
+/// \ingroup PkgGlobalConformalParameterizationValidation
+///
+/// Outcome of a validation: the first problem found, in the order documented
+/// with `validate_polygon_soup()` and `validate_triangle_mesh()`.
+struct Validation_report
+{
+  /// `OK` when the input is valid, otherwise the first problem found.
+  Error_code code = OK;
+
+  /// A human-readable description of the problem that names the offending
+  /// element(s) by index, for example
+  /// "face 12 (vertices 3, 7, 9) is degenerate: its three vertices are collinear".
+  /// Empty when `code` is `OK`.
+  std::string message;
+
+  /// The number of connected components found: the groups of faces connected
+  /// through shared edges, plus one for each vertex used by no face. (Once no
+  /// vertex is non-manifold, these are the connected components of the
+  /// surface.) It is filled when the validation went as far as computing them
+  /// (always when `code` is `OK` or `ERROR_DISCONNECTED`, see the documented
+  /// check orders), and is 0 otherwise.
+  std::size_t number_of_components = 0;
+
+  /// \brief tells whether the input passed every check.
+  /// \return `true` if and only if `code` is `OK`.
+  bool is_valid() const { return code == OK; }
+};
+
+namespace internal {
+namespace validation {
+
+constexpr std::size_t none = (std::numeric_limits<std::size_t>::max)();
+
+// How many indices a message lists before it abbreviates.
+constexpr std::size_t max_listed = 6;
+
+// Writes "a, b, c" (at most `max_listed` items, then ", ...").
+template <class Range>
+void write_list(std::ostringstream& out, const Range& items)
+{
+  std::size_t i = 0;
+  for(const auto& item : items)
+  {
+    if(i == max_listed) { out << ", ..."; break; }
+    if(i != 0) out << ", ";
+    out << item;
+    ++i;
+  }
+}
+
+// Converts an index of any integral type to std::size_t; false if negative.
+template <class Index>
+bool to_size_t(const Index& i, std::size_t& out)
+{
+  if constexpr(std::is_signed<Index>::value)
+  {
+    if(i < 0) return false;
+  }
+  out = static_cast<std::size_t>(i);
+  return true;
+}
+
+// true if one of the three Cartesian coordinates of `p` is NaN or infinite.
+template <class Point, class Traits>
+bool has_non_finite_coordinate(const Point& p, const Traits& gt, std::array<double, 3>& xyz)
+{
+  xyz[0] = CGAL::to_double(gt.compute_x_3_object()(p));
+  xyz[1] = CGAL::to_double(gt.compute_y_3_object()(p));
+  xyz[2] = CGAL::to_double(gt.compute_z_3_object()(p));
+  return !(std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]));
+}
+
+inline std::string non_finite_message(const char* element, std::size_t index,
+                                      const std::array<double, 3>& xyz)
+{
+  std::ostringstream out;
+  out << std::setprecision(17) << element << " " << index
+      << " has a non-finite coordinate (" << xyz[0] << ", " << xyz[1] << ", " << xyz[2] << ")";
+  return out.str();
+}
+
+// Degeneracy of a triangle with vertex indices `ids` and points `p0, p1, p2`:
+// returns an empty string if the triangle is not degenerate. (The message is
+// only built for a degenerate triangle: this runs once per face.)
+template <class Point, class Traits>
+std::string degeneracy_message(std::size_t face_index,
+                               const std::array<std::size_t, 3>& ids,
+                               const Point& p0, const Point& p1, const Point& p2,
+                               const Traits& gt)
+{
+  const Point* p[3] = { &p0, &p1, &p2 };
+  int repeated = -1, coincident = -1;
+  for(int i = 0; i < 3 && repeated < 0; ++i)
+    if(ids[i] == ids[(i + 1) % 3]) repeated = i;
+  if(repeated < 0)
+    for(int i = 0; i < 3 && coincident < 0; ++i)
+      if(gt.equal_3_object()(*p[i], *p[(i + 1) % 3])) coincident = i;
+  if(repeated < 0 && coincident < 0 && !gt.collinear_3_object()(p0, p1, p2))
+    return std::string();
+
+  std::ostringstream out;
+  out << "face " << face_index << " (vertices " << ids[0] << ", " << ids[1] << ", " << ids[2]
+      << ") is degenerate: ";
+  if(repeated >= 0)
+    out << "it uses vertex " << ids[repeated] << " twice";
+  else if(coincident >= 0)
+  {
+    const std::size_t a = ids[coincident], b = ids[(coincident + 1) % 3];
+    out << "vertices " << (std::min)(a, b) << " and " << (std::max)(a, b)
+        << " are at the same position";
+  }
+  else
+    out << "its three vertices are collinear";
+  return out.str();
+}
+
+// Message for more than one connected component. `face_component_sizes` is
+// sorted here; `isolated` vertices (used by no face) are components too.
+inline std::string disconnected_message(std::vector<std::size_t> face_component_sizes,
+                                        std::size_t isolated,
+                                        std::size_t first_isolated,
+                                        const char* vertex_word,
+                                        const char* vertices_word)
+{
+  std::sort(face_component_sizes.begin(), face_component_sizes.end(), std::greater<std::size_t>());
+  const std::size_t total = face_component_sizes.size() + isolated;
+  std::ostringstream out;
+  out << "the input has " << total << " connected components, only one is supported: ";
+  if(!face_component_sizes.empty())
+  {
+    out << face_component_sizes.size()
+        << (face_component_sizes.size() == 1 ? " component" : " components")
+        << " made of faces (sizes in faces, largest first: ";
+    write_list(out, face_component_sizes);
+    out << ")";
+  }
+  if(isolated != 0)
+  {
+    if(!face_component_sizes.empty()) out << " and ";
+    out << isolated << " " << (isolated == 1 ? vertex_word : vertices_word)
+        << " used by no face (the first is " << vertex_word << " " << first_isolated << ")";
+  }
+  return out.str();
+}
+
+// Checks 5 to 9 of validate_polygon_soup(), on a soup of `nf` triangles whose
+// indices are known to be valid. `Index` is the integer type used to store
+// vertex indices, records (3 per face) and faces; `none` (its maximum) is
+// reserved.
+template <class Index, class PointIterator, class PolygonRange, class Traits>
+void check_triangle_soup(const PointIterator points, const std::size_t nv,
+                         const PolygonRange& polygons, const std::size_t nf,
+                         const Traits& gt, Validation_report& report)
+{
+  const Index no_index = (std::numeric_limits<Index>::max)();
+  typedef std::array<Index, 3> Triangle;
+
+  std::vector<Triangle> triangles;
+  triangles.reserve(nf);
+  for(const auto& polygon : polygons)
+  {
+    auto it = std::begin(polygon);
+    Triangle t;
+    for(int k = 0; k < 3; ++k, ++it) t[k] = static_cast<Index>(*it);
+    triangles.push_back(t);
+  }
+
+  // 5. Degenerate triangles.
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const Triangle& t = triangles[f];
+    const std::array<std::size_t, 3> ids = {{ t[0], t[1], t[2] }};
+    std::string message = degeneracy_message(f, ids, points[t[0]], points[t[1]], points[t[2]], gt);
+    if(!message.empty())
+    {
+      report.code = ERROR_DEGENERATE_FACE;
+      report.message = message;
+      return;
+    }
+  }
+
+  // 6. Edge table. Record r = 3*f + k is the edge from triangles[f][k] to
+  // triangles[f][(k+1)%3]. Records are bucket-sorted by their smaller vertex
+  // (a counting sort), then each (small) bucket is sorted by the larger vertex.
+  const std::size_t nr = 3 * nf;
+  auto source = [&](std::size_t r) -> std::size_t { return triangles[r / 3][r % 3]; };
+  auto target = [&](std::size_t r) -> std::size_t { return triangles[r / 3][(r % 3 + 1) % 3]; };
+
+  // After the placement below, bucket v is [bucket[v], bucket[v + 1]).
+  std::vector<Index> bucket(nv + 2, 0);
+  for(std::size_t r = 0; r < nr; ++r)
+    ++bucket[(std::min)(source(r), target(r)) + 2];
+  for(std::size_t v = 2; v < nv + 2; ++v)
+    bucket[v] += bucket[v - 1];
+
+  std::vector<std::pair<Index, Index> > records(nr); // (larger vertex, record)
+  for(std::size_t r = 0; r < nr; ++r)
+  {
+    const std::size_t s = source(r), t = target(r);
+    records[bucket[(std::min)(s, t) + 1]++] =
+      std::make_pair(static_cast<Index>((std::max)(s, t)), static_cast<Index>(r));
+  }
+
+  std::vector<Index> partner(nr, no_index);
+  std::size_t same_direction_edges = 0;
+  std::size_t first_same_direction = none; // a record whose partner runs the same way
+  std::vector<char> used(nv, 0);
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    const std::size_t b = bucket[v], e = bucket[v + 1];
+    if(b == e) continue;
+    used[v] = 1;
+    std::sort(records.begin() + b, records.begin() + e);
+    for(std::size_t i = b; i < e; )
+    {
+      std::size_t j = i + 1;
+      while(j < e && records[j].first == records[i].first) ++j;
+      used[records[i].first] = 1;
+      if(j - i > 2)
+      {
+        report.code = ERROR_NON_MANIFOLD_EDGE;
+        std::vector<std::size_t> faces;
+        for(std::size_t k = i; k < j; ++k) faces.push_back(records[k].second / 3);
+        std::ostringstream out;
+        out << "edge (" << v << ", " << records[i].first << ") is non-manifold: it is shared by "
+            << (j - i) << " faces (faces ";
+        write_list(out, faces);
+        out << "), but an edge can belong to at most two faces";
+        report.message = out.str();
+        return;
+      }
+      if(j - i == 2)
+      {
+        const Index r1 = records[i].second, r2 = records[i + 1].second;
+        partner[r1] = r2;
+        partner[r2] = r1;
+        if(source(r1) == source(r2))
+        {
+          if(first_same_direction == none) first_same_direction = r1;
+          ++same_direction_edges;
+        }
+      }
+      i = j;
+    }
+  }
+  std::vector<std::pair<Index, Index> >().swap(records);
+  std::vector<Index>().swap(bucket);
+
+  // 7. Orientation, and the connected components over faces: a breadth-first
+  // traversal over the face adjacency that decides, for each face, whether it
+  // must be flipped to agree with the first face of its component.
+  std::vector<Index> component(nf, no_index);
+  std::vector<char> flipped(nf, 0);
+  std::vector<std::size_t> component_sizes;
+  std::size_t faces_to_flip = 0;
+  std::size_t conflict = none; // a record whose partner cannot be made consistent
+  {
+    std::vector<Index> queue;
+    queue.reserve(nf);
+    for(std::size_t seed = 0; seed < nf; ++seed)
+    {
+      if(component[seed] != no_index) continue;
+      const Index c = static_cast<Index>(component_sizes.size());
+      queue.clear();
+      queue.push_back(static_cast<Index>(seed));
+      component[seed] = c;
+      std::size_t flipped_in_component = 0;
+      for(std::size_t q = 0; q < queue.size(); ++q)
+      {
+        const std::size_t f = queue[q];
+        for(std::size_t k = 0; k < 3; ++k)
+        {
+          const std::size_t r = 3 * f + k, p = partner[r];
+          if(p == no_index) continue;
+          const std::size_t g = p / 3;
+          const char same = (source(r) == source(p)) ? 1 : 0;
+          const char wanted = static_cast<char>(flipped[f] ^ same);
+          if(component[g] == no_index)
+          {
+            component[g] = c;
+            flipped[g] = wanted;
+            if(wanted) ++flipped_in_component;
+            queue.push_back(static_cast<Index>(g));
+          }
+          else if(flipped[g] != wanted && conflict == none)
+            conflict = r;
+        }
+      }
+      component_sizes.push_back(queue.size());
+      faces_to_flip += (std::min)(flipped_in_component, queue.size() - flipped_in_component);
+    }
+  }
+  std::vector<char>().swap(flipped);
+
+  std::size_t isolated = 0, first_isolated = none;
+  for(std::size_t v = 0; v < nv; ++v)
+    if(!used[v])
+    {
+      if(isolated == 0) first_isolated = v;
+      ++isolated;
+    }
+  report.number_of_components = component_sizes.size() + isolated;
+
+  if(conflict != none)
+  {
+    const std::size_t p = partner[conflict];
+    const std::size_t f = conflict / 3, g = p / 3;
+    const std::size_t s = source(conflict), t = target(conflict);
+    report.code = ERROR_NON_ORIENTABLE;
+    std::ostringstream out;
+    out << "the surface is not orientable: the " << component_sizes[component[f]]
+        << " faces of the component of face " << f
+        << " admit no consistent orientation (as on a Moebius strip); propagating an orientation"
+        << " from face to face across shared edges, faces " << f << " and " << g
+        << " always traverse their common edge (" << (std::min)(s, t) << ", " << (std::max)(s, t)
+        << ") in the same direction";
+    report.message = out.str();
+    return;
+  }
+  if(same_direction_edges != 0)
+  {
+    const std::size_t r = first_same_direction, p = partner[r];
+    report.code = ERROR_INCONSISTENT_ORIENTATION;
+    std::ostringstream out;
+    out << "the faces are not consistently oriented: faces " << (std::min)(r / 3, p / 3) << " and "
+        << (std::max)(r / 3, p / 3) << " traverse their common edge (" << source(r) << ", "
+        << target(r) << ") in the same direction (" << same_direction_edges
+        << (same_direction_edges == 1 ? " edge is" : " edges are")
+        << " traversed twice the same way); the surface is orientable: flipping " << faces_to_flip
+        << " of the " << nf << " faces orients all faces consistently";
+    report.message = out.str();
+    return;
+  }
+
+  // 8. Non-manifold vertices. Corner 3*f + k is vertex v = triangles[f][k] in
+  // face f. As the faces are now consistently oriented, the corners around v
+  // can be walked like an umbrella in a halfedge structure: across the edge
+  // leaving v in f (record 3f+k) to the corner of v in the next face, where v
+  // is the target of the partner record; and backwards across the edge
+  // arriving at v (record 3f+(k+2)%3). Every walk from an unvisited corner
+  // covers one fan; a vertex with two walks is pinched.
+  {
+    std::vector<char> visited(nr, 0);
+    std::vector<unsigned char> fans(nv, 0);
+    std::size_t pinched = none, pinched_first_face = none, pinched_second_face = none;
+    auto forward = [&](std::size_t c) -> std::size_t {
+      const std::size_t p = partner[3 * (c / 3) + c % 3];
+      return p == no_index ? none : 3 * (p / 3) + (p % 3 + 1) % 3;
+    };
+    auto backward = [&](std::size_t c) -> std::size_t {
+      const std::size_t p = partner[3 * (c / 3) + (c % 3 + 2) % 3];
+      return p == no_index ? none : p;
+    };
+    for(std::size_t c0 = 0; c0 < nr; ++c0)
+    {
+      if(visited[c0]) continue;
+      visited[c0] = 1;
+      bool closed = false;
+      for(std::size_t c = forward(c0); c != none; c = forward(c))
+      {
+        if(c == c0) { closed = true; break; }
+        visited[c] = 1;
+      }
+      if(!closed)
+        for(std::size_t c = backward(c0); c != none; c = backward(c))
+          visited[c] = 1;
+      const std::size_t v = triangles[c0 / 3][c0 % 3];
+      if(fans[v] < 2) ++fans[v];
+      if(fans[v] == 2 && v < pinched)
+      {
+        pinched = v;
+        pinched_second_face = c0 / 3;
+      }
+    }
+    if(pinched != none)
+    {
+      // Details for the message: the faces at the vertex, and a face of another fan.
+      std::size_t corners = 0, fan_count = 0;
+      std::fill(visited.begin(), visited.end(), 0);
+      for(std::size_t c0 = 0; c0 < nr; ++c0)
+      {
+        if(triangles[c0 / 3][c0 % 3] != pinched) continue;
+        ++corners;
+        if(visited[c0]) continue;
+        if(fan_count == 0) pinched_first_face = c0 / 3;
+        ++fan_count;
+        visited[c0] = 1;
+        bool closed = false;
+        for(std::size_t c = forward(c0); c != none; c = forward(c))
+        {
+          if(c == c0) { closed = true; break; }
+          visited[c] = 1;
+        }
+        if(!closed)
+          for(std::size_t c = backward(c0); c != none; c = backward(c))
+            visited[c] = 1;
+      }
+      report.code = ERROR_NON_MANIFOLD_VERTEX;
+      std::ostringstream out;
+      out << "vertex " << pinched << " is non-manifold: its " << corners << " faces form "
+          << fan_count << " separate fans (faces " << pinched_first_face << " and "
+          << pinched_second_face << " are in different fans), so the surface is pinched there";
+      report.message = out.str();
+      return;
+    }
+  }
+
+  // 9. Connected components.
+  if(report.number_of_components > 1)
+  {
+    report.code = ERROR_DISCONNECTED;
+    report.message = disconnected_message(component_sizes, isolated, first_isolated, "point", "points");
+  }
+}
+
+} // namespace validation
+} // namespace internal
+
+/// \ingroup PkgGlobalConformalParameterizationValidation
+///
+/// \brief checks that a polygon soup describes a connected, oriented,
+/// edge- and vertex-manifold triangle surface, so that it can be turned into
+/// a halfedge mesh with nothing repaired on the way.
+///
+/// Use it on the output of `CGAL::IO::read_polygon_soup()`, before building a
+/// halfedge mesh: `CGAL::IO::read_polygon_mesh()` silently repairs
+/// non-manifold vertices and orientation, and a halfedge data structure cannot
+/// even hold a non-manifold edge or a non-orientable surface.
+///
+/// The checks run in the following order, and the first failing one is
+/// reported:
+///  1. `ERROR_EMPTY_MESH`: there is no polygon.
+///  2. `ERROR_INVALID_VERTEX_INDEX`: a polygon refers to a point that does not
+///     exist (negative index, or not smaller than the number of points).
+///  3. `ERROR_NON_FINITE_COORDINATE`: a point (used or not) has a NaN or
+///     infinite coordinate.
+///  4. `ERROR_NON_TRIANGLE_FACE`: a polygon does not have exactly three vertices.
+///  5. `ERROR_DEGENERATE_FACE`: a triangle repeats an index, or its three points
+///     are collinear (two equal points included), as decided exactly by the
+///     traits' `Collinear_3`, with no tolerance.
+///  6. `ERROR_NON_MANIFOLD_EDGE`: an undirected edge belongs to more than two
+///     triangles.
+///  7. Orientation, if two triangles traverse their common edge in the same
+///     direction: the faces are flipped in a breadth-first traversal of the face
+///     adjacency to decide whether the surface is orientable. If it is,
+///     `ERROR_INCONSISTENT_ORIENTATION` (the message says how many faces would
+///     need flipping); if not, `ERROR_NON_ORIENTABLE`.
+///  8. `ERROR_NON_MANIFOLD_VERTEX`: the triangles around a point form more than
+///     one fan (a fan being a maximal set of triangles around the point that
+///     are connected through edges incident to the point).
+///  9. `ERROR_DISCONNECTED`: there is more than one connected component; a point
+///     used by no triangle counts as a component of its own.
+///
+/// Faces are named by their position in `polygons` and vertices by their
+/// index in `points`, both starting at 0. The running time is linear in the
+/// size of the soup (an edge table is bucket-sorted), plus sorting the
+/// component sizes.
+///
+/// \tparam PointRange a model of `RandomAccessRange` whose value type is the
+///         point type of `geom_traits`.
+/// \tparam PolygonRange a model of `Range` whose value type is a model of
+///         `Range` of integral indices into `points` (typically `std::size_t`).
+/// \tparam NamedParameters a sequence of CGAL named parameters (`CGAL::parameters`).
+///
+/// \param points the points of the soup.
+/// \param polygons the polygons of the soup, each one a range of indices into `points`.
+/// \param np optional named parameters, among:
+///   - `CGAL::parameters::geom_traits(gt)`: an instance of a model of `Kernel`,
+///     compatible with the point type, whose functors `Compute_x_3`,
+///     `Compute_y_3`, `Compute_z_3`, `Equal_3` and `Collinear_3` are used.
+///     Default: the kernel of the point type, given by `CGAL::Kernel_traits`.
+///
+/// \return a `Validation_report` with the first problem found (`OK` if none),
+///         its message, and the number of connected components when it was
+///         computed (from check 7 on).
+template <class PointRange, class PolygonRange,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Validation_report validate_polygon_soup(const PointRange& points,
+                                        const PolygonRange& polygons,
+                                        const NamedParameters& np = CGAL::parameters::default_values())
+{
+  namespace V = internal::validation;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+
+  typedef typename boost::range_value<PointRange>::type                      Point_3;
+  typedef typename internal_np::Lookup_named_param_def<
+            internal_np::geom_traits_t, NamedParameters,
+            typename CGAL::Kernel_traits<Point_3>::Kernel>::type             Geom_traits;
+
+  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, internal_np::geom_traits));
+
+  Validation_report report;
+  const auto points_begin = std::begin(points);
+  const std::size_t nv = static_cast<std::size_t>(std::distance(points_begin, std::end(points)));
+
+  // 1. Empty.
+  if(std::begin(polygons) == std::end(polygons))
+  {
+    report.code = ERROR_EMPTY_MESH;
+    std::ostringstream out;
+    out << "the polygon soup has no polygon (it has " << nv << " points)";
+    report.message = out.str();
+    return report;
+  }
+
+  // 2. Indices out of range.
+  std::size_t nf = 0;
+  for(const auto& polygon : polygons)
+  {
+    for(const auto& index : polygon)
+    {
+      std::size_t i = 0;
+      if(!V::to_size_t(index, i) || i >= nv)
+      {
+        report.code = ERROR_INVALID_VERTEX_INDEX;
+        std::ostringstream out;
+        out << "face " << nf << " refers to point " << index << ", but the valid point indices are 0 to "
+            << (nv == 0 ? std::string("none (there is no point)") : std::to_string(nv - 1));
+        report.message = out.str();
+        return report;
+      }
+    }
+    ++nf;
+  }
+
+  // 3. Non-finite coordinates.
+  for(std::size_t i = 0; i < nv; ++i)
+  {
+    std::array<double, 3> xyz;
+    if(V::has_non_finite_coordinate(points_begin[i], gt, xyz))
+    {
+      report.code = ERROR_NON_FINITE_COORDINATE;
+      report.message = V::non_finite_message("point", i, xyz);
+      return report;
+    }
+  }
+
+  // 4. Non-triangle polygons.
+  {
+    std::size_t f = 0;
+    for(const auto& polygon : polygons)
+    {
+      std::size_t size = 0;
+      for(auto it = std::begin(polygon); it != std::end(polygon); ++it) ++size;
+      if(size != 3)
+      {
+        report.code = ERROR_NON_TRIANGLE_FACE;
+        std::vector<std::size_t> ids;
+        for(const auto& index : polygon) ids.push_back(static_cast<std::size_t>(index));
+        std::ostringstream out;
+        out << "face " << f << " has " << size << " vertices";
+        if(!ids.empty())
+        {
+          out << " (vertices ";
+          V::write_list(out, ids);
+          out << ")";
+        }
+        out << "; only triangles are supported";
+        report.message = out.str();
+        return report;
+      }
+      ++f;
+    }
+  }
+
+  // 5. to 9.: on a copy of the triangles, with 32-bit indices when they fit
+  // (half the memory traffic).
+  if(3 * nf < (std::numeric_limits<std::uint32_t>::max)() &&
+     nv < (std::numeric_limits<std::uint32_t>::max)())
+    V::check_triangle_soup<std::uint32_t>(points_begin, nv, polygons, nf, gt, report);
+  else
+    V::check_triangle_soup<std::size_t>(points_begin, nv, polygons, nf, gt, report);
+  return report;
+}
+
+/// \ingroup PkgGlobalConformalParameterizationValidation
+///
+/// \brief checks that a halfedge mesh is a non-empty, connected,
+/// vertex-manifold surface of non-degenerate triangles with finite coordinates.
+///
+/// Non-manifold edges and non-orientable surfaces cannot be represented by a
+/// halfedge data structure, so they are not checked here; use
+/// `validate_polygon_soup()` on the file contents to detect them.
+///
+/// The checks run in the following order, and the first failing one is
+/// reported:
+///  1. `ERROR_EMPTY_MESH`: the mesh has no face.
+///  2. `ERROR_NON_TRIANGLE_FACE`: a face does not have exactly three vertices.
+///  3. `ERROR_NON_FINITE_COORDINATE`: a vertex has a NaN or infinite coordinate.
+///  4. `ERROR_DEGENERATE_FACE`: a face repeats a vertex, or its three points are
+///     collinear (two equal points included), as decided exactly by the traits'
+///     `Collinear_3`, with no tolerance.
+///  5. `ERROR_NON_MANIFOLD_VERTEX`: walking around a vertex with
+///     `halfedges_around_target()` does not reach all the halfedges that point to
+///     it, or reaches more than one border halfedge (its faces form more than
+///     one fan).
+///  6. `ERROR_DISCONNECTED`: the faces, connected through their shared edges,
+///     form more than one component; a vertex incident to no face counts as a
+///     component of its own.
+///
+/// Vertices and faces are named by their position in the iteration order of
+/// `vertices(tm)` and `faces(tm)`, starting at 0 (for a `CGAL::Surface_mesh`
+/// without removed elements, this is the index of the element). These indices
+/// are kept in temporary dynamic property maps: nothing is stored in `tm`, and
+/// `tm` is not modified. The running time is linear in the size of the mesh.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`.
+/// \tparam NamedParameters a sequence of CGAL named parameters (`CGAL::parameters`).
+///
+/// \param tm the mesh to check.
+/// \param np optional named parameters, among:
+///   - `CGAL::parameters::vertex_point_map(vpm)`: a model of
+///     `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::vertex_descriptor`
+///     as key type and the point type as value type.
+///     Default: `get(CGAL::vertex_point, tm)`; if this parameter is omitted, an
+///     internal property map for `CGAL::vertex_point_t` must be available in
+///     `TriangleMesh`.
+///   - `CGAL::parameters::geom_traits(gt)`: an instance of a model of `Kernel`,
+///     compatible with the point type, whose functors `Compute_x_3`,
+///     `Compute_y_3`, `Compute_z_3`, `Equal_3` and `Collinear_3` are used.
+///     Default: the kernel of the point type of the vertex point map, given by
+///     `CGAL::Kernel_traits`.
+///
+/// \return a `Validation_report` with the first problem found (`OK` if none),
+///         its message, and the number of connected components when it was
+///         computed (check 6).
+template <class TriangleMesh,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Validation_report validate_triangle_mesh(const TriangleMesh& tm,
+                                         const NamedParameters& np = CGAL::parameters::default_values())
+{
+  namespace V = internal::validation;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+
+  typedef boost::graph_traits<TriangleMesh>                                  Graph_traits;
+  typedef typename Graph_traits::vertex_descriptor                           vertex_descriptor;
+  typedef typename Graph_traits::halfedge_descriptor                         halfedge_descriptor;
+  typedef typename Graph_traits::face_descriptor                             face_descriptor;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type        Geom_traits;
+  typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type Vertex_point_map;
+  typedef CGAL::dynamic_vertex_property_t<std::size_t>                       Vertex_index_tag;
+  typedef CGAL::dynamic_face_property_t<std::size_t>                         Face_index_tag;
+  typedef typename boost::property_map<TriangleMesh, Vertex_index_tag>::const_type Vertex_index_map;
+  typedef typename boost::property_map<TriangleMesh, Face_index_tag>::const_type   Face_index_map;
+
+  const Vertex_point_map vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                                get_const_property_map(CGAL::vertex_point, tm));
+  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, internal_np::geom_traits));
+
+  Validation_report report;
+
+  // Temporary indices, in iteration order.
+  Vertex_index_map vertex_index = get(Vertex_index_tag(), tm);
+  Face_index_map face_index = get(Face_index_tag(), tm);
+  std::size_t nv = 0, nf = 0;
+  for(vertex_descriptor v : vertices(tm)) put(vertex_index, v, nv++);
+  for(face_descriptor f : faces(tm)) put(face_index, f, nf++);
+  const std::size_t halfedge_bound = static_cast<std::size_t>(num_halfedges(tm));
+
+  // 1. Empty.
+  if(nf == 0)
+  {
+    report.code = ERROR_EMPTY_MESH;
+    std::ostringstream out;
+    out << "the mesh has no face (it has " << nv << " vertices)";
+    report.message = out.str();
+    return report;
+  }
+
+  // The indices of the vertices of a face, for messages.
+  auto face_vertex_indices = [&](face_descriptor f) {
+    std::vector<std::size_t> ids;
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+    {
+      if(ids.size() == V::max_listed + 1) break;
+      ids.push_back(get(vertex_index, target(h, tm)));
+    }
+    return ids;
+  };
+
+  // 2. Non-triangle faces.
+  for(face_descriptor f : faces(tm))
+  {
+    std::size_t size = 0;
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+    {
+      CGAL_USE(h);
+      if(++size > halfedge_bound) break; // a corrupted cycle; never loops forever
+    }
+    if(size != 3)
+    {
+      report.code = ERROR_NON_TRIANGLE_FACE;
+      std::ostringstream out;
+      out << "face " << get(face_index, f) << " has " << size << " vertices (vertices ";
+      V::write_list(out, face_vertex_indices(f));
+      out << "); only triangles are supported";
+      report.message = out.str();
+      return report;
+    }
+  }
+
+  // 3. Non-finite coordinates.
+  for(vertex_descriptor v : vertices(tm))
+  {
+    std::array<double, 3> xyz;
+    if(V::has_non_finite_coordinate(get(vpm, v), gt, xyz))
+    {
+      report.code = ERROR_NON_FINITE_COORDINATE;
+      report.message = V::non_finite_message("vertex", get(vertex_index, v), xyz);
+      return report;
+    }
+  }
+
+  // 4. Degenerate faces.
+  for(face_descriptor f : faces(tm))
+  {
+    const halfedge_descriptor h0 = halfedge(f, tm);
+    const halfedge_descriptor h1 = next(h0, tm);
+    const halfedge_descriptor h2 = next(h1, tm);
+    const vertex_descriptor v0 = target(h0, tm), v1 = target(h1, tm), v2 = target(h2, tm);
+    if(v0 != v1 && v1 != v2 && v2 != v0 &&
+       !gt.equal_3_object()(get(vpm, v0), get(vpm, v1)) &&
+       !gt.equal_3_object()(get(vpm, v1), get(vpm, v2)) &&
+       !gt.equal_3_object()(get(vpm, v2), get(vpm, v0)) &&
+       !gt.collinear_3_object()(get(vpm, v0), get(vpm, v1), get(vpm, v2)))
+      continue;
+    const std::array<std::size_t, 3> ids = {{ get(vertex_index, v0), get(vertex_index, v1),
+                                              get(vertex_index, v2) }};
+    report.code = ERROR_DEGENERATE_FACE;
+    report.message = V::degeneracy_message(get(face_index, f), ids,
+                                           get(vpm, v0), get(vpm, v1), get(vpm, v2), gt);
+    return report;
+  }
+
+  // 5. Non-manifold vertices: the umbrella walked from halfedge(v) must reach
+  // every halfedge pointing to v, with at most one border halfedge among them.
+  // The umbrellas of distinct vertices are disjoint, so all are complete if
+  // and only if their sizes add up to the number of halfedges; only if they do
+  // not (or a vertex has two border halfedges) is the offending vertex
+  // searched, with a count of the halfedges pointing to each vertex.
+  // The same walk finds the vertices incident to no face.
+  std::size_t isolated = 0;
+  vertex_descriptor first_isolated = Graph_traits::null_vertex();
+  {
+    std::size_t number_of_halfedges = 0;
+    for(halfedge_descriptor h : halfedges(tm)) { CGAL_USE(h); ++number_of_halfedges; }
+
+    auto walk = [&](halfedge_descriptor start, std::size_t cap, std::size_t& reached, std::size_t& borders) {
+      reached = 0;
+      borders = 0;
+      for(halfedge_descriptor h : halfedges_around_target(start, tm))
+      {
+        ++reached;
+        if(is_border(h, tm)) ++borders;
+        if(reached > cap) break; // a corrupted cycle; never loops forever
+      }
+    };
+
+    std::size_t total_reached = 0;
+    bool pinched = false;
+    for(vertex_descriptor v : vertices(tm))
+    {
+      const halfedge_descriptor start = halfedge(v, tm);
+      std::size_t reached = 0, borders = 0;
+      if(start != Graph_traits::null_halfedge())
+        walk(start, number_of_halfedges, reached, borders);
+      total_reached += reached;
+      if(borders > 1) pinched = true;
+      if(reached == borders) // no incident face
+      {
+        if(isolated == 0) first_isolated = v;
+        ++isolated;
+      }
+    }
+
+    if(pinched || total_reached != number_of_halfedges)
+    {
+      std::vector<std::size_t> incoming(nv, 0);
+      for(halfedge_descriptor h : halfedges(tm))
+        ++incoming[get(vertex_index, target(h, tm))];
+      for(vertex_descriptor v : vertices(tm))
+      {
+        const std::size_t i = get(vertex_index, v);
+        const halfedge_descriptor start = halfedge(v, tm);
+        std::size_t reached = 0, borders = 0;
+        if(start != Graph_traits::null_halfedge())
+          walk(start, incoming[i], reached, borders);
+        if(reached == incoming[i] && borders <= 1) continue;
+        report.code = ERROR_NON_MANIFOLD_VERTEX;
+        std::ostringstream out;
+        out << "vertex " << i << " is non-manifold: its faces form more than one fan (";
+        if(reached != incoming[i])
+          out << "walking around it reaches " << reached << " of the " << incoming[i]
+              << " halfedges that point to it";
+        else
+          out << "walking around it meets " << borders
+              << " border halfedges, where a manifold vertex has at most one";
+        out << "), so the surface is pinched there";
+        report.message = out.str();
+        return report;
+      }
+    }
+  }
+
+  // 6. Connected components over faces, through their shared edges.
+  std::vector<std::size_t> component(nf, V::none);
+  std::vector<std::size_t> component_sizes;
+  {
+    std::vector<face_descriptor> stack;
+    for(face_descriptor seed : faces(tm))
+    {
+      if(component[get(face_index, seed)] != V::none) continue;
+      const std::size_t c = component_sizes.size();
+      std::size_t size = 0;
+      stack.clear();
+      stack.push_back(seed);
+      component[get(face_index, seed)] = c;
+      while(!stack.empty())
+      {
+        const face_descriptor f = stack.back();
+        stack.pop_back();
+        ++size;
+        for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+        {
+          const halfedge_descriptor o = opposite(h, tm);
+          if(is_border(o, tm)) continue;
+          const face_descriptor g = face(o, tm);
+          std::size_t& cg = component[get(face_index, g)];
+          if(cg == V::none)
+          {
+            cg = c;
+            stack.push_back(g);
+          }
+        }
+      }
+      component_sizes.push_back(size);
+    }
+  }
+  report.number_of_components = component_sizes.size() + isolated;
+  if(report.number_of_components > 1)
+  {
+    report.code = ERROR_DISCONNECTED;
+    report.message = V::disconnected_message(component_sizes, isolated,
+                                             isolated == 0 ? V::none : get(vertex_index, first_isolated),
+                                             "vertex", "vertices");
+  }
+  return report;
+}
+
+} // namespace Global_conformal_parameterization
+} // namespace CGAL
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_VALIDATE_H

@@ -1,0 +1,18 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_H
+
+/// \file global_conformal_parameterization.h
+/// Umbrella header: includes every public header of the package.
+
+#include <CGAL/Global_conformal_parameterization/Error_code.h>
+#include <CGAL/Global_conformal_parameterization/validate.h>
+#include <CGAL/Global_conformal_parameterization/Surface_topology.h>
+#include <CGAL/Global_conformal_parameterization/quality_measures.h>
+#include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
+#include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
+#include <CGAL/Global_conformal_parameterization/make_surfaces.h>
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_H

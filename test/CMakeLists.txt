@@ -1,0 +1,38 @@
+# Few translation units on purpose: CGAL and Catch2 compile slowly.
+find_package(Catch2 2 REQUIRED)
+
+add_executable(gcp_tests
+  test_main.cpp
+  test_validation.cpp
+  test_generators.cpp
+  test_topology.cpp
+  test_forms.cpp)
+target_link_libraries(gcp_tests PRIVATE Global_conformal_parameterization Catch2::Catch2)
+target_compile_definitions(gcp_tests PRIVATE GCP_DATA_DIR="${GCP_DATA_DIR}")
+
+add_test(NAME unit_tests COMMAND gcp_tests)
+
+# Precompiled heavy headers (GCP_USE_PCH). test_main.cpp is left out: it must
+# see CATCH_CONFIG_MAIN before <catch2/catch.hpp>.
+if(GCP_USE_PCH)
+  target_precompile_headers(gcp_tests PRIVATE
+    <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+    <CGAL/Surface_mesh.h>
+    <CGAL/Polyhedron_3.h>
+    <Eigen/Sparse>
+    <catch2/catch.hpp>)
+  set_source_files_properties(test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()
+
+# Install this build tree into a scratch prefix and build test/downstream
+# against it (find_package + the exported target).
+add_test(NAME downstream_install
+  COMMAND "${CMAKE_COMMAND}"
+          "-DGCP_BUILD_DIR=${PROJECT_BINARY_DIR}"
+          "-DGCP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+          "-DGCP_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream"
+          "-DGCP_CONFIG=$<CONFIG>"
+          "-DGCP_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+          "-DGCP_GENERATOR=${CMAKE_GENERATOR}"
+          -P "${PROJECT_SOURCE_DIR}/cmake/GCPDownstreamTest.cmake")
+set_tests_properties(downstream_install PROPERTIES TIMEOUT 600)

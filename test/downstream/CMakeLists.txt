@@ -1,0 +1,15 @@
+# A project that uses an installed Global_conformal_parameterization, as a
+# user would. Run by the ctest test 'downstream_install'
+# (cmake/GCPDownstreamTest.cmake).
+cmake_minimum_required(VERSION 3.16)
+project(gcp_downstream LANGUAGES CXX)
+
+find_package(Global_conformal_parameterization REQUIRED)
+
+add_executable(app main.cpp)
+target_link_libraries(app PRIVATE Global_conformal_parameterization::Global_conformal_parameterization)
+
+# The optional solver target, when the installed package found CHOLMOD here.
+if(TARGET Global_conformal_parameterization::CHOLMOD)
+  target_link_libraries(app PRIVATE Global_conformal_parameterization::CHOLMOD)
+endif()

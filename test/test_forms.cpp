@@ -1,0 +1,375 @@
+// Holomorphic one-forms of closed surfaces: known moduli, convergence,
+// invariants, solver and data-structure agreement, and the UV map.
+
+#include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
+#include <CGAL/Global_conformal_parameterization/make_surfaces.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <complex>
+#include <random>
+#include <string>
+
+namespace GCP = CGAL::Global_conformal_parameterization;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_2 Point_2;
+typedef Kernel::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> Surface_mesh;
+typedef CGAL::Polyhedron_3<Kernel> Polyhedron;
+typedef std::complex<double> Complex;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+Surface_mesh read_data(const std::string& name)
+{
+  Surface_mesh sm;
+  REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/" + name, sm));
+  return sm;
+}
+
+// Reduced modulus of a genus-1 mesh.
+Complex reduced_tau(const Surface_mesh& sm)
+{
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+  REQUIRE(forms.is_valid());
+  REQUIRE(forms.genus() == 1);
+  return forms.reduced_modulus();
+}
+
+// The exact modulus of a torus of revolution, reduced.
+Complex torus_modulus(double R, double r)
+{
+  return GCP::internal::reduce_modulus(Complex(0., std::sqrt(R * R - r * r) / r));
+}
+
+double torus_error(double R, double r, std::size_t n_major, const GCP::Grid_triangulation& grid = {})
+{
+  Surface_mesh sm;
+  REQUIRE(GCP::make_torus_of_revolution(R, r, n_major, n_major / 2, sm, grid));
+  const Complex exact = torus_modulus(R, r);
+  return std::abs(reduced_tau(sm) - exact) / std::abs(exact);
+}
+
+} // namespace
+
+TEST_CASE("Torus of revolution: modulus, convergence order, reduction", "[forms]")
+{
+  // R = 2, r = 1: tau = i sqrt(3).
+  const double e32 = torus_error(2., 1., 32), e64 = torus_error(2., 1., 64), e128 = torus_error(2., 1., 128);
+  INFO("errors " << e32 << " " << e64 << " " << e128);
+  CHECK(e128 <= 1e-3);
+  CHECK(std::log2(e32 / e64) >= 1.8);
+  CHECK(std::log2(e64 / e128) >= 1.8);
+
+  // Irregular triangulations of the same torus.
+  GCP::Grid_triangulation irregular;
+  irregular.jitter = 0.25;
+  irregular.random_diagonals = true;
+  const double j64 = torus_error(2., 1., 64, irregular), j128 = torus_error(2., 1., 128, irregular);
+  INFO("jittered errors " << j64 << " " << j128);
+  CHECK(j128 <= 2e-3);
+  CHECK(j128 < j64);
+
+  // R / r = 3 (|tau| = 2.83) and R / r = 1.4 (|tau| < 1 before reduction:
+  // the reduction must pick -1/tau) and 1.45 (|tau| just above 1).
+  for(double R : {3., 1.4, 1.45})
+  {
+    const double a = torus_error(R, 1., 64), b = torus_error(R, 1., 128);
+    INFO("R/r = " << R << " errors " << a << " " << b);
+    CHECK(b <= 1e-3);
+    CHECK(b < a);
+  }
+}
+
+TEST_CASE("Conjugate defect |Lambda^2 + I| falls at second order", "[forms]")
+{
+  double previous = 0.;
+  for(std::size_t n : {32, 64, 128})
+  {
+    Surface_mesh sm;
+    REQUIRE(GCP::make_torus_of_revolution(2., 1., n, n / 2, sm));
+    GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+    REQUIRE(forms.is_valid());
+    const double defect = forms.residuals().conjugate;
+    if(previous > 0.)
+      CHECK(std::log2(previous / defect) >= 1.8);
+    previous = defect;
+  }
+}
+
+TEST_CASE("Exact complex structure squares to -I and gives a symmetric period matrix", "[forms]")
+{
+  const Surface_mesh sm = read_data("eight.off");
+  GCP::Holomorphic_options options;
+  options.exact_complex_structure = true;
+  GCP::Holomorphic_one_forms<Surface_mesh> exact(sm, options), galerkin(sm);
+  REQUIRE(exact.is_valid());
+  CHECK(exact.residuals().conjugate < 1e-10);
+  CHECK(exact.residuals().period_symmetry < 1e-10);
+  CHECK(galerkin.residuals().conjugate > 1e-4); // the Galerkin defect is real, and reported
+  CHECK((exact.period_matrix() - galerkin.period_matrix()).norm() < 0.05 * galerkin.period_matrix().norm());
+}
+
+TEST_CASE("Real closed meshes of genus 1 to 12: invariants and residuals", "[forms]")
+{
+  for(const char* name : {"torus.obj", "kitten.off", "eight.off", "double-torus.obj", "boot.obj"})
+  {
+    SECTION(name)
+    {
+      const Surface_mesh sm = read_data(name);
+      GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+      REQUIRE(forms.is_valid());
+      const int g = forms.genus();
+      const GCP::Form_residuals& r = forms.residuals();
+      INFO("genus " << g << " symmetry " << r.period_symmetry << " conjugate " << r.conjugate);
+      CHECK(r.closedness < 1e-10);
+      CHECK(r.coclosedness < 1e-8);
+      CHECK(r.intersection_form < 1e-8);
+      CHECK(r.period_symmetry < 0.02);
+      CHECK(r.im_period_min_eigenvalue > 0.);
+      CHECK(r.conjugate < 0.3);
+      // The wedge matrix of the harmonic forms is the exact intersection form.
+      const Eigen::MatrixXd K = forms.topology().intersection_form().cast<double>();
+      CHECK((forms.wedge_matrix() - K).cwiseAbs().maxCoeff() < 1e-8);
+      // G is symmetric positive definite.
+      const Eigen::MatrixXd& G = forms.harmonic_gram();
+      CHECK((G - G.transpose()).norm() < 1e-12 * G.norm());
+      CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(G).eigenvalues().minCoeff() > 0.);
+      if(g <= 6)
+      {
+        const std::vector<double> minima = forms.lattice_minima(8);
+        REQUIRE(minima.size() == 8);
+        CHECK(minima.front() > 0.);
+        CHECK(std::is_sorted(minima.begin(), minima.end()));
+      }
+    }
+  }
+}
+
+TEST_CASE("Refinement lowers the conjugate defect on real meshes", "[forms]")
+{
+  for(const char* name : {"eight.off", "double-torus.obj"})
+  {
+    SECTION(name)
+    {
+      Surface_mesh sm = read_data(name);
+      GCP::Holomorphic_one_forms<Surface_mesh> coarse(sm);
+      REQUIRE(coarse.is_valid());
+      const double before = coarse.residuals().conjugate;
+      Surface_mesh fine = sm;
+      CGAL::Subdivision_method_3::Loop_subdivision(fine, CGAL::parameters::number_of_iterations(1));
+      GCP::Holomorphic_one_forms<Surface_mesh> refined(fine);
+      REQUIRE(refined.is_valid());
+      INFO("defect before " << before << " after " << refined.residuals().conjugate);
+      CHECK(refined.residuals().conjugate < 0.5 * before);
+    }
+  }
+}
+
+TEST_CASE("Two triangulations of one surface have the same lattice minima", "[forms]")
+{
+  // The double torus, and an isotropic remeshing of it with other connectivity and resolution.
+  const Surface_mesh original = read_data("double-torus.obj");
+  Surface_mesh subdivided = original;
+  CGAL::Subdivision_method_3::Loop_subdivision(subdivided, CGAL::parameters::number_of_iterations(1));
+  Surface_mesh remeshed = subdivided;
+  CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(remeshed), 0.02, remeshed,
+                                                     CGAL::parameters::number_of_iterations(3));
+  GCP::Holomorphic_one_forms<Surface_mesh> a(subdivided), b(remeshed);
+  REQUIRE(a.is_valid());
+  REQUIRE(b.is_valid());
+  // Counted by iteration: after remeshing, num_faces() also counts removed faces.
+  const std::size_t faces_a = faces(subdivided).size(), faces_b = faces(remeshed).size();
+  CHECK(faces_a != faces_b);
+  const std::vector<double> ma = a.lattice_minima(8), mb = b.lattice_minima(8);
+  REQUIRE(ma.size() == 8);
+  REQUIRE(mb.size() == 8);
+  for(std::size_t i = 0; i < 8; ++i)
+  {
+    INFO("minimum " << i << ": " << ma[i] << " vs " << mb[i] << " (" << faces_a << " and " << faces_b << " faces)");
+    CHECK(std::abs(ma[i] - mb[i]) <= 0.01 * ma[i]);
+  }
+}
+
+TEST_CASE("Surface_mesh and Polyhedron_3 give identical period matrices", "[forms]")
+{
+  for(const char* name : {"eight.off", "torus.obj"})
+  {
+    SECTION(name)
+    {
+      const Surface_mesh sm = read_data(name);
+      Polyhedron poly;
+      REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/" + name, poly));
+      GCP::Holomorphic_one_forms<Surface_mesh> a(sm);
+      GCP::Holomorphic_one_forms<Polyhedron> b(poly);
+      REQUIRE(a.is_valid());
+      REQUIRE(b.is_valid());
+      CHECK(a.period_matrix() == b.period_matrix());
+      CHECK(a.harmonic_gram() == b.harmonic_gram());
+    }
+  }
+}
+
+TEST_CASE("LDLT, conjugate gradients and CHOLMOD agree", "[forms]")
+{
+  const Surface_mesh sm = read_data("double-torus.obj");
+  GCP::Holomorphic_one_forms<Surface_mesh, GCP::LDLT_solver_traits> ldlt(sm);
+  GCP::CG_solver_traits cg_solver;
+  cg_solver.solver().setTolerance(1e-13);
+  cg_solver.solver().setMaxIterations(100000);
+  GCP::Holomorphic_one_forms<Surface_mesh, GCP::CG_solver_traits> cg(sm, GCP::Holomorphic_options(), cg_solver);
+  REQUIRE(ldlt.is_valid());
+  REQUIRE(cg.is_valid());
+  CHECK((ldlt.period_matrix() - cg.period_matrix()).cwiseAbs().maxCoeff() < 1e-8);
+#if defined(GCP_HAS_CHOLMOD)
+  GCP::Holomorphic_one_forms<Surface_mesh, GCP::Cholmod_solver_traits> cholmod(sm);
+  REQUIRE(cholmod.is_valid());
+  CHECK((ldlt.period_matrix() - cholmod.period_matrix()).cwiseAbs().maxCoeff() < 1e-8);
+#endif
+}
+
+TEST_CASE("Per-face wedge and star-wedge match the smooth formulas", "[forms]")
+{
+  // Random triangles in space and constant forms omega(d) = <a, d>, tau(d) = <b, d>
+  // with a, b in the plane of the triangle.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(-1., 1.);
+  for(int trial = 0; trial < 200; ++trial)
+  {
+    GCP::internal::Indexed_mesh m;
+    m.number_of_vertices = 3;
+    m.number_of_faces = 1;
+    m.number_of_edges = 3;
+    for(int i = 0; i < 3; ++i)
+      m.points.push_back({{uniform(random), uniform(random), uniform(random)}});
+    m.face_vertex = {0, 1, 2};
+    m.halfedge_edge = {0, 1, 2};
+    m.halfedge_sign = {1, 1, -1};
+    m.edge_vertices = {{{0, 1}}, {{1, 2}}, {{0, 2}}};
+    const std::array<double, 3> e1 = GCP::internal::difference(m.points[1], m.points[0]);
+    const std::array<double, 3> e2 = GCP::internal::difference(m.points[2], m.points[0]);
+    std::array<double, 3> n = GCP::internal::cross(e1, e2);
+    const double twice_area = std::sqrt(GCP::internal::dot(n, n));
+    for(double& c : n) c /= twice_area;
+    auto in_plane = [&]() {
+      std::array<double, 3> v{{uniform(random), uniform(random), uniform(random)}};
+      const double along = GCP::internal::dot(v, n);
+      for(int i = 0; i < 3; ++i) v[i] -= along * n[i];
+      return v;
+    };
+    const std::array<double, 3> a = in_plane(), b = in_plane();
+    auto values = [&](const std::array<double, 3>& field) {
+      std::array<double, 3> edge_values;
+      for(int i = 0; i < 3; ++i)
+        edge_values[i] = GCP::internal::dot(field, GCP::internal::difference(m.points[m.edge_vertices[i][1]],
+                                                                             m.points[m.edge_vertices[i][0]]));
+      return edge_values;
+    };
+    const std::array<double, 3> wa = values(a), wb = values(b);
+    const double area = 0.5 * twice_area;
+    const std::array<double, 3> axb = GCP::internal::cross(a, b);
+    // ∫_T omega ∧ tau = area <n, a x b>.
+    CHECK_THAT(GCP::internal::face_wedge(GCP::internal::along_face(m, wa, 0), GCP::internal::along_face(m, wb, 0)),
+               WithinAbs(area * GCP::internal::dot(n, axb), 1e-12));
+    // ∫_T omega ∧ *tau = area <a, b> = 1/2 sum_i cot(theta_i) omega(d_i) tau(d_i).
+    const std::vector<double> star = GCP::internal::hodge_star_1(m);
+    double star_wedge = 0.;
+    for(int e = 0; e < 3; ++e) star_wedge += star[e] * wa[e] * wb[e];
+    CHECK_THAT(star_wedge, WithinAbs(area * GCP::internal::dot(a, b), 1e-9 * (1. + std::abs(area))));
+  }
+}
+
+TEST_CASE("Mirror image sends tau to -conj(tau)", "[forms]")
+{
+  Surface_mesh sm;
+  REQUIRE(GCP::make_twisted_elliptic_torus(3., 1.2, 0.6, 1, 96, 48, sm));
+  // With the exact complex structure the period matrix does not depend on the
+  // homology basis, so the mirror must give -conj(tau) to round-off; with the
+  // Galerkin conjugate only up to its O(h^2) defect.
+  GCP::Holomorphic_options exact;
+  exact.exact_complex_structure = true;
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm, exact), galerkin(sm);
+  REQUIRE(forms.is_valid());
+  const Complex tau = forms.reduced_modulus();
+  INFO("tau " << tau);
+  REQUIRE(std::abs(tau.real()) > 0.05); // a real part the mirror can flip
+
+  Surface_mesh mirror = sm;
+  for(auto v : vertices(mirror))
+  {
+    const Point_3& p = mirror.point(v);
+    mirror.point(v) = Point_3(-p.x(), p.y(), p.z());
+  }
+  CGAL::Polygon_mesh_processing::reverse_face_orientations(mirror);
+  GCP::Holomorphic_one_forms<Surface_mesh> mirror_forms(mirror, exact), mirror_galerkin(mirror);
+  REQUIRE(mirror_forms.is_valid());
+  const Complex mirrored = mirror_forms.reduced_modulus();
+  const Complex expected = GCP::internal::reduce_modulus(-std::conj(tau));
+  INFO("mirrored " << mirrored << " expected " << expected);
+  CHECK(std::abs(mirrored - expected) < 1e-8);
+  const Complex galerkin_expected = GCP::internal::reduce_modulus(-std::conj(galerkin.reduced_modulus()));
+  CHECK(std::abs(mirror_galerkin.reduced_modulus() - galerkin_expected) < 1e-2 * std::abs(tau));
+}
+
+TEST_CASE("Conformal map of the torus: angle error and seams", "[forms]")
+{
+  for(std::size_t n : {128, 256})
+  {
+    Surface_mesh sm;
+    REQUIRE(GCP::make_torus_of_revolution(2., 1., n, n / 2, sm));
+    GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+    REQUIRE(forms.is_valid());
+    auto uv = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
+    const GCP::Map_distortion d = forms.integrate(Eigen::VectorXcd::Ones(1), uv);
+    INFO(num_faces(sm) << " faces: mean angle error " << d.angle_mean_deg << " deg");
+    CHECK(d.angle_mean_deg <= (n == 128 ? 0.7 : 0.35));
+    CHECK(d.flipped_faces == 0);
+    CHECK(d.qc_mean < 1.05);
+
+    // Across a cut edge the two sides differ by a translation n + m tau
+    // (periods of Phi_1: 1 on a, tau on b) with integers n, m; elsewhere they agree.
+    auto cut = get(CGAL::dynamic_edge_property_t<bool>(), sm);
+    forms.topology().cut_graph(cut);
+    const Complex tau = forms.period_matrix()(0, 0);
+    std::size_t seams = 0;
+    for(auto e : edges(sm))
+    {
+      const auto h = halfedge(e, sm), o = opposite(h, sm);
+      auto z = [&](Surface_mesh::Halfedge_index x) { return Complex(uv[x].x(), uv[x].y()); };
+      const Complex t1 = z(h) - z(prev(o, sm)), t2 = z(prev(h, sm)) - z(o);
+      CHECK(std::abs(t1 - t2) < 1e-9);
+      const double m = t1.imag() / tau.imag();
+      const double k = t1.real() - m * tau.real();
+      CHECK(std::abs(m - std::round(m)) < 1e-8);
+      CHECK(std::abs(k - std::round(k)) < 1e-8);
+      if(!get(cut, e))
+        CHECK(std::abs(t1) < 1e-9);
+      else if(std::abs(t1) > 0.5)
+        ++seams;
+    }
+    CHECK(seams > 0);
+  }
+}
+
+TEST_CASE("Genus 0 and bordered inputs are refused with a clear code", "[forms]")
+{
+  const Surface_mesh sphere = read_data("sphere.obj");
+  GCP::Holomorphic_one_forms<Surface_mesh> none(sphere);
+  CHECK(none.error_code() == GCP::ERROR_NO_HOLOMORPHIC_FORMS);
+  CHECK(!none.error_message().empty());
+  CHECK(none.topology().is_valid());
+
+  const Surface_mesh bordered = read_data("chipped-torus.obj");
+  GCP::Holomorphic_one_forms<Surface_mesh> later(bordered);
+  CHECK(later.error_code() == GCP::ERROR_NOT_CLOSED);
+}

@@ -1,0 +1,326 @@
+// Exact topology: tree-cotree, generators, integer cocycles, intersection
+// form, symplectic basis and cut graph, on every valid mesh of data/ and on
+// generated tori, for Surface_mesh and Polyhedron_3.
+
+#include <CGAL/Global_conformal_parameterization/Surface_topology.h>
+#include <CGAL/Global_conformal_parameterization/make_surfaces.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/Seam_mesh.h>
+
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <set>
+#include <string>
+
+namespace GCP = CGAL::Global_conformal_parameterization;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef CGAL::Surface_mesh<Kernel::Point_3> Surface_mesh;
+typedef CGAL::Polyhedron_3<Kernel> Polyhedron;
+
+namespace {
+
+struct Known_mesh
+{
+  const char* file;
+  int genus;
+  std::size_t boundary_loops;
+};
+
+const Known_mesh known_meshes[] = {
+  {"sphere.obj", 0, 0},      {"spot.obj", 0, 0},        {"torus.obj", 1, 0},
+  {"kitten.off", 1, 0},      {"eight.off", 2, 0},       {"double-torus.obj", 2, 0},
+  {"boot.obj", 12, 0},       {"half-torus.obj", 0, 2},  {"chipped-torus.obj", 1, 1},
+  {"eight-hole.off", 2, 1},  {"face.obj", 0, 1}};
+
+template <class Mesh>
+Mesh read_mesh(const std::string& name)
+{
+  Mesh tm;
+  const std::string path = std::string(GCP_DATA_DIR) + "/" + name;
+  REQUIRE(CGAL::IO::read_polygon_mesh(path, tm));
+  return tm;
+}
+
+// Every invariant the topology promises, checked through the public API.
+template <class Mesh>
+void check_topology(const Mesh& tm, int expected_genus, std::size_t expected_boundary_loops)
+{
+  typedef boost::graph_traits<Mesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::edge_descriptor edge_descriptor;
+
+  GCP::Surface_topology<Mesh> topology(tm);
+  REQUIRE(topology.is_valid());
+  const std::size_t V = num_vertices(tm), E = num_edges(tm), F = num_faces(tm);
+  CHECK(topology.number_of_vertices() == V);
+  CHECK(topology.number_of_edges() == E);
+  CHECK(topology.number_of_faces() == F);
+  CHECK(topology.genus() == expected_genus);
+  CHECK(topology.number_of_boundary_loops() == expected_boundary_loops);
+  CHECK(topology.euler_characteristic() == 2 - 2 * expected_genus - (long long)(expected_boundary_loops));
+
+  const bool closed = expected_boundary_loops == 0;
+  const std::size_t rank = closed ? 2 * expected_genus : 2 * expected_genus + expected_boundary_loops - 1;
+  CHECK(topology.number_of_primal_tree_edges() == V - 1);
+  CHECK(topology.number_of_dual_tree_edges() == (closed ? F - 1 : F));
+  REQUIRE(topology.number_of_generators() == rank);
+
+  // Generators are simple closed loops of existing halfedges.
+  std::vector<std::vector<halfedge_descriptor> > loops;
+  for(std::size_t k = 0; k < rank; ++k)
+  {
+    loops.push_back(topology.generator(k));
+    const std::vector<halfedge_descriptor>& loop = loops.back();
+    REQUIRE(!loop.empty());
+    std::set<typename GT::vertex_descriptor> visited;
+    bool connected = true;
+    for(std::size_t i = 0; i < loop.size(); ++i)
+    {
+      connected = connected && target(loop[i], tm) == source(loop[(i + 1) % loop.size()], tm);
+      visited.insert(source(loop[i], tm));
+    }
+    CHECK(connected);
+    CHECK(visited.size() == loop.size());
+    CHECK(topology.generator_length(k) > 0.);
+  }
+
+  // Cocycles: integer values in {-1, 0, 1}, closed on every face, dual to the loops.
+  std::map<edge_descriptor, int> values;
+  auto value_map = boost::make_assoc_property_map(values);
+  // The map's keys are the edges as edges(tm) lists them, whose halfedge()
+  // is the canonical one (for Surface_mesh, edge(h, tm) remembers h).
+  auto along = [&](halfedge_descriptor h) {
+    const auto it = values.find(edge(h, tm));
+    return halfedge(it->first, tm) == h ? it->second : -it->second;
+  };
+  for(std::size_t k = 0; k < rank; ++k)
+  {
+    values.clear();
+    topology.cocycle(k, value_map);
+    REQUIRE(values.size() == E);
+    bool in_range = true, closed_on_faces = true;
+    for(const auto& ev : values)
+      in_range = in_range && ev.second >= -1 && ev.second <= 1;
+    for(auto f : faces(tm))
+    {
+      int sum = 0;
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+        sum += along(h);
+      closed_on_faces = closed_on_faces && sum == 0;
+    }
+    CHECK(in_range);
+    CHECK(closed_on_faces);
+    for(std::size_t j = 0; j < rank; ++j)
+    {
+      int period = 0;
+      for(halfedge_descriptor h : loops[j])
+        period += along(h);
+      CHECK(period == (j == k ? 1 : 0));
+    }
+  }
+
+  // Intersection form and symplectic basis (closed meshes).
+  if(closed)
+  {
+    typedef typename GCP::Surface_topology<Mesh>::Integer_matrix Matrix;
+    const Matrix& K = topology.intersection_form();
+    REQUIRE(std::size_t(K.rows()) == rank);
+    CHECK(K == Matrix(-K.transpose()));
+    CHECK(GCP::internal::exact_determinant(K) == 1);
+    REQUIRE(topology.has_symplectic_basis());
+    const Matrix& P = topology.symplectic_basis();
+    const int g = expected_genus;
+    Matrix J = Matrix::Zero(2 * g, 2 * g);
+    J.topRightCorner(g, g) = Matrix::Identity(g, g);
+    J.bottomLeftCorner(g, g) = -Matrix::Identity(g, g);
+    CHECK(Matrix(P.transpose() * K * P) == J);
+    CHECK(GCP::internal::exact_determinant(P) * GCP::internal::exact_determinant(P) == 1);
+    // The canonical cycles are dual to the symplectic cocycles.
+    CHECK(Matrix(P.transpose() * topology.canonical_cycles()) == Matrix::Identity(2 * g, 2 * g));
+  }
+  else
+  {
+    CHECK(topology.intersection_form().size() == 0);
+    CHECK(!topology.has_symplectic_basis());
+  }
+}
+
+// Cutting along the cut graph with CGAL::Seam_mesh gives one disk.
+void check_cut_graph_is_a_disk(const Surface_mesh& input)
+{
+  Surface_mesh sm = input; // the seam maps are properties of the mesh: work on a copy
+  typedef Surface_mesh::Property_map<Surface_mesh::Edge_index, bool> Seam_edges;
+  typedef Surface_mesh::Property_map<Surface_mesh::Vertex_index, bool> Seam_vertices;
+  Seam_edges seam_edges = sm.add_property_map<Surface_mesh::Edge_index, bool>("e:seam", false).first;
+  Seam_vertices seam_vertices = sm.add_property_map<Surface_mesh::Vertex_index, bool>("v:seam", false).first;
+
+  GCP::Surface_topology<Surface_mesh> topology(sm);
+  REQUIRE(topology.is_valid());
+  const std::size_t cut_edges = topology.cut_graph(seam_edges);
+  for(auto e : edges(sm))
+    if(get(seam_edges, e))
+    {
+      CHECK(!is_border(e, sm));
+      put(seam_vertices, source(e, sm), true);
+      put(seam_vertices, target(e, sm), true);
+    }
+  CGAL::Seam_mesh<Surface_mesh, Seam_edges, Seam_vertices> seam_mesh(sm, seam_edges, seam_vertices);
+  seam_mesh.set_seam_edges_number(cut_edges);
+
+  const long long chi = (long long)(num_vertices(seam_mesh)) - (long long)(num_edges(seam_mesh)) +
+                        (long long)(num_faces(seam_mesh));
+  CHECK(chi == 1);
+  std::size_t border_cycles = 0;
+  std::set<typename boost::graph_traits<decltype(seam_mesh)>::halfedge_descriptor> seen;
+  for(auto h : halfedges(seam_mesh))
+  {
+    if(!is_border(h, seam_mesh) || seen.count(h))
+      continue;
+    ++border_cycles;
+    for(auto c : CGAL::halfedges_around_face(h, seam_mesh))
+      seen.insert(c);
+  }
+  CHECK(border_cycles == 1);
+  // Pruned: every vertex of the cut graph that is not on the border has cut degree >= 2.
+  std::map<Surface_mesh::Vertex_index, int> degree;
+  for(auto e : edges(sm))
+    if(get(seam_edges, e))
+    {
+      ++degree[source(e, sm)];
+      ++degree[target(e, sm)];
+    }
+  if(topology.genus() > 0 || topology.number_of_boundary_loops() > 1)
+    for(const auto& vd : degree)
+      if(!is_border(vd.first, sm))
+        CHECK(vd.second >= 2);
+}
+
+// The cut graph as pairs of vertex positions (in the order of vertices(tm)).
+template <class Mesh>
+std::set<std::pair<std::size_t, std::size_t> > cut_edge_set(const Mesh& tm, const GCP::Surface_topology<Mesh>& topology)
+{
+  auto cut = get(CGAL::dynamic_edge_property_t<bool>(), tm);
+  topology.cut_graph(cut);
+  auto position = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
+  std::size_t i = 0;
+  for(auto v : vertices(tm))
+    put(position, v, i++);
+  std::set<std::pair<std::size_t, std::size_t> > result;
+  for(auto e : edges(tm))
+    if(get(cut, e))
+    {
+      const std::size_t a = get(position, source(e, tm)), b = get(position, target(e, tm));
+      result.insert(std::make_pair(std::min(a, b), std::max(a, b)));
+    }
+  return result;
+}
+
+} // namespace
+
+TEST_CASE("Exact topology of every valid data mesh", "[topology]")
+{
+  for(const Known_mesh& known : known_meshes)
+  {
+    SECTION(known.file)
+    {
+      const Surface_mesh sm = read_mesh<Surface_mesh>(known.file);
+      check_topology(sm, known.genus, known.boundary_loops);
+      check_cut_graph_is_a_disk(sm);
+    }
+  }
+}
+
+TEST_CASE("Exact topology of generated tori and planar domains", "[topology]")
+{
+  Surface_mesh sm;
+  REQUIRE(GCP::make_torus_of_revolution(2., 1., 32, 16, sm));
+  check_topology(sm, 1, 0);
+  check_cut_graph_is_a_disk(sm);
+
+  GCP::Grid_triangulation irregular;
+  irregular.jitter = 0.3;
+  irregular.random_diagonals = true;
+  REQUIRE(GCP::make_torus_of_revolution(2., 1., 40, 20, sm, irregular));
+  check_topology(sm, 1, 0);
+  check_cut_graph_is_a_disk(sm);
+
+  REQUIRE(GCP::make_planar_annulus(1., 2., 6, 32, sm));
+  check_topology(sm, 0, 2);
+  check_cut_graph_is_a_disk(sm);
+
+  REQUIRE(GCP::make_planar_disk(1., 6, sm));
+  check_topology(sm, 0, 1);
+  check_cut_graph_is_a_disk(sm);
+}
+
+TEST_CASE("Surface_mesh and Polyhedron_3 give identical topology", "[topology]")
+{
+  for(const char* name : {"eight.off", "double-torus.obj", "chipped-torus.obj", "torus.obj"})
+  {
+    SECTION(name)
+    {
+      const Surface_mesh sm = read_mesh<Surface_mesh>(name);
+      const Polyhedron poly = read_mesh<Polyhedron>(name);
+      GCP::Surface_topology<Surface_mesh> a(sm);
+      GCP::Surface_topology<Polyhedron> b(poly);
+      REQUIRE(a.is_valid());
+      REQUIRE(b.is_valid());
+      CHECK(a.genus() == b.genus());
+      REQUIRE(a.number_of_generators() == b.number_of_generators());
+      for(std::size_t k = 0; k < a.number_of_generators(); ++k)
+      {
+        CHECK(a.generator(k).size() == b.generator(k).size());
+        CHECK(a.generator_length(k) == b.generator_length(k));
+      }
+      CHECK(a.intersection_form() == b.intersection_form());
+      CHECK(a.symplectic_basis() == b.symplectic_basis());
+      CHECK(cut_edge_set(sm, a) == cut_edge_set(poly, b));
+    }
+  }
+}
+
+TEST_CASE("Greedy loops are shorter than breadth-first loops", "[topology]")
+{
+  for(const char* name : {"eight.off", "kitten.off", "boot.obj"})
+  {
+    SECTION(name)
+    {
+      const Surface_mesh sm = read_mesh<Surface_mesh>(name);
+      GCP::Topology_options bfs;
+      bfs.strategy = GCP::Tree_cotree_strategy::BREADTH_FIRST;
+      GCP::Surface_topology<Surface_mesh> greedy(sm), breadth_first(sm, bfs);
+      REQUIRE(greedy.is_valid());
+      REQUIRE(breadth_first.is_valid());
+      check_topology(sm, greedy.genus(), 0);
+      double total_greedy = 0., total_bfs = 0.;
+      for(std::size_t k = 0; k < greedy.number_of_generators(); ++k)
+      {
+        total_greedy += greedy.generator_length(k);
+        total_bfs += breadth_first.generator_length(k);
+      }
+      CHECK(total_greedy < total_bfs);
+      CHECK(breadth_first.intersection_form().rows() == greedy.intersection_form().rows());
+      CHECK(GCP::internal::exact_determinant(breadth_first.intersection_form()) == 1);
+    }
+  }
+}
+
+TEST_CASE("Invalid input and parameters are reported, not asserted", "[topology]")
+{
+  Surface_mesh empty;
+  GCP::Surface_topology<Surface_mesh> none(empty);
+  CHECK(none.error_code() == GCP::ERROR_EMPTY_MESH);
+  CHECK(!none.error_message().empty());
+
+  Surface_mesh sm;
+  REQUIRE(GCP::make_torus_of_revolution(2., 1., 8, 6, sm));
+  GCP::Topology_options far;
+  far.base_vertex = num_vertices(sm);
+  GCP::Surface_topology<Surface_mesh> out_of_range(sm, far);
+  CHECK(out_of_range.error_code() == GCP::ERROR_WRONG_PARAMETER);
+}
