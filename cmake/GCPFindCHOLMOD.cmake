@@ -67,7 +67,8 @@ if(NOT GCP_CHOLMOD_LINKS_ALONE_${_gcp_cholmod_key})
   # Add what CHOLMOD itself depends on.
   set(_gcp_cholmod_deps)
   foreach(_lib IN ITEMS camd ccolamd colamd amd metis suitesparseconfig)
-    find_library(GCP_SUITESPARSE_${_lib}_LIBRARY NAMES ${_lib})
+    # Debian's libmetis5 has no unversioned libmetis.so without libmetis-dev.
+    find_library(GCP_SUITESPARSE_${_lib}_LIBRARY NAMES ${_lib} lib${_lib}.so.5)
     mark_as_advanced(GCP_SUITESPARSE_${_lib}_LIBRARY)
     if(GCP_SUITESPARSE_${_lib}_LIBRARY)
       list(APPEND _gcp_cholmod_deps "${GCP_SUITESPARSE_${_lib}_LIBRARY}")

@@ -1,14 +1,15 @@
-// gcparam: global conformal parameterization of a closed triangle mesh.
+// gcparam: global conformal parameterization of a triangle mesh of any genus.
 //
 //   gcparam INPUT [--report FILE.json] [--uv FILE.obj] [--form K | --form 're,im,...']
 //           [--solver ldlt|cg|cholmod] [--exact-complex-structure] [--verbose]
 //
 // Reads any format CGAL::IO::read_polygon_soup reads, validates it, computes
-// its exact topology and, for a closed surface of genus g >= 1, the
-// holomorphic one-forms, the period matrix and a conformal map.
+// its exact topology, the holomorphic one-forms (of the mesh when closed, the
+// mirror-symmetric ones of its double cover when bordered), the period matrix
+// and a conformal map.
 // Exit status: 0 on success, 1 on invalid input or failure, 2 when the mesh is
-// valid but has no holomorphic one-form handled by this version (genus 0, or
-// boundary loops): its topology is still printed and reported.
+// valid but has no holomorphic one-form (a sphere or a disk): its topology is
+// still printed and reported.
 
 #include <CGAL/global_conformal_parameterization.h>
 
@@ -57,18 +58,18 @@ nlohmann::json to_json(const Matrix& a)
   return rows;
 }
 
-// The g complex coefficients of the chosen form: "K" picks Phi_K (1-based),
-// "re,im,re,im,..." gives them all.
-bool parse_form(const std::string& text, int genus, Eigen::VectorXcd& coefficients, std::string& error)
+// The complex coefficients of the chosen form on the basis of `count` forms:
+// "K" picks form K (1-based), "re,im,re,im,..." gives them all.
+bool parse_form(const std::string& text, int count, Eigen::VectorXcd& coefficients, std::string& error)
 {
-  coefficients = Eigen::VectorXcd::Zero(genus);
+  coefficients = Eigen::VectorXcd::Zero(count);
   if(text.find(',') == std::string::npos)
   {
     int k = 0;
     std::istringstream in(text);
-    if(!(in >> k) || k < 1 || k > genus)
+    if(!(in >> k) || k < 1 || k > count)
     {
-      error = "--form K needs 1 <= K <= g = " + std::to_string(genus);
+      error = "--form K needs 1 <= K <= " + std::to_string(count) + " (the number of basis forms)";
       return false;
     }
     coefficients[k - 1] = 1.;
@@ -78,12 +79,12 @@ bool parse_form(const std::string& text, int genus, Eigen::VectorXcd& coefficien
   std::stringstream in(text);
   for(std::string item; std::getline(in, item, ',');)
     values.push_back(std::stod(item));
-  if(int(values.size()) != 2 * genus)
+  if(int(values.size()) != 2 * count)
   {
-    error = "--form needs 2g = " + std::to_string(2 * genus) + " comma-separated numbers (re,im per form)";
+    error = "--form needs " + std::to_string(2 * count) + " comma-separated numbers (re,im per basis form)";
     return false;
   }
-  for(int j = 0; j < genus; ++j)
+  for(int j = 0; j < count; ++j)
     coefficients[j] = std::complex<double>(values[2 * j], values[2 * j + 1]);
   return true;
 }
@@ -146,16 +147,18 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   GCP::Holomorphic_one_forms<Mesh, Solver> forms(mesh, forms_options, solver);
   print_topology(forms.topology(), report);
   report["solver"] = options.solver;
+  report["method"] = forms.is_bordered() ? "symmetric holomorphic forms of the double cover"
+                                         : "holomorphic forms of the closed surface";
+  report["double_cover"] = {{"used", forms.is_bordered()}, {"genus", forms.period_genus()}};
   if(!forms.is_valid())
   {
     std::cerr << "gcparam: " << GCP::get_error_message(forms.error_code()) << ": " << forms.error_message() << "\n";
     report["status"] = GCP::get_error_message(forms.error_code());
-    const bool no_forms = forms.error_code() == GCP::ERROR_NO_HOLOMORPHIC_FORMS ||
-                          forms.error_code() == GCP::ERROR_NOT_CLOSED;
-    return no_forms ? 2 : 1;
+    report["message"] = forms.error_message();
+    return forms.error_code() == GCP::ERROR_NO_HOLOMORPHIC_FORMS ? 2 : 1;
   }
 
-  const int g = forms.genus();
+  const int g = forms.period_genus();
   const Eigen::MatrixXcd& omega = forms.period_matrix();
   report["harmonic_gram"] = to_json(forms.harmonic_gram());
   report["conjugate"] = to_json(forms.conjugate());
@@ -176,7 +179,7 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
 
   Eigen::VectorXcd coefficients;
   std::string error;
-  if(!parse_form(options.form, g, coefficients, error))
+  if(!parse_form(options.form, int(forms.number_of_forms()), coefficients, error))
   {
     std::cerr << "gcparam: " << error << "\n";
     return 1;
@@ -191,6 +194,12 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
                           {"qc_mean", d.qc_mean}, {"qc_max", d.qc_max},
                           {"area_scale_min", d.area_scale_min}, {"area_scale_max", d.area_scale_max},
                           {"log_area_scale_std", d.log_area_scale_std}, {"flipped_faces", d.flipped_faces}};
+  nlohmann::json boundary = nlohmann::json::array();
+  for(const GCP::Boundary_image& b : forms.boundary_images(coefficients))
+    boundary.push_back({{"edges", b.edges}, {"image_length", b.image_length},
+                        {"vertical_deviation", b.vertical_deviation}});
+  report["boundary_images"] = boundary;
+  report["residuals"]["mirror_symmetry"] = r.mirror_symmetry;
   const GCP::Stage_timings t = forms.timings();
   report["timings_ms"] = {{"validation", t.validation_ms}, {"topology", t.topology_ms},
                           {"assembly", t.assembly_ms}, {"factorization", t.factorization_ms},
@@ -198,9 +207,12 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
                           {"integration", integration_ms}};
 
   std::cout.precision(10);
+  if(forms.is_bordered())
+    std::cout << "bordered: forms from the double cover, of genus " << g << "\n";
   std::cout << "period matrix Omega =\n" << omega << "\n";
   if(g == 1)
-    std::cout << "modulus tau (reduced) = " << forms.reduced_modulus() << "\n";
+    std::cout << (forms.is_bordered() ? "modulus of the double cover" : "modulus") << " tau (reduced) = "
+              << forms.reduced_modulus() << "\n";
   std::cout.precision(3);
   std::cout << "residuals: closedness " << r.closedness << ", co-closedness " << r.coclosedness
             << ", |W-K| " << r.intersection_form << ", |Lambda^2+I| " << r.conjugate << ", |Omega-Omega^T|/|Omega| "

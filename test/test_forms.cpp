@@ -2,6 +2,7 @@
 // invariants, solver and data-structure agreement, and the UV map.
 
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
+#include <CGAL/Global_conformal_parameterization/global_conformal_map.h>
 #include <CGAL/Global_conformal_parameterization/make_surfaces.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -361,7 +362,7 @@ TEST_CASE("Conformal map of the torus: angle error and seams", "[forms]")
   }
 }
 
-TEST_CASE("Genus 0 and bordered inputs are refused with a clear code", "[forms]")
+TEST_CASE("Spheres and disks have no holomorphic form: a clear code", "[forms]")
 {
   const Surface_mesh sphere = read_data("sphere.obj");
   GCP::Holomorphic_one_forms<Surface_mesh> none(sphere);
@@ -369,7 +370,137 @@ TEST_CASE("Genus 0 and bordered inputs are refused with a clear code", "[forms]"
   CHECK(!none.error_message().empty());
   CHECK(none.topology().is_valid());
 
-  const Surface_mesh bordered = read_data("chipped-torus.obj");
-  GCP::Holomorphic_one_forms<Surface_mesh> later(bordered);
-  CHECK(later.error_code() == GCP::ERROR_NOT_CLOSED);
+  Surface_mesh disk;
+  REQUIRE(GCP::make_planar_disk(1., 8, disk));
+  GCP::Holomorphic_one_forms<Surface_mesh> disk_forms(disk);
+  CHECK(disk_forms.error_code() == GCP::ERROR_NO_HOLOMORPHIC_FORMS);
+}
+
+namespace {
+
+// Relative error of the reduced modulus of a bordered mesh's double cover.
+double bordered_modulus_error(const Surface_mesh& sm, double exact_modulus)
+{
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+  REQUIRE(forms.is_valid());
+  REQUIRE(forms.is_bordered());
+  REQUIRE(forms.period_genus() == 1);
+  const Complex exact = GCP::internal::reduce_modulus(Complex(0., exact_modulus));
+  return std::abs(forms.reduced_modulus() - exact) / std::abs(exact);
+}
+
+// Every boundary edge of a bordered mesh maps to a horizontal segment under
+// each symmetric basis form, and the forms are mirror-symmetric.
+void check_horizontal_boundaries(const Surface_mesh& sm, std::size_t expected_loops)
+{
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+  REQUIRE(forms.is_valid());
+  const int g = forms.genus();
+  const std::size_t b = forms.topology().number_of_boundary_loops();
+  CHECK(b == expected_loops);
+  CHECK(forms.period_genus() == 2 * g + int(b) - 1);
+  REQUIRE(forms.number_of_forms() == std::size_t(2 * g + int(b) - 1));
+  const GCP::Form_residuals& r = forms.residuals();
+  CHECK(r.mirror_symmetry < 1e-10);
+  CHECK(r.im_period_min_eigenvalue > 0.);
+  CHECK(r.period_symmetry < 0.02);
+  for(std::size_t k = 0; k < forms.number_of_forms(); ++k)
+  {
+    Eigen::VectorXcd c = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
+    c[Eigen::Index(k)] = 1.;
+    const std::vector<GCP::Boundary_image> images = forms.boundary_images(c);
+    REQUIRE(images.size() == b);
+    for(const GCP::Boundary_image& image : images)
+    {
+      INFO("form " << k << ": vertical deviation " << image.vertical_deviation);
+      CHECK(image.vertical_deviation < 1e-8);
+      CHECK(image.image_length > 0.);
+    }
+  }
+}
+
+} // namespace
+
+TEST_CASE("Planar annulus and open cylinder: modulus through the double cover", "[forms][bordered]")
+{
+  // Annulus 1 < |z| < 2: the double cover is a torus with tau = i log(2) / pi.
+  const double s = std::log(2.) / 3.14159265358979323846;
+  Surface_mesh coarse, fine;
+  REQUIRE(GCP::make_planar_annulus(1., 2., 18, 72, coarse));
+  REQUIRE(GCP::make_planar_annulus(1., 2., 36, 144, fine));
+  const double e_coarse = bordered_modulus_error(coarse, s), e_fine = bordered_modulus_error(fine, s);
+  INFO("annulus errors " << e_coarse << " (" << faces(coarse).size() << " faces), " << e_fine << " ("
+                         << faces(fine).size() << " faces)");
+  CHECK(e_fine <= 1e-3);
+  CHECK(e_fine < e_coarse);
+
+  // Open cylinder of radius 1 and height 2: modulus h / (2 pi rho), double cover tau = i h / (pi rho).
+  const double t = 2. / 3.14159265358979323846;
+  REQUIRE(GCP::make_open_cylinder(1., 2., 72, 24, coarse));
+  REQUIRE(GCP::make_open_cylinder(1., 2., 144, 48, fine));
+  const double c_coarse = bordered_modulus_error(coarse, t), c_fine = bordered_modulus_error(fine, t);
+  INFO("cylinder errors " << c_coarse << ", " << c_fine);
+  CHECK(c_fine <= 1e-3);
+  CHECK(c_fine < c_coarse);
+}
+
+TEST_CASE("Bordered meshes: boundaries map to horizontal segments", "[forms][bordered]")
+{
+  SECTION("annulus") { Surface_mesh sm; REQUIRE(GCP::make_planar_annulus(1., 2., 8, 48, sm)); check_horizontal_boundaries(sm, 2); }
+  SECTION("half-torus.obj") { check_horizontal_boundaries(read_data("half-torus.obj"), 2); }
+  SECTION("chipped-torus.obj") { check_horizontal_boundaries(read_data("chipped-torus.obj"), 1); }
+  SECTION("eight-hole.off") { check_horizontal_boundaries(read_data("eight-hole.off"), 1); }
+  SECTION("disk with two holes: a parallel slit domain")
+  {
+    Surface_mesh sm;
+    REQUIRE(GCP::make_planar_disk(1., 24, sm));
+    std::vector<Surface_mesh::Face_index> doomed;
+    for(auto f : faces(sm))
+    {
+      Kernel::Vector_3 c(0., 0., 0.);
+      for(auto v : vertices_around_face(halfedge(f, sm), sm))
+        c = c + (sm.point(v) - CGAL::ORIGIN) / 3.;
+      if(CGAL::square(c.x() - 0.45) + CGAL::square(c.y()) < 0.02 ||
+         CGAL::square(c.x() + 0.4) + CGAL::square(c.y() - 0.2) < 0.015)
+        doomed.push_back(f);
+    }
+    for(auto f : doomed)
+      CGAL::Euler::remove_face(halfedge(f, sm), sm);
+    sm.collect_garbage();
+    check_horizontal_boundaries(sm, 3);
+  }
+}
+
+TEST_CASE("Bordered mesh: Surface_mesh and Polyhedron_3 agree", "[forms][bordered]")
+{
+  const Surface_mesh sm = read_data("chipped-torus.obj");
+  Polyhedron poly;
+  REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/chipped-torus.obj", poly));
+  GCP::Holomorphic_one_forms<Surface_mesh> a(sm);
+  GCP::Holomorphic_one_forms<Polyhedron> b(poly);
+  REQUIRE(a.is_valid());
+  REQUIRE(b.is_valid());
+  CHECK(a.period_matrix() == b.period_matrix());
+}
+
+TEST_CASE("One-shot functions match the stateful class", "[forms]")
+{
+  const Surface_mesh sm = read_data("eight.off");
+  GCP::Holomorphic_one_forms<Surface_mesh, GCP::LDLT_solver_traits> forms(sm);
+  REQUIRE(forms.is_valid());
+  const GCP::Global_conformal_map_result periods =
+    GCP::compute_period_matrix(sm, CGAL::parameters::sparse_linear_solver(GCP::LDLT_solver_traits()));
+  REQUIRE(periods.code == GCP::OK);
+  CHECK(periods.period_matrix == forms.period_matrix());
+
+  Surface_mesh copy = sm;
+  auto uv = copy.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
+  const GCP::Global_conformal_map_result map = GCP::global_conformal_map(copy, uv);
+  REQUIRE(map.code == GCP::OK);
+  CHECK((map.period_matrix - forms.period_matrix()).cwiseAbs().maxCoeff() < 1e-8);
+  CHECK(map.distortion.angle_mean_deg > 0.);
+  CHECK(map.distortion.angle_mean_deg < 20.);
+
+  const GCP::Global_conformal_map_result refused = GCP::compute_period_matrix(read_data("sphere.obj"));
+  CHECK(refused.code == GCP::ERROR_NO_HOLOMORPHIC_FORMS);
 }

@@ -13,6 +13,7 @@
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
+#include <CGAL/Global_conformal_parameterization/global_conformal_map.h>
 #include <CGAL/Global_conformal_parameterization/make_surfaces.h>
 
 #endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_H

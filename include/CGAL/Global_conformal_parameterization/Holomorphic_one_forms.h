@@ -7,6 +7,7 @@
 #include <CGAL/Global_conformal_parameterization/Surface_topology.h>
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
+#include <CGAL/Global_conformal_parameterization/internal/double_cover.h>
 #include <CGAL/Global_conformal_parameterization/internal/holomorphic_basis.h>
 #include <CGAL/Global_conformal_parameterization/internal/lattice.h>
 #include <CGAL/Global_conformal_parameterization/internal/uv_map.h>
@@ -84,22 +85,50 @@ public:
       message_ = topology_.error_message();
       return;
     }
-    if(!topology_.is_closed())
+    if(topology_.is_closed())
     {
-      code_ = ERROR_NOT_CLOSED;
-      message_ = "the mesh has " + std::to_string(topology_.number_of_boundary_loops()) +
-                 " boundary loop(s): holomorphic forms of bordered surfaces come from the double cover";
+      if(topology_.genus() == 0)
+      {
+        code_ = ERROR_NO_HOLOMORPHIC_FORMS;
+        message_ = "the mesh is a closed surface of genus 0, which has no holomorphic one-form; "
+                   "map it to the sphere instead";
+        return;
+      }
+      code_ = internal::compute_holomorphic_basis(topology_.data(), solver_, 0, options.exact_complex_structure,
+                                                  basis_, message_);
+      forms_ = basis_.normalized;
       return;
     }
-    if(topology_.genus() == 0)
+
+    // Bordered: the symmetric forms of the double cover (Gu & Yau, section 4).
+    const auto start = std::chrono::steady_clock::now();
+    cover_ = internal::build_double_cover(topology_.data().mesh);
+    cover_topology_.mesh = cover_.mesh;
+    internal::compute_topology(cover_topology_, 0,
+                               options.topology.strategy == Tree_cotree_strategy::SHORTEST_LOOPS);
+    cover_topology_ms_ = internal::elapsed_ms(start);
+    if(!cover_topology_.failure.empty())
+    {
+      code_ = ERROR_TOPOLOGY_CHECK_FAILED;
+      message_ = "exact check failed on the double cover: " + cover_topology_.failure;
+      return;
+    }
+    if(cover_topology_.genus == 0)
     {
       code_ = ERROR_NO_HOLOMORPHIC_FORMS;
-      message_ = "the mesh is a closed surface of genus 0, which has no holomorphic one-form; "
-                 "map it to the sphere instead";
+      message_ = "the mesh is a topological disk, whose double cover is a sphere: it has no holomorphic "
+                 "one-form with horizontal boundary; map it to the unit disk instead";
       return;
     }
-    code_ = internal::compute_holomorphic_basis(topology_.data(), solver_, 0, options.exact_complex_structure,
+    code_ = internal::compute_holomorphic_basis(cover_topology_, solver_, 0, options.exact_complex_structure,
                                                 basis_, message_);
+    if(code_ != OK)
+      return;
+    const internal::Symmetric_forms symmetric =
+      internal::symmetric_forms(cover_, cover_topology_, basis_.harmonic, basis_.conjugate,
+                                topology_.data().generators, topology_.number_of_edges());
+    forms_ = symmetric.forms;
+    basis_.residuals.mirror_symmetry = std::max(symmetric.symmetry, symmetric.mirror_integrality);
   }
 
   /// \name Status
@@ -115,19 +144,30 @@ public:
   {
     Stage_timings t = basis_.timings;
     t.validation_ms = topology_.timings().validation_ms;
-    t.topology_ms = topology_.timings().topology_ms;
+    t.topology_ms = topology_.timings().topology_ms + cover_topology_ms_;
     return t;
   }
   /// The exact topology (valid whenever the input mesh was valid).
   const Surface_topology<TriangleMesh>& topology() const { return topology_; }
   /// Genus g.
   int genus() const { return topology_.genus(); }
+  /// `true` if the mesh has boundary loops (the forms then come from its double cover).
+  bool is_bordered() const { return !topology_.is_closed(); }
+  /// Genus of the closed surface whose period matrix is computed: g when closed,
+  /// 2g + b - 1 (the double cover) when bordered.
+  int period_genus() const { return is_bordered() ? cover_topology_.genus : topology_.genus(); }
+  /// Number of basis forms that `integrate()` combines: g when closed (the
+  /// normalized forms \f$\Phi_j\f$), 2g + b - 1 when bordered (the symmetric forms).
+  std::size_t number_of_forms() const { return std::size_t(forms_.cols()); }
   /// @}
 
   /// \name Forms and periods
   /// @{
 
-  /// Writes harmonic form \f$\omega_k\f$ (k < 2g, dual to generator k) into an edge map of `double`.
+  /// Writes a real harmonic form into an edge map of `double`. Closed mesh: the
+  /// harmonic form \f$\omega_k\f$ dual to generator k (k < 2g). Bordered mesh:
+  /// the real part of symmetric form k (k < 2g + b - 1), the Neumann harmonic
+  /// field whose periods on the generators of the mesh are \f$\delta_{jk}\f$.
   /// \param k the form index.
   /// \param form_map a writable property map from edges to `double`.
   template <class EdgeDoubleMap>
@@ -135,16 +175,19 @@ public:
   {
     const auto& d = topology_.descriptors();
     for(std::size_t e = 0; e < d.edges.size(); ++e)
-      put(form_map, d.edges[e], d.edge_orientation[e] * basis_.harmonic(Eigen::Index(e), Eigen::Index(k)));
+    {
+      const Eigen::Index i = Eigen::Index(e), j = Eigen::Index(k);
+      put(form_map, d.edges[e], d.edge_orientation[e] * (is_bordered() ? forms_(i, j).real() : basis_.harmonic(i, j)));
+    }
   }
 
   /// Writes the holomorphic form \f$\sum_j c_j \Phi_j\f$ into an edge map of `std::complex<double>`.
-  /// \param coefficients g complex coefficients on the normalized basis.
+  /// \param coefficients `number_of_forms()` complex coefficients.
   /// \param form_map a writable property map from edges to `std::complex<double>`.
   template <class EdgeComplexMap>
   void holomorphic_form(const Eigen::VectorXcd& coefficients, EdgeComplexMap form_map) const
   {
-    const Eigen::VectorXcd form = basis_.normalized * coefficients;
+    const Eigen::VectorXcd form = forms_ * coefficients;
     const auto& d = topology_.descriptors();
     for(std::size_t e = 0; e < d.edges.size(); ++e)
       put(form_map, d.edges[e], double(d.edge_orientation[e]) * form[Eigen::Index(e)]);
@@ -156,16 +199,18 @@ public:
   const Eigen::MatrixXd& wedge_matrix() const { return basis_.wedge; }
   /// Conjugate coefficients \f$\Lambda\f$: \f$\star\omega_i = \sum_j \Lambda_{ji}\omega_j\f$.
   const Eigen::MatrixXd& conjugate() const { return basis_.conjugate; }
-  /// Period matrix \f$\Omega\f$ (g x g) on the canonical cycles.
+  /// Period matrix \f$\Omega\f$ on the canonical cycles: g x g when closed; for a
+  /// bordered mesh, that of its double cover (a conformal invariant of the mesh).
   const Eigen::MatrixXcd& period_matrix() const { return basis_.period_matrix; }
 
-  /// For genus 1: the modulus \f$\tau = \Omega_{11}\f$ reduced to the fundamental
+  /// When `period_genus()` is 1 (a torus, or an annulus through its double
+  /// cover): the modulus \f$\tau = \Omega_{11}\f$ reduced to the fundamental
   /// domain of SL(2,Z) (\f$|\mathrm{Re}\,\tau| \le 1/2\f$, \f$|\tau| \ge 1\f$).
   std::complex<double> reduced_modulus() const { return internal::reduce_modulus(basis_.period_matrix(0, 0)); }
 
   /// The `count` smallest Dirichlet energies \f$n^T G n\f$ of harmonic forms with
   /// integer periods (n non-zero, n and -n once), in increasing order: a conformal
-  /// invariant that does not depend on the homology basis. For g <= 6.
+  /// invariant that does not depend on the homology basis. For `period_genus()` <= 6.
   std::vector<double> lattice_minima(std::size_t count = 8) const
   {
     return internal::lattice_minima(basis_.gram, count);
@@ -183,7 +228,7 @@ public:
   /// halfedge: the image of the corner at `target(h)` in `face(h)`. Across a cut
   /// edge the two sides differ by a period of the form.
   /// \tparam HalfedgeUVMap a writable property map from halfedges to a 2D point type.
-  /// \param coefficients g complex coefficients on the normalized basis.
+  /// \param coefficients `number_of_forms()` complex coefficients.
   /// \param uv_map the output map.
   /// \return the distortion of the map.
   template <class HalfedgeUVMap>
@@ -191,8 +236,7 @@ public:
   {
     typedef typename boost::property_traits<HalfedgeUVMap>::value_type Point_2;
     const internal::Indexed_mesh& m = topology_.data().mesh;
-    const std::vector<std::complex<double> > uv =
-      internal::integrate_over_fundamental_domain(m, topology_.data().cut, basis_.normalized * coefficients);
+    const std::vector<std::complex<double> > uv = corner_coordinates(coefficients);
     const auto& d = topology_.descriptors();
     for(std::size_t h = 0; h < uv.size(); ++h)
     {
@@ -201,15 +245,34 @@ public:
     }
     return internal::measure_distortion(m, uv);
   }
+
+  /// The image of each boundary loop under the map of `integrate()` (empty on a
+  /// closed mesh). With real coefficients on a bordered mesh every boundary
+  /// edge maps to a horizontal segment: `vertical_deviation` is then round-off.
+  /// \param coefficients `number_of_forms()` complex coefficients.
+  std::vector<Boundary_image> boundary_images(const Eigen::VectorXcd& coefficients) const
+  {
+    return internal::boundary_images(topology_.data().mesh, corner_coordinates(coefficients));
+  }
   /// @}
 
 private:
+  std::vector<std::complex<double> > corner_coordinates(const Eigen::VectorXcd& coefficients) const
+  {
+    return internal::integrate_over_fundamental_domain(topology_.data().mesh, topology_.data().cut,
+                                                       forms_ * coefficients);
+  }
+
   const TriangleMesh& tm_;
   Surface_topology<TriangleMesh> topology_;
   Solver_traits solver_;
   Error_code code_ = OK;
   std::string message_;
-  internal::Holomorphic_basis basis_;
+  internal::Holomorphic_basis basis_;   // of the mesh, or of its double cover
+  Eigen::MatrixXcd forms_;              // E x number_of_forms(), the forms integrate() combines
+  internal::Double_cover cover_;
+  internal::Topology_data cover_topology_;
+  double cover_topology_ms_ = 0.;
 };
 
 } // namespace Global_conformal_parameterization

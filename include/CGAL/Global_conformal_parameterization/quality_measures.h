@@ -26,6 +26,10 @@ struct Form_residuals
   double period_symmetry = 0.;
   /// Smallest eigenvalue of the symmetric part of \f$\mathrm{Im}\,\Omega\f$ (must be positive).
   double im_period_min_eigenvalue = 0.;
+  /// Bordered meshes: how far the real parts are from mirror-symmetric and the
+  /// conjugates from mirror-antisymmetric (relative), and the action of the mirror
+  /// on cohomology from an integer matrix; 0 for closed meshes.
+  double mirror_symmetry = 0.;
 };
 
 /// \ingroup PkgGlobalConformalParameterizationForms
@@ -40,6 +44,20 @@ struct Map_distortion
   double area_scale_max = 0.;     ///< Largest conformal factor.
   double log_area_scale_std = 0.; ///< Area-weighted standard deviation of the log of the conformal factor.
   std::size_t flipped_faces = 0;  ///< Faces mapped with reversed orientation.
+};
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// How one boundary loop of a bordered mesh is mapped by a holomorphic form
+/// whose real part is mirror-symmetric: every boundary edge should map to a
+/// horizontal segment.
+struct Boundary_image
+{
+  std::size_t edges = 0;          ///< Number of edges of the loop.
+  double image_length = 0.;       ///< Sum of the lengths of the images of its edges.
+  /// Largest \f$|\Delta \mathrm{Im}|\f$ of an edge image, over the mean length of the
+  /// edge images of the loop (0 when every edge maps to a horizontal segment). Not
+  /// divided edge by edge: near a zero of the form on the boundary edge images are tiny.
+  double vertical_deviation = 0.;
 };
 
 /// \ingroup PkgGlobalConformalParameterizationForms

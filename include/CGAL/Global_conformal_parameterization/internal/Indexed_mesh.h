@@ -79,6 +79,35 @@ struct Mesh_descriptors
   std::vector<signed char> edge_orientation;                // +1 if halfedge(e, tm) runs smaller -> larger
 };
 
+// Numbers the edges of a mesh whose face_vertex and twin arrays are set, in
+// order of first appearance over the halfedges, and fills halfedge_edge,
+// halfedge_sign, edge_vertices and edge_halfedge.
+inline void index_edges(Indexed_mesh& mesh)
+{
+  const std::size_t nh = mesh.face_vertex.size();
+  mesh.halfedge_edge.resize(nh);
+  mesh.halfedge_sign.resize(nh);
+  mesh.edge_vertices.clear();
+  mesh.edge_halfedge.clear();
+  mesh.edge_vertices.reserve(nh / 2 + 1);
+  mesh.edge_halfedge.reserve(nh / 2 + 1);
+  for(std::size_t h = 0; h < nh; ++h)
+  {
+    const int t = mesh.twin[h];
+    const int a = mesh.source(int(h)), b = mesh.target(int(h));
+    mesh.halfedge_sign[h] = (a < b) ? 1 : -1;
+    if(t != no_index && t < int(h))
+    {
+      mesh.halfedge_edge[h] = mesh.halfedge_edge[t];
+      continue;
+    }
+    mesh.halfedge_edge[h] = int(mesh.edge_vertices.size());
+    mesh.edge_vertices.push_back({{a < b ? a : b, a < b ? b : a}});
+    mesh.edge_halfedge.push_back(int(h));
+  }
+  mesh.number_of_edges = mesh.edge_vertices.size();
+}
+
 // Builds the indexed copy of `tm`, which must be a valid triangle mesh (see
 // `validate_triangle_mesh`). O(V + F) time; nothing is written into `tm`.
 template <class TriangleMesh, class VertexPointMap>
@@ -140,31 +169,12 @@ void build_indexed_mesh(const TriangleMesh& tm, VertexPointMap vpm,
   }
 
   mesh.twin.resize(nh);
-  mesh.halfedge_edge.resize(nh);
-  mesh.halfedge_sign.resize(nh);
-  mesh.edge_vertices.reserve(nh / 2 + 1);
-  mesh.edge_halfedge.reserve(nh / 2 + 1);
-  descriptors.edges.reserve(nh / 2 + 1);
   for(std::size_t h = 0; h < nh; ++h)
   {
     const halfedge_descriptor opp = opposite(descriptors.halfedges[h], tm);
     mesh.twin[h] = is_border(opp, tm) ? no_index : get(halfedge_index, opp);
   }
-  for(std::size_t h = 0; h < nh; ++h)
-  {
-    const int t = mesh.twin[h];
-    const int a = mesh.source(int(h)), b = mesh.target(int(h));
-    mesh.halfedge_sign[h] = (a < b) ? 1 : -1;
-    if(t != no_index && t < int(h))
-    {
-      mesh.halfedge_edge[h] = mesh.halfedge_edge[t];
-      continue;
-    }
-    mesh.halfedge_edge[h] = int(mesh.edge_vertices.size());
-    mesh.edge_vertices.push_back({{a < b ? a : b, a < b ? b : a}});
-    mesh.edge_halfedge.push_back(int(h));
-  }
-  mesh.number_of_edges = mesh.edge_vertices.size();
+  index_edges(mesh);
   // Edge descriptors as `edges(tm)` gives them: for some models (Surface_mesh)
   // `edge(h, tm)` remembers h, so `halfedge(edge(h, tm), tm)` is not canonical.
   descriptors.edges.resize(mesh.number_of_edges);

@@ -127,6 +127,37 @@ inline Map_distortion measure_distortion(const Indexed_mesh& m, const std::vecto
   return d;
 }
 
+// The image of each boundary loop under a map given by corner coordinates,
+// loops in the order of their first border halfedge.
+inline std::vector<Boundary_image> boundary_images(const Indexed_mesh& m, const std::vector<std::complex<double> >& uv)
+{
+  const std::size_t nh = 3 * m.number_of_faces;
+  std::vector<int> border_out(m.number_of_vertices, no_index);
+  for(std::size_t h = 0; h < nh; ++h)
+    if(m.twin[h] == no_index)
+      border_out[m.source(int(h))] = int(h);
+  std::vector<char> seen(nh, 0);
+  std::vector<Boundary_image> images;
+  for(std::size_t h = 0; h < nh; ++h)
+  {
+    if(m.twin[h] != no_index || seen[h])
+      continue;
+    Boundary_image image;
+    for(int c = int(h); !seen[c]; c = border_out[m.target(c)])
+    {
+      seen[c] = 1;
+      const std::complex<double> step = uv[Indexed_mesh::next(c)] - uv[c];
+      ++image.edges;
+      image.image_length += std::abs(step);
+      image.vertical_deviation = std::max(image.vertical_deviation, std::abs(step.imag()));
+    }
+    if(image.image_length > 0.)
+      image.vertical_deviation /= image.image_length / double(image.edges);
+    images.push_back(image);
+  }
+  return images;
+}
+
 } // namespace internal
 } // namespace Global_conformal_parameterization
 } // namespace CGAL

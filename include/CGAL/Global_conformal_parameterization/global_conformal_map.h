@@ -1,0 +1,108 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_GLOBAL_CONFORMAL_MAP_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_GLOBAL_CONFORMAL_MAP_H
+
+#include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace CGAL {
+namespace Global_conformal_parameterization {
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// What the one-shot functions return.
+struct Global_conformal_map_result
+{
+  Error_code code = OK;           ///< `OK`, or why nothing was computed.
+  std::string message;            ///< Details of a failure.
+  Eigen::MatrixXcd period_matrix; ///< g x g period matrix on the canonical cycles.
+  Form_residuals residuals;       ///< Consistency checks of the forms.
+  Map_distortion distortion;      ///< Distortion of the UV map (`global_conformal_map()` only).
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+template <class TriangleMesh, class NamedParameters>
+struct Forms_for
+{
+  typedef typename GetSolver<NamedParameters, Default_solver_traits>::type Solver;
+  typedef Holomorphic_one_forms<TriangleMesh, Solver> type;
+};
+
+template <class TriangleMesh, class NamedParameters>
+typename Forms_for<TriangleMesh, NamedParameters>::type
+make_forms(const TriangleMesh& tm, const NamedParameters& np)
+{
+  typedef typename Forms_for<TriangleMesh, NamedParameters>::Solver Solver;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  return typename Forms_for<TriangleMesh, NamedParameters>::type(
+    tm, Holomorphic_options(), choose_parameter<Solver>(get_parameter(np, internal_np::sparse_linear_solver)), np);
+}
+
+template <class Forms>
+Global_conformal_map_result result_of(const Forms& forms)
+{
+  Global_conformal_map_result result;
+  result.code = forms.error_code();
+  result.message = forms.error_message();
+  if(forms.is_valid())
+  {
+    result.period_matrix = forms.period_matrix();
+    result.residuals = forms.residuals();
+  }
+  return result;
+}
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// Computes the period matrix of a closed mesh of genus g >= 1 (see `Holomorphic_one_forms`).
+/// \param tm the mesh.
+/// \param np optional named parameters: `vertex_point_map`, `geom_traits`, and
+///        `sparse_linear_solver` (a model of `SparseLinearAlgebraWithFactorTraits_d`,
+///        default `Default_solver_traits`).
+/// \return the period matrix and residuals, or an error code.
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Global_conformal_map_result compute_period_matrix(const TriangleMesh& tm,
+                                                  const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return internal::result_of(internal::make_forms(tm, np));
+}
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// Computes a global conformal map of a closed mesh of genus g >= 1: the
+/// integral of the first normalized holomorphic form \f$\Phi_1\f$ over the
+/// fundamental domain, one UV point per face halfedge (the corner at
+/// `target(h)` in `face(h)`).
+/// \param tm the mesh.
+/// \param uv_map a writable property map from halfedges to a 2D point type.
+/// \param np optional named parameters, as for `compute_period_matrix()`.
+/// \return the period matrix, residuals and distortion, or an error code.
+template <class TriangleMesh, class HalfedgeUVMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Global_conformal_map_result global_conformal_map(const TriangleMesh& tm, HalfedgeUVMap uv_map,
+                                                 const NamedParameters& np = CGAL::parameters::default_values())
+{
+  const auto forms = internal::make_forms(tm, np);
+  Global_conformal_map_result result = internal::result_of(forms);
+  if(forms.is_valid())
+  {
+    Eigen::VectorXcd first = Eigen::VectorXcd::Zero(forms.genus());
+    first[0] = 1.;
+    result.distortion = forms.integrate(first, uv_map);
+  }
+  return result;
+}
+
+} // namespace Global_conformal_parameterization
+} // namespace CGAL
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_GLOBAL_CONFORMAL_MAP_H
