@@ -4,6 +4,7 @@
 
 #include <CGAL/Global_conformal_parameterization/Surface_topology.h>
 #include <CGAL/Global_conformal_parameterization/make_surfaces.h>
+#include <CGAL/Global_conformal_parameterization/punch_holes.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
@@ -13,6 +14,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -323,4 +325,58 @@ TEST_CASE("Invalid input and parameters are reported, not asserted", "[topology]
   far.base_vertex = num_vertices(sm);
   GCP::Surface_topology<Surface_mesh> out_of_range(sm, far);
   CHECK(out_of_range.error_code() == GCP::ERROR_WRONG_PARAMETER);
+}
+
+TEST_CASE("Punching holes adds one boundary loop per hole and keeps the genus", "[topology]")
+{
+  for(const char* name : {"torus.obj", "eight.off", "sphere.obj"})
+  {
+    SECTION(name)
+    {
+      const Surface_mesh sm = read_mesh<Surface_mesh>(name);
+      GCP::Surface_topology<Surface_mesh> before(sm);
+      REQUIRE(before.is_valid());
+      // Three seeds far apart: the first vertex and the two farthest from it in turn.
+      std::vector<Surface_mesh::Vertex_index> seeds{*vertices(sm).begin()};
+      for(int k = 0; k < 2; ++k)
+      {
+        auto best = seeds.front();
+        double best_distance = -1.;
+        for(auto v : vertices(sm))
+        {
+          double nearest = std::numeric_limits<double>::infinity();
+          for(auto s : seeds)
+            nearest = std::min(nearest, CGAL::squared_distance(sm.point(v), sm.point(s)));
+          if(nearest > best_distance) { best_distance = nearest; best = v; }
+        }
+        seeds.push_back(best);
+      }
+      const std::size_t faces_before = faces(sm).size(), vertices_before = vertices(sm).size();
+      Surface_mesh punched;
+      const GCP::Hole_punching_result r = GCP::punch_holes(sm, seeds, 0., punched);
+      REQUIRE(r.code == GCP::OK);
+      CHECK(faces(sm).size() == faces_before); // the input is untouched
+      CHECK(vertices(sm).size() == vertices_before);
+      CHECK(r.removed_faces > 0);
+      GCP::Surface_topology<Surface_mesh> after(punched);
+      REQUIRE(after.is_valid());
+      CHECK(after.genus() == before.genus());
+      CHECK(after.number_of_boundary_loops() == 3);
+      CHECK(after.euler_characteristic() == before.euler_characteristic() - 3);
+
+      // A larger radius removes more faces, still three holes.
+      const double edge = std::sqrt(CGAL::squared_distance(sm.point(seeds[0]), sm.point(source(halfedge(seeds[0], sm), sm))));
+      Surface_mesh wider;
+      const GCP::Hole_punching_result w = GCP::punch_holes(sm, seeds, 2.5 * edge, wider);
+      REQUIRE(w.code == GCP::OK);
+      CHECK(w.removed_faces > r.removed_faces);
+      GCP::Surface_topology<Surface_mesh> wider_topology(wider);
+      CHECK(wider_topology.number_of_boundary_loops() == 3);
+      CHECK(wider_topology.genus() == before.genus());
+    }
+  }
+  Surface_mesh sm, out;
+  REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 8, sm));
+  std::vector<Surface_mesh::Vertex_index> none;
+  CHECK(GCP::punch_holes(sm, none, -1., out).code == GCP::ERROR_WRONG_PARAMETER);
 }

@@ -14,6 +14,8 @@
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
 #include <CGAL/Global_conformal_parameterization/global_conformal_map.h>
+#include <CGAL/Global_conformal_parameterization/genus_zero_maps.h>
+#include <CGAL/Global_conformal_parameterization/punch_holes.h>
 #include <CGAL/Global_conformal_parameterization/make_surfaces.h>
 
 #endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_H

@@ -64,6 +64,27 @@ inline std::vector<double> hodge_star_1(const Indexed_mesh& m)
   return star;
 }
 
+// The cotangent Laplacian d0^T *1 d0 with vertex `pinned` removed (rows and
+// columns renumbered past it), assembled through the solver's matrix type
+// (symmetric types keep one triangle).
+template <class Matrix>
+void assemble_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>& star, int pinned, Matrix& laplacian)
+{
+  auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
+  for(std::size_t e = 0; e < m.number_of_edges; ++e)
+  {
+    const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
+    const double w = star[e];
+    if(a != pinned) laplacian.add_coef(reduced(a), reduced(a), w);
+    if(b != pinned) laplacian.add_coef(reduced(b), reduced(b), w);
+    if(a != pinned && b != pinned)
+    {
+      laplacian.add_coef(reduced(a), reduced(b), -w);
+      laplacian.add_coef(reduced(b), reduced(a), -w);
+    }
+  }
+}
+
 // (d0^T x)(v): sum of x over the edges ending at v minus over those starting at v.
 inline Eigen::VectorXd codifferential_sum(const Indexed_mesh& m, const Eigen::VectorXd& x)
 {

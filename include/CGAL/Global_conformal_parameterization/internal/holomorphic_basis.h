@@ -73,18 +73,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   auto clock = std::chrono::steady_clock::now();
   basis.star = hodge_star_1(m);
   Matrix laplacian(n, n);
-  for(Eigen::Index e = 0; e < ne; ++e)
-  {
-    const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
-    const double w = basis.star[e];
-    if(a != pinned) laplacian.add_coef(reduced(a), reduced(a), w);
-    if(b != pinned) laplacian.add_coef(reduced(b), reduced(b), w);
-    if(a != pinned && b != pinned)
-    {
-      laplacian.add_coef(reduced(a), reduced(b), -w);
-      laplacian.add_coef(reduced(b), reduced(a), -w);
-    }
-  }
+  assemble_pinned_laplacian(m, basis.star, pinned, laplacian);
   basis.timings.assembly_ms = elapsed_ms(clock);
   clock = std::chrono::steady_clock::now();
   NT denominator = 1;

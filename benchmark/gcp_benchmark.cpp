@@ -1,0 +1,1026 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// gcp_benchmark: times the whole pipeline of Holomorphic_one_forms (validation,
+// topology, assembly, factorization, back-solves, periods) and the integration
+// of one holomorphic form, on tori and on Loop-subdivided higher-genus meshes,
+// against
+//  - a floor: the fastest factorization we know of the same pinned cotangent
+//    Laplacian (CHOLMOD supernodal when available) plus the 2g back-solves;
+//  - CGAL's Discrete_conformal_map_parameterizer_3 and LSCM_parameterizer_3 on
+//    a (slightly lifted) disk with the same number of faces.
+// Every case runs in a forked child, so that its peak resident set size is its
+// own. Prints a Markdown table (and writes it to --output FILE).
+//
+// Usage: gcp_benchmark [--quick] [--max-faces N] [--only SUBSTRING] [--repeat N]
+//                      [--no-cgal] [--no-floor] [--no-fork] [--solvers]
+//                      [--data DIR] [--shared-data DIR] [--output FILE.md]
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/subdivision_method_3.h>
+#include <CGAL/Surface_mesh_parameterization/Discrete_conformal_map_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+
+#include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
+#include <CGAL/Global_conformal_parameterization/make_surfaces.h>
+#include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
+#include <CGAL/Global_conformal_parameterization/validate.h>
+#include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#if defined(GCP_HAS_CHOLMOD)
+#include <Eigen/CholmodSupport>
+#endif
+
+#include <malloc.h>
+#include <sys/resource.h>
+#include <sys/utsname.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace GCP = CGAL::Global_conformal_parameterization;
+namespace SMP = CGAL::Surface_mesh_parameterization;
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_2 Point_2;
+typedef Kernel::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+typedef boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
+typedef boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+typedef std::chrono::steady_clock Clock;
+
+namespace {
+
+double ms_since(const Clock::time_point& start)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// ---------------------------------------------------------------------------
+// Memory: VmRSS / VmHWM of this process, and a reset of VmHWM (Linux >= 4.0:
+// writing 5 to /proc/self/clear_refs resets the peak RSS to the current RSS).
+
+long status_kb(const char* key)
+{
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const std::size_t n = std::strlen(key);
+  while(std::getline(in, line))
+    if(line.compare(0, n, key) == 0 && line.size() > n && line[n] == ':')
+      return std::atol(line.c_str() + n + 1);
+  return -1;
+}
+
+bool reset_peak_rss()
+{
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.flush();
+  return bool(out);
+}
+
+long self_maxrss_kb()
+{
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+// ---------------------------------------------------------------------------
+// Cases.
+
+enum class Source { TORUS, FILE };
+
+struct Case
+{
+  std::string name;
+  Source source = Source::TORUS;
+  std::size_t n_major = 0, n_minor = 0;   // torus
+  std::string file;                       // mesh file
+  int loop_iterations = 0;                // Loop subdivision steps of the file
+  std::size_t expected_faces = 0;
+  int expected_genus = 0;
+};
+
+// What a child sends back to the parent: plain data only.
+struct Case_result
+{
+  int ok = 0;
+  char message[256] = {0};
+  long faces = 0, vertices = 0, edges = 0;
+  int genus = 0;
+  double prepare_ms = 0.;     // reading + subdivision / generation (not counted)
+  double validation_ms = 0., topology_ms = 0., assembly_ms = 0., factorization_ms = 0., solves_ms = 0.,
+         periods_ms = 0., integration_ms = 0., total_ms = 0.;  // best run (by total)
+  double total_ms_runs[8] = {0};
+  int runs = 0;
+  double floor_factor_ms = 0., floor_solves_ms = 0., floor_ms = 0.;
+  int floor_is_cholmod = 0;
+  long mesh_rss_kb = 0;       // RSS before the pipeline (the mesh alone, after malloc_trim)
+  long peak_rss_kb = 0;       // peak RSS during the pipeline (mesh included)
+  long child_maxrss_kb = 0;   // peak RSS of the whole child (mesh preparation included)
+  int peak_is_reset = 0;      // 1 when peak_rss_kb comes from a reset VmHWM
+  double omega_re = 0., omega_im = 0.;  // Omega_11, for a sanity check
+  double period_symmetry = 0.;
+};
+
+struct Disk_result
+{
+  int ok = 0;
+  char message[256] = {0};
+  long faces = 0;
+  double dcm_ms = 0., lscm_ms = 0.;
+};
+
+struct Solver_result
+{
+  int ok = 0;
+  char message[256] = {0};
+  long faces = 0;
+  int genus = 0;
+  double total_ms = 0., factorization_ms = 0., solves_ms = 0.;
+  double omega[2 * 16 * 16] = {0};   // Omega (g <= 16), row-major, re/im interleaved
+};
+
+void set_message(char* buffer, const std::string& text)
+{
+  std::snprintf(buffer, 256, "%s", text.c_str());
+}
+
+bool read_mesh(const std::string& file, Mesh& mesh, std::string& error)
+{
+  std::vector<Point_3> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  if(!CGAL::IO::read_polygon_soup(file, points, polygons))
+  {
+    error = "cannot read " + file;
+    return false;
+  }
+  const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
+  if(!report.is_valid())
+  {
+    error = file + ": " + report.message;
+    return false;
+  }
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  return true;
+}
+
+bool prepare_mesh(const Case& c, Mesh& mesh, std::string& error)
+{
+  if(c.source == Source::TORUS)
+  {
+    GCP::Grid_triangulation grid;
+    grid.jitter = 0.2;
+    grid.random_diagonals = true;
+    if(!GCP::make_torus_of_revolution(1., 0.5, c.n_major, c.n_minor, mesh, grid))
+    {
+      error = "make_torus_of_revolution failed";
+      return false;
+    }
+    return true;
+  }
+  if(!read_mesh(c.file, mesh, error))
+    return false;
+  if(c.loop_iterations > 0)
+    CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(c.loop_iterations));
+  return true;
+}
+
+// ---------------------------------------------------------------------------
+// The floor: the pinned cotangent Laplacian of the library (the same matrix,
+// assembled here from the same Hodge star), factored by the fastest
+// factorization available, and 2g back-solves. Only the factorization and the
+// back-solves are timed.
+
+template <class Factorization>
+bool time_floor(const GCP::internal::Topology_data& topology, double& factor_ms, double& solves_ms,
+                std::string& error)
+{
+  namespace I = GCP::internal;
+  const I::Indexed_mesh& m = topology.mesh;
+  const int pinned = 0;
+  const int n = int(m.number_of_vertices) - 1;
+  auto reduced = [](int v) { return v - 1; };   // pinned == 0
+  const std::vector<double> star = I::hodge_star_1(m);
+  std::vector<Eigen::Triplet<double> > triplets;
+  triplets.reserve(4 * m.number_of_edges);
+  for(std::size_t e = 0; e < m.number_of_edges; ++e)
+  {
+    const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
+    const double w = star[e];
+    if(a != pinned) triplets.emplace_back(reduced(a), reduced(a), w);
+    if(b != pinned) triplets.emplace_back(reduced(b), reduced(b), w);
+    if(a != pinned && b != pinned)
+    {
+      triplets.emplace_back(reduced(a), reduced(b), -w);
+      triplets.emplace_back(reduced(b), reduced(a), -w);
+    }
+  }
+  Eigen::SparseMatrix<double> L(n, n);
+  L.setFromTriplets(triplets.begin(), triplets.end());
+  triplets = std::vector<Eigen::Triplet<double> >();
+
+  std::vector<Eigen::VectorXd> rhs;
+  for(const std::vector<signed char>& cocycle : topology.cocycles)
+  {
+    Eigen::VectorXd flux(Eigen::Index(m.number_of_edges));
+    for(std::size_t e = 0; e < m.number_of_edges; ++e)
+      flux[Eigen::Index(e)] = star[e] * cocycle[e];
+    rhs.push_back(I::codifferential_sum(m, flux).tail(n));
+  }
+
+  Factorization solver;
+  auto clock = Clock::now();
+  solver.compute(L);
+  factor_ms = ms_since(clock);
+  if(solver.info() != Eigen::Success)
+  {
+    error = "floor factorization failed";
+    return false;
+  }
+  clock = Clock::now();
+  Eigen::VectorXd x(n);
+  double check = 0.;
+  for(const Eigen::VectorXd& b : rhs)
+  {
+    x = solver.solve(b);
+    check += x[0];
+  }
+  solves_ms = ms_since(clock);
+  if(!std::isfinite(check))
+  {
+    error = "floor back-solve failed";
+    return false;
+  }
+  return true;
+}
+
+#if defined(GCP_HAS_CHOLMOD)
+typedef Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > Floor_factorization;
+constexpr bool floor_is_cholmod = true;
+#else
+typedef Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > Floor_factorization;
+constexpr bool floor_is_cholmod = false;
+#endif
+
+// ---------------------------------------------------------------------------
+// One run of the library's pipeline on `mesh`: the constructor of
+// Holomorphic_one_forms, then integrate() of the first normalized form.
+
+struct Pipeline_run
+{
+  GCP::Stage_timings stages;
+  double constructor_ms = 0., integration_ms = 0., total_ms = 0.;
+};
+
+template <class Solver>
+bool run_pipeline(const Mesh& mesh, const Solver& solver, Pipeline_run& run, Eigen::MatrixXcd* omega,
+                  std::string& error, int* genus = nullptr, double* symmetry = nullptr,
+                  const std::function<void(const GCP::Holomorphic_one_forms<Mesh, Solver>&)>& after = {})
+{
+  auto uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), mesh);
+  const auto start = Clock::now();
+  GCP::Holomorphic_one_forms<Mesh, Solver> forms(mesh, GCP::Holomorphic_options(), solver);
+  run.constructor_ms = ms_since(start);
+  if(!forms.is_valid())
+  {
+    error = forms.error_message();
+    return false;
+  }
+  Eigen::VectorXcd coefficients = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
+  coefficients[0] = 1.;
+  const auto integration_start = Clock::now();
+  const GCP::Map_distortion distortion = forms.integrate(coefficients, uv);
+  run.integration_ms = ms_since(integration_start);
+  run.total_ms = ms_since(start);
+  run.stages = forms.timings();
+  (void)distortion;
+  if(omega != nullptr)
+    *omega = forms.period_matrix();
+  if(genus != nullptr)
+    *genus = forms.genus();
+  if(symmetry != nullptr)
+    *symmetry = forms.residuals().period_symmetry;
+  if(after)
+    after(forms);
+  return true;
+}
+
+// ---------------------------------------------------------------------------
+// Runs `body` in a forked child that writes a `Result` into a pipe.
+
+template <class Result>
+bool run_forked(bool fork_enabled, const std::function<void(Result&)>& body, Result& result)
+{
+  static_assert(std::is_trivially_copyable<Result>::value, "results cross a pipe");
+  if(!fork_enabled)
+  {
+    body(result);
+    return true;
+  }
+  std::cout.flush();
+  std::cerr.flush();
+  int fds[2];
+  if(pipe(fds) != 0)
+    return false;
+  const pid_t pid = fork();
+  if(pid < 0)
+    return false;
+  if(pid == 0)
+  {
+    close(fds[0]);
+    Result r;
+    body(r);
+    const char* p = reinterpret_cast<const char*>(&r);
+    std::size_t left = sizeof(Result);
+    while(left > 0)
+    {
+      const ssize_t w = write(fds[1], p, left);
+      if(w <= 0)
+        break;
+      p += w;
+      left -= std::size_t(w);
+    }
+    close(fds[1]);
+    std::cout.flush();
+    std::cerr.flush();
+    _exit(0);
+  }
+  close(fds[1]);
+  char* p = reinterpret_cast<char*>(&result);
+  std::size_t got = 0;
+  while(got < sizeof(Result))
+  {
+    const ssize_t r = read(fds[0], p + got, sizeof(Result) - got);
+    if(r <= 0)
+      break;
+    got += std::size_t(r);
+  }
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if(got != sizeof(Result))
+  {
+    result = Result();
+    set_message(result.message, WIFSIGNALED(status) ? "child killed by signal " + std::to_string(WTERMSIG(status))
+                                                    : "child exited without a result");
+    return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------
+// One case in the child.
+
+struct Settings
+{
+  bool quick = false;
+  std::size_t max_faces = std::numeric_limits<std::size_t>::max();
+  std::size_t cgal_max_faces = std::numeric_limits<std::size_t>::max();
+  std::vector<std::string> only;
+  int repeat = 2;
+  bool cgal = true;
+  bool floor = true;
+  bool fork = true;
+  bool solvers = false;
+  bool solvers_only = false;
+  std::string data_dir;
+  std::string shared_dir;
+  std::string output;
+};
+
+void measure_case(const Case& c, const Settings& settings, Case_result& r)
+{
+  Mesh mesh;
+  std::string error;
+  const auto prepare_start = Clock::now();
+  if(!prepare_mesh(c, mesh, error))
+  {
+    set_message(r.message, error);
+    return;
+  }
+  r.prepare_ms = ms_since(prepare_start);
+  r.faces = long(faces(mesh).size());
+  r.vertices = long(vertices(mesh).size());
+  r.edges = long(edges(mesh).size());
+
+  malloc_trim(0);
+  r.mesh_rss_kb = status_kb("VmRSS");
+  r.peak_is_reset = reset_peak_rss() ? 1 : 0;
+  const long maxrss_before = self_maxrss_kb();
+
+  Pipeline_run best;
+  best.total_ms = std::numeric_limits<double>::infinity();
+  for(int i = 0; i < settings.repeat; ++i)
+  {
+    Pipeline_run run;
+    Eigen::MatrixXcd omega;
+    if(!run_pipeline(mesh, GCP::Default_solver_traits(), run, &omega, error, &r.genus, &r.period_symmetry))
+    {
+      set_message(r.message, error);
+      return;
+    }
+    if(i < 8)
+      r.total_ms_runs[i] = run.total_ms;
+    ++r.runs;
+    r.omega_re = omega(0, 0).real();
+    r.omega_im = omega(0, 0).imag();
+    if(run.total_ms < best.total_ms)
+      best = run;
+  }
+  r.peak_rss_kb = r.peak_is_reset ? status_kb("VmHWM") : std::max(self_maxrss_kb(), maxrss_before);
+  r.validation_ms = best.stages.validation_ms;
+  r.topology_ms = best.stages.topology_ms;
+  r.assembly_ms = best.stages.assembly_ms;
+  r.factorization_ms = best.stages.factorization_ms;
+  r.solves_ms = best.stages.solves_ms;
+  r.periods_ms = best.stages.periods_ms;
+  r.integration_ms = best.integration_ms;
+  r.total_ms = best.total_ms;
+
+  if(settings.floor)
+  {
+    // The topology (indexed mesh and cocycles) for the floor's matrix and
+    // right-hand sides; computed outside any timing.
+    GCP::Surface_topology<Mesh> topology(mesh);
+    r.floor_is_cholmod = floor_is_cholmod ? 1 : 0;
+    r.floor_ms = std::numeric_limits<double>::infinity();
+    for(int i = 0; i < std::max(settings.repeat, 1); ++i)
+    {
+      double f = 0., s = 0.;
+      if(!time_floor<Floor_factorization>(topology.data(), f, s, error))
+      {
+        set_message(r.message, error);
+        return;
+      }
+      if(f + s < r.floor_ms)
+      {
+        r.floor_ms = f + s;
+        r.floor_factor_ms = f;
+        r.floor_solves_ms = s;
+      }
+    }
+  }
+  r.child_maxrss_kb = self_maxrss_kb();
+  r.ok = 1;
+}
+
+// CGAL's DCM and LSCM on a disk of about `target_faces` faces, lifted to
+// z = 0.1 (x^2 - y^2). Each one is timed once (parameterize() only).
+std::size_t disk_rings(std::size_t target_faces)
+{
+  return std::max<std::size_t>(1, std::size_t(std::lround(std::sqrt(double(target_faces) / 6.))));
+}
+
+void make_lifted_disk(std::size_t rings, Mesh& disk)
+{
+  GCP::make_planar_disk(1., rings, disk);
+  for(vertex_descriptor v : vertices(disk))
+  {
+    const Point_3& p = disk.point(v);
+    disk.point(v) = Point_3(p.x(), p.y(), 0.1 * (p.x() * p.x() - p.y() * p.y()));
+  }
+}
+
+template <class Parameterizer>
+void time_cgal_parameterizer(std::size_t rings, double& ms, long& faces_out, std::string& error)
+{
+  Mesh disk;
+  make_lifted_disk(rings, disk);
+  faces_out = long(faces(disk).size());
+  const halfedge_descriptor bhd = CGAL::Polygon_mesh_processing::longest_border(disk).first;
+  auto uv = disk.add_property_map<vertex_descriptor, Point_2>("v:uv").first;
+  const auto start = Clock::now();
+  const SMP::Error_code code = SMP::parameterize(disk, Parameterizer(), bhd, uv);
+  ms = ms_since(start);
+  if(code != SMP::OK)
+    error = SMP::get_error_message(code);
+}
+
+// ---------------------------------------------------------------------------
+// Formatting.
+
+std::string fixed(double x, int digits)
+{
+  if(!std::isfinite(x))
+    return "n/a";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << x;
+  return out.str();
+}
+
+std::string grouped(long n)
+{
+  std::string s = std::to_string(n), out;
+  int count = 0;
+  for(auto it = s.rbegin(); it != s.rend(); ++it)
+  {
+    if(count > 0 && count % 3 == 0 && *it != '-')
+      out.insert(out.begin(), ',');
+    out.insert(out.begin(), *it);
+    ++count;
+  }
+  return out;
+}
+
+// Least-squares slope of log(y) against log(x).
+double log_log_slope(const std::vector<double>& x, const std::vector<double>& y)
+{
+  const std::size_t n = x.size();
+  if(n < 2)
+    return std::numeric_limits<double>::quiet_NaN();
+  double mx = 0., my = 0.;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    mx += std::log(x[i]);
+    my += std::log(y[i]);
+  }
+  mx /= double(n);
+  my /= double(n);
+  double sxy = 0., sxx = 0.;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    sxy += (std::log(x[i]) - mx) * (std::log(y[i]) - my);
+    sxx += (std::log(x[i]) - mx) * (std::log(x[i]) - mx);
+  }
+  return sxy / sxx;
+}
+
+std::string machine_description()
+{
+  std::string model = "unknown CPU";
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while(std::getline(in, line))
+    if(line.compare(0, 10, "model name") == 0)
+    {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  utsname u;
+  uname(&u);
+  std::ostringstream out;
+  out << model << ", " << sysconf(_SC_NPROCESSORS_ONLN) << " logical CPUs, "
+      << fixed(double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE)) / (1024. * 1024. * 1024.), 1)
+      << " GiB, Linux " << u.release;
+  return out.str();
+}
+
+bool file_exists(const std::string& path)
+{
+  std::ifstream in(path);
+  return bool(in);
+}
+
+// ---------------------------------------------------------------------------
+// The solver comparison (--solvers).
+
+template <class Solver>
+void measure_solver(const Case& c, const Solver& solver, Solver_result& r)
+{
+  Mesh mesh;
+  std::string error;
+  if(!prepare_mesh(c, mesh, error))
+  {
+    set_message(r.message, error);
+    return;
+  }
+  r.faces = long(faces(mesh).size());
+  Pipeline_run run;
+  Eigen::MatrixXcd omega;
+  if(!run_pipeline(mesh, solver, run, &omega, error, &r.genus))
+  {
+    set_message(r.message, error);
+    return;
+  }
+  r.total_ms = run.total_ms;
+  r.factorization_ms = run.stages.factorization_ms;
+  r.solves_ms = run.stages.solves_ms;
+  const int g = int(omega.rows());
+  if(g > 16)
+  {
+    set_message(r.message, "genus above 16");
+    return;
+  }
+  for(int i = 0; i < g; ++i)
+    for(int j = 0; j < g; ++j)
+    {
+      r.omega[2 * (i * g + j)] = omega(i, j).real();
+      r.omega[2 * (i * g + j) + 1] = omega(i, j).imag();
+    }
+  r.ok = 1;
+}
+
+std::string solver_comparison(const std::vector<Case>& cases, const Settings& settings)
+{
+  std::ostringstream md;
+  md << "### Solvers\n\n"
+     << "Whole pipeline (constructor + integrate) with each solver; CG has tolerance 1e-12. "
+     << "max |dOmega| is max_ij |Omega_ij(solver) - Omega_ij(LDLT)|.\n\n"
+     << "| mesh | faces | genus | solver | total ms | factorization ms | solves ms | total / LDLT | max abs dOmega |\n"
+     << "|---|---:|---:|---|---:|---:|---:|---:|---:|\n";
+  for(const Case& c : cases)
+  {
+    std::vector<std::pair<std::string, Solver_result> > results;
+    {
+      Solver_result r;
+      run_forked<Solver_result>(settings.fork, [&](Solver_result& out) {
+        measure_solver(c, GCP::LDLT_solver_traits(), out); }, r);
+      results.emplace_back("LDLT (Eigen SimplicialLDLT)", r);
+    }
+    {
+      Solver_result r;
+      run_forked<Solver_result>(settings.fork, [&](Solver_result& out) {
+        GCP::CG_solver_traits cg;
+        cg.solver().setTolerance(1e-12);
+        measure_solver(c, cg, out); }, r);
+      results.emplace_back("CG (Eigen, tol 1e-12)", r);
+    }
+#if defined(GCP_HAS_CHOLMOD)
+    {
+      Solver_result r;
+      run_forked<Solver_result>(settings.fork, [&](Solver_result& out) {
+        measure_solver(c, GCP::Cholmod_solver_traits(), out); }, r);
+      results.emplace_back("CHOLMOD supernodal", r);
+    }
+#endif
+    const Solver_result& reference = results.front().second;
+    for(const auto& entry : results)
+    {
+      const Solver_result& r = entry.second;
+      std::cerr << "  solvers: " << c.name << " " << entry.first << ": "
+                << (r.ok ? fixed(r.total_ms, 1) + " ms" : std::string("FAILED: ") + r.message) << "\n";
+      if(!r.ok)
+      {
+        md << "| " << c.name << " | | | " << entry.first << " | failed: " << r.message << " | | | | |\n";
+        continue;
+      }
+      double diff = std::numeric_limits<double>::quiet_NaN();
+      if(reference.ok && reference.genus == r.genus)
+      {
+        diff = 0.;
+        for(int i = 0; i < 2 * r.genus * r.genus; ++i)
+          diff = std::max(diff, std::abs(r.omega[i] - reference.omega[i]));
+      }
+      std::ostringstream d;
+      d << std::scientific << std::setprecision(1) << diff;
+      md << "| " << c.name << " | " << grouped(r.faces) << " | " << r.genus << " | " << entry.first << " | "
+         << fixed(r.total_ms, 0) << " | " << fixed(r.factorization_ms, 0) << " | " << fixed(r.solves_ms, 0)
+         << " | " << (reference.ok ? fixed(r.total_ms / reference.total_ms, 2) : "n/a") << " | "
+         << (std::isfinite(diff) ? d.str() : "n/a") << " |\n";
+    }
+  }
+  md << "\n";
+  return md.str();
+}
+
+// ---------------------------------------------------------------------------
+
+void usage()
+{
+  std::cout <<
+    "gcp_benchmark [options]\n"
+    "  --quick            only the cases of at most 200k faces\n"
+    "  --max-faces N      skip cases with more than N faces\n"
+    "  --cgal-max-faces N run CGAL DCM / LSCM only up to N faces\n"
+    "  --only A,B         only the cases whose name contains A or B\n"
+    "  --repeat N         runs of the pipeline and of the floor per case, best kept (default 2)\n"
+    "  --no-cgal          skip CGAL DCM / LSCM\n"
+    "  --no-floor         skip the floor\n"
+    "  --no-fork          run the cases in this process (for perf; RSS is then cumulative)\n"
+    "  --solvers          also compare LDLT, CG and CHOLMOD on three meshes\n"
+    "  --solvers-only     only the solver comparison\n"
+    "  --data DIR         bundled meshes (default: the repository's data/)\n"
+    "  --shared-data DIR  extra meshes (default: <repository>/../shared/data/meshes)\n"
+    "  --output FILE.md   also write the tables to FILE.md\n";
+}
+
+std::vector<std::string> split_commas(const std::string& s)
+{
+  std::vector<std::string> parts;
+  std::stringstream in(s);
+  std::string item;
+  while(std::getline(in, item, ','))
+    if(!item.empty())
+      parts.push_back(item);
+  return parts;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Settings settings;
+#if defined(GCP_SOURCE_DIR)
+  settings.data_dir = std::string(GCP_SOURCE_DIR) + "/data";
+  settings.shared_dir = std::string(GCP_SOURCE_DIR) + "/../shared/data/meshes";
+#else
+  settings.data_dir = "data";
+  settings.shared_dir = "../shared/data/meshes";
+#endif
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc)
+      {
+        std::cerr << "gcp_benchmark: " << a << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if(a == "--quick") settings.quick = true;
+    else if(a == "--max-faces") settings.max_faces = std::stoul(value());
+    else if(a == "--cgal-max-faces") settings.cgal_max_faces = std::stoul(value());
+    else if(a == "--only") settings.only = split_commas(value());
+    else if(a == "--repeat") settings.repeat = std::max(1, std::stoi(value()));
+    else if(a == "--no-cgal") settings.cgal = false;
+    else if(a == "--no-floor") settings.floor = false;
+    else if(a == "--no-fork") settings.fork = false;
+    else if(a == "--solvers") settings.solvers = true;
+    else if(a == "--solvers-only") settings.solvers = settings.solvers_only = true;
+    else if(a == "--data") settings.data_dir = value();
+    else if(a == "--shared-data") settings.shared_dir = value();
+    else if(a == "--output") settings.output = value();
+    else if(a == "--help" || a == "-h") { usage(); return 0; }
+    else
+    {
+      std::cerr << "gcp_benchmark: unknown option " << a << "\n";
+      usage();
+      return 2;
+    }
+  }
+
+  // The cases. Tori: F = 2 n_major n_minor, n_major = 2 n_minor (R = 1, r = 0.5,
+  // jitter 0.2, random diagonals). Loop subdivision multiplies F by 4.
+  std::vector<Case> all;
+  std::vector<std::string> notes;
+  auto torus = [&](const std::string& name, std::size_t n_minor) {
+    Case c;
+    c.name = name;
+    c.source = Source::TORUS;
+    c.n_minor = n_minor;
+    c.n_major = 2 * n_minor;
+    c.expected_faces = 2 * c.n_major * c.n_minor;
+    c.expected_genus = 1;
+    all.push_back(c);
+  };
+  auto from_file = [&](const std::string& name, const std::string& dir, const std::string& file,
+                       std::size_t file_faces, int iterations, int genus) {
+    Case c;
+    c.name = name;
+    c.source = Source::FILE;
+    c.file = dir + "/" + file;
+    c.loop_iterations = iterations;
+    c.expected_faces = file_faces << (2 * iterations);
+    c.expected_genus = genus;
+    if(!file_exists(c.file))
+    {
+      notes.push_back("skipped " + name + ": " + c.file + " is absent");
+      return;
+    }
+    all.push_back(c);
+  };
+  torus("torus 100k", 158);
+  torus("torus 300k", 274);
+  torus("torus 1M", 500);
+  for(int k = 4; k <= 6; ++k)
+    from_file("eight L" + std::to_string(k), settings.data_dir, "eight.off", 1536, k, 2);
+  for(int k = 2; k <= 4; ++k)
+    from_file("double-torus L" + std::to_string(k), settings.data_dir, "double-torus.obj", 6144, k, 2);
+  for(int k = 1; k <= 2; ++k)
+    from_file("boot L" + std::to_string(k), settings.data_dir, "boot.obj", 39906, k, 12);
+  from_file("soccerball", settings.shared_dir, "soccerball.obj", 57600, 0, 31);
+  from_file("botijo", settings.shared_dir, "botijo.obj", 82332, 0, 5);
+
+  std::vector<Case> cases;
+  for(const Case& c : all)
+  {
+    if(settings.quick && c.expected_faces > 200000) continue;
+    if(c.expected_faces > settings.max_faces) continue;
+    if(!settings.only.empty())
+    {
+      bool match = false;
+      for(const std::string& s : settings.only)
+        match = match || c.name.find(s) != std::string::npos;
+      if(!match) continue;
+    }
+    cases.push_back(c);
+  }
+
+  const std::string machine = machine_description();
+  std::ostringstream md;
+  md << "## gcp_benchmark\n\n"
+     << "Machine: " << machine << ". Solver of the pipeline: `" << GCP::default_solver_name() << "`. "
+     << "Floor: " << (floor_is_cholmod ? "CHOLMOD supernodal LLT (`Eigen::CholmodSupernodalLLT`)"
+                                       : "Eigen SimplicialLDLT (CHOLMOD absent)")
+     << " of the same pinned cotangent Laplacian + 2g back-solves. "
+     << "Pipeline and floor: best of " << settings.repeat << " runs in the same child process; "
+     << "CGAL DCM / LSCM: one run each, on a disk of about the same face count lifted to z = 0.1 (x^2 - y^2). "
+     << "Total = Holomorphic_one_forms constructor (validation, topology, assembly, factorization, solves, periods) "
+     << "+ integrate() of Phi_1, wall clock; mesh reading / generation / subdivision not included. "
+     << "Peak RSS: VmHWM of the case's own child process, reset after the mesh was built (the mesh is included).\n\n";
+  for(const std::string& n : notes)
+    md << "Note: " << n << ".\n\n";
+
+  std::vector<Case_result> results(cases.size());
+  std::map<std::size_t, Disk_result> disks;   // by number of rings
+  std::vector<std::size_t> case_rings(cases.size(), 0);
+  const auto bench_start = Clock::now();
+  if(!settings.solvers_only)
+  {
+    for(std::size_t i = 0; i < cases.size(); ++i)
+    {
+      const Case& c = cases[i];
+      std::cerr << "case " << c.name << " (~" << grouped(long(c.expected_faces)) << " faces) ..." << std::endl;
+      run_forked<Case_result>(settings.fork, [&](Case_result& r) { measure_case(c, settings, r); }, results[i]);
+      const Case_result& r = results[i];
+      if(!r.ok)
+      {
+        std::cerr << "  FAILED: " << r.message << std::endl;
+        continue;
+      }
+      std::cerr << "  prepared in " << fixed(r.prepare_ms, 0) << " ms; total " << fixed(r.total_ms, 1)
+                << " ms (runs:";
+      for(int k = 0; k < std::min(r.runs, 8); ++k)
+        std::cerr << " " << fixed(r.total_ms_runs[k], 1);
+      std::cerr << "), floor " << fixed(r.floor_ms, 1) << " ms, peak RSS "
+                << fixed(double(r.peak_rss_kb) / 1024., 0) << " MB" << std::endl;
+
+      if(settings.cgal && std::size_t(r.faces) <= settings.cgal_max_faces)
+      {
+        const std::size_t rings = disk_rings(std::size_t(r.faces));
+        case_rings[i] = rings;
+        if(disks.find(rings) == disks.end())
+        {
+          Disk_result d;
+          d.ok = 1;
+          Disk_result dcm, lscm;
+          run_forked<Disk_result>(settings.fork, [&](Disk_result& out) {
+            std::string e;
+            time_cgal_parameterizer<SMP::Discrete_conformal_map_parameterizer_3<Mesh> >(rings, out.dcm_ms, out.faces, e);
+            out.ok = e.empty() ? 1 : 0;
+            set_message(out.message, e);
+          }, dcm);
+          run_forked<Disk_result>(settings.fork, [&](Disk_result& out) {
+            std::string e;
+            time_cgal_parameterizer<SMP::LSCM_parameterizer_3<Mesh> >(rings, out.lscm_ms, out.faces, e);
+            out.ok = e.empty() ? 1 : 0;
+            set_message(out.message, e);
+          }, lscm);
+          d.faces = dcm.faces;
+          d.dcm_ms = dcm.ok ? dcm.dcm_ms : std::numeric_limits<double>::quiet_NaN();
+          d.lscm_ms = lscm.ok ? lscm.lscm_ms : std::numeric_limits<double>::quiet_NaN();
+          if(!dcm.ok || !lscm.ok)
+            set_message(d.message, std::string(dcm.message) + " " + lscm.message);
+          disks[rings] = d;
+          std::cerr << "  CGAL on a disk of " << grouped(d.faces) << " faces: DCM " << fixed(d.dcm_ms, 0)
+                    << " ms, LSCM " << fixed(d.lscm_ms, 0) << " ms" << (d.message[0] ? " " : "") << d.message
+                    << std::endl;
+        }
+      }
+    }
+
+    md << "| mesh | faces | genus | validation+topology ms | assembly ms | factorization ms | solves ms | periods ms "
+          "| integration ms | total ms | floor ms | total/floor | CGAL DCM ms | DCM/ours | CGAL LSCM ms | LSCM/ours "
+          "| peak RSS MB | bytes/face |\n"
+       << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for(std::size_t i = 0; i < cases.size(); ++i)
+    {
+      const Case_result& r = results[i];
+      if(!r.ok)
+      {
+        md << "| " << cases[i].name << " | failed: " << r.message << " | | | | | | | | | | | | | | | | |\n";
+        continue;
+      }
+      const auto it = disks.find(case_rings[i]);
+      const bool has_disk = case_rings[i] != 0 && it != disks.end();
+      const double dcm = has_disk ? it->second.dcm_ms : std::numeric_limits<double>::quiet_NaN();
+      const double lscm = has_disk ? it->second.lscm_ms : std::numeric_limits<double>::quiet_NaN();
+      const double peak_bytes = double(r.peak_rss_kb) * 1024.;
+      md << "| " << cases[i].name << " | " << grouped(r.faces) << " | " << r.genus << " | "
+         << fixed(r.validation_ms + r.topology_ms, 0) << " | " << fixed(r.assembly_ms, 0) << " | "
+         << fixed(r.factorization_ms, 0) << " | " << fixed(r.solves_ms, 0) << " | " << fixed(r.periods_ms, 0)
+         << " | " << fixed(r.integration_ms, 0) << " | " << fixed(r.total_ms, 0) << " | "
+         << (settings.floor ? fixed(r.floor_ms, 0) : "n/a") << " | "
+         << (settings.floor ? fixed(r.total_ms / r.floor_ms, 2) : "n/a") << " | " << fixed(dcm, 0) << " | "
+         << fixed(dcm / r.total_ms, 1) << " | " << fixed(lscm, 0) << " | " << fixed(lscm / r.total_ms, 1) << " | "
+         << fixed(peak_bytes / (1024. * 1024.), 0) << " | " << fixed(peak_bytes / double(r.faces), 0) << " |\n";
+    }
+    md << "\n";
+
+    // Details.
+    md << "Details: disk face counts of the CGAL runs, the floor's split, memory, and a sanity value.\n\n"
+       << "| mesh | V | E | disk faces | floor factor ms | floor solves ms | untimed overhead ms | mesh RSS MB "
+          "| child peak RSS MB (incl. preparation) | Omega_11 | period symmetry |\n"
+       << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
+    for(std::size_t i = 0; i < cases.size(); ++i)
+    {
+      const Case_result& r = results[i];
+      if(!r.ok)
+        continue;
+      const auto it = disks.find(case_rings[i]);
+      const double stages = r.validation_ms + r.topology_ms + r.assembly_ms + r.factorization_ms + r.solves_ms +
+                            r.periods_ms + r.integration_ms;
+      std::ostringstream omega, sym;
+      omega << std::setprecision(6) << r.omega_re << (r.omega_im < 0 ? " - " : " + ") << std::abs(r.omega_im) << "i";
+      sym << std::scientific << std::setprecision(1) << r.period_symmetry;
+      md << "| " << cases[i].name << " | " << grouped(r.vertices) << " | " << grouped(r.edges) << " | "
+         << (case_rings[i] != 0 && it != disks.end() ? grouped(it->second.faces) : std::string("n/a")) << " | "
+         << fixed(r.floor_factor_ms, 0) << " | " << fixed(r.floor_solves_ms, 0) << " | "
+         << fixed(r.total_ms - stages, 1) << " | " << fixed(double(r.mesh_rss_kb) / 1024., 0) << " | "
+         << fixed(double(r.child_maxrss_kb) / 1024., 0) << " | " << omega.str() << " | " << sym.str() << " |\n";
+    }
+    md << "\n";
+
+    // Scaling on the genus-1 tori.
+    std::vector<double> f, total, floor_t, rss;
+    for(std::size_t i = 0; i < cases.size(); ++i)
+      if(results[i].ok && cases[i].source == Source::TORUS)
+      {
+        f.push_back(double(results[i].faces));
+        total.push_back(results[i].total_ms);
+        floor_t.push_back(results[i].floor_ms);
+        rss.push_back(double(results[i].peak_rss_kb) * 1024.);
+      }
+    if(f.size() >= 2)
+    {
+      md << "Scaling on the genus-1 tori (" << grouped(long(f.front())) << " to " << grouped(long(f.back()))
+         << " faces): total time ~ F^" << fixed(log_log_slope(f, total), 3)
+         << " (least squares over " << f.size() << " sizes; endpoints: F^"
+         << fixed(std::log(total.back() / total.front()) / std::log(f.back() / f.front()), 3) << ")";
+      if(settings.floor)
+        md << ", floor ~ F^" << fixed(log_log_slope(f, floor_t), 3);
+      md << ". Peak RSS per face:";
+      for(std::size_t i = 0; i < f.size(); ++i)
+        md << " " << fixed(rss[i] / f[i], 0) << " B (" << grouped(long(f[i])) << ")";
+      md << "; marginal " << fixed((rss.back() - rss.front()) / (f.back() - f.front()), 0)
+         << " B per added face.\n\n";
+    }
+    // Scaling on the other families.
+    for(const std::string family : {"eight", "double-torus", "boot"})
+    {
+      std::vector<double> ff, tt;
+      for(std::size_t i = 0; i < cases.size(); ++i)
+        if(results[i].ok && cases[i].name.compare(0, family.size() + 1, family + " ") == 0)
+        {
+          ff.push_back(double(results[i].faces));
+          tt.push_back(results[i].total_ms);
+        }
+      if(ff.size() >= 2)
+        md << "Scaling, " << family << ": total time ~ F^" << fixed(log_log_slope(ff, tt), 3) << " ("
+           << grouped(long(ff.front())) << " to " << grouped(long(ff.back())) << " faces).\n\n";
+    }
+  }
+
+  if(settings.solvers)
+  {
+    std::vector<Case> solver_cases;
+    for(const Case& c : all)
+      if(c.name == "torus 100k" || c.name == "eight L4" || c.name == "boot L1")
+        solver_cases.push_back(c);
+    md << solver_comparison(solver_cases, settings);
+  }
+  md << "Benchmark wall time: " << fixed(ms_since(bench_start) / 1000., 0) << " s.\n";
+
+  std::cout << md.str() << std::flush;
+  if(!settings.output.empty())
+  {
+    std::ofstream out(settings.output);
+    out << md.str();
+    if(!out)
+    {
+      std::cerr << "gcp_benchmark: cannot write " << settings.output << "\n";
+      return 1;
+    }
+    std::cerr << "written to " << settings.output << "\n";
+  }
+  for(const Case_result& r : results)
+    if(!r.ok)
+      return 1;
+  return 0;
+}
