@@ -808,7 +808,7 @@ int main(int argc, char** argv)
   torus("torus 100k", 158);
   torus("torus 300k", 274);
   torus("torus 1M", 500);
-  for(int k = 4; k <= 6; ++k)
+  for(int k = 3; k <= 5; ++k)
     from_file("eight L" + std::to_string(k), settings.data_dir, "eight.off", 1536, k, 2);
   for(int k = 2; k <= 4; ++k)
     from_file("double-torus L" + std::to_string(k), settings.data_dir, "double-torus.obj", 6144, k, 2);
@@ -1001,7 +1001,7 @@ int main(int argc, char** argv)
   {
     std::vector<Case> solver_cases;
     for(const Case& c : all)
-      if(c.name == "torus 100k" || c.name == "eight L4" || c.name == "boot L1")
+      if(c.name == "torus 100k" || c.name == "eight L3" || c.name == "boot L1")
         solver_cases.push_back(c);
     md << solver_comparison(solver_cases, settings);
   }

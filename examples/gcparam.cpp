@@ -7,9 +7,9 @@
 // its exact topology, the holomorphic one-forms (of the mesh when closed, the
 // mirror-symmetric ones of its double cover when bordered), the period matrix
 // and a conformal map.
-// Exit status: 0 on success, 1 on invalid input or failure, 2 when the mesh is
-// valid but has no holomorphic one-form (a sphere or a disk): its topology is
-// still printed and reported.
+// A closed genus-0 mesh is mapped to the unit sphere and a topological disk to
+// the unit disk instead (the report's "method" says which).
+// Exit status: 0 on success, 1 on invalid input or failure.
 
 #include <CGAL/global_conformal_parameterization.h>
 
@@ -139,6 +139,78 @@ void print_topology(const GCP::Surface_topology<Mesh>& topology, nlohmann::json&
     std::cout << "intersection form K =\n" << topology.intersection_form() << "\n";
 }
 
+nlohmann::json distortion_json(const GCP::Map_distortion& d)
+{
+  return {{"angle_mean_deg", d.angle_mean_deg}, {"angle_max_deg", d.angle_max_deg},
+          {"qc_mean", d.qc_mean}, {"qc_max", d.qc_max},
+          {"area_scale_min", d.area_scale_min}, {"area_scale_max", d.area_scale_max},
+          {"log_area_scale_std", d.log_area_scale_std}, {"flipped_faces", d.flipped_faces}};
+}
+
+// A sphere goes to the unit sphere (the OBJ of --uv then holds the mapped
+// vertices), a disk to the unit disk centred at the vertex nearest to the
+// centroid of the vertices (one vt per corner).
+template <class Solver>
+int run_genus_zero(Mesh& mesh, const Options& options, const Solver& solver, bool closed, nlohmann::json& report)
+{
+  std::cout << (closed ? "closed genus 0: conformal map to the unit sphere\n"
+                       : "topological disk: conformal map to the unit disk\n");
+  report["method"] = closed ? "sphere map (dipole, stereographic projection, Moebius centring)"
+                            : "disk map (double cover, dipole, disk automorphism)";
+  report.erase("message");
+  GCP::Genus_zero_map_result result;
+  if(closed)
+  {
+    auto sphere = mesh.add_property_map<Mesh::Vertex_index, Point_3>("v:sphere").first;
+    result = GCP::conformal_map_to_sphere(mesh, sphere, CGAL::parameters::sparse_linear_solver(solver));
+    if(result.code == GCP::OK && !options.uv.empty())
+    {
+      Mesh mapped = mesh;
+      for(auto v : vertices(mapped))
+        mapped.point(v) = sphere[v];
+      if(!CGAL::IO::write_polygon_mesh(options.uv, mapped, CGAL::parameters::stream_precision(17)))
+        return 1;
+      std::cout << "sphere map written to " << options.uv << "\n";
+    }
+  }
+  else
+  {
+    Kernel::Vector_3 centroid(0., 0., 0.);
+    for(auto v : vertices(mesh))
+      centroid = centroid + (mesh.point(v) - CGAL::ORIGIN) / double(vertices(mesh).size());
+    auto centre = *vertices(mesh).begin();
+    for(auto v : vertices(mesh))
+      if(!is_border(v, mesh) && (is_border(centre, mesh) ||
+         CGAL::squared_distance(mesh.point(v), CGAL::ORIGIN + centroid) <
+         CGAL::squared_distance(mesh.point(centre), CGAL::ORIGIN + centroid)))
+        centre = v;
+    auto uv = mesh.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
+    result = GCP::conformal_map_to_disk(mesh, centre, uv, CGAL::parameters::sparse_linear_solver(solver));
+    report["centre_vertex"] = std::size_t(centre);
+    if(result.code == GCP::OK && !options.uv.empty())
+    {
+      if(!write_uv_obj(options.uv, mesh, uv))
+        return 1;
+      std::cout << "UV map written to " << options.uv << "\n";
+    }
+  }
+  if(result.code != GCP::OK)
+  {
+    std::cerr << "gcparam: " << GCP::get_error_message(result.code) << ": " << result.message << "\n";
+    report["status"] = GCP::get_error_message(result.code);
+    return 1;
+  }
+  report["distortion"] = distortion_json(result.distortion);
+  report["normalization_residual"] = result.normalization_residual;
+  report["status"] = "Success";
+  std::cout.precision(3);
+  std::cout << "mean angle error " << result.distortion.angle_mean_deg << " deg, max "
+            << result.distortion.angle_max_deg << " deg, flipped faces " << result.distortion.flipped_faces
+            << (closed ? ", centring residual " : ", boundary off the unit circle by ")
+            << result.normalization_residual << "\n";
+  return 0;
+}
+
 template <class Solver>
 int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann::json& report)
 {
@@ -155,7 +227,9 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
     std::cerr << "gcparam: " << GCP::get_error_message(forms.error_code()) << ": " << forms.error_message() << "\n";
     report["status"] = GCP::get_error_message(forms.error_code());
     report["message"] = forms.error_message();
-    return forms.error_code() == GCP::ERROR_NO_HOLOMORPHIC_FORMS ? 2 : 1;
+    if(forms.error_code() == GCP::ERROR_NO_HOLOMORPHIC_FORMS)
+      return run_genus_zero(mesh, options, solver, forms.topology().is_closed(), report);
+    return 1;
   }
 
   const int g = forms.period_genus();
@@ -190,10 +264,7 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   const GCP::Map_distortion d = forms.integrate(coefficients, uv);
   const double integration_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   report["form"] = options.form;
-  report["distortion"] = {{"angle_mean_deg", d.angle_mean_deg}, {"angle_max_deg", d.angle_max_deg},
-                          {"qc_mean", d.qc_mean}, {"qc_max", d.qc_max},
-                          {"area_scale_min", d.area_scale_min}, {"area_scale_max", d.area_scale_max},
-                          {"log_area_scale_std", d.log_area_scale_std}, {"flipped_faces", d.flipped_faces}};
+  report["distortion"] = distortion_json(d);
   nlohmann::json boundary = nlohmann::json::array();
   for(const GCP::Boundary_image& b : forms.boundary_images(coefficients))
     boundary.push_back({{"edges", b.edges}, {"image_length", b.image_length},
@@ -304,8 +375,8 @@ int main(int argc, char** argv)
     return 1;
 #endif
   }
-  if(status == 0 || status == 2)
-    report["status"] = status == 0 ? "Success" : report["status"];
+  if(status == 0)
+    report["status"] = "Success";
   if(!options.report.empty())
     std::cout << "report written to " << options.report << "\n";
   return write_report(status);

@@ -4,6 +4,7 @@
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
 #include <CGAL/Global_conformal_parameterization/genus_zero_maps.h>
 #include <CGAL/Global_conformal_parameterization/global_conformal_map.h>
+#include <CGAL/Global_conformal_parameterization/punch_holes.h>
 #include <CGAL/Global_conformal_parameterization/make_surfaces.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -445,12 +446,44 @@ TEST_CASE("Planar annulus and open cylinder: modulus through the double cover", 
   CHECK(c_fine < c_coarse);
 }
 
+TEST_CASE("Double cover of the cases a naive gluing breaks on", "[forms][bordered]")
+{
+  // One ring of cells: every face has its three vertices on the boundary, and
+  // every diagonal joins two boundary vertices through the interior. With
+  // three cells around, both boundary loops have three edges.
+  for(std::size_t around : {3, 24})
+  {
+    Surface_mesh sm;
+    REQUIRE(GCP::make_planar_annulus(1., 2., 1, around, sm));
+    GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+    REQUIRE(forms.is_valid());
+    CHECK(forms.period_genus() == 1);
+    CHECK(forms.residuals().im_period_min_eigenvalue > 0.);
+    CHECK(forms.residuals().mirror_symmetry < 1e-10);
+    const std::vector<GCP::Boundary_image> images = forms.boundary_images(Eigen::VectorXcd::Ones(1));
+    REQUIRE(images.size() == 2);
+    CHECK(images[0].edges == around);
+    for(const GCP::Boundary_image& image : images)
+      CHECK(image.vertical_deviation < 1e-8);
+  }
+}
+
 TEST_CASE("Bordered meshes: boundaries map to horizontal segments", "[forms][bordered]")
 {
   SECTION("annulus") { Surface_mesh sm; REQUIRE(GCP::make_planar_annulus(1., 2., 8, 48, sm)); check_horizontal_boundaries(sm, 2); }
   SECTION("half-torus.obj") { check_horizontal_boundaries(read_data("half-torus.obj"), 2); }
   SECTION("chipped-torus.obj") { check_horizontal_boundaries(read_data("chipped-torus.obj"), 1); }
   SECTION("eight-hole.off") { check_horizontal_boundaries(read_data("eight-hole.off"), 1); }
+  SECTION("generated torus with two punched holes")
+  {
+    Surface_mesh torus, punched;
+    REQUIRE(GCP::make_torus_of_revolution(2., 1., 48, 24, torus));
+    // Two seeds on opposite sides of the torus.
+    const std::vector<Surface_mesh::Vertex_index> seeds{Surface_mesh::Vertex_index(0),
+                                                        Surface_mesh::Vertex_index(24 * 24 + 12)};
+    REQUIRE(GCP::punch_holes(torus, seeds, 0.2, punched).code == GCP::OK);
+    check_horizontal_boundaries(punched, 2);
+  }
   SECTION("disk with two holes: a parallel slit domain")
   {
     Surface_mesh sm;
@@ -532,7 +565,7 @@ TEST_CASE("Closed genus 0: conformal map to the unit sphere", "[genus0]")
     errors.push_back(r.distortion.angle_mean_deg);
   }
   INFO("mean angle errors " << errors[0] << " (5120 faces), " << errors[1] << " (20480 faces)");
-  CHECK(errors[1] < 1.);
+  CHECK(errors[1] < 0.5);
   CHECK(std::log2(errors[0] / errors[1]) > 0.8); // first order in the edge length
 
   // A real genus-0 mesh: a bijective map.

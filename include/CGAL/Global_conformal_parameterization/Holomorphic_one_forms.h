@@ -133,6 +133,7 @@ public:
 
   /// \name Status
   /// @{
+
   /// `OK`, or why nothing was computed.
   Error_code error_code() const { return code_; }
   /// Empty on success; otherwise what went wrong.

@@ -49,10 +49,14 @@ struct Genus_zero_solver
 
 /// \ingroup PkgGlobalConformalParameterizationGenusZero
 /// Conformal map of a closed genus-0 mesh onto the unit sphere (Haker et al.,
-/// IEEE TVCG 2000): one Laplace problem with a dipole in a face, solved with
-/// one factorization and two back-solves, then inverse stereographic
-/// projection, then Moebius transformations until the surface's area is
-/// centred at the origin (which fixes the map up to a rotation).
+/// IEEE TVCG 2000): a Laplace problem with a dipole in a face, whose solution
+/// maps the mesh to the plane with that face at infinity. The discrete dipole
+/// is accurate only away from its face, so two such maps are computed with one
+/// factorization (poles in two distant faces) and each vertex takes its image
+/// from the one whose pole is farther, after a fitted Moebius transformation
+/// brings them together. Then inverse stereographic projection, then Moebius
+/// transformations until the surface's area is centred at the origin (which
+/// fixes the map up to a rotation).
 /// \param tm the mesh (closed, genus 0); not modified.
 /// \param sphere_map a writable property map from vertices to a 3D point type, filled with points of the unit sphere.
 /// \param np optional named parameters: `vertex_point_map`, `geom_traits`, `sparse_linear_solver`.
@@ -75,7 +79,7 @@ Genus_zero_map_result conformal_map_to_sphere(const TriangleMesh& tm, VertexPoin
   const internal::Indexed_mesh& m = topology.data().mesh;
   auto solver = internal::Genus_zero_solver<NamedParameters>::get(np);
   std::vector<std::array<double, 3> > points;
-  result.code = internal::sphere_map(m, solver, 0, points, result.normalization_residual,
+  result.code = internal::sphere_map(m, solver, points, result.normalization_residual,
                                      result.normalization_iterations, result.message);
   if(result.code != OK)
     return result;
@@ -141,10 +145,12 @@ Genus_zero_map_result conformal_map_to_disk(const TriangleMesh& tm,
 
   const internal::Double_cover cover = internal::build_double_cover(m);
   auto solver = internal::Genus_zero_solver<NamedParameters>::get(np);
-  std::vector<Complex> z;
-  result.code = internal::dipole_map(cover.mesh, solver, int(m.number_of_faces) + centre_face, z, result.message);
+  std::vector<std::vector<Complex> > maps;
+  result.code = internal::dipole_maps(cover.mesh, solver, std::vector<int>{int(m.number_of_faces) + centre_face},
+                                      maps, result.message);
   if(result.code != OK)
     return result;
+  const std::vector<Complex>& z = maps[0];
   // Zero at the centroid of the centre face, whose mirror holds the pole: a
   // symmetric pair, so the boundary maps to a circle.
   const Complex zero = (z[m.face_vertex[3 * centre_face]] + z[m.face_vertex[3 * centre_face + 1]] +

@@ -394,19 +394,22 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
       const std::size_t p = partner[3 * (c / 3) + (c % 3 + 2) % 3];
       return p == no_index ? none : p;
     };
+    // Marks the corners of the fan of corner c0: forward until the walk closes
+    // or reaches the border, then backward from c0 if it did not close.
+    auto mark_fan = [&](std::size_t c0) {
+      visited[c0] = 1;
+      for(std::size_t c = forward(c0); c != none; c = forward(c))
+      {
+        if(c == c0) return;
+        visited[c] = 1;
+      }
+      for(std::size_t c = backward(c0); c != none; c = backward(c))
+        visited[c] = 1;
+    };
     for(std::size_t c0 = 0; c0 < nr; ++c0)
     {
       if(visited[c0]) continue;
-      visited[c0] = 1;
-      bool closed = false;
-      for(std::size_t c = forward(c0); c != none; c = forward(c))
-      {
-        if(c == c0) { closed = true; break; }
-        visited[c] = 1;
-      }
-      if(!closed)
-        for(std::size_t c = backward(c0); c != none; c = backward(c))
-          visited[c] = 1;
+      mark_fan(c0);
       const std::size_t v = triangles[c0 / 3][c0 % 3];
       if(fans[v] < 2) ++fans[v];
       if(fans[v] == 2 && v < pinched)
@@ -427,16 +430,7 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
         if(visited[c0]) continue;
         if(fan_count == 0) pinched_first_face = c0 / 3;
         ++fan_count;
-        visited[c0] = 1;
-        bool closed = false;
-        for(std::size_t c = forward(c0); c != none; c = forward(c))
-        {
-          if(c == c0) { closed = true; break; }
-          visited[c] = 1;
-        }
-        if(!closed)
-          for(std::size_t c = backward(c0); c != none; c = backward(c))
-            visited[c] = 1;
+        mark_fan(c0);
       }
       report.code = ERROR_NON_MANIFOLD_VERTEX;
       std::ostringstream out;

@@ -8,7 +8,7 @@
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
 
-#include <Eigen/Core>
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
@@ -21,23 +21,30 @@ namespace CGAL {
 namespace Global_conformal_parameterization {
 namespace internal {
 
-// Conformal map of a closed genus-0 mesh to the plane with a simple pole in
-// face `pole` (Haker et al., IEEE TVCG 2000): u + iv with L u = d_x, L v = -d_y,
-// the weak forms of the derivatives of a Dirac mass at a point of the pole
-// face along an orthonormal frame (e_x, e_y) of its plane: on that face
-// (L u)_w = grad(phi_w) . e_x for its three vertices w, 0 elsewhere. One
-// factorization, two back-solves; one vertex outside the pole face is pinned.
+// Conformal maps of a closed genus-0 mesh to the plane, each with a simple
+// pole in one of the faces `poles` (Haker et al., IEEE TVCG 2000): u + iv with
+// L u = d_x, L v = -d_y, the weak forms of the derivatives of a Dirac mass at a
+// point of the pole face along an orthonormal frame (e_x, e_y) of its plane:
+// (L u)_w = grad(phi_w) . e_x for the three vertices w of that face, 0
+// elsewhere. One factorization, two back-solves per pole; one vertex outside
+// the pole faces is pinned.
 template <class SolverTraits>
-Error_code dipole_map(const Indexed_mesh& m, SolverTraits& solver, int pole,
-                      std::vector<std::complex<double> >& z, std::string& message)
+Error_code dipole_maps(const Indexed_mesh& m, SolverTraits& solver, const std::vector<int>& poles,
+                       std::vector<std::vector<std::complex<double> > >& maps, std::string& message)
 {
   typedef typename SolverTraits::Matrix Matrix;
   typedef typename SolverTraits::Vector Vector;
   typedef typename SolverTraits::NT NT;
   const int nv = int(m.number_of_vertices);
+  auto in_a_pole = [&](int v) {
+    for(int pole : poles)
+      for(int i = 0; i < 3; ++i)
+        if(m.face_vertex[3 * pole + i] == v)
+          return true;
+    return false;
+  };
   int pinned = 0;
-  while(pinned == m.face_vertex[3 * pole] || pinned == m.face_vertex[3 * pole + 1] ||
-        pinned == m.face_vertex[3 * pole + 2])
+  while(in_a_pole(pinned))
     ++pinned;
   auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
 
@@ -50,41 +57,39 @@ Error_code dipole_map(const Indexed_mesh& m, SolverTraits& solver, int pole,
     return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
   }
 
-  // Frame of the pole face and gradients of its hat functions.
-  const int corner[3] = {m.face_vertex[3 * pole], m.face_vertex[3 * pole + 1], m.face_vertex[3 * pole + 2]};
-  const std::array<double, 3> ab = difference(m.points[corner[1]], m.points[corner[0]]);
-  const std::array<double, 3> ac = difference(m.points[corner[2]], m.points[corner[0]]);
-  std::array<double, 3> normal = cross(ab, ac);
-  const double twice_area = std::sqrt(dot(normal, normal));
-  for(double& c : normal) c /= twice_area;
-  std::array<double, 3> ex = ab;
-  const double length = std::sqrt(dot(ab, ab));
-  for(double& c : ex) c /= length;
-  const std::array<double, 3> ey = cross(normal, ex);
-
+  maps.assign(poles.size(), std::vector<std::complex<double> >(nv, 0.));
   Vector rhs_u(nv - 1), rhs_v(nv - 1), u(nv - 1), v(nv - 1);
-  for(int i = 0; i < nv - 1; ++i) rhs_u[i] = rhs_v[i] = 0.;
-  for(int i = 0; i < 3; ++i)
+  for(std::size_t p = 0; p < poles.size(); ++p)
   {
-    // grad phi_i = normal x (opposite edge, oriented along the face) / (2 area).
-    const std::array<double, 3> opposite_edge =
-      difference(m.points[corner[(i + 2) % 3]], m.points[corner[(i + 1) % 3]]);
-    std::array<double, 3> gradient = cross(normal, opposite_edge);
-    for(double& c : gradient) c /= twice_area;
-    const int w = corner[i];
-    if(w == pinned) continue;
-    rhs_u[reduced(w)] = dot(gradient, ex);
-    rhs_v[reduced(w)] = -dot(gradient, ey);
+    // Frame of the pole face and gradients of its hat functions.
+    const int* corner = &m.face_vertex[3 * poles[p]];
+    const std::array<double, 3> ab = difference(m.points[corner[1]], m.points[corner[0]]);
+    std::array<double, 3> normal = cross(ab, difference(m.points[corner[2]], m.points[corner[0]]));
+    const double twice_area = std::sqrt(dot(normal, normal));
+    for(double& c : normal) c /= twice_area;
+    std::array<double, 3> ex = ab;
+    const double length = std::sqrt(dot(ab, ab));
+    for(double& c : ex) c /= length;
+    const std::array<double, 3> ey = cross(normal, ex);
+    for(int i = 0; i < nv - 1; ++i) rhs_u[i] = rhs_v[i] = 0.;
+    for(int i = 0; i < 3; ++i)
+    {
+      // grad phi_i = normal x (opposite edge, along the face) / (2 area).
+      std::array<double, 3> gradient =
+        cross(normal, difference(m.points[corner[(i + 2) % 3]], m.points[corner[(i + 1) % 3]]));
+      for(double& c : gradient) c /= twice_area;
+      rhs_u[reduced(corner[i])] = dot(gradient, ex);
+      rhs_v[reduced(corner[i])] = -dot(gradient, ey);
+    }
+    if(!solver.linear_solver(rhs_u, u) || !solver.linear_solver(rhs_v, v))
+    {
+      message = "a back-solve with the cotangent Laplacian failed";
+      return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    }
+    for(int w = 0; w < nv; ++w)
+      if(w != pinned)
+        maps[p][w] = std::complex<double>(double(u[reduced(w)] / denominator), double(v[reduced(w)] / denominator));
   }
-  if(!solver.linear_solver(rhs_u, u) || !solver.linear_solver(rhs_v, v))
-  {
-    message = "a back-solve with the cotangent Laplacian failed";
-    return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-  }
-  z.assign(nv, 0.);
-  for(int w = 0; w < nv; ++w)
-    if(w != pinned)
-      z[w] = std::complex<double>(double(u[reduced(w)] / denominator), double(v[reduced(w)] / denominator));
   return OK;
 }
 
@@ -172,23 +177,84 @@ inline Map_distortion spherical_distortion(const Indexed_mesh& m, const std::vec
   return d;
 }
 
+inline std::array<double, 3> face_centroid(const Indexed_mesh& m, int f)
+{
+  std::array<double, 3> c{{0., 0., 0.}};
+  for(int i = 0; i < 3; ++i)
+    for(int k = 0; k < 3; ++k)
+      c[k] += m.points[m.face_vertex[3 * f + i]][k] / 3.;
+  return c;
+}
+
+// The Moebius transformation z2 = (a z1 + b) / (c z1 + d) closest, in the
+// least-squares sense of |a z1 + b - c z1 z2 - d z2| with |(a, b, c, d)| = 1,
+// to the correspondences of the selected vertices; returned as (a, b, c, d).
+inline Eigen::Vector4cd fit_moebius(const std::vector<std::complex<double> >& z1,
+                                    const std::vector<std::complex<double> >& z2, const std::vector<char>& selected)
+{
+  Eigen::Matrix4cd normal = Eigen::Matrix4cd::Zero();
+  for(std::size_t v = 0; v < z1.size(); ++v)
+    if(selected[v])
+    {
+      Eigen::Vector4cd row(z1[v], 1., -z1[v] * z2[v], -z2[v]);
+      normal += row.conjugate() * row.transpose();
+    }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix4cd> eigen(normal);
+  return eigen.eigenvectors().col(0);
+}
+
 // Closed genus 0: conformal map to the unit sphere, centred by a Moebius
-// transformation so that the surface's area is centred at the origin.
+// transformation so that the surface's area is centred at the origin. The
+// discrete dipole is accurate away from its face only, so two maps are made,
+// with poles in two distant faces; each vertex takes its image from the map
+// whose pole is farther, the second map carried into the first by the Moebius
+// transformation fitted where both are accurate (vertices at comparable
+// distances from both poles).
 template <class SolverTraits>
-Error_code sphere_map(const Indexed_mesh& m, SolverTraits& solver, int pole,
+Error_code sphere_map(const Indexed_mesh& m, SolverTraits& solver,
                       std::vector<std::array<double, 3> >& points, double& center_residual,
                       int& moebius_iterations, std::string& message)
 {
-  std::vector<std::complex<double> > z;
-  const Error_code code = dipole_map(m, solver, pole, z, message);
+  const std::size_t nv = m.number_of_vertices;
+  const std::array<double, 3> first = face_centroid(m, 0);
+  int second = 0;
+  double farthest = -1.;
+  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+  {
+    const std::array<double, 3> d = difference(face_centroid(m, int(f)), first);
+    if(dot(d, d) > farthest) { farthest = dot(d, d); second = int(f); }
+  }
+  std::vector<std::vector<std::complex<double> > > maps;
+  const Error_code code = dipole_maps(m, solver, std::vector<int>{0, second}, maps, message);
   if(code != OK)
     return code;
-  points.resize(z.size());
-  for(std::size_t v = 0; v < z.size(); ++v)
+
+  const std::array<double, 3> other = face_centroid(m, second);
+  std::vector<double> ratio(nv); // distance to the first pole / distance to the second
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    const std::array<double, 3> a = difference(m.points[v], first), b = difference(m.points[v], other);
+    ratio[v] = std::sqrt(dot(a, a) / std::max(dot(b, b), 1e-300));
+  }
+  std::vector<char> middle(nv, 0);
+  for(std::size_t v = 0; v < nv; ++v)
+    middle[v] = ratio[v] > 0.7 && ratio[v] < 1.4;
+  const Eigen::Vector4cd moebius = fit_moebius(maps[0], maps[1], middle);
+  std::vector<std::complex<double> > z(nv);
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    if(ratio[v] >= 1.)
+      z[v] = maps[0][v]; // farther from the first pole
+    else // invert z2 = (a z1 + b) / (c z1 + d): z1 = (d z2 - b) / (a - c z2)
+      z[v] = (moebius[3] * maps[1][v] - moebius[1]) / (moebius[0] - moebius[2] * maps[1][v]);
+  }
+
+  points.resize(nv);
+  for(std::size_t v = 0; v < nv; ++v)
     points[v] = inverse_stereographic(z[v]);
   // Orientation: the projection may reverse it; then use the conjugate.
   if(spherical_distortion(m, points).flipped_faces * 2 > m.number_of_faces)
-    for(std::size_t v = 0; v < z.size(); ++v)
+    for(std::size_t v = 0; v < nv; ++v)
       points[v] = inverse_stereographic(std::conj(z[v]));
   center_residual = center_by_moebius(points, vertex_areas(m), 200, moebius_iterations);
   return OK;

@@ -80,7 +80,7 @@ inline CGAL::Exact_integer exact_determinant(const Integer_matrix_type& a)
   std::vector<std::vector<NT> > w(n, std::vector<NT>(n));
   for(int i = 0; i < n; ++i)
     for(int j = 0; j < n; ++j)
-      w[i][j] = NT(a(i, j));
+      w[i][j] = NT(static_cast<long>(a(i, j))); // mpz_class has no long long constructor
   NT previous(1), sign(1);
   for(int k = 0; k < n - 1; ++k)
   {
