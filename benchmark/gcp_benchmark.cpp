@@ -137,7 +137,9 @@ struct Case_result
          periods_ms = 0., integration_ms = 0., total_ms = 0.;  // best run (by total)
   double total_ms_runs[8] = {0};
   int runs = 0;
-  double floor_factor_ms = 0., floor_solves_ms = 0., floor_ms = 0.;
+  double floor_factor_ms = 0., floor_solves_ms = 0., floor_ms = 0.;  // the fastest variant
+  double floor_variant_ms[3] = {0., 0., 0.};  // factorization + solves of each variant (best of the runs)
+  int floor_variant = -1;                     // the fastest variant
   int floor_is_cholmod = 0;
   long mesh_rss_kb = 0;       // RSS before the pipeline (the mesh alone, after malloc_trim)
   long peak_rss_kb = 0;       // peak RSS during the pipeline (mesh included)
@@ -212,13 +214,19 @@ bool prepare_mesh(const Case& c, Mesh& mesh, std::string& error)
 
 // ---------------------------------------------------------------------------
 // The floor: the pinned cotangent Laplacian of the library (the same matrix,
-// assembled here from the same Hodge star), factored by the fastest
-// factorization available, and 2g back-solves. Only the factorization and the
-// back-solves are timed.
+// assembled here from the same Hodge star and the same pinned vertex),
+// factored by the fastest factorization we have, plus the 2g back-solves.
+// Only the factorization (symbolic + numeric) and the back-solves are timed.
+// With CHOLMOD, three orderings are tried (CHOLMOD's default choice, AMD only,
+// METIS only) and the fastest is the floor.
 
-template <class Factorization>
-bool time_floor(const GCP::internal::Topology_data& topology, double& factor_ms, double& solves_ms,
-                std::string& error)
+struct Floor_problem
+{
+  Eigen::SparseMatrix<double> laplacian;
+  std::vector<Eigen::VectorXd> rhs;
+};
+
+Floor_problem floor_problem(const GCP::internal::Topology_data& topology)
 {
   namespace I = GCP::internal;
   const I::Indexed_mesh& m = topology.mesh;
@@ -240,22 +248,28 @@ bool time_floor(const GCP::internal::Topology_data& topology, double& factor_ms,
       triplets.emplace_back(reduced(b), reduced(a), -w);
     }
   }
-  Eigen::SparseMatrix<double> L(n, n);
-  L.setFromTriplets(triplets.begin(), triplets.end());
-  triplets = std::vector<Eigen::Triplet<double> >();
-
-  std::vector<Eigen::VectorXd> rhs;
+  Floor_problem problem;
+  problem.laplacian.resize(n, n);
+  problem.laplacian.setFromTriplets(triplets.begin(), triplets.end());
   for(const std::vector<signed char>& cocycle : topology.cocycles)
   {
     Eigen::VectorXd flux(Eigen::Index(m.number_of_edges));
     for(std::size_t e = 0; e < m.number_of_edges; ++e)
       flux[Eigen::Index(e)] = star[e] * cocycle[e];
-    rhs.push_back(I::codifferential_sum(m, flux).tail(n));
+    problem.rhs.push_back(I::codifferential_sum(m, flux).tail(n));
   }
+  return problem;
+}
 
+// `configure(solver)` is called before the factorization (CHOLMOD options).
+template <class Factorization, class Configure>
+bool time_floor(const Floor_problem& problem, const Configure& configure, double& factor_ms, double& solves_ms,
+                std::string& error)
+{
   Factorization solver;
+  configure(solver);
   auto clock = Clock::now();
-  solver.compute(L);
+  solver.compute(problem.laplacian);
   factor_ms = ms_since(clock);
   if(solver.info() != Eigen::Success)
   {
@@ -263,9 +277,9 @@ bool time_floor(const GCP::internal::Topology_data& topology, double& factor_ms,
     return false;
   }
   clock = Clock::now();
-  Eigen::VectorXd x(n);
+  Eigen::VectorXd x(problem.laplacian.rows());
   double check = 0.;
-  for(const Eigen::VectorXd& b : rhs)
+  for(const Eigen::VectorXd& b : problem.rhs)
   {
     x = solver.solve(b);
     check += x[0];
@@ -282,9 +296,22 @@ bool time_floor(const GCP::internal::Topology_data& topology, double& factor_ms,
 #if defined(GCP_HAS_CHOLMOD)
 typedef Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > Floor_factorization;
 constexpr bool floor_is_cholmod = true;
+constexpr int number_of_floor_variants = 3;
+const char* const floor_variant_names[number_of_floor_variants] = {"CHOLMOD default", "AMD", "METIS"};
+void configure_floor(Floor_factorization& solver, int variant)
+{
+  if(variant == 1 || variant == 2)
+  {
+    solver.cholmod().nmethods = 1;
+    solver.cholmod().method[0].ordering = variant == 1 ? CHOLMOD_AMD : CHOLMOD_METIS;
+  }
+}
 #else
 typedef Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > Floor_factorization;
 constexpr bool floor_is_cholmod = false;
+constexpr int number_of_floor_variants = 1;
+const char* const floor_variant_names[number_of_floor_variants] = {"Eigen SimplicialLDLT"};
+void configure_floor(Floor_factorization&, int) {}
 #endif
 
 // ---------------------------------------------------------------------------
@@ -469,19 +496,27 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
     GCP::Surface_topology<Mesh> topology(mesh);
     r.floor_is_cholmod = floor_is_cholmod ? 1 : 0;
     r.floor_ms = std::numeric_limits<double>::infinity();
-    for(int i = 0; i < std::max(settings.repeat, 1); ++i)
+    const Floor_problem problem = floor_problem(topology.data());
+    for(int variant = 0; variant < number_of_floor_variants; ++variant)
     {
-      double f = 0., s = 0.;
-      if(!time_floor<Floor_factorization>(topology.data(), f, s, error))
+      r.floor_variant_ms[variant] = std::numeric_limits<double>::infinity();
+      for(int i = 0; i < settings.repeat; ++i)
       {
-        set_message(r.message, error);
-        return;
-      }
-      if(f + s < r.floor_ms)
-      {
-        r.floor_ms = f + s;
-        r.floor_factor_ms = f;
-        r.floor_solves_ms = s;
+        double f = 0., s = 0.;
+        const auto configure = [variant](Floor_factorization& solver) { configure_floor(solver, variant); };
+        if(!time_floor<Floor_factorization>(problem, configure, f, s, error))
+        {
+          set_message(r.message, error);
+          return;
+        }
+        r.floor_variant_ms[variant] = std::min(r.floor_variant_ms[variant], f + s);
+        if(f + s < r.floor_ms)
+        {
+          r.floor_ms = f + s;
+          r.floor_factor_ms = f;
+          r.floor_solves_ms = s;
+          r.floor_variant = variant;
+        }
       }
     }
   }
@@ -836,9 +871,11 @@ int main(int argc, char** argv)
   std::ostringstream md;
   md << "## gcp_benchmark\n\n"
      << "Machine: " << machine << ". Solver of the pipeline: `" << GCP::default_solver_name() << "`. "
-     << "Floor: " << (floor_is_cholmod ? "CHOLMOD supernodal LLT (`Eigen::CholmodSupernodalLLT`)"
+     << "Floor: " << (floor_is_cholmod ? "the fastest of three CHOLMOD supernodal LLT factorizations "
+                                         "(`Eigen::CholmodSupernodalLLT`: CHOLMOD's default ordering choice, AMD only, "
+                                         "METIS only; symbolic + numeric)"
                                        : "Eigen SimplicialLDLT (CHOLMOD absent)")
-     << " of the same pinned cotangent Laplacian + 2g back-solves. "
+     << " of the same pinned cotangent Laplacian, + 2g back-solves. "
      << "Pipeline and floor: best of " << settings.repeat << " runs in the same child process; "
      << "CGAL DCM / LSCM: one run each, on a disk of about the same face count lifted to z = 0.1 (x^2 - y^2). "
      << "Total = Holomorphic_one_forms constructor (validation, topology, assembly, factorization, solves, periods) "
@@ -935,9 +972,12 @@ int main(int argc, char** argv)
 
     // Details.
     md << "Details: disk face counts of the CGAL runs, the floor's split, memory, and a sanity value.\n\n"
-       << "| mesh | V | E | disk faces | floor factor ms | floor solves ms | untimed overhead ms | mesh RSS MB "
+       << "| mesh | V | E | disk faces | floor factor ms | floor solves ms | floor:";
+    for(int v = 0; v < number_of_floor_variants; ++v)
+      md << (v ? " / " : " ") << floor_variant_names[v];
+    md << " ms | fastest | untimed overhead ms | mesh RSS MB "
           "| child peak RSS MB (incl. preparation) | Omega_11 | period symmetry |\n"
-       << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
+       << "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---|---:|\n";
     for(std::size_t i = 0; i < cases.size(); ++i)
     {
       const Case_result& r = results[i];
@@ -951,7 +991,10 @@ int main(int argc, char** argv)
       sym << std::scientific << std::setprecision(1) << r.period_symmetry;
       md << "| " << cases[i].name << " | " << grouped(r.vertices) << " | " << grouped(r.edges) << " | "
          << (case_rings[i] != 0 && it != disks.end() ? grouped(it->second.faces) : std::string("n/a")) << " | "
-         << fixed(r.floor_factor_ms, 0) << " | " << fixed(r.floor_solves_ms, 0) << " | "
+         << fixed(r.floor_factor_ms, 0) << " | " << fixed(r.floor_solves_ms, 0) << " | ";
+      for(int v = 0; v < number_of_floor_variants; ++v)
+        md << (v ? " / " : "") << fixed(r.floor_variant_ms[v], 0);
+      md << " | " << (r.floor_variant >= 0 ? floor_variant_names[r.floor_variant] : "n/a") << " | "
          << fixed(r.total_ms - stages, 1) << " | " << fixed(double(r.mesh_rss_kb) / 1024., 0) << " | "
          << fixed(double(r.child_maxrss_kb) / 1024., 0) << " | " << omega.str() << " | " << sym.str() << " |\n";
     }

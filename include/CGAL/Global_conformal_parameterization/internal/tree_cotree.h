@@ -8,14 +8,14 @@
 
 #include <boost/property_map/property_map.hpp> // before disjoint_sets: get() on raw pointers
 #include <boost/pending/disjoint_sets.hpp>
-#include <boost/graph/breadth_first_search.hpp>
-#include <boost/graph/compressed_sparse_row_graph.hpp>
-#include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
-#include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <numeric>
+#include <queue>
 #include <utility>
 #include <vector>
 
@@ -55,51 +55,39 @@ struct Tree_cotree
   std::vector<int> leftovers;      // edges, shortest loop first
 };
 
-// Parents of the nodes reached by `edge_relaxed` (Dijkstra) or `tree_edge` (BFS).
-template <class Tag>
-struct Record_parent : boost::base_visitor<Record_parent<Tag> >
+// An undirected graph in compressed rows, with 32-bit indices: the links of
+// node v are [first[v], first[v + 1]), each to `neighbor` through mesh edge
+// `edge`. (Boost's compressed_sparse_row_graph was measured first: with its
+// 64-bit indices and arc copies, building it cost more than the searches.)
+struct Adjacency
 {
-  typedef Tag event_filter;
-  Rooted_tree* tree;
-  explicit Record_parent(Rooted_tree* t) : tree(t) {}
-  template <class Edge, class Graph>
-  void operator()(Edge e, const Graph& g)
+  std::vector<int> first, neighbor, edge;
+};
+
+// Links (a_i, b_i) standing for mesh edges edges_i.
+inline Adjacency make_adjacency(std::size_t n, const std::vector<std::array<int, 2> >& links,
+                                const std::vector<int>& edges)
+{
+  Adjacency g;
+  g.first.assign(n + 1, 0);
+  for(const std::array<int, 2>& l : links)
   {
-    const int v = int(boost::target(e, g));
-    tree->parent_edge[v] = g[e];
-    tree->parent_node[v] = int(boost::source(e, g));
+    ++g.first[l[0] + 1];
+    ++g.first[l[1] + 1];
   }
-};
-
-struct Record_order : boost::base_visitor<Record_order>
-{
-  typedef boost::on_examine_vertex event_filter;
-  std::vector<int>* order;
-  explicit Record_order(std::vector<int>* o) : order(o) {}
-  template <class Vertex, class Graph>
-  void operator()(Vertex v, const Graph&) { order->push_back(int(v)); }
-};
-
-// Graph whose edges carry the index of the mesh edge they stand for.
-typedef boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, int> Index_graph;
-
-inline Index_graph make_symmetric_graph(std::size_t number_of_nodes,
-                                        const std::vector<std::pair<int, int> >& links,
-                                        const std::vector<int>& link_edges)
-{
-  std::vector<std::pair<int, int> > arcs;
-  std::vector<int> arc_edges;
-  arcs.reserve(2 * links.size());
-  arc_edges.reserve(2 * links.size());
+  std::partial_sum(g.first.begin(), g.first.end(), g.first.begin());
+  g.neighbor.resize(g.first.back());
+  g.edge.resize(g.first.back());
+  std::vector<int> fill(g.first.begin(), g.first.end() - 1);
   for(std::size_t i = 0; i < links.size(); ++i)
   {
-    arcs.push_back(links[i]);
-    arcs.push_back(std::make_pair(links[i].second, links[i].first));
-    arc_edges.push_back(link_edges[i]);
-    arc_edges.push_back(link_edges[i]);
+    const int a = links[i][0], b = links[i][1];
+    g.neighbor[fill[a]] = b;
+    g.edge[fill[a]++] = edges[i];
+    g.neighbor[fill[b]] = a;
+    g.edge[fill[b]++] = edges[i];
   }
-  return Index_graph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(),
-                     arc_edges.begin(), number_of_nodes);
+  return g;
 }
 
 inline void reset_tree(Rooted_tree& tree, std::size_t n, int root)
@@ -111,35 +99,67 @@ inline void reset_tree(Rooted_tree& tree, std::size_t n, int root)
   tree.order.reserve(n);
 }
 
-inline void breadth_first_tree(const Index_graph& g, int root, Rooted_tree& tree)
+inline void breadth_first_tree(const Adjacency& g, int root, Rooted_tree& tree)
 {
-  reset_tree(tree, boost::num_vertices(g), root);
-  boost::breadth_first_search(g, boost::vertex(root, g),
-    boost::visitor(boost::make_bfs_visitor(std::make_pair(
-      Record_parent<boost::on_tree_edge>(&tree), Record_order(&tree.order)))));
+  const std::size_t n = g.first.size() - 1;
+  reset_tree(tree, n, root);
+  std::vector<char> reached(n, 0);
+  reached[root] = 1;
+  tree.order.push_back(root);
+  for(std::size_t head = 0; head < tree.order.size(); ++head)
+  {
+    const int v = tree.order[head];
+    for(int i = g.first[v]; i < g.first[v + 1]; ++i)
+    {
+      const int w = g.neighbor[i];
+      if(reached[w])
+        continue;
+      reached[w] = 1;
+      tree.parent_node[w] = v;
+      tree.parent_edge[w] = g.edge[i];
+      tree.order.push_back(w);
+    }
+  }
 }
 
-// Parent links of the nodes of the forest `selected` (a subset of `links`)
-// reached from `root`, in breadth-first order.
-inline void root_forest(std::size_t n, int root, const std::vector<std::pair<int, int> >& links,
-                        const std::vector<int>& link_edges, const std::vector<char>& selected,
-                        Rooted_tree& tree)
+// Dijkstra from `root` with edge weights `length`; fills `distance`.
+inline void shortest_path_tree(const Adjacency& g, int root, const std::vector<double>& length,
+                               Rooted_tree& tree, std::vector<double>& distance)
 {
-  std::vector<std::pair<int, int> > kept;
-  std::vector<int> kept_edges;
-  for(std::size_t i = 0; i < links.size(); ++i)
-    if(selected[i])
+  const std::size_t n = g.first.size() - 1;
+  reset_tree(tree, n, root);
+  distance.assign(n, std::numeric_limits<double>::infinity());
+  std::vector<char> done(n, 0);
+  typedef std::pair<double, int> Entry;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+  distance[root] = 0.;
+  queue.push(Entry(0., root));
+  while(!queue.empty())
+  {
+    const int v = queue.top().second;
+    queue.pop();
+    if(done[v])
+      continue;
+    done[v] = 1;
+    tree.order.push_back(v);
+    for(int i = g.first[v]; i < g.first[v + 1]; ++i)
     {
-      kept.push_back(links[i]);
-      kept_edges.push_back(link_edges[i]);
+      const int w = g.neighbor[i];
+      const double d = distance[v] + length[g.edge[i]];
+      if(!done[w] && d < distance[w])
+      {
+        distance[w] = d;
+        tree.parent_node[w] = v;
+        tree.parent_edge[w] = g.edge[i];
+        queue.push(Entry(d, w));
+      }
     }
-  breadth_first_tree(make_symmetric_graph(n, kept, kept_edges), root, tree);
+  }
 }
 
 // Maximum spanning forest by Kruskal's rule over `links`, taken in the order of
 // decreasing `weight`; returns which links were kept.
-inline std::vector<char> maximum_spanning_forest(std::size_t n,
-                                                 const std::vector<std::pair<int, int> >& links,
+inline std::vector<char> maximum_spanning_forest(std::size_t n, const std::vector<std::array<int, 2> >& links,
                                                  const std::vector<double>& weight)
 {
   std::vector<int> by_weight(links.size());
@@ -152,13 +172,28 @@ inline std::vector<char> maximum_spanning_forest(std::size_t n,
   std::vector<char> kept(links.size(), 0);
   for(int i : by_weight)
   {
-    const int a = sets.find_set(links[i].first), b = sets.find_set(links[i].second);
+    const int a = sets.find_set(links[i][0]), b = sets.find_set(links[i][1]);
     if(a == b)
       continue;
     sets.link(a, b);
     kept[i] = 1;
   }
   return kept;
+}
+
+// The links kept by `selected`.
+inline Adjacency make_sub_adjacency(std::size_t n, const std::vector<std::array<int, 2> >& links,
+                                    const std::vector<int>& edges, const std::vector<char>& selected)
+{
+  std::vector<std::array<int, 2> > kept_links;
+  std::vector<int> kept_edges;
+  for(std::size_t i = 0; i < links.size(); ++i)
+    if(selected[i])
+    {
+      kept_links.push_back(links[i]);
+      kept_edges.push_back(edges[i]);
+    }
+  return make_adjacency(n, kept_links, kept_edges);
 }
 
 // The dual node across halfedge h: the face of its twin, or the border node.
@@ -184,32 +219,18 @@ inline void compute_tree_cotree(const Indexed_mesh& m, int root_vertex, bool sho
       length[e] = std::sqrt(m.squared_length(int(e)));
 
   // Primal tree.
-  std::vector<std::pair<int, int> > links(ne);
-  std::vector<int> link_edges(ne);
-  for(std::size_t e = 0; e < ne; ++e)
-  {
-    links[e] = std::make_pair(m.edge_vertices[e][0], m.edge_vertices[e][1]);
-    link_edges[e] = int(e);
-  }
-  const Index_graph vertex_graph = make_symmetric_graph(nv, links, link_edges);
-  tc.distance.assign(nv, 0.);
+  std::vector<int> all_edges(ne);
+  std::iota(all_edges.begin(), all_edges.end(), 0);
+  const Adjacency vertex_graph = make_adjacency(nv, m.edge_vertices, all_edges);
   if(shortest_loops)
-  {
-    Rooted_tree& tree = tc.primal;
-    reset_tree(tree, nv, root_vertex);
-    auto weight = boost::make_function_property_map<Index_graph::edge_descriptor, double>(
-      [&](const Index_graph::edge_descriptor& a) { return length[vertex_graph[a]]; });
-    boost::dijkstra_shortest_paths_no_color_map(vertex_graph, boost::vertex(root_vertex, vertex_graph),
-      boost::weight_map(weight)
-      .distance_map(tc.distance.data())
-      .visitor(boost::make_dijkstra_visitor(std::make_pair(
-        Record_parent<boost::on_edge_relaxed>(&tree), Record_order(&tree.order)))));
-  }
+    shortest_path_tree(vertex_graph, root_vertex, length, tc.primal, tc.distance);
   else
     breadth_first_tree(vertex_graph, root_vertex, tc.primal);
 
   tc.in_primal_tree.assign(ne, 0);
   tc.depth.assign(nv, 0);
+  if(!shortest_loops)
+    tc.distance.assign(nv, 0.);
   for(int v : tc.primal.order)
     if(tc.primal.parent_edge[v] != no_index)
     {
@@ -221,27 +242,30 @@ inline void compute_tree_cotree(const Indexed_mesh& m, int root_vertex, bool sho
 
   // Dual tree over the edges not in T.
   bool has_border = false;
-  std::vector<std::pair<int, int> > dual_links;
+  std::vector<std::array<int, 2> > dual_links;
   std::vector<int> dual_edges;
   std::vector<double> loop_length;
+  dual_links.reserve(ne - nv + 1);
+  dual_edges.reserve(ne - nv + 1);
+  loop_length.reserve(ne - nv + 1);
   for(std::size_t e = 0; e < ne; ++e)
   {
     if(tc.in_primal_tree[e])
       continue;
     const int h = m.edge_halfedge[e];
     has_border = has_border || m.is_border_edge(int(e));
-    dual_links.push_back(std::make_pair(Indexed_mesh::face_of(h), dual_neighbor(m, h)));
+    dual_links.push_back({{Indexed_mesh::face_of(h), dual_neighbor(m, h)}});
     dual_edges.push_back(int(e));
-    loop_length.push_back(tc.distance[m.edge_vertices[e][0]] + length[e] +
-                          tc.distance[m.edge_vertices[e][1]]);
+    loop_length.push_back(tc.distance[m.edge_vertices[e][0]] + length[e] + tc.distance[m.edge_vertices[e][1]]);
   }
   const std::size_t dual_nodes = nf + (has_border ? 1 : 0);
   const int dual_root = has_border ? int(nf) : 0;
   if(shortest_loops)
-    root_forest(dual_nodes, dual_root, dual_links, dual_edges,
-                maximum_spanning_forest(dual_nodes, dual_links, loop_length), tc.dual);
+    breadth_first_tree(make_sub_adjacency(dual_nodes, dual_links, dual_edges,
+                                          maximum_spanning_forest(dual_nodes, dual_links, loop_length)),
+                       dual_root, tc.dual);
   else
-    breadth_first_tree(make_symmetric_graph(dual_nodes, dual_links, dual_edges), dual_root, tc.dual);
+    breadth_first_tree(make_adjacency(dual_nodes, dual_links, dual_edges), dual_root, tc.dual);
 
   tc.in_dual_tree.assign(ne, 0);
   for(int e : tc.dual.parent_edge)
@@ -323,7 +347,7 @@ inline std::vector<char> cut_graph(const Indexed_mesh& m, const Tree_cotree& tc,
     glued = tc.in_dual_tree;
   else
   {
-    std::vector<std::pair<int, int> > links;
+    std::vector<std::array<int, 2> > links;
     std::vector<double> preference;
     std::vector<int> link_edges;
     for(std::size_t e = 0; e < ne; ++e)
@@ -331,7 +355,7 @@ inline std::vector<char> cut_graph(const Indexed_mesh& m, const Tree_cotree& tc,
       if(m.is_border_edge(int(e)))
         continue;
       const int h = m.edge_halfedge[e];
-      links.push_back(std::make_pair(Indexed_mesh::face_of(h), Indexed_mesh::face_of(m.twin[h])));
+      links.push_back({{Indexed_mesh::face_of(h), Indexed_mesh::face_of(m.twin[h])}});
       link_edges.push_back(int(e));
       preference.push_back(tc.in_dual_tree[e] ? 2. : (tc.in_primal_tree[e] ? 0. : 1.));
     }
