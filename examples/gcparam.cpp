@@ -270,6 +270,17 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
     boundary.push_back({{"edges", b.edges}, {"image_length", b.image_length},
                         {"vertical_deviation", b.vertical_deviation}});
   report["boundary_images"] = boundary;
+  nlohmann::json zeros = nlohmann::json::array();
+  int zero_count = 0;
+  for(const auto& zero : forms.zeros(coefficients))
+  {
+    const Point_3& p = mesh.point(zero.vertex);
+    zeros.push_back({{"multiplicity", zero.multiplicity}, {"vertex", std::size_t(zero.vertex)},
+                     {"position", {p.x(), p.y(), p.z()}}});
+    zero_count += zero.multiplicity;
+  }
+  report["zeros"] = zeros;
+  report["stretching_factor_minima"] = forms.stretching_factor_minima(coefficients).size();
   report["residuals"]["mirror_symmetry"] = r.mirror_symmetry;
   const GCP::Stage_timings t = forms.timings();
   report["timings_ms"] = {{"validation", t.validation_ms}, {"topology", t.topology_ms},
@@ -288,6 +299,8 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   std::cout << "residuals: closedness " << r.closedness << ", co-closedness " << r.coclosedness
             << ", |W-K| " << r.intersection_form << ", |Lambda^2+I| " << r.conjugate << ", |Omega-Omega^T|/|Omega| "
             << r.period_symmetry << ", min eig Im Omega " << r.im_period_min_eigenvalue << "\n";
+  std::cout << "zeros of form " << options.form << ": " << zeros.size() << " vertices, " << zero_count
+            << " counted with multiplicity\n";
   std::cout << "map of form " << options.form << ": mean angle error " << d.angle_mean_deg << " deg, max "
             << d.angle_max_deg << " deg, mean sigma1/sigma2 " << d.qc_mean << "\n";
   if(options.verbose)

@@ -148,6 +148,23 @@ TEST_CASE("Real closed meshes of genus 1 to 12: invariants and residuals", "[for
       const Eigen::MatrixXd& G = forms.harmonic_gram();
       CHECK((G - G.transpose()).norm() < 1e-12 * G.norm());
       CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(G).eigenvalues().minCoeff() > 0.);
+      // Zeros: the vertex indices sum to the Euler characteristic exactly, so
+      // every basis form has 2g - 2 zeros counted with multiplicity.
+      for(std::size_t k = 0; k < forms.number_of_forms(); ++k)
+      {
+        Eigen::VectorXcd c = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
+        c[Eigen::Index(k)] = 1.;
+        int total = 0, negative = 0;
+        for(const auto& zero : forms.zeros(c))
+        {
+          total += zero.multiplicity;
+          negative += zero.multiplicity < 0 ? 1 : 0;
+        }
+        INFO("form " << k);
+        CHECK(total == 2 * g - 2);
+        if(g <= 2)
+          CHECK(negative == 0); // on the fine genus 1 and 2 meshes, no spurious zero-pole pair
+      }
       if(g <= 6)
       {
         const std::vector<double> minima = forms.lattice_minima(8);

@@ -11,6 +11,7 @@
 #include <CGAL/Global_conformal_parameterization/internal/holomorphic_basis.h>
 #include <CGAL/Global_conformal_parameterization/internal/lattice.h>
 #include <CGAL/Global_conformal_parameterization/internal/uv_map.h>
+#include <CGAL/Global_conformal_parameterization/internal/zeros.h>
 
 #include <CGAL/Default.h>
 
@@ -66,6 +67,15 @@ public:
   typedef typename CGAL::Default::Get<SolverTraits, Default_solver_traits>::type Solver_traits;
   /// Halfedge descriptor of the mesh.
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  /// Vertex descriptor of the mesh.
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+
+  /// A zero of a holomorphic form, at a vertex.
+  struct Zero_point
+  {
+    vertex_descriptor vertex; ///< Where the form vanishes.
+    int multiplicity;         ///< Order of the zero (1 for a simple zero).
+  };
 
   /// Computes everything listed above; `tm` must outlive this object and is not modified.
   /// \param tm the mesh.
@@ -246,6 +256,42 @@ public:
     }
     return internal::measure_distortion(m, uv);
   }
+
+  /// \name Zero points
+  /// @{
+
+  /// The zeros of \f$\sum_j c_j \Phi_j\f$ at interior vertices, with their
+  /// multiplicity: minus the discrete Poincare-Hopf index of the gradient of its
+  /// real part (Levi-Civita connection of the mesh). The indices are integers and
+  /// sum exactly to the Euler characteristic on a closed mesh, so the
+  /// multiplicities of a closed mesh of genus g sum to 2g - 2. A vertex of
+  /// positive index (a pole, which a holomorphic form does not have) is
+  /// reported with a negative multiplicity.
+  /// \param coefficients `number_of_forms()` complex coefficients.
+  std::vector<Zero_point> zeros(const Eigen::VectorXcd& coefficients) const
+  {
+    const std::vector<int> index = internal::vertex_indices(topology_.data().mesh, forms_ * coefficients);
+    std::vector<Zero_point> result;
+    for(std::size_t v = 0; v < index.size(); ++v)
+      if(index[v] != 0)
+        result.push_back(Zero_point{topology_.descriptors().vertices[v], -index[v]});
+    return result;
+  }
+
+  /// The vertices where the stretching factor of Gu and Yau (eq. 24),
+  /// \f$s(u) = \frac{1}{\mathrm{valence}(u)}\sum_{uv} |\phi(uv)|^2 / |uv|^2\f$,
+  /// is a strict local minimum: the paper's approximation of the zeros, to
+  /// compare with `zeros()`.
+  /// \param coefficients `number_of_forms()` complex coefficients.
+  std::vector<vertex_descriptor> stretching_factor_minima(const Eigen::VectorXcd& coefficients) const
+  {
+    const internal::Indexed_mesh& m = topology_.data().mesh;
+    std::vector<vertex_descriptor> result;
+    for(int v : internal::strict_local_minima(m, internal::stretching_factor(m, forms_ * coefficients)))
+      result.push_back(topology_.descriptors().vertices[v]);
+    return result;
+  }
+  /// @}
 
   /// The image of each boundary loop under the map of `integrate()` (empty on a
   /// closed mesh). With real coefficients on a bordered mesh every boundary
