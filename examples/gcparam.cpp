@@ -21,6 +21,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <complex>
 #include <fstream>
@@ -251,12 +252,36 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
                          {"period_symmetry", r.period_symmetry},
                          {"im_period_min_eigenvalue", r.im_period_min_eigenvalue}};
 
-  Eigen::VectorXcd coefficients;
-  std::string error;
-  if(!parse_form(options.form, int(forms.number_of_forms()), coefficients, error))
+  // Non-uniformity of each basis form, and of the most uniform combination.
+  const int n = int(forms.number_of_forms());
+  std::vector<double> basis_uniformity;
+  for(int k = 0; k < n; ++k)
   {
-    std::cerr << "gcparam: " << error << "\n";
-    return 1;
+    Eigen::VectorXcd e = Eigen::VectorXcd::Zero(n);
+    e[k] = 1.;
+    basis_uniformity.push_back(forms.non_uniformity(e));
+  }
+  report["non_uniformity"]["basis"] = basis_uniformity;
+  Eigen::VectorXcd coefficients;
+  if(options.form == "optimal")
+  {
+    coefficients = forms.most_uniform_form();
+    report["non_uniformity"]["optimal"] = forms.non_uniformity(coefficients);
+    nlohmann::json c = nlohmann::json::array();
+    for(Eigen::Index k = 0; k < coefficients.size(); ++k)
+      c.push_back({coefficients[k].real(), coefficients[k].imag()});
+    report["non_uniformity"]["optimal_coefficients"] = c;
+    std::cout << "most uniform form: non-uniformity " << forms.non_uniformity(coefficients) << " (basis forms: best "
+              << *std::min_element(basis_uniformity.begin(), basis_uniformity.end()) << ")\n";
+  }
+  else
+  {
+    std::string error;
+    if(!parse_form(options.form, n, coefficients, error))
+    {
+      std::cerr << "gcparam: " << error << "\n";
+      return 1;
+    }
   }
   const auto start = std::chrono::steady_clock::now();
   Mesh::Property_map<halfedge_descriptor, Point_2> uv =
@@ -329,7 +354,8 @@ int main(int argc, char** argv)
   app.add_option("input", options.input, "Input mesh (OFF, OBJ, PLY, STL, ...)")->required();
   app.add_option("--report", options.report, "Write a JSON report to this file");
   app.add_option("--uv", options.uv, "Write an OBJ with one vt per corner to this file");
-  app.add_option("--form", options.form, "Form to integrate: K (the K-th normalized form) or re,im,... (g coefficients)");
+  app.add_option("--form", options.form,
+                 "Form to integrate: K (the K-th basis form), re,im,... (coefficients), or optimal (most uniform)");
   app.add_option("--solver", options.solver, "Sparse solver")->check(CLI::IsMember({"ldlt", "cg", "cholmod"}));
   app.add_flag("--exact-complex-structure", options.exact_complex_structure,
                "Use the exact complex structure Lambda(-Lambda^2)^(-1/2)");

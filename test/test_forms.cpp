@@ -661,3 +661,30 @@ TEST_CASE("Disk: conformal map onto the unit disk with a chosen centre", "[genus
       boundary_vertex = v;
   CHECK(GCP::conformal_map_to_disk(disk, boundary_vertex, disk_uv).code == GCP::ERROR_WRONG_PARAMETER);
 }
+
+TEST_CASE("The most uniform form is no worse than every basis form", "[forms][uniformity]")
+{
+  for(const char* name : {"eight.off", "double-torus.obj", "chipped-torus.obj"})
+  {
+    SECTION(name)
+    {
+      const Surface_mesh sm = read_data(name);
+      GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+      REQUIRE(forms.is_valid());
+      const Eigen::Index n = Eigen::Index(forms.number_of_forms());
+      double best_basis = std::numeric_limits<double>::infinity();
+      for(Eigen::Index k = 0; k < n; ++k)
+      {
+        Eigen::VectorXcd e = Eigen::VectorXcd::Zero(n);
+        e[k] = 1.;
+        best_basis = std::min(best_basis, forms.non_uniformity(e));
+        // Invariant under phi -> lambda phi.
+        CHECK_THAT(forms.non_uniformity(Complex(0.3, -2.) * e), WithinAbs(forms.non_uniformity(e), 1e-9));
+      }
+      const Eigen::VectorXcd optimal = forms.most_uniform_form();
+      CHECK_THAT(optimal.norm(), WithinAbs(1., 1e-12));
+      INFO("best basis " << best_basis << ", optimum " << forms.non_uniformity(optimal));
+      CHECK(forms.non_uniformity(optimal) <= best_basis);
+    }
+  }
+}

@@ -11,6 +11,7 @@
 #include <CGAL/Global_conformal_parameterization/internal/holomorphic_basis.h>
 #include <CGAL/Global_conformal_parameterization/internal/lattice.h>
 #include <CGAL/Global_conformal_parameterization/internal/uv_map.h>
+#include <CGAL/Global_conformal_parameterization/internal/uniformity.h>
 #include <CGAL/Global_conformal_parameterization/internal/zeros.h>
 
 #include <CGAL/Default.h>
@@ -18,6 +19,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <complex>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -257,6 +259,32 @@ public:
     return internal::measure_distortion(m, uv);
   }
 
+  /// \name Choosing a form
+  /// @{
+
+  /// Non-uniformity of the conformal factor of the map of \f$\sum_j c_j \Phi_j\f$:
+  /// the area-weighted standard deviation of the log of the conformal factor
+  /// \f$(|\nabla \mathrm{Re}\,\phi|^2 + |\nabla \mathrm{Im}\,\phi|^2)/2\f$ over the faces
+  /// (0 for a map that scales all faces alike; invariant under \f$\phi \to \lambda\phi\f$). The log measures ratios,
+  /// so a region shrunk ten times weighs as much as one enlarged ten times.
+  /// \param coefficients `number_of_forms()` complex coefficients.
+  double non_uniformity(const Eigen::VectorXcd& coefficients) const
+  {
+    return uniformity().operator()(coefficients);
+  }
+
+  /// The coefficients of the most uniform form (Gu and Yau section 3.3; Jin
+  /// et al. 2004): the minimum of `non_uniformity()` over all combinations, by
+  /// Nelder-Mead over their 2n real coordinates from the best basis form and
+  /// from the sum of the basis forms (several starts, at most `evaluations`
+  /// evaluations each). Never worse than the best basis form. Unit norm.
+  /// \param evaluations evaluation budget per start.
+  Eigen::VectorXcd most_uniform_form(int evaluations = 400) const
+  {
+    return internal::most_uniform_combination(uniformity(), int(number_of_forms()), evaluations);
+  }
+  /// @}
+
   /// \name Zero points
   /// @{
 
@@ -304,6 +332,13 @@ public:
   /// @}
 
 private:
+  const internal::Uniformity_measure& uniformity() const
+  {
+    if(!uniformity_)
+      uniformity_ = std::make_shared<internal::Uniformity_measure>(topology_.data().mesh, forms_);
+    return *uniformity_;
+  }
+
   std::vector<std::complex<double> > corner_coordinates(const Eigen::VectorXcd& coefficients) const
   {
     return internal::integrate_over_fundamental_domain(topology_.data().mesh, topology_.data().cut,
@@ -320,6 +355,7 @@ private:
   internal::Double_cover cover_;
   internal::Topology_data cover_topology_;
   double cover_topology_ms_ = 0.;
+  mutable std::shared_ptr<internal::Uniformity_measure> uniformity_; // built on first use
 };
 
 } // namespace Global_conformal_parameterization

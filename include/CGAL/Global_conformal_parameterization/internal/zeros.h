@@ -17,9 +17,10 @@ namespace CGAL {
 namespace Global_conformal_parameterization {
 namespace internal {
 
-// Gradient, in the plane of face f, of the linear function whose differences
-// along the halfedges of f are the real parts of `form`.
-inline std::array<double, 3> face_gradient(const Indexed_mesh& m, const Eigen::VectorXcd& form, int f,
+// Gradient, in the plane of face f, of the linear function that increases by
+// `along_0` along halfedge 3f and by `along_1` along halfedge 3f + 1; also
+// returns the unit normal of f.
+inline std::array<double, 3> face_gradient(const Indexed_mesh& m, int f, double along_0, double along_1,
                                            std::array<double, 3>& unit_normal)
 {
   const int* v = &m.face_vertex[3 * f];
@@ -30,13 +31,18 @@ inline std::array<double, 3> face_gradient(const Indexed_mesh& m, const Eigen::V
   const double twice_area = std::sqrt(dot(n, n));
   for(double& c : n) c /= twice_area;
   unit_normal = n;
-  // u(p0) = 0, u(p1) = Re form(h0), u(p2) = u(p1) + Re form(h1); grad u = sum u_i grad phi_i.
-  const double u1 = m.halfedge_sign[3 * f] * form[m.halfedge_edge[3 * f]].real();
-  const double u2 = u1 + m.halfedge_sign[3 * f + 1] * form[m.halfedge_edge[3 * f + 1]].real();
+  // u(p0) = 0, u(p1) = along_0, u(p2) = along_0 + along_1; grad u = sum u_i grad phi_i.
+  const double u1 = along_0, u2 = along_0 + along_1;
   const std::array<double, 3> g1 = cross(n, difference(p0, p2)), g2 = cross(n, difference(p1, p0));
   std::array<double, 3> g;
   for(int k = 0; k < 3; ++k) g[k] = (u1 * g1[k] + u2 * g2[k]) / twice_area;
   return g;
+}
+
+// The value of a complex form along halfedge h.
+inline std::complex<double> along_halfedge(const Indexed_mesh& m, const Eigen::VectorXcd& form, int h)
+{
+  return double(m.halfedge_sign[h]) * form[m.halfedge_edge[h]];
 }
 
 // Angle of vector x in the plane of normal n, measured from direction t.
@@ -61,7 +67,8 @@ inline std::vector<int> vertex_indices(const Indexed_mesh& m, const Eigen::Vecto
   const std::size_t nf = m.number_of_faces, nv = m.number_of_vertices;
   std::vector<std::array<double, 3> > gradient(nf), normal(nf);
   for(std::size_t f = 0; f < nf; ++f)
-    gradient[f] = face_gradient(m, form, int(f), normal[f]);
+    gradient[f] = face_gradient(m, int(f), along_halfedge(m, form, int(3 * f)).real(),
+                                along_halfedge(m, form, int(3 * f + 1)).real(), normal[f]);
 
   std::vector<int> out(nv, no_index);
   std::vector<char> border(nv, 0);
