@@ -298,11 +298,20 @@ TEST_CASE("Per-face wedge and star-wedge match the smooth formulas", "[forms]")
     const std::array<double, 3> wa = values(a), wb = values(b);
     const double area = 0.5 * twice_area;
     const std::array<double, 3> axb = GCP::internal::cross(a, b);
-    // ∫_T omega ∧ tau = area <n, a x b>.
-    CHECK_THAT(GCP::internal::face_wedge(GCP::internal::along_face(m, wa, 0), GCP::internal::along_face(m, wb, 0)),
-               WithinAbs(area * GCP::internal::dot(n, axb), 1e-12));
+    // The library's Gram and wedge matrices of the two forms on this triangle:
+    // ∫_T omega ∧ tau = area <n, a x b> (the per-face wedge of Gu & Yau, eq. 10),
     // ∫_T omega ∧ *tau = area <a, b> = 1/2 sum_i cot(theta_i) omega(d_i) tau(d_i).
     const std::vector<double> star = GCP::internal::hodge_star_1(m);
+    Eigen::MatrixXd forms(3, 2), gram, wedge;
+    for(int e = 0; e < 3; ++e)
+    {
+      forms(e, 0) = wa[e];
+      forms(e, 1) = wb[e];
+    }
+    GCP::internal::gram_and_wedge(m, star, forms, gram, wedge);
+    CHECK_THAT(wedge(0, 1), WithinAbs(area * GCP::internal::dot(n, axb), 1e-12));
+    CHECK_THAT(wedge(1, 0), WithinAbs(-area * GCP::internal::dot(n, axb), 1e-12));
+    CHECK_THAT(gram(0, 1), WithinAbs(area * GCP::internal::dot(a, b), 1e-9 * (1. + std::abs(area))));
     double star_wedge = 0.;
     for(int e = 0; e < 3; ++e) star_wedge += star[e] * wa[e] * wb[e];
     CHECK_THAT(star_wedge, WithinAbs(area * GCP::internal::dot(a, b), 1e-9 * (1. + std::abs(area))));

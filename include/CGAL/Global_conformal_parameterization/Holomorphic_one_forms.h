@@ -108,7 +108,7 @@ public:
       }
       code_ = internal::compute_holomorphic_basis(topology_.data(), solver_, 0, options.exact_complex_structure,
                                                   basis_, message_);
-      forms_ = basis_.normalized;
+      forms_ = std::move(basis_.normalized); // integrate() and holomorphic_form() read forms_ only
       return;
     }
 

@@ -30,7 +30,21 @@ typedef CGAL::Eigen_solver_traits<Eigen::ConjugateGradient<Eigen::SparseMatrix<d
 /// \ingroup PkgGlobalConformalParameterizationForms
 /// SuiteSparse CHOLMOD supernodal Cholesky through Eigen; defined when the
 /// macro `GCP_HAS_CHOLMOD` is (the CMake package does it when CHOLMOD is found).
-typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > > Cholmod_solver_traits;
+/// The fill-reducing ordering is AMD alone: CHOLMOD's default also tries
+/// METIS on large matrices, which on the cotangent Laplacians of 1M-face
+/// meshes cost as much as the numeric factorization and never won
+/// (`bash scripts/benchmark.sh`: 5.8 s against 3.8 s for the factorization at 1M faces).
+class Cholmod_solver_traits
+  : public CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > >
+{
+public:
+  /// Creates the solver with the AMD ordering.
+  Cholmod_solver_traits()
+  {
+    solver().cholmod().nmethods = 1;
+    solver().cholmod().method[0].ordering = CHOLMOD_AMD;
+  }
+};
 /// \ingroup PkgGlobalConformalParameterizationForms
 /// The fastest solver available at build time: CHOLMOD when present, else LDLT.
 typedef Cholmod_solver_traits Default_solver_traits;

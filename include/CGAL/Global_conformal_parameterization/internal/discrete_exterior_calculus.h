@@ -107,12 +107,6 @@ std::array<double, 3> along_face(const Indexed_mesh& m, const EdgeValues& form, 
   return v;
 }
 
-// Per-face wedge (Gu & Yau, eq. 10): 6 ∫_T a ∧ b = det [a(d); b(d); 1 1 1].
-inline double face_wedge(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  return (a[0] * (b[1] - b[2]) - a[1] * (b[0] - b[2]) + a[2] * (b[0] - b[1])) / 6.;
-}
-
 // Largest |d omega| over faces, relative to the largest |omega| on an edge of the face.
 inline double closedness_residual(const Indexed_mesh& m, const Eigen::VectorXd& form)
 {

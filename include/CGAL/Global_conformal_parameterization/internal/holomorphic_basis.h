@@ -51,6 +51,45 @@ inline Eigen::MatrixXd exact_complex_structure(const Eigen::MatrixXd& lambda, co
   return inverse_root * s * m_eigen.operatorInverseSqrt() * root;
 }
 
+// G = H^T *1 H and W_ij = ∫ omega_i ∧ omega_j, by blocks of faces and edges so
+// that the temporaries stay small: per face, 6 W = X^T M X with X the 3 x r
+// values of the forms along the face's halfedges and M the antisymmetric
+// matrix of the per-face wedge of Gu & Yau (eq. 10), 6 ∫_f a ∧ b = det [a; b; 1 1 1].
+inline void gram_and_wedge(const Indexed_mesh& m, const std::vector<double>& star, const Eigen::MatrixXd& harmonic,
+                           Eigen::MatrixXd& gram, Eigen::MatrixXd& wedge)
+{
+  const Eigen::Index rank = harmonic.cols(), block = 4096;
+  gram = Eigen::MatrixXd::Zero(rank, rank);
+  wedge = Eigen::MatrixXd::Zero(rank, rank);
+  const Eigen::Index ne = harmonic.rows();
+  Eigen::MatrixXd weighted(block, rank);
+  for(Eigen::Index e0 = 0; e0 < ne; e0 += block)
+  {
+    const Eigen::Index n = std::min(block, ne - e0);
+    weighted.topRows(n) = Eigen::Map<const Eigen::VectorXd>(star.data() + e0, n).asDiagonal() *
+                          harmonic.middleRows(e0, n);
+    gram.noalias() += harmonic.middleRows(e0, n).transpose() * weighted.topRows(n);
+  }
+  const Eigen::Index nf = Eigen::Index(m.number_of_faces);
+  Eigen::MatrixXd x(3 * block, rank), y(3 * block, rank);
+  for(Eigen::Index f0 = 0; f0 < nf; f0 += block)
+  {
+    const Eigen::Index n = std::min(block, nf - f0);
+    for(Eigen::Index f = 0; f < n; ++f)
+      for(int i = 0; i < 3; ++i)
+      {
+        const int h = int(3 * (f0 + f)) + i;
+        x.row(3 * f + i) = double(m.halfedge_sign[h]) * harmonic.row(m.halfedge_edge[h]);
+      }
+    // (M x)_i = x_{i+1} - x_{i+2}: det [a; b; 1 1 1] = a^T M b.
+    for(Eigen::Index f = 0; f < n; ++f)
+      for(int i = 0; i < 3; ++i)
+        y.row(3 * f + i) = x.row(3 * f + (i + 1) % 3) - x.row(3 * f + (i + 2) % 3);
+    wedge.noalias() += x.topRows(3 * n).transpose() * y.topRows(3 * n);
+  }
+  wedge /= 6.;
+}
+
 // Solves for the harmonic basis with one factorization of the Laplacian and
 // 2g back-solves, then the conjugates, the period matrix and the residuals.
 // `pinned` is the vertex whose potential is fixed to 0 (removing the
@@ -110,23 +149,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   basis.timings.solves_ms = elapsed_ms(clock);
   clock = std::chrono::steady_clock::now();
 
-  // Gram and wedge matrices of the harmonic forms.
-  basis.gram = basis.harmonic.transpose() *
-               (Eigen::Map<const Eigen::VectorXd>(basis.star.data(), ne).asDiagonal() * basis.harmonic);
-  basis.wedge = Eigen::MatrixXd::Zero(rank, rank);
-  std::vector<std::array<double, 3> > local(rank);
-  for(std::size_t f = 0; f < m.number_of_faces; ++f)
-  {
-    for(int k = 0; k < rank; ++k)
-      local[k] = along_face(m, basis.harmonic.col(k), int(f));
-    for(int i = 0; i < rank; ++i)
-      for(int j = i + 1; j < rank; ++j)
-      {
-        const double w = face_wedge(local[i], local[j]);
-        basis.wedge(i, j) += w;
-        basis.wedge(j, i) -= w;
-      }
-  }
+  gram_and_wedge(m, basis.star, basis.harmonic, basis.gram, basis.wedge);
   const Eigen::MatrixXd K = topology.intersection_form.cast<double>();
   basis.conjugate = K.partialPivLu().solve(basis.gram);
   if(exact_structure)
@@ -144,10 +167,13 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   const Eigen::MatrixXcd A_inv = A.inverse();
   basis.period_matrix = B * A_inv;
 
-  const Eigen::MatrixXd symplectic_forms = basis.harmonic * P;
-  const Eigen::MatrixXd conjugate_forms = symplectic_forms * L.leftCols(g);
-  basis.normalized = (symplectic_forms.leftCols(g).cast<std::complex<double> >() +
-                      I * conjugate_forms.cast<std::complex<double> >()) * A_inv;
+  // Phi = (H P_a + i H P L_a) A^-1 = H C with the small 2g x g matrix C, so
+  // that no E-sized temporary is made but the result.
+  const Eigen::MatrixXcd C = (P.leftCols(g).cast<std::complex<double> >() +
+                              I * (P * L.leftCols(g)).cast<std::complex<double> >()) * A_inv;
+  basis.normalized.resize(ne, g);
+  basis.normalized.real() = basis.harmonic * C.real();
+  basis.normalized.imag() = basis.harmonic * C.imag();
 
   // Residuals.
   Form_residuals& r = basis.residuals;
