@@ -230,24 +230,17 @@ Floor_problem floor_problem(const GCP::internal::Topology_data& topology)
 {
   namespace I = GCP::internal;
   const I::Indexed_mesh& m = topology.mesh;
-  const int pinned = 0;
   const int n = int(m.number_of_vertices) - 1;
-  auto reduced = [](int v) { return v - 1; };   // pinned == 0
-  const std::vector<double> star = I::hodge_star_1(m);
-  std::vector<Eigen::Triplet<double> > triplets;
-  triplets.reserve(4 * m.number_of_edges);
-  for(std::size_t e = 0; e < m.number_of_edges; ++e)
+  // The same matrix as the library's (vertex 0 pinned), collected as triplets.
+  struct Triplet_sink
   {
-    const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
-    const double w = star[e];
-    if(a != pinned) triplets.emplace_back(reduced(a), reduced(a), w);
-    if(b != pinned) triplets.emplace_back(reduced(b), reduced(b), w);
-    if(a != pinned && b != pinned)
-    {
-      triplets.emplace_back(reduced(a), reduced(b), -w);
-      triplets.emplace_back(reduced(b), reduced(a), -w);
-    }
-  }
+    std::vector<Eigen::Triplet<double> > triplets;
+    void add_coef(int i, int j, double value) { triplets.emplace_back(i, j, value); }
+  } sink;
+  sink.triplets.reserve(4 * m.number_of_edges);
+  const std::vector<double> star = I::hodge_star_1(m);
+  I::assemble_pinned_laplacian(m, star, 0, sink);
+  std::vector<Eigen::Triplet<double> >& triplets = sink.triplets;
   Floor_problem problem;
   problem.laplacian.resize(n, n);
   problem.laplacian.setFromTriplets(triplets.begin(), triplets.end());

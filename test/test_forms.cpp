@@ -365,6 +365,19 @@ TEST_CASE("Conformal map of the torus: angle error and seams", "[forms]")
     CHECK(d.flipped_faces == 0);
     CHECK(d.qc_mean < 1.05);
 
+    // Genus 1: the map covers its period parallelogram (spanned by 1 and tau)
+    // exactly once: no flipped face, and the signed areas of the images add up
+    // to the parallelogram's area.
+    double image_area = 0.;
+    for(auto f : faces(sm))
+    {
+      const auto h = halfedge(f, sm);
+      const Complex a(uv[h].x(), uv[h].y()), b(uv[next(h, sm)].x(), uv[next(h, sm)].y()),
+                    c(uv[prev(h, sm)].x(), uv[prev(h, sm)].y());
+      image_area += 0.5 * std::imag(std::conj(b - a) * (c - a));
+    }
+    CHECK_THAT(image_area, WithinAbs(forms.period_matrix()(0, 0).imag(), 1e-9));
+
     // Across a cut edge the two sides differ by a translation n + m tau
     // (periods of Phi_1: 1 on a, tau on b) with integers n, m; elsewhere they agree.
     auto cut = get(CGAL::dynamic_edge_property_t<bool>(), sm);

@@ -25,8 +25,7 @@ enum Error_code
   ERROR_INCONSISTENT_ORIENTATION,  ///< Orientable, but two faces traverse a shared edge in the same direction.
   ERROR_NON_ORIENTABLE,            ///< The surface admits no consistent orientation (e.g. a Möbius strip).
   ERROR_DISCONNECTED,              ///< The mesh has more than one connected component (or an isolated vertex).
-  ERROR_NOT_CLOSED,                ///< The operation needs a closed surface, and the mesh has boundary loops.
-  ERROR_NO_HOLOMORPHIC_FORMS,      ///< The surface has genus 0 (closed), so it has no holomorphic one-form.
+  ERROR_NO_HOLOMORPHIC_FORMS,      ///< The surface is a sphere or a disk: it has no holomorphic one-form (with horizontal boundary).
   ERROR_CANNOT_SOLVE_LINEAR_SYSTEM,///< The sparse solver failed to factor or solve.
   ERROR_TOPOLOGY_CHECK_FAILED,     ///< An exact topological identity failed on a validated mesh (a bug: please report the mesh).
   ERROR_WRONG_PARAMETER            ///< A function received an argument outside its documented range.
@@ -51,8 +50,7 @@ inline const char* get_error_message(int error_code)
     case ERROR_INCONSISTENT_ORIENTATION: return "The faces are not consistently oriented";
     case ERROR_NON_ORIENTABLE: return "The surface is not orientable";
     case ERROR_DISCONNECTED: return "The mesh has more than one connected component";
-    case ERROR_NOT_CLOSED: return "The operation needs a closed surface";
-    case ERROR_NO_HOLOMORPHIC_FORMS: return "A closed genus-0 surface has no holomorphic one-form";
+    case ERROR_NO_HOLOMORPHIC_FORMS: return "A sphere or a disk has no holomorphic one-form";
     case ERROR_CANNOT_SOLVE_LINEAR_SYSTEM: return "The sparse linear solver failed";
     case ERROR_TOPOLOGY_CHECK_FAILED: return "An exact topological check failed";
     case ERROR_WRONG_PARAMETER: return "A parameter is out of range";

@@ -40,10 +40,15 @@ struct Holomorphic_options
 
 /// \ingroup PkgGlobalConformalParameterizationForms
 ///
-/// The holomorphic one-forms of a closed triangle mesh of genus g >= 1
-/// (Gu and Yau, SGP 2003): the harmonic basis, its conjugates, the period
-/// matrix, and conformal maps obtained by integrating a holomorphic form over
-/// the fundamental domain.
+/// The holomorphic one-forms of a triangle mesh (Gu and Yau, SGP 2003): the
+/// harmonic basis, its conjugates, the period matrix, conformal maps obtained by
+/// integrating a holomorphic form over the fundamental domain, their zeros, and
+/// the most uniform form. A closed mesh needs genus g >= 1. A bordered mesh is
+/// handled through its double cover (genus 2g + b - 1, which must be >= 1, so
+/// not a disk): the forms kept are those whose real part is mirror-symmetric,
+/// restricted to the mesh; they map every boundary edge to a horizontal segment.
+/// Spheres and disks have no such form: see `conformal_map_to_sphere()` and
+/// `conformal_map_to_disk()`; they get `ERROR_NO_HOLOMORPHIC_FORMS`.
 ///
 /// The constructor validates the mesh, computes its exact topology, factors
 /// the cotangent Laplacian once, and solves 2g times:
@@ -89,7 +94,7 @@ public:
                                  const Holomorphic_options& options = Holomorphic_options(),
                                  const Solver_traits& solver = Solver_traits(),
                                  const NamedParameters& np = CGAL::parameters::default_values())
-    : tm_(tm), topology_(tm, options.topology, np), solver_(solver)
+    : topology_(tm, options.topology, np), solver_(solver)
   {
     if(!topology_.is_valid())
     {
@@ -345,7 +350,6 @@ private:
                                                        forms_ * coefficients);
   }
 
-  const TriangleMesh& tm_;
   Surface_topology<TriangleMesh> topology_;
   Solver_traits solver_;
   Error_code code_ = OK;
