@@ -7,10 +7,12 @@
 #include <CGAL/Global_conformal_parameterization/internal/Indexed_mesh.h>
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -82,6 +84,42 @@ void assemble_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>&
       laplacian.add_coef(reduced(a), reduced(b), -w);
       laplacian.add_coef(reduced(b), reduced(a), -w);
     }
+  }
+}
+
+// True for the solver matrices that can be built from an assembled Eigen
+// matrix (CGAL::Eigen_sparse_matrix), which lets the assembly reserve its
+// triplets instead of growing them one add_coef() at a time.
+template <class Matrix, class = void>
+struct Built_from_eigen_matrix : std::false_type {};
+template <class Matrix>
+struct Built_from_eigen_matrix<Matrix, typename std::enable_if<
+  std::is_constructible<Matrix, const typename Matrix::EigenType&>::value>::type> : std::true_type {};
+
+// The pinned Laplacian in the solver's matrix type.
+template <class Matrix>
+Matrix make_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>& star, int pinned)
+{
+  const int n = int(m.number_of_vertices) - 1;
+  if constexpr(Built_from_eigen_matrix<Matrix>::value)
+  {
+    typedef typename Matrix::EigenType Eigen_matrix;
+    struct Triplets
+    {
+      std::vector<Eigen::Triplet<double> > entries;
+      void add_coef(int i, int j, double value) { entries.emplace_back(i, j, value); }
+    } triplets;
+    triplets.entries.reserve(4 * m.number_of_edges);
+    assemble_pinned_laplacian(m, star, pinned, triplets);
+    Eigen_matrix assembled(n, n);
+    assembled.setFromTriplets(triplets.entries.begin(), triplets.entries.end());
+    return Matrix(assembled);
+  }
+  else
+  {
+    Matrix laplacian(n, n);
+    assemble_pinned_laplacian(m, star, pinned, laplacian);
+    return laplacian;
   }
 }
 

@@ -48,8 +48,7 @@ Error_code dipole_maps(const Indexed_mesh& m, SolverTraits& solver, const std::v
     ++pinned;
   auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
 
-  Matrix laplacian(nv - 1, nv - 1);
-  assemble_pinned_laplacian(m, hodge_star_1(m), pinned, laplacian);
+  const Matrix laplacian = make_pinned_laplacian<Matrix>(m, hodge_star_1(m), pinned);
   NT denominator = 1;
   if(!solver.factor(laplacian, denominator))
   {

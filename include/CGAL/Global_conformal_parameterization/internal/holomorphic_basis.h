@@ -111,8 +111,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
 
   auto clock = std::chrono::steady_clock::now();
   basis.star = hodge_star_1(m);
-  Matrix laplacian(n, n);
-  assemble_pinned_laplacian(m, basis.star, pinned, laplacian);
+  const Matrix laplacian = make_pinned_laplacian<Matrix>(m, basis.star, pinned);
   basis.timings.assembly_ms = elapsed_ms(clock);
   clock = std::chrono::steady_clock::now();
   NT denominator = 1;
