@@ -33,19 +33,6 @@ struct Genus_zero_map_result
   int normalization_iterations = 0;   ///< Sphere: Moebius centring iterations.
 };
 
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-template <class NamedParameters>
-struct Genus_zero_solver
-{
-  typedef typename GetSolver<NamedParameters, Default_solver_traits>::type type;
-  static type get(const NamedParameters& np)
-  {
-    return parameters::choose_parameter<type>(parameters::get_parameter(np, internal_np::sparse_linear_solver));
-  }
-};
-} // namespace internal
-/// \endcond
 
 /// \ingroup PkgGlobalConformalParameterizationGenusZero
 /// Conformal map of a closed genus-0 mesh onto the unit sphere (Haker et al.,
@@ -77,7 +64,7 @@ Genus_zero_map_result conformal_map_to_sphere(const TriangleMesh& tm, VertexPoin
     return result;
   }
   const internal::Indexed_mesh& m = topology.data().mesh;
-  auto solver = internal::Genus_zero_solver<NamedParameters>::get(np);
+  auto solver = internal::Solver_from_parameters<NamedParameters>::get(np);
   std::vector<std::array<double, 3> > points;
   result.code = internal::sphere_map(m, solver, points, result.normalization_residual,
                                      result.normalization_iterations, result.message);
@@ -144,7 +131,7 @@ Genus_zero_map_result conformal_map_to_disk(const TriangleMesh& tm,
   }
 
   const internal::Double_cover cover = internal::build_double_cover(m);
-  auto solver = internal::Genus_zero_solver<NamedParameters>::get(np);
+  auto solver = internal::Solver_from_parameters<NamedParameters>::get(np);
   std::vector<std::vector<Complex> > maps;
   result.code = internal::dipole_maps(cover.mesh, solver, std::vector<int>{int(m.number_of_faces) + centre_face},
                                       maps, result.message);

@@ -30,21 +30,11 @@ struct Global_conformal_map_result
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 template <class TriangleMesh, class NamedParameters>
-struct Forms_for
-{
-  typedef typename GetSolver<NamedParameters, Default_solver_traits>::type Solver;
-  typedef Holomorphic_one_forms<TriangleMesh, Solver> type;
-};
-
-template <class TriangleMesh, class NamedParameters>
-typename Forms_for<TriangleMesh, NamedParameters>::type
+Holomorphic_one_forms<TriangleMesh, typename Solver_from_parameters<NamedParameters>::type>
 make_forms(const TriangleMesh& tm, const NamedParameters& np)
 {
-  typedef typename Forms_for<TriangleMesh, NamedParameters>::Solver Solver;
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  return typename Forms_for<TriangleMesh, NamedParameters>::type(
-    tm, Holomorphic_options(), choose_parameter<Solver>(get_parameter(np, internal_np::sparse_linear_solver)), np);
+  return Holomorphic_one_forms<TriangleMesh, typename Solver_from_parameters<NamedParameters>::type>(
+    tm, Holomorphic_options(), Solver_from_parameters<NamedParameters>::get(np), np);
 }
 
 template <class Forms>

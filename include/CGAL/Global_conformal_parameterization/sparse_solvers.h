@@ -5,6 +5,8 @@
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_SPARSE_SOLVERS_H
 
 #include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
@@ -55,6 +57,21 @@ inline const char* default_solver_name() { return "cholmod"; }
 typedef LDLT_solver_traits Default_solver_traits;
 inline const char* default_solver_name() { return "ldlt"; }
 #endif
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// The solver of the named parameter `sparse_linear_solver`, default `Default_solver_traits`.
+template <class NamedParameters>
+struct Solver_from_parameters
+{
+  typedef typename GetSolver<NamedParameters, Default_solver_traits>::type type;
+  static type get(const NamedParameters& np)
+  {
+    return parameters::choose_parameter<type>(parameters::get_parameter(np, internal_np::sparse_linear_solver));
+  }
+};
+} // namespace internal
+/// \endcond
 
 } // namespace Global_conformal_parameterization
 } // namespace CGAL
