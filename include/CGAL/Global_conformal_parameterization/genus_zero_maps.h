@@ -114,16 +114,13 @@ Genus_zero_map_result conformal_map_to_disk(const TriangleMesh& tm,
   for(std::size_t v = 0; v < d.vertices.size(); ++v)
     if(d.vertices[v] == centre)
       c = int(v);
-  // A face at the centre, and whether the centre is on the boundary.
+  const std::vector<char> on_border = internal::border_vertices(m);
+  // A face at the centre, which must be interior.
   int centre_face = internal::no_index;
-  bool on_boundary = false;
   for(std::size_t h = 0; h < 3 * m.number_of_faces; ++h)
     if(m.source(int(h)) == c)
-    {
       centre_face = internal::Indexed_mesh::face_of(int(h));
-      on_boundary = on_boundary || m.twin[h] == internal::no_index || m.twin[internal::Indexed_mesh::prev(int(h))] == internal::no_index;
-    }
-  if(c == internal::no_index || centre_face == internal::no_index || on_boundary)
+  if(c == internal::no_index || centre_face == internal::no_index || on_border[c])
   {
     result.code = ERROR_WRONG_PARAMETER;
     result.message = "the centre must be an interior vertex of the mesh";
@@ -147,10 +144,6 @@ Genus_zero_map_result conformal_map_to_disk(const TriangleMesh& tm,
     w[v] = z[v] - zero;
   double radius = 0.;
   std::size_t boundary_vertices = 0;
-  std::vector<char> on_border(m.number_of_vertices, 0);
-  for(std::size_t h = 0; h < 3 * m.number_of_faces; ++h)
-    if(m.twin[h] == internal::no_index)
-      on_border[m.source(int(h))] = 1;
   for(std::size_t v = 0; v < w.size(); ++v)
     if(on_border[v])
     {

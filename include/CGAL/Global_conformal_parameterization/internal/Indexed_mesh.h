@@ -79,6 +79,41 @@ struct Mesh_descriptors
   std::vector<signed char> edge_orientation;                // +1 if halfedge(e, tm) runs smaller -> larger
 };
 
+// Per vertex, 1 if it is on a border edge.
+inline std::vector<char> border_vertices(const Indexed_mesh& m)
+{
+  std::vector<char> border(m.number_of_vertices, 0);
+  for(std::size_t h = 0; h < 3 * m.number_of_faces; ++h)
+    if(m.twin[h] == no_index)
+      border[m.source(int(h))] = border[m.target(int(h))] = 1;
+  return border;
+}
+
+// The boundary loops, each as its border face halfedges in order: the
+// border halfedge a -> b is followed by the border halfedge leaving b.
+inline std::vector<std::vector<int> > boundary_loops(const Indexed_mesh& m)
+{
+  const std::size_t nh = 3 * m.number_of_faces;
+  std::vector<int> border_out(m.number_of_vertices, no_index);
+  for(std::size_t h = 0; h < nh; ++h)
+    if(m.twin[h] == no_index)
+      border_out[m.source(int(h))] = int(h);
+  std::vector<char> seen(nh, 0);
+  std::vector<std::vector<int> > loops;
+  for(std::size_t h = 0; h < nh; ++h)
+  {
+    if(m.twin[h] != no_index || seen[h])
+      continue;
+    loops.emplace_back();
+    for(int c = int(h); !seen[c]; c = border_out[m.target(c)])
+    {
+      seen[c] = 1;
+      loops.back().push_back(c);
+    }
+  }
+  return loops;
+}
+
 // Numbers the edges of a mesh whose face_vertex and twin arrays are set, in
 // order of first appearance over the halfedges, and fills halfedge_edge,
 // halfedge_sign, edge_vertices and edge_halfedge.

@@ -41,27 +41,6 @@ inline double elapsed_ms(const std::chrono::steady_clock::time_point& start)
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Number of boundary loops: cycles of the permutation that sends a border
-// halfedge (a -> b) to the border halfedge leaving b.
-inline std::size_t count_boundary_loops(const Indexed_mesh& m)
-{
-  std::vector<int> border_out(m.number_of_vertices, no_index);
-  for(std::size_t h = 0; h < 3 * m.number_of_faces; ++h)
-    if(m.twin[h] == no_index)
-      border_out[m.source(int(h))] = int(h);
-  std::vector<char> seen(3 * m.number_of_faces, 0);
-  std::size_t loops = 0;
-  for(std::size_t h = 0; h < 3 * m.number_of_faces; ++h)
-  {
-    if(m.twin[h] != no_index || seen[h])
-      continue;
-    ++loops;
-    for(int c = int(h); !seen[c]; c = border_out[m.target(c)])
-      seen[c] = 1;
-  }
-  return loops;
-}
-
 inline double loop_length(const Indexed_mesh& m, const std::vector<int>& loop)
 {
   double length = 0.;
@@ -74,7 +53,7 @@ inline double loop_length(const Indexed_mesh& m, const std::vector<int>& loop)
 inline void compute_topology(Topology_data& data, int root_vertex, bool shortest_loops)
 {
   const Indexed_mesh& m = data.mesh;
-  data.boundary_loops = count_boundary_loops(m);
+  data.boundary_loops = boundary_loops(m).size();
   data.euler_characteristic = (long long)(m.number_of_vertices) - (long long)(m.number_of_edges) +
                               (long long)(m.number_of_faces);
   data.genus = int((2 - data.euler_characteristic - (long long)(data.boundary_loops)) / 2);

@@ -53,10 +53,7 @@ inline Double_cover build_double_cover(const Indexed_mesh& m)
   Indexed_mesh& d = cover.mesh;
   const std::size_t nv = m.number_of_vertices, nf = m.number_of_faces, nh = 3 * nf;
 
-  std::vector<char> on_border(nv, 0);
-  for(std::size_t h = 0; h < nh; ++h)
-    if(m.twin[h] == no_index)
-      on_border[m.source(int(h))] = on_border[m.target(int(h))] = 1;
+  const std::vector<char> on_border = border_vertices(m);
   cover.mirror_vertex.resize(nv);
   d.points = m.points;
   for(std::size_t v = 0; v < nv; ++v)

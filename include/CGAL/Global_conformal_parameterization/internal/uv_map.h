@@ -131,21 +131,12 @@ inline Map_distortion measure_distortion(const Indexed_mesh& m, const std::vecto
 // loops in the order of their first border halfedge.
 inline std::vector<Boundary_image> boundary_images(const Indexed_mesh& m, const std::vector<std::complex<double> >& uv)
 {
-  const std::size_t nh = 3 * m.number_of_faces;
-  std::vector<int> border_out(m.number_of_vertices, no_index);
-  for(std::size_t h = 0; h < nh; ++h)
-    if(m.twin[h] == no_index)
-      border_out[m.source(int(h))] = int(h);
-  std::vector<char> seen(nh, 0);
   std::vector<Boundary_image> images;
-  for(std::size_t h = 0; h < nh; ++h)
+  for(const std::vector<int>& loop : boundary_loops(m))
   {
-    if(m.twin[h] != no_index || seen[h])
-      continue;
     Boundary_image image;
-    for(int c = int(h); !seen[c]; c = border_out[m.target(c)])
+    for(int c : loop)
     {
-      seen[c] = 1;
       const std::complex<double> step = uv[Indexed_mesh::next(c)] - uv[c];
       ++image.edges;
       image.image_length += std::abs(step);

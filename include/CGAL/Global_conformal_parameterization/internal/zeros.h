@@ -71,13 +71,9 @@ inline std::vector<int> vertex_indices(const Indexed_mesh& m, const Eigen::Vecto
                                 along_halfedge(m, form, int(3 * f + 1)).real(), normal[f]);
 
   std::vector<int> out(nv, no_index);
-  std::vector<char> border(nv, 0);
   for(std::size_t h = 0; h < 3 * nf; ++h)
-  {
     out[m.source(int(h))] = int(h);
-    if(m.twin[h] == no_index)
-      border[m.source(int(h))] = border[m.target(int(h))] = 1;
-  }
+  const std::vector<char> border = border_vertices(m);
   std::vector<int> index(nv, 0);
   for(std::size_t v = 0; v < nv; ++v)
   {
