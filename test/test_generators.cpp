@@ -4,7 +4,10 @@
 // Tests of the surface generators of make_surfaces.h, on Surface_mesh and
 // on Polyhedron_3.
 
+#include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
+#include <CGAL/Global_conformal_parameterization/Surface_topology.h>
 #include <CGAL/Global_conformal_parameterization/make_surfaces.h>
+#include <CGAL/Global_conformal_parameterization/validate.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
@@ -209,6 +212,59 @@ double twisted_torus_residual(const Point& p, double R, double a, double b, int 
   return (x1 / a) * (x1 / a) + (z1 / b) * (z1 / b) - 1.;
 }
 
+// Signed areas, projected on the xy plane, of the faces above and below
+// z = 0. A face with corners on both sides, or none off the plane, counts
+// in `mixed`. A face whose projection is not counterclockwise (above) or
+// clockwise (below), by the exact predicate, counts in `misoriented`.
+struct Sheet_areas
+{
+  double top = 0., bottom = 0.;
+  std::size_t mixed = 0, misoriented = 0;
+};
+
+template <class Mesh>
+Sheet_areas sheet_areas(const Mesh& m)
+{
+  Sheet_areas result;
+  for(auto f : faces(m))
+  {
+    const std::array<Point, 3> p = face_points(f, m);
+    const bool above = p[0].z() >= 0. && p[1].z() >= 0. && p[2].z() >= 0.;
+    const bool below = p[0].z() <= 0. && p[1].z() <= 0. && p[2].z() <= 0.;
+    if(above == below)
+    {
+      ++result.mixed;
+      continue;
+    }
+    const CGAL::Orientation o = CGAL::orientation(K::Point_2(p[0].x(), p[0].y()),
+                                                  K::Point_2(p[1].x(), p[1].y()),
+                                                  K::Point_2(p[2].x(), p[2].y()));
+    if(o != (above ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN))
+      ++result.misoriented;
+    const double area = 0.5 * ((p[1].x() - p[0].x()) * (p[2].y() - p[0].y()) -
+                               (p[2].x() - p[0].x()) * (p[1].y() - p[0].y()));
+    (above ? result.top : result.bottom) += area;
+  }
+  return result;
+}
+
+template <class Mesh>
+double smallest_angle(const Mesh& m)
+{
+  double result = pi;
+  for(auto f : faces(m))
+  {
+    const std::array<Point, 3> p = face_points(f, m);
+    for(int k = 0; k < 3; ++k)
+    {
+      const K::Vector_3 e = p[(k + 1) % 3] - p[k], g = p[(k + 2) % 3] - p[k];
+      result = (std::min)(result, std::acos(e * g / std::sqrt(e.squared_length() *
+                                                              g.squared_length())));
+    }
+  }
+  return result;
+}
+
 GCP::Grid_triangulation irregular_grid(double jitter, unsigned int seed)
 {
   GCP::Grid_triangulation grid;
@@ -390,23 +446,96 @@ TEMPLATE_TEST_CASE("make_planar_disk", "[generators]", Surface_mesh, Polyhedron)
   CHECK(on_border == 6 * n);
 
   // Nicely shaped: no angle below 30 degrees.
-  double smallest_angle = pi;
-  for(auto f : faces(m))
-  {
-    const std::array<Point, 3> p = face_points(f, m);
-    for(int k = 0; k < 3; ++k)
-    {
-      const K::Vector_3 e = p[(k + 1) % 3] - p[k], g = p[(k + 2) % 3] - p[k];
-      smallest_angle = (std::min)(smallest_angle,
-                                  std::acos(e * g / std::sqrt(e.squared_length() *
-                                                              g.squared_length())));
-    }
-  }
-  CHECK(smallest_angle > pi / 6.);
+  CHECK(smallest_angle(m) > pi / 6.);
 
   REQUIRE(GCP::make_planar_disk(radius, 1, m));
   check_mesh(m, 7, 6, 1, 1);
   CHECK(number_of_faces_not_ccw_in_xy(m) == 0);
+}
+
+TEMPLATE_TEST_CASE("make_pretzel", "[generators]", Surface_mesh, Polyhedron)
+{
+  TestType m;
+  struct Case { int genus; std::size_t n_side, n_rings; double hole_radius, thickness; };
+  for(const Case& c : { Case{ 1, 2, 2, 0.25, 0.25 }, Case{ 2, 2, 2, 0.25, 0.25 },
+                        Case{ 1, 8, 4, 0.25, 0.25 }, Case{ 2, 8, 4, 0.25, 0.25 },
+                        Case{ 3, 8, 4, 0.25, 0.25 }, Case{ 4, 8, 4, 0.25, 0.25 },
+                        Case{ 3, 12, 6, 0.25, 0.25 }, Case{ 2, 6, 5, 0.4, 1. },
+                        Case{ 3, 10, 3, 0.1, 0.05 } })
+  {
+    CAPTURE(c.genus, c.n_side, c.n_rings, c.hole_radius, c.thickness);
+    REQUIRE(GCP::make_pretzel(c.genus, c.n_side, c.n_rings, m, c.hole_radius, c.thickness));
+    const std::size_t g = std::size_t(c.genus), n = c.n_side, k = c.n_rings;
+    check_mesh(m, 8 * g * n * k - 2 * g + 2, 16 * g * n * k, 0, 2 - 2 * long(g));
+    const GCP::Validation_report report = GCP::validate_triangle_mesh(m);
+    INFO(report.message);
+    CHECK(report.is_valid());
+    const GCP::Surface_topology<TestType> topology(m);
+    REQUIRE(topology.is_valid());
+    CHECK(topology.genus() == c.genus);
+    CHECK(topology.number_of_boundary_loops() == 0);
+    CHECK(signed_volume(m) > 0.);
+    // Nicely shaped with the default hole radius and n_rings = n_side / 2
+    // (other parameters may give elongated triangles around small holes).
+    if(c.hole_radius == 0.25 && 2 * k == n)
+      CHECK(smallest_angle(m) > pi / 18.);
+
+    // The two sheets are graphs over R, counterclockwise on top and clockwise
+    // below. R is the rectangle minus g polygons inscribed in the circles,
+    // whose sides subtend angles of at most 2 / n_side.
+    const Sheet_areas areas = sheet_areas(m);
+    CHECK(areas.mixed == 0);
+    CHECK(areas.misoriented == 0);
+    const double disks = double(g) * pi * c.hole_radius * c.hole_radius;
+    CHECK(areas.top > double(g) - disks);
+    CHECK(areas.top < double(g) - disks + disks * 4. / double(n * n) / 6.);
+    CHECK_THAT(areas.bottom, WithinAbs(-areas.top, 1e-12));
+
+    // The rim (z = 0) is the outer rectangle and the circles. Everything
+    // else is strictly inside R, below the thickness.
+    std::size_t on_rim = 0;
+    for(const Point& p : vertex_points(m))
+    {
+      CHECK(std::abs(p.z()) < c.thickness);
+      CHECK((p.x() >= 0. && p.x() <= double(g) && p.y() >= 0. && p.y() <= 1.));
+      double to_hole = std::numeric_limits<double>::infinity();
+      for(std::size_t i = 0; i < g; ++i)
+        to_hole = (std::min)(to_hole, std::hypot(p.x() - (double(i) + 0.5), p.y() - 0.5) -
+                                        c.hole_radius);
+      const bool on_outer = p.x() == 0. || p.x() == double(g) || p.y() == 0. || p.y() == 1.;
+      if(p.z() == 0.)
+      {
+        ++on_rim;
+        CHECK((on_outer || std::abs(to_hole) < 1e-12));
+      }
+      else
+        CHECK((!on_outer && to_hole > 0.));
+    }
+    CHECK(on_rim == 6 * g * n + 2 * n);
+
+    // The bottom sheet is the mirror image of the top sheet.
+    std::vector<Point> points = vertex_points(m), mirrored;
+    for(const Point& p : points)
+      mirrored.push_back(Point(p.x(), p.y(), -p.z()));
+    std::sort(points.begin(), points.end());
+    std::sort(mirrored.begin(), mirrored.end());
+    CHECK(points == mirrored);
+  }
+}
+
+TEST_CASE("Holomorphic one-forms of a genus-3 pretzel", "[generators]")
+{
+  Surface_mesh sm;
+  REQUIRE(GCP::make_pretzel(3, 12, 6, sm));
+  REQUIRE(num_faces(sm) == 3456);
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+  REQUIRE(forms.is_valid());
+  CHECK(forms.genus() == 3);
+  CHECK(forms.number_of_forms() == 3);
+  const GCP::Form_residuals& r = forms.residuals();
+  CHECK(r.im_period_min_eigenvalue > 0.);
+  CHECK(r.period_symmetry < 0.02);
+  CHECK(r.conjugate < 0.3);
 }
 
 TEMPLATE_TEST_CASE("Jittered grids with random diagonals are valid", "[generators]",
@@ -525,6 +654,9 @@ TEST_CASE("Surface_mesh and Polyhedron_3 get the same vertices and faces", "[gen
   REQUIRE(GCP::make_planar_disk(1., 5, sm));
   REQUIRE(GCP::make_planar_disk(1., 5, poly));
   check_same();
+  REQUIRE(GCP::make_pretzel(3, 5, 3, sm, 0.3, 0.4));
+  REQUIRE(GCP::make_pretzel(3, 5, 3, poly, 0.3, 0.4));
+  check_same();
 }
 
 TEMPLATE_TEST_CASE("Bad arguments give false and an empty mesh", "[generators]",
@@ -587,6 +719,19 @@ TEMPLATE_TEST_CASE("Bad arguments give false and an empty mesh", "[generators]",
   CHECK(fails([&] { return GCP::make_planar_disk(-1., 4, m); }));
   CHECK(fails([&] { return GCP::make_planar_disk(nan, 4, m); }));
   CHECK(fails([&] { return GCP::make_planar_disk(1., 0, m); }));
+
+  CHECK(fails([&] { return GCP::make_pretzel(0, 8, 4, m); }));
+  CHECK(fails([&] { return GCP::make_pretzel(-2, 8, 4, m); }));
+  CHECK(fails([&] { return GCP::make_pretzel(2, 1, 4, m); }));
+  CHECK(fails([&] { return GCP::make_pretzel(2, 8, 1, m); }));
+  CHECK(fails([&] { return GCP::make_pretzel(2, 8, 4, m, 0.); }));
+  CHECK(fails([&] { return GCP::make_pretzel(2, 8, 4, m, -0.1); }));
+  CHECK(fails([&] { return GCP::make_pretzel(2, 8, 4, m, 0.5); }));
+  CHECK(fails([&] { return GCP::make_pretzel(2, 8, 4, m, nan); }));
+  CHECK(fails([&] { return GCP::make_pretzel(2, 8, 4, m, 0.25, 0.); }));
+  CHECK(fails([&] { return GCP::make_pretzel(2, 8, 4, m, 0.25, -1.); }));
+  CHECK(fails([&] { return GCP::make_pretzel(2, 8, 4, m, 0.25, nan); }));
+  CHECK(fails([&] { return GCP::make_pretzel(2, 8, 4, m, 0.25, inf); }));
 
   // And a good call after a failed one works again.
   REQUIRE(GCP::make_torus_of_revolution(2., 1., 8, 4, m));

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstddef>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -539,6 +540,243 @@ bool make_planar_disk(double radius, std::size_t n_rings, TriangleMesh& tm)
                                 ring_vertex(k, s * k + p + 1),
                                 ring_vertex(k - 1, s * (k - 1) + p + 1) } });
     }
+  return internal::add_triangles(vertices, triangles, tm);
+}
+
+/// \ingroup PkgGlobalConformalParameterizationGenerators
+///
+/// \brief fills `tm` with a closed surface of genus `genus`, a "pretzel",
+/// with outward-facing triangles.
+///
+/// The surface is the double of a planar region R: R is the rectangle
+/// [0, `genus`] &times; [0, 1] of the plane z = 0, made of `genus` unit
+/// squares [i, i+1] &times; [0, 1], minus a disk of radius `hole_radius`
+/// at the centre of each square. The top sheet is the graph of
+/// z = h(x, y) over R and the bottom sheet that of z = -h(x, y). They are
+/// glued along the boundary of R (the outer rectangle and the `genus`
+/// circles), where h = 0. With
+/// \f[ \varphi = s(2x)\, s(2(g - x))\, 4y(1 - y) \prod_{i=0}^{g-1}
+///     \Big(1 - \frac{\rho^2}{|p - c_i|^2}\Big), \qquad
+///     s(t) = \begin{cases} t(2 - t) & t < 1 \\ 1 & t \ge 1, \end{cases} \f]
+/// where \f$c_i = (i + 1/2, 1/2)\f$ and \f$\rho\f$ = `hole_radius`,
+/// h = `thickness`&nbsp;\f$\sqrt{\varphi}\f$. Every factor lies in [0, 1]
+/// on R, so |z| &lt; `thickness`. \f$\varphi\f$ is continuously
+/// differentiable (s is), and it vanishes to first order on the boundary of
+/// R, except at the four corners of the rectangle. So h vanishes there like
+/// a square root: the surface crosses the plane z = 0 vertically, and its
+/// cross-sections near the rim look like ellipses. The four corners stay
+/// cone points.
+///
+/// Each square is meshed by `4 n_side` rays. Each side of the square is cut
+/// into `n_side` segments of equal length, and a ray joins each cut point
+/// (the corners included) to its radial projection on the circle. The
+/// squares share the cut points of their common sides. Each ray is divided
+/// into `n_rings` pieces of nearly equal length on the top sheet (so in the
+/// plane, the pieces are short near the rim, where the surface is steep;
+/// the spacing is averaged a little between neighbouring rays).
+/// Consecutive rays and rings bound quadrilaterals, each split into two
+/// triangles along its shorter diagonal.
+///
+/// The mesh has `8 genus n_side n_rings - 2 genus + 2` vertices,
+/// `6 genus n_side + 2 n_side` of them with z = 0, and
+/// `16 genus n_side n_rings` triangles (6144 for `make_pretzel(3, 16, 8, tm)`).
+/// Its Euler characteristic is 2 - 2 `genus`. Every triangle of the top
+/// sheet is counterclockwise seen from +z, and every triangle of the bottom
+/// sheet is clockwise. The vertices of the top sheet are created first, then
+/// the copies of those off the rim for the bottom sheet, in the same order.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal
+///         vertex point property map. Its point type is a 3D point of a
+///         CGAL kernel.
+/// \param genus the genus g, at least 1.
+/// \param n_side number of segments on each side of a square, at least 2.
+/// \param n_rings number of pieces of each ray, at least 2. A value near
+///        `n_side / 2` gives triangles of similar sizes around the holes.
+/// \param tm the output mesh. It is cleared first.
+/// \param hole_radius radius of the holes, with `0 < hole_radius < 0.5`.
+/// \param thickness the scale of h, positive.
+/// \return `true` on success. If an argument is out of range, the function
+///         returns `false` and leaves `tm` empty.
+template <class TriangleMesh>
+bool make_pretzel(int genus, std::size_t n_side, std::size_t n_rings, TriangleMesh& tm,
+                  double hole_radius = 0.25, double thickness = 0.25)
+{
+  typedef std::array<double, 2> Xy;
+  CGAL::clear(tm);
+  // With fewer segments or rings, an edge would join two points of the rim
+  // without being a rim edge, and both sheets would hold it.
+  if(genus < 1 || n_side < 2 || n_rings < 2 || !internal::is_positive(hole_radius) ||
+     !internal::is_positive(0.5 - hole_radius) || !internal::is_positive(thickness))
+    return false;
+
+  const std::size_t g = std::size_t(genus), n = n_side, m = n_rings, n_rays = 4 * n;
+  const double rho2 = hole_radius * hole_radius;
+  const auto height = [&](const Xy& p) {
+    const auto s = [](double t) { return t < 1. ? t * (2. - t) : 1.; };
+    double phi = s(2. * p[0]) * s(2. * (double(g) - p[0])) * 4. * p[1] * (1. - p[1]);
+    for(std::size_t i = 0; i < g; ++i)
+    {
+      const double dx = p[0] - (double(i) + 0.5), dy = p[1] - 0.5;
+      phi *= 1. - rho2 / (dx * dx + dy * dy);
+    }
+    // Rounding may make phi slightly negative on the rim.
+    return thickness * std::sqrt((std::max)(phi, 0.));
+  };
+
+  // Planar points: first the cut points of the square sides, then for each
+  // square, ring k < m (k = 0 on the circle) of each ray j. Cut point j of
+  // square i runs counterclockwise from the corner (i, 0). The left side of
+  // square i > 0 is the right side of square i - 1: its points j = 0 and
+  // 3n..4n-1 are points 5n - j (mod 4n) of square i - 1, and its other
+  // 3n - 1 points are new.
+  const std::size_t n_cut = 4 * n + (g - 1) * (3 * n - 1);
+  const auto cut_index = [&](std::size_t i, std::size_t j) -> std::size_t {
+    if(i > 0 && (j == 0 || j >= 3 * n))
+    {
+      --i;
+      j = 5 * n - (j == 0 ? 4 * n : j);
+    }
+    return i == 0 ? j : 4 * n + (i - 1) * (3 * n - 1) + j - 1;
+  };
+  const auto ring_index = [&](std::size_t i, std::size_t k, std::size_t j) {
+    return k == m ? cut_index(i, j % n_rays) : n_cut + (i * m + k) * n_rays + j % n_rays;
+  };
+  std::vector<Xy> planar(n_cut + g * m * n_rays);
+  std::vector<bool> on_rim(planar.size(), false);
+  for(std::size_t i = 0; i < g; ++i)
+    for(std::size_t j = 0; j < n_rays; ++j)
+    {
+      const double t = double(j % n) / double(n), x0 = double(i);
+      const std::array<Xy, 4> side = { { { { x0 + t, 0. } }, { { x0 + 1., t } },
+                                         { { x0 + 1. - t, 1. } }, { { x0, 1. - t } } } };
+      const std::size_t c = cut_index(i, j);
+      planar[c] = side[j / n];
+      // Corners, bottom and top sides, the left end and the right end.
+      on_rim[c] = on_rim[c] || j % n == 0 || (j / n) % 2 == 0 || (i == 0 && j / n == 3) ||
+                  (i + 1 == g && j / n == 1);
+    }
+
+  // Ray j of square i, from the circle (t = 0) to cut point j (t = 1).
+  const auto on_ray = [&](std::size_t i, std::size_t j, double t) {
+    const Xy& b = planar[cut_index(i, j)];
+    const double dx = b[0] - (double(i) + 0.5), dy = b[1] - 0.5;
+    const double a = hole_radius / std::hypot(dx, dy);
+    return Xy{ { b[0] - (1. - a) * (1. - t) * dx, b[1] - (1. - a) * (1. - t) * dy } };
+  };
+
+  // The rings cut the curve of the top sheet above each ray into pieces of
+  // equal length (measured on `steps` chords), so that the rim, where the
+  // surface is steep, is not coarse. Next to the corners of the shared
+  // sides, that spacing changes quickly from a ray to the next, and the
+  // triangles there would be sheared; two passes of averaging with the
+  // neighbouring rays smooth it out. Any increasing spacing keeps every
+  // triangle counterclockwise in the plane: two of its corners are on one
+  // ray and the third is on the next ray.
+  const std::size_t steps = 16 * m;
+  // fraction[slot(i, j, k)]: the parameter t of ring k on ray j of square i.
+  std::vector<double> length(steps + 1), fraction(g * n_rays * m, 0.);
+  const auto slot = [&](std::size_t i, std::size_t j, std::size_t k) {
+    return (i * n_rays + j % n_rays) * m + k;
+  };
+  for(std::size_t i = 0; i < g; ++i)
+    for(std::size_t j = 0; j < n_rays; ++j)
+    {
+      const Xy a = on_ray(i, j, 0.), b = on_ray(i, j, 1.);
+      const double chord = std::hypot(b[0] - a[0], b[1] - a[1]) / double(steps);
+      length[0] = 0.;
+      double previous_height = height(a);
+      for(std::size_t s = 1; s <= steps; ++s)
+      {
+        const double h = height(on_ray(i, j, double(s) / double(steps)));
+        length[s] = length[s - 1] + std::hypot(chord, h - previous_height);
+        previous_height = h;
+      }
+      for(std::size_t k = 1, s = 0; k < m; ++k)
+      {
+        const double target = length[steps] * double(k) / double(m);
+        while(length[s + 1] < target)
+          ++s;
+        fraction[slot(i, j, k)] =
+          (double(s) + (target - length[s]) / (length[s + 1] - length[s])) / double(steps);
+      }
+    }
+  for(int pass = 0; pass < 2; ++pass)
+  {
+    const std::vector<double> previous = fraction;
+    for(std::size_t i = 0; i < g; ++i)
+      for(std::size_t j = 0; j < n_rays; ++j)
+        for(std::size_t k = 1; k < m; ++k)
+          fraction[slot(i, j, k)] = 0.5 * previous[slot(i, j, k)] +
+                                    0.25 * (previous[slot(i, j + 1, k)] +
+                                            previous[slot(i, j + n_rays - 1, k)]);
+  }
+  for(std::size_t i = 0; i < g; ++i)
+    for(std::size_t j = 0; j < n_rays; ++j)
+    {
+      on_rim[ring_index(i, 0, j)] = true;
+      for(std::size_t k = 0; k < m; ++k)
+        planar[ring_index(i, k, j)] = on_ray(i, j, fraction[slot(i, j, k)]);
+    }
+
+  // The top sheet holds every planar point, the bottom sheet a copy of
+  // those off the rim, in the same order. The rim gets z = 0 exactly.
+  std::vector<double> lift(planar.size(), 0.);
+  std::vector<std::size_t> bottom(planar.size());
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vertices;
+  vertices.reserve(2 * planar.size());
+  for(std::size_t p = 0; p < planar.size(); ++p)
+  {
+    if(!on_rim[p])
+      lift[p] = height(planar[p]);
+    vertices.push_back(internal::add_point({ { planar[p][0], planar[p][1], lift[p] } }, tm));
+  }
+  for(std::size_t p = 0; p < planar.size(); ++p)
+  {
+    bottom[p] = p;
+    if(!on_rim[p])
+    {
+      bottom[p] = vertices.size();
+      vertices.push_back(internal::add_point({ { planar[p][0], planar[p][1], -lift[p] } }, tm));
+    }
+  }
+
+  const auto squared_distance = [&](std::size_t u, std::size_t v) {
+    const double dx = planar[u][0] - planar[v][0], dy = planar[u][1] - planar[v][1],
+                 dz = lift[u] - lift[v];
+    return dx * dx + dy * dy + dz * dz;
+  };
+  std::vector<std::array<std::size_t, 3> > triangles;
+  triangles.reserve(16 * g * n * m);
+  for(int sheet = 0; sheet < 2; ++sheet)
+    for(std::size_t i = 0; i < g; ++i)
+      for(std::size_t k = 0; k < m; ++k)
+        for(std::size_t j = 0; j < n_rays; ++j)
+        {
+          // The rings go outwards and the rays turn counterclockwise, so this
+          // quadrilateral is counterclockwise in the plane. It is split along
+          // its shorter diagonal in space, the same on both sheets.
+          std::array<std::size_t, 4> c = {
+            { ring_index(i, k, j), ring_index(i, k + 1, j), ring_index(i, k + 1, j + 1),
+              ring_index(i, k, j + 1) } };
+          const bool split_13 = squared_distance(c[1], c[3]) < squared_distance(c[0], c[2]);
+          if(sheet == 1)
+          {
+            // Reversed, with the same diagonals 0-2 and 1-3.
+            std::swap(c[1], c[3]);
+            for(std::size_t& v : c)
+              v = bottom[v];
+          }
+          if(split_13)
+          {
+            triangles.push_back({ { c[0], c[1], c[3] } });
+            triangles.push_back({ { c[1], c[2], c[3] } });
+          }
+          else
+          {
+            triangles.push_back({ { c[0], c[1], c[2] } });
+            triangles.push_back({ { c[0], c[2], c[3] } });
+          }
+        }
   return internal::add_triangles(vertices, triangles, tm);
 }
 
