@@ -1,0 +1,384 @@
+// Conformal geometry images: coverage of a periodic chart, samples on the
+// surface, the rebuilt closed mesh, errors falling with the image size, the
+// PFM files, a planar chart with a mask, and bad input.
+
+#include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
+#include <CGAL/Global_conformal_parameterization/Surface_topology.h>
+#include <CGAL/Global_conformal_parameterization/geometry_image.h>
+#include <CGAL/Global_conformal_parameterization/make_surfaces.h>
+#include <CGAL/Global_conformal_parameterization/validate.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <complex>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace GCP = CGAL::Global_conformal_parameterization;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_2 Point_2;
+typedef Kernel::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> Surface_mesh;
+typedef Surface_mesh::Property_map<Surface_mesh::Halfedge_index, Point_2> UV_map;
+typedef Surface_mesh::Property_map<Surface_mesh::Face_index, int> Chart_map;
+typedef std::array<double, 3> Vec;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+
+// A mesh with one chart (id 0, all faces) and its UVs.
+struct Chart
+{
+  Surface_mesh mesh;
+  UV_map uv;
+  Chart_map chart;
+  GCP::Chart_domain domain;
+
+  Chart() = default;
+  Chart(const Chart&) = delete; // the maps belong to `mesh`
+  // Once the mesh is filled (the generators clear it, which drops property maps).
+  void add_maps()
+  {
+    uv = mesh.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
+    chart = mesh.add_property_map<Surface_mesh::Face_index, int>("f:chart", 0).first;
+  }
+  GCP::Geometry_image sample(std::size_t n) const { return GCP::sample_geometry_image(mesh, uv, chart, 0, domain, n); }
+  GCP::Geometry_image_errors errors(const GCP::Geometry_image& image) const
+  {
+    return GCP::geometry_image_errors(mesh, chart, 0, image);
+  }
+};
+
+// The periodic chart of a genus-1 mesh: the integrated basis form, whose
+// periods are 1 and tau.
+void make_periodic_chart(Chart& c)
+{
+  c.add_maps();
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(c.mesh);
+  REQUIRE(forms.is_valid());
+  REQUIRE(forms.genus() == 1);
+  forms.integrate(Eigen::VectorXcd::Ones(1), c.uv);
+  c.domain.first_side = 1.;
+  c.domain.second_side = forms.period_matrix()(0, 0);
+  c.domain.periodic = true;
+}
+
+double vec_norm(const Vec& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+double angle_degrees(const Vec& a, const Vec& b)
+{
+  const Vec c = {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+  return 180. / pi * std::atan2(vec_norm(c), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+}
+
+double longest_edge(const Surface_mesh& sm)
+{
+  double longest = 0.;
+  for(auto e : edges(sm))
+    longest = std::max(longest, std::sqrt(CGAL::squared_distance(sm.point(source(halfedge(e, sm), sm)),
+                                                                  sm.point(target(halfedge(e, sm), sm)))));
+  return longest;
+}
+
+// The rebuilt mesh of a periodic chart covered everywhere: valid, closed,
+// genus 1, one vertex per pixel.
+void check_rebuilt_torus(const GCP::Geometry_image& image)
+{
+  Surface_mesh rebuilt;
+  REQUIRE(GCP::geometry_image_to_mesh(image, rebuilt) == GCP::OK);
+  CHECK(GCP::validate_triangle_mesh(rebuilt).is_valid());
+  GCP::Surface_topology<Surface_mesh> topology(rebuilt);
+  REQUIRE(topology.is_valid());
+  CHECK(topology.is_closed());
+  CHECK(topology.genus() == 1);
+  CHECK(rebuilt.number_of_vertices() == image.size * image.size);
+  CHECK(rebuilt.number_of_faces() == 2 * image.size * image.size);
+}
+
+// A PFM file read back: header fields and the raw floats, in file order.
+struct Pfm
+{
+  std::string magic;
+  std::size_t width = 0, height = 0;
+  double scale = 0.;
+  std::vector<float> values;
+};
+
+Pfm read_pfm(const std::string& filename)
+{
+  Pfm pfm;
+  std::ifstream in(filename, std::ios::binary);
+  REQUIRE(in);
+  in >> pfm.magic >> pfm.width >> pfm.height >> pfm.scale;
+  in.get(); // the single newline before the data
+  const std::size_t channels = pfm.magic == "PF" ? 3 : 1;
+  pfm.values.resize(channels * pfm.width * pfm.height);
+  for(float& v : pfm.values)
+  {
+    unsigned char b[4];
+    in.read(reinterpret_cast<char*>(b), 4);
+    const std::uint32_t bits = std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 |
+                               std::uint32_t(b[3]) << 24;
+    std::memcpy(&v, &bits, 4);
+  }
+  REQUIRE(in);
+  in.get();
+  CHECK(in.eof()); // nothing after the pixels
+  return pfm;
+}
+
+} // namespace
+
+TEST_CASE("Torus of revolution: coverage, samples on the surface, closed rebuilt mesh, falling errors",
+          "[geometry_image]")
+{
+  const double R = 2., r = 1.;
+  Chart c;
+  REQUIRE(GCP::make_torus_of_revolution(R, r, 96, 48, c.mesh));
+  make_periodic_chart(c);
+  // A sagitta bound: a triangle with edges <= h inscribed in a surface of
+  // principal curvatures <= 1/r stays within h^2 / (8 r) of it (up to higher order).
+  const double h = longest_edge(c.mesh);
+  const double sagitta = h * h / (8. * r);
+
+  double previous_hausdorff = std::numeric_limits<double>::infinity();
+  double previous_normal = std::numeric_limits<double>::infinity();
+  for(std::size_t n : {16, 32, 64})
+  {
+    INFO("N = " << n);
+    const GCP::Geometry_image image = c.sample(n);
+    REQUIRE(image.code == GCP::OK);
+    REQUIRE(image.size == n);
+    CHECK(image.number_of_valid_pixels == n * n);
+    CHECK_FALSE(image.reversed_orientation);
+    double off_surface = 0., normal_angle = 0.;
+    for(std::size_t p = 0; p < n * n; ++p)
+    {
+      REQUIRE(image.valid[p] == 1);
+      REQUIRE(image.faces[p] < c.mesh.number_of_faces());
+      const Vec& x = image.positions[p];
+      const double rho = std::hypot(x[0], x[1]);
+      off_surface = std::max(off_surface, std::abs(std::hypot(rho - R, x[2]) - r));
+      const Vec exact_normal = {{(rho - R) * x[0] / rho, (rho - R) * x[1] / rho, x[2]}};
+      CHECK_THAT(vec_norm(image.normals[p]), WithinRel(1., 1e-12));
+      normal_angle = std::max(normal_angle, angle_degrees(image.normals[p], exact_normal));
+    }
+    INFO("largest distance to the torus " << off_surface << ", sagitta bound " << sagitta << ", edge " << h);
+    CHECK(off_surface <= sagitta);
+    // Interpolated vertex normals of a 96 x 48 torus are within half a degree of the exact normal.
+    INFO("largest angle to the exact normal " << normal_angle);
+    CHECK(normal_angle < 0.5);
+
+    check_rebuilt_torus(image);
+    const GCP::Geometry_image_errors e = c.errors(image);
+    REQUIRE(e.code == GCP::OK);
+    INFO("Hausdorff " << e.hausdorff << " mean normal angle " << e.mean_normal_angle);
+    CHECK(e.valid_pixels == n * n);
+    CHECK(e.rebuilt_vertices == n * n);
+    CHECK(e.rebuilt_faces == 2 * n * n);
+    CHECK(e.hausdorff == std::max(e.image_to_input, e.input_to_image));
+    CHECK(e.mean_normal_angle <= e.max_normal_angle);
+    CHECK(e.hausdorff < previous_hausdorff);
+    CHECK(e.mean_normal_angle < previous_normal);
+    previous_hausdorff = e.hausdorff;
+    previous_normal = e.mean_normal_angle;
+  }
+}
+
+TEST_CASE("Swapped domain sides: clockwise chart, same rebuilt surface", "[geometry_image]")
+{
+  Chart c;
+  REQUIRE(GCP::make_torus_of_revolution(2., 1., 96, 48, c.mesh));
+  make_periodic_chart(c);
+  const GCP::Geometry_image image = c.sample(32);
+  const GCP::Geometry_image_errors e = c.errors(image);
+  std::swap(c.domain.first_side, c.domain.second_side);
+  const GCP::Geometry_image swapped = c.sample(32);
+  REQUIRE(swapped.code == GCP::OK);
+  CHECK(swapped.reversed_orientation);
+  // The swapped image is the transpose of the other one.
+  for(std::size_t j = 0; j < 32; ++j)
+    for(std::size_t i = 0; i < 32; ++i)
+      REQUIRE(swapped.positions[swapped.index(i, j)] == image.positions[image.index(j, i)]);
+  check_rebuilt_torus(swapped);
+  const GCP::Geometry_image_errors s = c.errors(swapped);
+  REQUIRE(s.code == GCP::OK);
+  // Reversed triangles would have normals at 180 degrees.
+  CHECK_THAT(s.mean_normal_angle, WithinRel(e.mean_normal_angle, 1e-9));
+  CHECK_THAT(s.hausdorff, WithinRel(e.hausdorff, 1e-9));
+}
+
+TEST_CASE("Non-rectangular lattices: twisted elliptic torus and the kitten", "[geometry_image]")
+{
+  Chart twisted;
+  REQUIRE(GCP::make_twisted_elliptic_torus(2., 0.9, 0.5, 1, 96, 48, twisted.mesh));
+  make_periodic_chart(twisted);
+  const std::complex<double> tau = twisted.domain.second_side;
+  INFO("tau " << tau);
+  CHECK(std::abs(tau.real()) > 0.05); // the parallelogram is not a rectangle
+  double previous = std::numeric_limits<double>::infinity();
+  for(std::size_t n : {16, 32})
+  {
+    const GCP::Geometry_image image = twisted.sample(n);
+    REQUIRE(image.code == GCP::OK);
+    CHECK(image.number_of_valid_pixels == n * n);
+    check_rebuilt_torus(image);
+    const GCP::Geometry_image_errors e = twisted.errors(image);
+    REQUIRE(e.code == GCP::OK);
+    CHECK(e.hausdorff < previous);
+    previous = e.hausdorff;
+  }
+
+  Chart kitten;
+  REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/kitten.off", kitten.mesh));
+  make_periodic_chart(kitten);
+  const GCP::Geometry_image image = kitten.sample(32);
+  REQUIRE(image.code == GCP::OK);
+  CHECK(image.number_of_valid_pixels == 32 * 32);
+  check_rebuilt_torus(image);
+}
+
+TEST_CASE("PFM files read back identically, bottom row first", "[geometry_image]")
+{
+  Chart c;
+  REQUIRE(GCP::make_torus_of_revolution(2., 1., 48, 24, c.mesh));
+  make_periodic_chart(c);
+  const std::size_t n = 16;
+  GCP::Geometry_image image = c.sample(n);
+  REQUIRE(image.code == GCP::OK);
+  image.valid[image.index(3, 5)] = 0; // to see it in the mask
+  const std::string base = (std::filesystem::temp_directory_path() / "gcp_geometry_image_").string();
+  for(GCP::Geometry_image_channel channel :
+      {GCP::Geometry_image_channel::POSITIONS, GCP::Geometry_image_channel::NORMALS, GCP::Geometry_image_channel::MASK})
+  {
+    const std::string filename = base + std::to_string(int(channel)) + ".pfm";
+    REQUIRE(GCP::write_pfm(filename, image, channel));
+    const Pfm pfm = read_pfm(filename);
+    std::remove(filename.c_str());
+    const bool grey = channel == GCP::Geometry_image_channel::MASK;
+    CHECK(pfm.magic == (grey ? "Pf" : "PF"));
+    CHECK(pfm.width == n);
+    CHECK(pfm.height == n);
+    CHECK(pfm.scale == -1.);
+    const auto& values = channel == GCP::Geometry_image_channel::NORMALS ? image.normals : image.positions;
+    // File row k is image row j = k (PFM rows run bottom to top).
+    for(std::size_t p = 0; p < n * n; ++p)
+    {
+      if(grey)
+        REQUIRE(pfm.values[p] == (image.valid[p] ? 1.f : 0.f));
+      else if(!image.valid[p])
+        REQUIRE((pfm.values[3 * p] == 0.f && pfm.values[3 * p + 1] == 0.f && pfm.values[3 * p + 2] == 0.f));
+      else
+        for(int k = 0; k < 3; ++k)
+          REQUIRE(pfm.values[3 * p + k] == float(values[p][k]));
+    }
+  }
+}
+
+TEST_CASE("Planar annulus on a bounding box: mask, exact samples, bordered rebuilt mesh", "[geometry_image]")
+{
+  const double r1 = 0.5, r2 = 1.;
+  const std::size_t n_angular = 64, n = 40;
+  Chart c;
+  REQUIRE(GCP::make_planar_annulus(r1, r2, 8, n_angular, c.mesh));
+  c.add_maps();
+  for(auto h : halfedges(c.mesh))
+    if(!is_border(h, c.mesh))
+      put(c.uv, h, Point_2(c.mesh.point(target(h, c.mesh)).x(), c.mesh.point(target(h, c.mesh)).y()));
+  c.domain.origin = {-1., -1.};
+  c.domain.first_side = 2.;
+  c.domain.second_side = {0., 2.};
+  c.domain.periodic = false;
+  const GCP::Geometry_image image = c.sample(n);
+  REQUIRE(image.code == GCP::OK);
+  // The mesh is the annulus between two inscribed polygons of n_angular sides.
+  const double inner_apothem = r1 * std::cos(pi / double(n_angular)), outer_apothem = r2 * std::cos(pi / double(n_angular));
+  std::size_t valid = 0;
+  for(std::size_t j = 0; j < n; ++j)
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const std::size_t p = image.index(i, j);
+      const std::complex<double> z = c.domain.point((i + 0.5) / double(n), (j + 0.5) / double(n));
+      const double radius = std::abs(z);
+      INFO("pixel " << i << ", " << j << " at radius " << radius);
+      if(radius < inner_apothem - 1e-6 || radius > r2 + 1e-6)
+        REQUIRE(image.valid[p] == 0);
+      if(radius > r1 + 1e-6 && radius < outer_apothem - 1e-6)
+        REQUIRE(image.valid[p] == 1);
+      if(image.valid[p])
+      {
+        ++valid;
+        // The chart is the identity of the plane: each sample is its pixel centre.
+        CHECK(std::abs(image.positions[p][0] - z.real()) < 1e-12);
+        CHECK(std::abs(image.positions[p][1] - z.imag()) < 1e-12);
+        CHECK(image.positions[p][2] == 0.);
+        CHECK(image.normals[p][2] == 1.);
+      }
+    }
+  CHECK(image.number_of_valid_pixels == valid);
+
+  Surface_mesh rebuilt;
+  REQUIRE(GCP::geometry_image_to_mesh(image, rebuilt) == GCP::OK);
+  GCP::Surface_topology<Surface_mesh> topology(rebuilt);
+  REQUIRE(topology.is_valid());
+  CHECK(topology.genus() == 0);
+  CHECK(topology.number_of_boundary_loops() == 2);
+  const GCP::Geometry_image_errors e = c.errors(image);
+  REQUIRE(e.code == GCP::OK);
+  CHECK(e.max_normal_angle < 1e-9);          // planar
+  CHECK(e.image_to_input < 1e-12);           // the rebuilt mesh lies on the annulus...
+  CHECK(e.input_to_image > 0.5 / double(n)); // ...but misses the partly covered border quads
+  CHECK(e.valid_pixels == valid);
+}
+
+TEST_CASE("Geometry images: bad input gives an error code", "[geometry_image]")
+{
+  Chart c;
+  REQUIRE(GCP::make_torus_of_revolution(2., 1., 24, 12, c.mesh));
+  make_periodic_chart(c);
+  for(std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(2), GCP::Geometry_image::max_size + 1})
+  {
+    INFO("N = " << n);
+    const GCP::Geometry_image image = c.sample(n);
+    CHECK(image.code == GCP::ERROR_WRONG_PARAMETER);
+    CHECK_FALSE(image.message.empty());
+    // A failed image is refused downstream.
+    Surface_mesh out;
+    CHECK(GCP::geometry_image_to_mesh(image, out) == GCP::ERROR_WRONG_PARAMETER);
+    CHECK(c.errors(image).code == GCP::ERROR_WRONG_PARAMETER);
+    CHECK_FALSE(GCP::write_pfm("unused.pfm", image, GCP::Geometry_image_channel::POSITIONS));
+  }
+  CHECK(GCP::sample_geometry_image(c.mesh, c.uv, c.chart, 7, c.domain, 16).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(c.errors(c.sample(16)).code == GCP::OK);
+  CHECK(GCP::geometry_image_errors(c.mesh, c.chart, 7, c.sample(16)).code == GCP::ERROR_WRONG_PARAMETER);
+
+  const auto sample_with = [&c](const GCP::Chart_domain& domain) {
+    return GCP::sample_geometry_image(c.mesh, c.uv, c.chart, 0, domain, 16).code;
+  };
+  GCP::Chart_domain degenerate = c.domain;
+  degenerate.second_side = 2. * c.domain.first_side; // parallel sides
+  CHECK(sample_with(degenerate) == GCP::ERROR_WRONG_PARAMETER);
+  degenerate.second_side = {std::nan(""), 1.};
+  CHECK(sample_with(degenerate) == GCP::ERROR_WRONG_PARAMETER);
+  GCP::Chart_domain small_periods = c.domain; // periods far smaller than the faces
+  small_periods.first_side *= 1e-3;
+  small_periods.second_side *= 1e-3;
+  CHECK(sample_with(small_periods) == GCP::ERROR_WRONG_PARAMETER);
+
+  put(c.uv, halfedge(*faces(c.mesh).begin(), c.mesh), Point_2(std::nan(""), 0.));
+  CHECK(c.sample(16).code == GCP::ERROR_NON_FINITE_COORDINATE);
+}
