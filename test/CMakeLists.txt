@@ -7,7 +7,7 @@ add_executable(gcp_tests
   test_generators.cpp
   test_topology.cpp
   test_forms.cpp
-  test_geometry_images.cpp)
+  test_atlas.cpp)
 target_link_libraries(gcp_tests PRIVATE Global_conformal_parameterization Catch2::Catch2)
 target_compile_definitions(gcp_tests PRIVATE GCP_DATA_DIR="${GCP_DATA_DIR}")
 

@@ -28,7 +28,8 @@ enum Error_code
   ERROR_NO_HOLOMORPHIC_FORMS,      ///< The surface is a sphere or a disk: it has no holomorphic one-form (with horizontal boundary).
   ERROR_CANNOT_SOLVE_LINEAR_SYSTEM,///< The sparse solver failed to factor or solve.
   ERROR_TOPOLOGY_CHECK_FAILED,     ///< An exact topological identity failed on a validated mesh (a bug: please report the mesh).
-  ERROR_WRONG_PARAMETER            ///< A function received an argument outside its documented range.
+  ERROR_WRONG_PARAMETER,           ///< A function received an argument outside its documented range.
+  ERROR_ATLAS_FAILED               ///< No conformal atlas for this form: a zero is not simple, or no handle separator was found.
 };
 
 /// \ingroup PkgGlobalConformalParameterizationEnums
@@ -54,6 +55,7 @@ inline const char* get_error_message(int error_code)
     case ERROR_CANNOT_SOLVE_LINEAR_SYSTEM: return "The sparse linear solver failed";
     case ERROR_TOPOLOGY_CHECK_FAILED: return "An exact topological check failed";
     case ERROR_WRONG_PARAMETER: return "A parameter is out of range";
+    case ERROR_ATLAS_FAILED: return "No conformal atlas was found for this form";
     default: return "Unknown error";
   }
 }

@@ -4,9 +4,11 @@
 #ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_HOLOMORPHIC_ONE_FORMS_H
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_HOLOMORPHIC_ONE_FORMS_H
 
+#include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/Surface_topology.h>
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
+#include <CGAL/Global_conformal_parameterization/internal/conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/internal/double_cover.h>
 #include <CGAL/Global_conformal_parameterization/internal/holomorphic_basis.h>
 #include <CGAL/Global_conformal_parameterization/internal/lattice.h>
@@ -262,6 +264,99 @@ public:
       put(uv_map, d.halfedges[h], Point_2(z.real(), z.imag()));
     }
     return internal::measure_distortion(m, uv);
+  }
+
+  /// The conformal atlas of the map of \f$\sum_j c_j \Phi_j\f$ on a closed mesh
+  /// (Gu & Yau, sections 5.2 and 5.3). Genus 1: one chart, the whole surface in
+  /// the period parallelogram. Genus g >= 2: the form must have 2g - 2 simple
+  /// zeros; g - 1 handle separators are traced, each a closed curve through two
+  /// zeros made of the two lifts from the first zero of one straight segment of
+  /// the flat metric \f$|\phi|^2\f$ that both end at the second zero, snapped to
+  /// the mesh edges next to it. Candidate segments come from rays shot from
+  /// every zero, shortest first; a candidate is kept when its loop is simple,
+  /// away from the earlier separators, and cuts its region into two parts that
+  /// each hold a handle. Each of the g parts is then developed, its period
+  /// lattice read off its loops with exact intersection numbers (rank 2 and
+  /// intersection \f$\pm 1\f$, or the atlas fails), and every face is translated
+  /// by a period of its chart into the chart's parallelogram, centred on a slit.
+  /// A piecewise linear map can branch only at vertices: where a zero falls
+  /// inside a face the map folds instead, so for the tracing each zero is moved
+  /// to the nearest vertex (within a few rings) whose faces can be made to wind
+  /// twice around it; the separators' ends are those vertices.
+  /// Forms with unevenly spread area (often the normalized basis forms) may
+  /// have no short separator: the most uniform form (`most_uniform_form()`) is
+  /// the one to use, as in the paper.
+  /// \tparam FaceChartMap a writable property map from faces to `int`.
+  /// \tparam HalfedgeUVMap a writable property map from halfedges to a 2D point type.
+  /// \param coefficients `number_of_forms()` complex coefficients.
+  /// \param chart_map receives the chart of each face (0 to g - 1).
+  /// \param uv_map receives the coordinates, in its chart, of the corner at
+  ///        `target(h)` in `face(h)`, as in `integrate()`.
+  /// \param options search parameters.
+  /// \return the charts, the separators and the consistency checks; on a
+  ///         bordered mesh, or when no separator is found, an error code and
+  ///         message (the maps are then not written).
+  template <class FaceChartMap, class HalfedgeUVMap>
+  Conformal_atlas<vertex_descriptor> conformal_atlas(const Eigen::VectorXcd& coefficients, FaceChartMap chart_map,
+                                                     HalfedgeUVMap uv_map,
+                                                     const Atlas_options& options = Atlas_options()) const
+  {
+    typedef typename boost::property_traits<HalfedgeUVMap>::value_type Point_2;
+    Conformal_atlas<vertex_descriptor> result;
+    if(!is_valid() || is_bordered() || Eigen::Index(coefficients.size()) != forms_.cols())
+    {
+      result.code = !is_valid() ? code_ : ERROR_WRONG_PARAMETER;
+      result.message = !is_valid() ? message_
+                       : is_bordered() ? "the conformal atlas is defined for closed meshes"
+                                       : "wrong number of coefficients";
+      return result;
+    }
+    internal::Atlas_parameters parameters;
+    parameters.rays_per_zero = options.rays_per_zero;
+    parameters.search_length = options.search_length;
+    parameters.candidates_per_step = options.candidates_per_separator;
+    const Eigen::VectorXcd form = forms_ * coefficients;
+    const internal::Atlas_data atlas = internal::Atlas_builder(topology_.data(), form, parameters).run();
+    if(!atlas.failure.empty())
+    {
+      result.code = ERROR_ATLAS_FAILED;
+      result.message = atlas.failure;
+      return result;
+    }
+    const auto& d = topology_.descriptors();
+    for(std::size_t f = 0; f < atlas.face_chart.size(); ++f)
+      put(chart_map, d.faces[f], atlas.face_chart[f]);
+    for(std::size_t h = 0; h < atlas.corner_uv.size(); ++h)
+    {
+      const std::complex<double>& z = atlas.corner_uv[internal::Indexed_mesh::next(int(h))];
+      put(uv_map, d.halfedges[h], Point_2(z.real(), z.imag()));
+    }
+    for(const internal::Atlas_chart_data& c : atlas.charts)
+    {
+      Atlas_chart chart;
+      chart.domain = c.domain;
+      chart.faces = c.faces;
+      chart.boundary_loops = c.boundary_loops;
+      chart.flat_area = c.flat_area;
+      chart.covering = c.flat_area / c.domain.signed_area();
+      chart.flipped_faces = c.flipped_faces;
+      chart.intersection_number = c.intersection;
+      chart.closure_residual = c.closure_residual;
+      result.charts.push_back(chart);
+    }
+    for(const internal::Separator_data& s : atlas.separators)
+    {
+      Handle_separator<vertex_descriptor> separator;
+      separator.first_zero = d.vertices[std::size_t(s.first_zero)];
+      separator.second_zero = d.vertices[std::size_t(s.second_zero)];
+      for(int v : s.vertices)
+        separator.vertices.push_back(d.vertices[std::size_t(v)]);
+      separator.segment = s.segment;
+      separator.deviation = s.deviation;
+      result.separators.push_back(separator);
+    }
+    result.transition_residual = atlas.transition_residual;
+    return result;
   }
 
   /// \name Choosing a form

@@ -1,8 +1,10 @@
-// Conformal geometry images: coverage of a periodic chart, samples on the
-// surface, the rebuilt closed mesh, errors falling with the image size, the
-// PFM files, a planar chart with a mask, and bad input.
+// The conformal atlas (one chart per handle, handle separators) and conformal
+// geometry images: coverage of a periodic chart, samples on the surface, the
+// rebuilt closed mesh, errors falling with the image size, the PFM files, a
+// planar chart with a mask, and bad input.
 
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
+#include <CGAL/Global_conformal_parameterization/internal/lattice.h>
 #include <CGAL/Global_conformal_parameterization/Surface_topology.h>
 #include <CGAL/Global_conformal_parameterization/geometry_image.h>
 #include <CGAL/Global_conformal_parameterization/make_surfaces.h>
@@ -14,6 +16,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdint>
@@ -22,6 +26,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -381,4 +387,241 @@ TEST_CASE("Geometry images: bad input gives an error code", "[geometry_image]")
 
   put(c.uv, halfedge(*faces(c.mesh).begin(), c.mesh), Point_2(std::nan(""), 0.));
   CHECK(c.sample(16).code == GCP::ERROR_NON_FINITE_COORDINATE);
+}
+
+// ---------------------------------------------------------------------------
+// The conformal atlas.
+
+namespace {
+
+typedef boost::graph_traits<Surface_mesh>::vertex_descriptor vertex_descriptor;
+
+std::complex<double> to_complex(const Point_2& p) { return std::complex<double>(p.x(), p.y()); }
+
+// Everything a user can check of an atlas from its outputs alone: g charts,
+// each connected and a handle covering its parallelogram, every face inside
+// its chart's parallelogram, the charts meeting along the separators only and
+// there by translations, each separator a closed edge path through its zeros.
+void check_atlas(const Surface_mesh& sm, const GCP::Conformal_atlas<vertex_descriptor>& atlas, const Chart_map& chart,
+                 const UV_map& uv, int genus, double covering_tolerance)
+{
+  REQUIRE(atlas.code == GCP::OK);
+  REQUIRE(int(atlas.charts.size()) == genus);
+  CHECK(int(atlas.separators.size()) == genus - 1);
+  CHECK(atlas.transition_residual < 1e-9);
+
+  std::size_t total_faces = 0;
+  for(std::size_t k = 0; k < atlas.charts.size(); ++k)
+  {
+    const GCP::Atlas_chart& c = atlas.charts[k];
+    INFO("chart " << k);
+    CHECK(std::abs(c.intersection_number) == 1);
+    CHECK(c.domain.periodic);
+    CHECK(c.domain.signed_area() > 0.);
+    CHECK(std::abs(c.covering - 1.) < covering_tolerance);
+    CHECK(c.closure_residual < 1e-9);
+    total_faces += c.faces;
+  }
+  CHECK(total_faces == sm.number_of_faces());
+
+  // Each chart is connected, has the announced number of faces, and holds
+  // every face's centroid inside its parallelogram.
+  std::vector<std::size_t> counted(atlas.charts.size(), 0);
+  std::vector<std::size_t> reached(atlas.charts.size(), 0);
+  std::vector<char> seen(sm.number_of_faces(), 0);
+  for(auto f : faces(sm))
+  {
+    const int k = get(chart, f);
+    REQUIRE(k >= 0);
+    REQUIRE(k < int(atlas.charts.size()));
+    ++counted[std::size_t(k)];
+    std::complex<double> centroid(0., 0.);
+    for(auto h : halfedges_around_face(halfedge(f, sm), sm))
+      centroid += to_complex(get(uv, h)) / 3.;
+    double s = 0., t = 0.;
+    atlas.charts[std::size_t(k)].domain.coordinates(centroid, s, t);
+    CHECK((s >= -1e-9 && s < 1. + 1e-9 && t >= -1e-9 && t < 1. + 1e-9));
+    if(seen[std::size_t(f)])
+      continue;
+    // Flood fill of this face's chart.
+    std::vector<Surface_mesh::Face_index> stack(1, f);
+    seen[std::size_t(f)] = 1;
+    while(!stack.empty())
+    {
+      const auto g = stack.back();
+      stack.pop_back();
+      ++reached[std::size_t(k)];
+      for(auto h : halfedges_around_face(halfedge(g, sm), sm))
+      {
+        const auto n = face(opposite(h, sm), sm);
+        if(get(chart, n) == k && !seen[std::size_t(n)])
+        {
+          seen[std::size_t(n)] = 1;
+          stack.push_back(n);
+        }
+      }
+    }
+  }
+  for(std::size_t k = 0; k < atlas.charts.size(); ++k)
+  {
+    CHECK(counted[k] == atlas.charts[k].faces);
+    CHECK(reached[k] == atlas.charts[k].faces); // one flood fill reached all: connected
+  }
+
+  // Edges between charts are exactly the separator edges, and across each the
+  // two charts' coordinates differ by one translation at both ends.
+  std::set<std::pair<vertex_descriptor, vertex_descriptor> > separator_edges;
+  for(const auto& s : atlas.separators)
+  {
+    REQUIRE(s.vertices.size() >= 3);
+    CHECK(s.vertices.front() == s.first_zero);
+    CHECK(std::find(s.vertices.begin(), s.vertices.end(), s.second_zero) != s.vertices.end());
+    CHECK(s.deviation < 0.5);
+    for(std::size_t i = 0; i < s.vertices.size(); ++i)
+    {
+      const vertex_descriptor a = s.vertices[i], b = s.vertices[(i + 1) % s.vertices.size()];
+      CHECK(halfedge(a, b, sm).second); // consecutive vertices are adjacent
+      separator_edges.insert(std::make_pair(std::min(a, b), std::max(a, b)));
+    }
+  }
+  std::size_t between_charts = 0;
+  double largest_jump = 0.;
+  for(auto h : halfedges(sm))
+  {
+    const auto t = opposite(h, sm);
+    if(get(chart, face(h, sm)) == get(chart, face(t, sm)) || h > t)
+      continue;
+    ++between_charts;
+    const vertex_descriptor a = source(h, sm), b = target(h, sm);
+    CHECK(separator_edges.count(std::make_pair(std::min(a, b), std::max(a, b))) == 1);
+    // uv(h) is the corner at target(h) in face(h), uv(prev(h)) the one at source(h).
+    const std::complex<double> at_a = to_complex(get(uv, t)) - to_complex(get(uv, prev(h, sm)));
+    const std::complex<double> at_b = to_complex(get(uv, prev(t, sm))) - to_complex(get(uv, h));
+    largest_jump = std::max(largest_jump, std::abs(at_a - at_b));
+  }
+  CHECK(between_charts == separator_edges.size());
+  CHECK(largest_jump < 1e-9);
+}
+
+struct Atlas_maps
+{
+  Chart_map chart;
+  UV_map uv;
+  explicit Atlas_maps(Surface_mesh& sm)
+  {
+    chart = sm.add_property_map<Surface_mesh::Face_index, int>("f:atlas_chart", -1).first;
+    uv = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:atlas_uv").first;
+  }
+};
+
+} // namespace
+
+TEST_CASE("Genus 1: one chart covers the period parallelogram once", "[atlas]")
+{
+  Surface_mesh sm;
+  GCP::Grid_triangulation irregular;
+  irregular.jitter = 0.2;
+  irregular.random_diagonals = true;
+  REQUIRE(GCP::make_torus_of_revolution(2., 1., 48, 24, sm, irregular));
+  Atlas_maps maps(sm);
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+  REQUIRE(forms.is_valid());
+  const auto atlas = forms.conformal_atlas(Eigen::VectorXcd::Ones(1), maps.chart, maps.uv);
+  check_atlas(sm, atlas, maps.chart, maps.uv, 1, 1e-9);
+  const GCP::Atlas_chart& c = atlas.charts[0];
+  CHECK(c.boundary_loops == 0);
+  CHECK(c.flipped_faces == 0);
+  // The sides span the period lattice {1, tau}: same reduced modulus.
+  const std::complex<double> tau = GCP::internal::reduce_modulus(forms.period_matrix()(0, 0));
+  const std::complex<double> ratio = GCP::internal::reduce_modulus(c.domain.second_side / c.domain.first_side);
+  CHECK(std::abs(ratio - tau) < 1e-9);
+  CHECK(std::abs(std::abs(c.domain.first_side) - 1.) < 1e-9); // the shortest period of the basis form is its a-period
+}
+
+TEST_CASE("Genus 2 and 3: handle separators cut one chart per handle", "[atlas]")
+{
+  std::vector<std::pair<std::string, Surface_mesh> > meshes;
+  for(const std::string name : {"eight.off", "double-torus.obj"})
+  {
+    Surface_mesh sm;
+    REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/" + name, sm));
+    meshes.emplace_back(name, std::move(sm));
+  }
+  {
+    Surface_mesh sm;
+    REQUIRE(GCP::make_pretzel(3, 16, 8, sm));
+    meshes.emplace_back("pretzel genus 3", std::move(sm));
+  }
+  for(auto& entry : meshes)
+  {
+    INFO(entry.first);
+    Surface_mesh& sm = entry.second;
+    Atlas_maps maps(sm);
+    GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+    REQUIRE(forms.is_valid());
+    const Eigen::VectorXcd c = forms.most_uniform_form();
+    const auto atlas = forms.conformal_atlas(c, maps.chart, maps.uv);
+    INFO(atlas.message);
+    check_atlas(sm, atlas, maps.chart, maps.uv, forms.genus(), 0.03);
+    // A chart bounded by k separators is a torus with k slits.
+    int slits = 0;
+    for(const auto& chart : atlas.charts)
+      slits += chart.boundary_loops;
+    CHECK(slits == 2 * (forms.genus() - 1));
+    // The separators pass through zeros: the charts' flat areas add up to the
+    // area of the whole map.
+    double area = 0.;
+    for(const auto& chart : atlas.charts)
+      area += chart.flat_area;
+    UV_map global = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:global_uv").first;
+    forms.integrate(c, global);
+    double global_area = 0.;
+    for(auto f : faces(sm))
+    {
+      const auto h = halfedge(f, sm);
+      global_area += 0.5 * std::imag(std::conj(to_complex(get(global, h)) - to_complex(get(global, prev(h, sm)))) *
+                                     (to_complex(get(global, next(h, sm))) - to_complex(get(global, prev(h, sm)))));
+    }
+    CHECK(std::abs(area - global_area) < 1e-9 * global_area);
+  }
+}
+
+TEST_CASE("A chart of a genus-2 atlas resamples into a geometry image", "[atlas][geometry_image]")
+{
+  Surface_mesh sm;
+  REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/eight.off", sm));
+  Atlas_maps maps(sm);
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+  const auto atlas = forms.conformal_atlas(forms.most_uniform_form(), maps.chart, maps.uv);
+  REQUIRE(atlas.code == GCP::OK);
+  for(int k = 0; k < 2; ++k)
+  {
+    const GCP::Geometry_image image =
+      GCP::sample_geometry_image(sm, maps.uv, maps.chart, k, atlas.charts[std::size_t(k)].domain, 32);
+    REQUIRE(image.code == GCP::OK);
+    // Only the pixels along the slit, where the edge path leaves a sliver, are missed.
+    CHECK(image.number_of_valid_pixels > 0.9 * 32 * 32);
+  }
+}
+
+TEST_CASE("The atlas reports what it cannot do", "[atlas]")
+{
+  Surface_mesh bordered;
+  REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/chipped-torus.obj", bordered));
+  Atlas_maps maps(bordered);
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(bordered);
+  REQUIRE(forms.is_valid());
+  const auto atlas = forms.conformal_atlas(Eigen::VectorXcd::Ones(Eigen::Index(forms.number_of_forms())),
+                                           maps.chart, maps.uv);
+  CHECK(atlas.code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(!atlas.message.empty());
+
+  Surface_mesh torus;
+  REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 8, torus));
+  Atlas_maps torus_maps(torus);
+  GCP::Holomorphic_one_forms<Surface_mesh> torus_forms(torus);
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(2), torus_maps.chart, torus_maps.uv).code ==
+        GCP::ERROR_WRONG_PARAMETER);
+  for(auto f : faces(torus))
+    CHECK(get(torus_maps.chart, f) == -1); // nothing written on failure
 }
