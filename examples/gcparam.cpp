@@ -1,6 +1,7 @@
 // gcparam: global conformal parameterization of a triangle mesh of any genus.
 //
-//   gcparam INPUT [--report FILE.json] [--uv FILE.obj] [--form K | --form 're,im,...']
+//   gcparam INPUT [--report FILE.json] [--uv FILE.obj] [--form K | --form 're,im,...' | --form optimal]
+//           [--atlas] [--geometry-image N PREFIX] [--auto-holes MAX]
 //           [--solver ldlt|cg|cholmod] [--exact-complex-structure] [--verbose]
 //
 // Reads any format CGAL::IO::read_polygon_soup reads, validates it, computes
@@ -9,6 +10,13 @@
 // and a conformal map.
 // A closed genus-0 mesh is mapped to the unit sphere and a topological disk to
 // the unit disk instead (the report's "method" says which).
+// --atlas cuts a closed mesh into one parallelogram chart per handle (the UVs
+// of --uv are then the charts', one OBJ group per chart); --geometry-image
+// resamples every chart on an N x N grid and writes PREFIX_chartK_positions.pfm,
+// _normals.pfm, _mask.pfm and the rebuilt mesh PREFIX_chartK.off. Both use
+// the most uniform form unless --form is given. --auto-holes punches up to MAX
+// small holes where the map shrinks most, while that makes it more uniform
+// (Gu & Yau, section 6.2), and maps the punched mesh.
 // Exit status: 0 on success, 1 on invalid input or failure.
 
 #include <CGAL/global_conformal_parameterization.h>
@@ -42,7 +50,10 @@ namespace {
 struct Options
 {
   std::string input, report, uv, form = "1", solver = GCP::default_solver_name();
-  bool exact_complex_structure = false, verbose = false;
+  bool exact_complex_structure = false, verbose = false, atlas = false;
+  int auto_holes = 0;
+  std::size_t geometry_image_size = 0;
+  std::string geometry_image_prefix;
 };
 
 template <class Matrix>
@@ -90,9 +101,11 @@ bool parse_form(const std::string& text, int count, Eigen::VectorXcd& coefficien
   return true;
 }
 
-// An OBJ file with one `vt` per corner.
-bool write_uv_obj(const std::string& path, const Mesh& mesh,
-                  const Mesh::Property_map<halfedge_descriptor, Point_2>& uv)
+typedef Mesh::Property_map<halfedge_descriptor, Point_2> UV_map;
+typedef Mesh::Property_map<Mesh::Face_index, int> Chart_map;
+
+// An OBJ file with one `vt` per corner, and a group per chart if `charts` is given.
+bool write_uv_obj(const std::string& path, const Mesh& mesh, const UV_map& uv, const Chart_map* charts = nullptr)
 {
   std::ofstream out(path);
   if(!out)
@@ -104,8 +117,14 @@ bool write_uv_obj(const std::string& path, const Mesh& mesh,
     for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh))
       out << "vt " << uv[h].x() << " " << uv[h].y() << "\n";
   std::size_t corner = 1;
+  int group = -1;
   for(auto f : faces(mesh))
   {
+    if(charts && (*charts)[f] != group)
+    {
+      group = (*charts)[f];
+      out << "g chart" << group << "\n";
+    }
     out << "f";
     for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh))
       out << " " << (std::size_t(target(h, mesh)) + 1) << "/" << corner++;
@@ -212,9 +231,131 @@ int run_genus_zero(Mesh& mesh, const Options& options, const Solver& solver, boo
   return 0;
 }
 
+// The conformal atlas of the map of `coefficients`, and its geometry images.
+template <class Forms>
+int run_atlas(Mesh& mesh, const Forms& forms, const Eigen::VectorXcd& coefficients, const Options& options,
+              nlohmann::json& report)
+{
+  Chart_map charts = mesh.add_property_map<Mesh::Face_index, int>("f:chart", -1).first;
+  UV_map uv = mesh.add_property_map<halfedge_descriptor, Point_2>("h:chart_uv").first;
+  const auto atlas = forms.conformal_atlas(coefficients, charts, uv);
+  nlohmann::json& out = report["atlas"];
+  out["status"] = GCP::get_error_message(atlas.code);
+  if(atlas.code != GCP::OK)
+  {
+    out["message"] = atlas.message;
+    std::cerr << "gcparam: atlas: " << atlas.message << "\n";
+    return 1;
+  }
+  nlohmann::json chart_list = nlohmann::json::array();
+  for(const GCP::Atlas_chart& c : atlas.charts)
+    chart_list.push_back({{"faces", c.faces}, {"slits", c.boundary_loops},
+                          {"origin", {c.domain.origin.real(), c.domain.origin.imag()}},
+                          {"first_side", {c.domain.first_side.real(), c.domain.first_side.imag()}},
+                          {"second_side", {c.domain.second_side.real(), c.domain.second_side.imag()}},
+                          {"flat_area", c.flat_area}, {"covering", c.covering}, {"flipped_faces", c.flipped_faces},
+                          {"intersection_number", c.intersection_number}, {"closure_residual", c.closure_residual}});
+  nlohmann::json separator_list = nlohmann::json::array();
+  for(const auto& s : atlas.separators)
+    separator_list.push_back({{"zeros", {std::size_t(s.first_zero), std::size_t(s.second_zero)}},
+                              {"edges", s.vertices.size()},
+                              {"segment", {s.segment.real(), s.segment.imag()}}, {"deviation", s.deviation}});
+  out["charts"] = chart_list;
+  out["separators"] = separator_list;
+  out["transition_residual"] = atlas.transition_residual;
+  std::cout << "atlas: " << atlas.charts.size() << " charts, " << atlas.separators.size()
+            << " handle separators; covering of each parallelogram:";
+  for(const GCP::Atlas_chart& c : atlas.charts)
+    std::cout << " " << c.covering;
+  std::cout << "\n";
+
+  if(!options.uv.empty())
+  {
+    if(!write_uv_obj(options.uv, mesh, uv, &charts))
+    {
+      std::cerr << "gcparam: cannot write " << options.uv << "\n";
+      return 1;
+    }
+    std::cout << "atlas UVs written to " << options.uv << "\n";
+  }
+  if(options.geometry_image_size == 0)
+    return 0;
+  nlohmann::json images = nlohmann::json::array();
+  for(std::size_t k = 0; k < atlas.charts.size(); ++k)
+  {
+    const GCP::Geometry_image image =
+      GCP::sample_geometry_image(mesh, uv, charts, int(k), atlas.charts[k].domain, options.geometry_image_size);
+    if(image.code != GCP::OK)
+    {
+      std::cerr << "gcparam: geometry image of chart " << k << ": " << image.message << "\n";
+      return 1;
+    }
+    const std::string prefix = options.geometry_image_prefix + "_chart" + std::to_string(k);
+    Mesh rebuilt;
+    const bool written = GCP::write_pfm(prefix + "_positions.pfm", image, GCP::Geometry_image_channel::POSITIONS) &&
+                         GCP::write_pfm(prefix + "_normals.pfm", image, GCP::Geometry_image_channel::NORMALS) &&
+                         GCP::write_pfm(prefix + "_mask.pfm", image, GCP::Geometry_image_channel::MASK) &&
+                         GCP::geometry_image_to_mesh(image, rebuilt) == GCP::OK &&
+                         CGAL::IO::write_polygon_mesh(prefix + ".off", rebuilt, CGAL::parameters::stream_precision(17));
+    if(!written)
+    {
+      std::cerr << "gcparam: cannot write the geometry image files " << prefix << "_*\n";
+      return 1;
+    }
+    const GCP::Geometry_image_errors e = GCP::geometry_image_errors(mesh, charts, int(k), image);
+    images.push_back({{"chart", k}, {"size", image.size}, {"files", prefix + "_{positions,normals,mask}.pfm, " + prefix + ".off"},
+                      {"valid_pixels", e.valid_pixels}, {"hausdorff", e.hausdorff},
+                      {"image_to_input", e.image_to_input}, {"input_to_image", e.input_to_image},
+                      {"mean_normal_angle_deg", e.mean_normal_angle}, {"max_normal_angle_deg", e.max_normal_angle}});
+    std::cout << "geometry image of chart " << k << " (" << image.size << "x" << image.size << "): Hausdorff "
+              << e.hausdorff << " of the bounding box diagonal, mean normal error " << e.mean_normal_angle
+              << " deg; written to " << prefix << "_*\n";
+  }
+  report["geometry_image"] = {{"format", "PFM, float32 little-endian, bottom row first"}, {"charts", images}};
+  return 0;
+}
+
+// Automatic topology modification: replaces `mesh` by the punched copy.
+template <class Solver>
+bool punch_holes_automatically(Mesh& mesh, const Options& options, const Solver& solver, nlohmann::json& report)
+{
+  GCP::Topology_modification_options modification;
+  modification.max_holes = options.auto_holes;
+  Mesh punched;
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = GCP::modify_topology(mesh, punched, modification, CGAL::parameters::sparse_linear_solver(solver));
+  if(r.code != GCP::OK)
+  {
+    std::cerr << "gcparam: " << GCP::get_error_message(r.code) << ": " << r.message << "\n";
+    report["topology_modification"] = {{"status", GCP::get_error_message(r.code)}, {"message", r.message}};
+    return false;
+  }
+  nlohmann::json& j = report["topology_modification"];
+  j["max_holes"] = modification.max_holes;
+  j["radius"] = r.radius;
+  j["holes_punched"] = r.holes_punched();
+  j["stop"] = GCP::topology_modification_stop_name(r.stop);
+  j["non_uniformity"] = r.non_uniformity;
+  j["removed_faces"] = r.removed_faces;
+  j["methods"] = nlohmann::json::array();
+  for(auto m : r.methods)
+    j["methods"].push_back(GCP::map_method_name(m));
+  j["seeds"] = nlohmann::json::array();
+  for(const auto& p : r.seeds)
+    j["seeds"].push_back({p.x(), p.y(), p.z()});
+  j["rejected_non_uniformity"] = r.rejected_non_uniformity; // NaN is written as null
+  j["time_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "topology modification: " << r.holes_punched() << " holes (" << GCP::topology_modification_stop_name(r.stop)
+            << "), non-uniformity " << r.non_uniformity.front() << " -> " << r.non_uniformity.back() << "\n";
+  mesh = std::move(punched);
+  return true;
+}
+
 template <class Solver>
 int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann::json& report)
 {
+  if(options.auto_holes > 0 && !punch_holes_automatically(mesh, options, solver, report))
+    return 1;
   GCP::Holomorphic_options forms_options;
   forms_options.exact_complex_structure = options.exact_complex_structure;
   GCP::Holomorphic_one_forms<Mesh, Solver> forms(mesh, forms_options, solver);
@@ -284,8 +425,7 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
     }
   }
   const auto start = std::chrono::steady_clock::now();
-  Mesh::Property_map<halfedge_descriptor, Point_2> uv =
-    mesh.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
+  UV_map uv = mesh.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
   const GCP::Map_distortion d = forms.integrate(coefficients, uv);
   const double integration_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   report["form"] = options.form;
@@ -333,6 +473,15 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
               << t.assembly_ms << ", factorization " << t.factorization_ms << ", solves " << t.solves_ms
               << ", periods " << t.periods_ms << ", integration " << integration_ms << "\n";
 
+  if(options.atlas)
+  {
+    if(forms.is_bordered())
+    {
+      std::cerr << "gcparam: the conformal atlas is defined for closed meshes\n";
+      return 1;
+    }
+    return run_atlas(mesh, forms, coefficients, options, report);
+  }
   if(!options.uv.empty())
   {
     if(!write_uv_obj(options.uv, mesh, uv))
@@ -359,8 +508,34 @@ int main(int argc, char** argv)
   app.add_option("--solver", options.solver, "Sparse solver")->check(CLI::IsMember({"ldlt", "cg", "cholmod"}));
   app.add_flag("--exact-complex-structure", options.exact_complex_structure,
                "Use the exact complex structure Lambda(-Lambda^2)^(-1/2)");
+  app.add_flag("--atlas", options.atlas, "Cut a closed mesh into one parallelogram chart per handle");
+  std::vector<std::string> geometry_image;
+  app.add_option("--geometry-image", geometry_image,
+                 "N PREFIX: resample each atlas chart on an N x N grid, write PREFIX_chartK_* files")
+    ->expected(2);
+  app.add_option("--auto-holes", options.auto_holes,
+                 "Punch up to this many holes where the map shrinks most, while it gets more uniform")
+    ->check(CLI::NonNegativeNumber);
   app.add_flag("--verbose", options.verbose, "Print the stage timings");
   CLI11_PARSE(app, argc, argv);
+  if(!geometry_image.empty())
+  {
+    try
+    {
+      options.geometry_image_size = std::stoul(geometry_image[0]);
+    }
+    catch(const std::exception&)
+    {
+      std::cerr << "gcparam: --geometry-image needs a size N and a prefix\n";
+      return 1;
+    }
+    options.geometry_image_prefix = geometry_image[1];
+    options.atlas = true;
+  }
+  // The atlas needs a form with simple, well-spread zeros, and the punched
+  // mesh was judged by its most uniform form: use that one.
+  if((options.atlas || options.auto_holes > 0) && app.count("--form") == 0)
+    options.form = "optimal";
 
   nlohmann::json report;
   report["input"]["file"] = options.input;

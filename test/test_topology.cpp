@@ -4,6 +4,7 @@
 
 #include <CGAL/Global_conformal_parameterization/Surface_topology.h>
 #include <CGAL/Global_conformal_parameterization/make_surfaces.h>
+#include <CGAL/Global_conformal_parameterization/modify_topology.h>
 #include <CGAL/Global_conformal_parameterization/punch_holes.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -14,6 +15,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <map>
 #include <set>
@@ -379,4 +381,131 @@ TEST_CASE("Punching holes adds one boundary loop per hole and keeps the genus", 
   REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 8, sm));
   std::vector<Surface_mesh::Vertex_index> none;
   CHECK(GCP::punch_holes(sm, none, -1., out).code == GCP::ERROR_WRONG_PARAMETER);
+}
+
+TEST_CASE("Automatic topology modification makes the map of spot more uniform", "[topology]")
+{
+  const Surface_mesh sm = read_mesh<Surface_mesh>("spot.obj");
+  std::vector<Kernel::Point_3> points_before;
+  for(auto v : vertices(sm))
+    points_before.push_back(sm.point(v));
+  GCP::Topology_modification_options options;
+  options.max_holes = 3;
+  Surface_mesh out;
+  const auto r = GCP::modify_topology(sm, out, options);
+  REQUIRE(r.code == GCP::OK);
+
+  // The input is untouched.
+  REQUIRE(vertices(sm).size() == points_before.size());
+  std::size_t i = 0;
+  for(auto v : vertices(sm))
+    CHECK(sm.point(v) == points_before[i++]);
+
+  // Each kept step lowers the non-uniformity; the first step of a sphere punches two holes.
+  REQUIRE(r.holes_punched() >= 2);
+  REQUIRE(r.non_uniformity.size() == r.methods.size());
+  REQUIRE(r.non_uniformity.size() >= 2);
+  CHECK(r.methods.front() == GCP::Map_method::SPHERE);
+  CHECK(r.methods.back() == GCP::Map_method::HOLOMORPHIC_FORM);
+  for(std::size_t k = 1; k < r.non_uniformity.size(); ++k)
+    CHECK(r.non_uniformity[k] < r.non_uniformity[k - 1]);
+  CHECK(r.non_uniformity.back() < r.non_uniformity.front());
+  // One hole leaves a disk, less uniform than the sphere: why the first step punches two.
+  CHECK(r.intermediate_disk_non_uniformity > r.non_uniformity.front());
+  if(r.stop == GCP::Topology_modification_stop::NO_IMPROVEMENT)
+    CHECK(!(r.rejected_non_uniformity < r.non_uniformity.back()));
+
+  // A valid genus-0 mesh with one boundary loop per hole, and the removed faces only.
+  GCP::Surface_topology<Surface_mesh> topology(out);
+  REQUIRE(topology.is_valid());
+  CHECK(topology.genus() == 0);
+  CHECK(topology.number_of_boundary_loops() == r.holes_punched());
+  REQUIRE(r.removed_faces.size() == r.holes_punched());
+  std::size_t removed = 0;
+  for(std::size_t n : r.removed_faces)
+  {
+    CHECK(n > 0);
+    removed += n;
+  }
+  CHECK(faces(out).size() + removed == faces(sm).size());
+
+  // Seeds are vertices of the input, farther apart than a hole radius.
+  for(std::size_t a = 0; a < r.seeds.size(); ++a)
+  {
+    CHECK(std::find(points_before.begin(), points_before.end(), r.seeds[a]) != points_before.end());
+    for(std::size_t b = 0; b < a; ++b)
+      CHECK(CGAL::squared_distance(r.seeds[a], r.seeds[b]) > CGAL::square(r.radius));
+  }
+
+  // The last value is the distortion of the most uniform form of the output.
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(out);
+  REQUIRE(forms.is_valid());
+  auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), out);
+  CHECK_THAT(forms.integrate(forms.most_uniform_form(options.form_evaluations), uv).log_area_scale_std,
+             Catch::Matchers::WithinRel(r.non_uniformity.back(), 1e-9));
+
+  // Polyhedron_3 punches the same holes.
+  const Polyhedron poly = read_mesh<Polyhedron>("spot.obj");
+  Polyhedron poly_out;
+  const auto p = GCP::modify_topology(poly, poly_out, options);
+  REQUIRE(p.code == GCP::OK);
+  REQUIRE(p.seeds.size() == r.seeds.size());
+  for(std::size_t k = 0; k < p.seeds.size(); ++k)
+    CHECK(p.seeds[k] == r.seeds[k]);
+  REQUIRE(p.non_uniformity.size() == r.non_uniformity.size());
+  for(std::size_t k = 0; k < p.non_uniformity.size(); ++k)
+    CHECK_THAT(p.non_uniformity[k], Catch::Matchers::WithinRel(r.non_uniformity[k], 1e-9));
+  CHECK(faces(poly_out).size() == faces(out).size());
+}
+
+TEST_CASE("Automatic topology modification stops without a gain, and rejects bad input", "[topology]")
+{
+  // A round sphere is mapped uniformly: two holes only make it worse.
+  const Surface_mesh sphere = read_mesh<Surface_mesh>("sphere.obj");
+  Surface_mesh out;
+  GCP::Topology_modification_options options;
+  auto r = GCP::modify_topology(sphere, out, options);
+  REQUIRE(r.code == GCP::OK);
+  CHECK(r.stop == GCP::Topology_modification_stop::NO_IMPROVEMENT);
+  CHECK(r.holes_punched() == 0);
+  CHECK(r.rejected_non_uniformity > r.non_uniformity.front());
+  CHECK(faces(out).size() == faces(sphere).size());
+  CHECK(GCP::Surface_topology<Surface_mesh>(out).is_closed());
+
+  // A closed genus-0 mesh needs two holes for a step.
+  options.max_holes = 1;
+  r = GCP::modify_topology(sphere, out, options);
+  CHECK(r.code == GCP::OK);
+  CHECK(r.stop == GCP::Topology_modification_stop::MAX_HOLES);
+  CHECK(r.holes_punched() == 0);
+  CHECK(r.non_uniformity.size() == 1);
+
+  // A hole wider than a thin tube cuts it instead of adding a boundary loop.
+  Surface_mesh tube;
+  REQUIRE(GCP::make_torus_of_revolution(2., 0.1, 48, 6, tube));
+  options.max_holes = 1;
+  options.relative_radius = 0.1;
+  r = GCP::modify_topology(tube, out, options);
+  CHECK(r.code == GCP::OK);
+  CHECK(r.stop == GCP::Topology_modification_stop::HOLE_NOT_A_DISK);
+  CHECK(r.holes_punched() == 0);
+  CHECK(faces(out).size() == faces(tube).size());
+
+  const GCP::Topology_modification_options defaults;
+  for(int bad = 0; bad < 4; ++bad)
+  {
+    options = defaults;
+    if(bad == 0) options.max_holes = -1;
+    if(bad == 1) options.relative_radius = -0.01;
+    if(bad == 2) options.relative_radius = std::numeric_limits<double>::quiet_NaN();
+    if(bad == 3) options.separation = 0.5;
+    r = GCP::modify_topology(sphere, out, options);
+    CHECK(r.code == GCP::ERROR_WRONG_PARAMETER);
+    CHECK(r.stop == GCP::Topology_modification_stop::FAILED);
+    CHECK(!r.message.empty());
+    CHECK(faces(out).empty());
+  }
+  const Surface_mesh degenerate = read_mesh<Surface_mesh>("degtri_four.off");
+  CHECK(GCP::modify_topology(degenerate, out).code == GCP::ERROR_DEGENERATE_FACE);
+  CHECK(GCP::modify_topology(Surface_mesh(), out).code == GCP::ERROR_EMPTY_MESH);
 }

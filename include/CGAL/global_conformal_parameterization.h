@@ -12,10 +12,14 @@
 #include <CGAL/Global_conformal_parameterization/Surface_topology.h>
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
+#include <CGAL/Global_conformal_parameterization/Chart_domain.h>
+#include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
+#include <CGAL/Global_conformal_parameterization/geometry_image.h>
 #include <CGAL/Global_conformal_parameterization/global_conformal_map.h>
 #include <CGAL/Global_conformal_parameterization/genus_zero_maps.h>
 #include <CGAL/Global_conformal_parameterization/punch_holes.h>
+#include <CGAL/Global_conformal_parameterization/modify_topology.h>
 #include <CGAL/Global_conformal_parameterization/make_surfaces.h>
 
 #endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_H
