@@ -2,6 +2,7 @@
 //
 //   gcparam INPUT [--report FILE.json] [--uv FILE.obj] [--form K | --form 're,im,...' | --form optimal]
 //           [--atlas] [--geometry-image N PREFIX] [--auto-holes MAX]
+//           [--render FILE.png] [--render-uv FILE.png] [--picture-size PIXELS]
 //           [--solver ldlt|cg|cholmod] [--exact-complex-structure] [--verbose]
 //
 // Reads any format CGAL::IO::read_polygon_soup reads, validates it, computes
@@ -16,10 +17,13 @@
 // _normals.pfm, _mask.pfm and the rebuilt mesh PREFIX_chartK.off. Both use
 // the most uniform form unless --form is given. --auto-holes punches up to MAX
 // small holes where the map shrinks most, while that makes it more uniform
-// (Gu & Yau, section 6.2), and maps the punched mesh.
+// (Gu & Yau, section 6.2), and maps the punched mesh. --render draws the mesh
+// with a checkerboard from its UVs (a sphere map from longitude and latitude),
+// zeros in red; --render-uv draws the UV layout, charts coloured.
 // Exit status: 0 on success, 1 on invalid input or failure.
 
 #include <CGAL/global_conformal_parameterization.h>
+#include <CGAL/Global_conformal_parameterization/IO/write_png.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -52,6 +56,8 @@ struct Options
   std::string input, report, uv, form = "1", solver = GCP::default_solver_name();
   bool exact_complex_structure = false, verbose = false, atlas = false;
   int auto_holes = 0;
+  std::string render, render_uv;
+  int picture_size = 1024;
   std::size_t geometry_image_size = 0;
   std::string geometry_image_prefix;
 };
@@ -133,6 +139,76 @@ bool write_uv_obj(const std::string& path, const Mesh& mesh, const UV_map& uv, c
   return bool(out);
 }
 
+// The pictures of --render and --render-uv: the mesh textured by `uv` with
+// `zeros` marked, and the layout of `uv`, coloured by `charts` if given, with
+// the chart parallelograms `domains` outlined.
+bool draw(const Mesh& mesh, const UV_map& uv, const Chart_map* charts, const std::vector<GCP::Chart_domain>& domains,
+          const std::vector<Mesh::Vertex_index>& zeros, const Options& options)
+{
+  GCP::Render_options render_options;
+  render_options.width = render_options.height = options.picture_size;
+  GCP::Rgb_image image;
+  std::string error;
+  if(!options.render.empty())
+  {
+    const GCP::Render_result r = GCP::render_textured_mesh(mesh, uv, zeros, render_options, image);
+    if(r.code != GCP::OK || !GCP::write_png(options.render, image, error))
+    {
+      std::cerr << "gcparam: --render: " << (r.code != GCP::OK ? r.message : error) << "\n";
+      return false;
+    }
+    std::cout << "picture written to " << options.render << "\n";
+  }
+  if(!options.render_uv.empty())
+  {
+    GCP::Uv_layout_overlay overlay;
+    overlay.domains = domains;
+    for(Mesh::Vertex_index v : zeros)
+    {
+      const Point_2& q = uv[halfedge(v, mesh)];
+      overlay.markers.emplace_back(q.x(), q.y());
+    }
+    const GCP::Render_result r =
+      charts ? GCP::render_uv_layout(mesh, uv, *charts, overlay, render_options, image)
+             : GCP::render_uv_layout(mesh, uv, CGAL::Constant_property_map<Mesh::Face_index, int>(0), overlay,
+                                     render_options, image);
+    if(r.code != GCP::OK || !GCP::write_png(options.render_uv, image, error))
+    {
+      std::cerr << "gcparam: --render-uv: " << (r.code != GCP::OK ? r.message : error) << "\n";
+      return false;
+    }
+    std::cout << "UV layout written to " << options.render_uv << "\n";
+  }
+  return true;
+}
+
+// Texture coordinates of a sphere map for --render: longitude and latitude,
+// each face unwrapped across the date line.
+UV_map longitude_latitude(Mesh& mesh, const Mesh::Property_map<Mesh::Vertex_index, Point_3>& sphere)
+{
+  const double pi = 3.14159265358979323846;
+  UV_map uv = mesh.add_property_map<halfedge_descriptor, Point_2>("h:sphere_uv").first;
+  for(auto f : faces(mesh))
+  {
+    double first = 0.;
+    bool is_first = true;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh))
+    {
+      const Point_3& p = sphere[target(h, mesh)];
+      double longitude = std::atan2(p.y(), p.x());
+      if(is_first)
+        first = longitude;
+      else if(longitude - first > pi)
+        longitude -= 2. * pi;
+      else if(first - longitude > pi)
+        longitude += 2. * pi;
+      is_first = false;
+      uv[h] = Point_2(longitude, std::asin(std::max(-1., std::min(1., p.z()))));
+    }
+  }
+  return uv;
+}
+
 void print_topology(const GCP::Surface_topology<Mesh>& topology, nlohmann::json& report)
 {
   std::vector<double> lengths;
@@ -192,6 +268,8 @@ int run_genus_zero(Mesh& mesh, const Options& options, const Solver& solver, boo
         return 1;
       std::cout << "sphere map written to " << options.uv << "\n";
     }
+    if(result.code == GCP::OK && !draw(mesh, longitude_latitude(mesh, sphere), nullptr, {}, {}, options))
+      return 1;
   }
   else
   {
@@ -213,6 +291,8 @@ int run_genus_zero(Mesh& mesh, const Options& options, const Solver& solver, boo
         return 1;
       std::cout << "UV map written to " << options.uv << "\n";
     }
+    if(result.code == GCP::OK && !draw(mesh, uv, nullptr, {}, {}, options))
+      return 1;
   }
   if(result.code != GCP::OK)
   {
@@ -278,6 +358,17 @@ int run_atlas(Mesh& mesh, const Forms& forms, const Eigen::VectorXcd& coefficien
     }
     std::cout << "atlas UVs written to " << options.uv << "\n";
   }
+  std::vector<GCP::Chart_domain> domains;
+  for(const GCP::Atlas_chart& c : atlas.charts)
+    domains.push_back(c.domain);
+  std::vector<Mesh::Vertex_index> ends;
+  for(const auto& separator : atlas.separators)
+  {
+    ends.push_back(separator.first_zero);
+    ends.push_back(separator.second_zero);
+  }
+  if(!draw(mesh, uv, &charts, domains, ends, options))
+    return 1;
   if(options.geometry_image_size == 0)
     return 0;
   nlohmann::json images = nlohmann::json::array();
@@ -436,9 +527,11 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
                         {"vertical_deviation", b.vertical_deviation}});
   report["boundary_images"] = boundary;
   nlohmann::json zeros = nlohmann::json::array();
+  std::vector<Mesh::Vertex_index> zero_vertices;
   int zero_count = 0;
   for(const auto& zero : forms.zeros(coefficients))
   {
+    zero_vertices.push_back(zero.vertex);
     const Point_3& p = mesh.point(zero.vertex);
     zeros.push_back({{"multiplicity", zero.multiplicity}, {"vertex", std::size_t(zero.vertex)},
                      {"position", {p.x(), p.y(), p.z()}}});
@@ -491,7 +584,7 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
     }
     std::cout << "UV map written to " << options.uv << "\n";
   }
-  return 0;
+  return draw(mesh, uv, nullptr, {}, zero_vertices, options) ? 0 : 1;
 }
 
 } // namespace
@@ -516,6 +609,10 @@ int main(int argc, char** argv)
   app.add_option("--auto-holes", options.auto_holes,
                  "Punch up to this many holes where the map shrinks most, while it gets more uniform")
     ->check(CLI::NonNegativeNumber);
+  app.add_option("--render", options.render, "Draw the mesh with a checkerboard from its UVs into this PNG file");
+  app.add_option("--render-uv", options.render_uv, "Draw the UV layout, charts coloured, into this PNG file");
+  app.add_option("--picture-size", options.picture_size, "Width and height of the pictures, in pixels")
+    ->check(CLI::Range(16, 8192));
   app.add_flag("--verbose", options.verbose, "Print the stage timings");
   CLI11_PARSE(app, argc, argv);
   if(!geometry_image.empty())

@@ -1,5 +1,6 @@
 # Few translation units on purpose: CGAL and Catch2 compile slowly.
 find_package(Catch2 2 REQUIRED)
+find_package(PNG REQUIRED)
 
 add_executable(gcp_tests
   test_main.cpp
@@ -7,8 +8,9 @@ add_executable(gcp_tests
   test_generators.cpp
   test_topology.cpp
   test_forms.cpp
-  test_atlas.cpp)
-target_link_libraries(gcp_tests PRIVATE Global_conformal_parameterization Catch2::Catch2)
+  test_atlas.cpp
+  test_pictures.cpp)
+target_link_libraries(gcp_tests PRIVATE Global_conformal_parameterization Catch2::Catch2 PNG::PNG)
 target_compile_definitions(gcp_tests PRIVATE GCP_DATA_DIR="${GCP_DATA_DIR}")
 
 add_test(NAME unit_tests COMMAND gcp_tests)

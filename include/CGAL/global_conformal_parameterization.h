@@ -5,7 +5,8 @@
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_H
 
 /// \file global_conformal_parameterization.h
-/// Umbrella header: includes every public header of the package.
+/// Umbrella header: includes every public header of the package but
+/// `IO/write_png.h`, which needs libpng.
 
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
 #include <CGAL/Global_conformal_parameterization/validate.h>
@@ -16,6 +17,7 @@
 #include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
 #include <CGAL/Global_conformal_parameterization/geometry_image.h>
+#include <CGAL/Global_conformal_parameterization/draw_parameterization.h>
 #include <CGAL/Global_conformal_parameterization/global_conformal_map.h>
 #include <CGAL/Global_conformal_parameterization/genus_zero_maps.h>
 #include <CGAL/Global_conformal_parameterization/punch_holes.h>
