@@ -538,7 +538,14 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
     zero_count += zero.multiplicity;
   }
   report["zeros"] = zeros;
-  report["stretching_factor_minima"] = forms.stretching_factor_minima(coefficients).size();
+  // The paper's approximation of the zeros, to compare with the index-based ones.
+  nlohmann::json minima = nlohmann::json::array();
+  for(const auto v : forms.stretching_factor_minima(coefficients))
+  {
+    const Point_3& p = mesh.point(v);
+    minima.push_back({{"vertex", std::size_t(v)}, {"position", {p.x(), p.y(), p.z()}}});
+  }
+  report["stretching_factor_minima"] = minima;
   report["residuals"]["mirror_symmetry"] = r.mirror_symmetry;
   const GCP::Stage_timings t = forms.timings();
   report["timings_ms"] = {{"validation", t.validation_ms}, {"topology", t.topology_ms},

@@ -153,43 +153,6 @@ double distance_between(const Point_3& p, const Point_3& q)
   return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 }
 
-// Distance along edges from every vertex to the nearest of `sources`
-// (infinite if there is none), by multi-source Dijkstra.
-template <class TriangleMesh, class VertexDoubleMap>
-void distance_along_edges(const TriangleMesh& tm,
-                          const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& sources,
-                          VertexDoubleMap distance)
-{
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-  typedef std::pair<double, vertex_descriptor> Entry;
-  const auto vpm = get(CGAL::vertex_point, tm);
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-  for(vertex_descriptor v : vertices(tm))
-    put(distance, v, std::numeric_limits<double>::infinity());
-  for(vertex_descriptor v : sources)
-  {
-    put(distance, v, 0.);
-    queue.push(Entry(0., v));
-  }
-  while(!queue.empty())
-  {
-    const Entry top = queue.top();
-    queue.pop();
-    if(top.first > get(distance, top.second))
-      continue;
-    for(auto h : halfedges_around_target(halfedge(top.second, tm), tm))
-    {
-      const vertex_descriptor w = source(h, tm);
-      const double d = top.first + distance_between(get(vpm, w), get(vpm, top.second));
-      if(d < get(distance, w))
-      {
-        put(distance, w, d);
-        queue.push(Entry(d, w));
-      }
-    }
-  }
-}
-
 inline double triangle_area(const std::array<double, 3>& u, const std::array<double, 3>& v)
 {
   const double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2], z = u[0] * v[1] - u[1] * v[0];
@@ -253,7 +216,7 @@ Measured_mesh<TriangleMesh> measure_mesh(const TriangleMesh& tm, const Solver& s
     if(CGAL::is_border(v, tm))
       avoided.push_back(v);
   auto avoided_distance = get(CGAL::dynamic_vertex_property_t<double>(), tm);
-  distance_along_edges(tm, avoided, avoided_distance);
+  distance_along_edges(tm, vpm, avoided, std::numeric_limits<double>::infinity(), avoided_distance);
 
   auto image_area = get(CGAL::dynamic_face_property_t<double>(), tm);
   if(topology.is_closed() && topology.genus() == 0)
@@ -301,7 +264,7 @@ Measured_mesh<TriangleMesh> measure_mesh(const TriangleMesh& tm, const Solver& s
         for(const auto& zero : zeros)
           avoided.push_back(zero.vertex);
         if(!zeros.empty())
-          distance_along_edges(tm, avoided, avoided_distance);
+          distance_along_edges(tm, vpm, avoided, std::numeric_limits<double>::infinity(), avoided_distance);
       }
     }
     for(face_descriptor f : faces(tm))

@@ -26,6 +26,51 @@
 namespace CGAL {
 namespace Global_conformal_parameterization {
 
+namespace internal {
+
+// Distance along edges from every vertex to the nearest of `sources`, by
+// multi-source Dijkstra; vertices farther than `limit` (or unreachable) get
+// infinity.
+template <class TriangleMesh, class VertexPointMap, class VertexRange, class VertexDoubleMap>
+void distance_along_edges(const TriangleMesh& tm, VertexPointMap vpm, const VertexRange& sources, double limit,
+                          VertexDoubleMap distance)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef std::pair<double, vertex_descriptor> Entry;
+  for(vertex_descriptor v : vertices(tm))
+    put(distance, v, std::numeric_limits<double>::infinity());
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+  for(vertex_descriptor s : sources)
+  {
+    put(distance, s, 0.);
+    queue.push(Entry(0., s));
+  }
+  while(!queue.empty())
+  {
+    const Entry top = queue.top();
+    queue.pop();
+    if(top.first > get(distance, top.second))
+      continue;
+    for(auto h : halfedges_around_target(halfedge(top.second, tm), tm))
+    {
+      const vertex_descriptor w = source(h, tm);
+      const auto& p = get(vpm, w);
+      const auto& q = get(vpm, top.second);
+      const double dx = CGAL::to_double(p.x()) - CGAL::to_double(q.x()),
+                   dy = CGAL::to_double(p.y()) - CGAL::to_double(q.y()),
+                   dz = CGAL::to_double(p.z()) - CGAL::to_double(q.z());
+      const double d = top.first + std::sqrt(dx * dx + dy * dy + dz * dz);
+      if(d <= limit && d < get(distance, w))
+      {
+        put(distance, w, d);
+        queue.push(Entry(d, w));
+      }
+    }
+  }
+}
+
+} // namespace internal
+
 /// \ingroup PkgGlobalConformalParameterizationTopologyModification
 /// What `punch_holes()` did.
 struct Hole_punching_result
@@ -70,39 +115,8 @@ Hole_punching_result punch_holes(const TriangleMesh& tm, const VertexRange& seed
   const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                                 get_const_property_map(CGAL::vertex_point, tm));
 
-  // Multi-source Dijkstra along edges, stopped at the radius.
   auto distance = get(CGAL::dynamic_vertex_property_t<double>(), tm);
-  for(vertex_descriptor v : vertices(tm))
-    put(distance, v, std::numeric_limits<double>::infinity());
-  typedef std::pair<double, vertex_descriptor> Entry;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-  for(vertex_descriptor s : seeds)
-  {
-    put(distance, s, 0.);
-    queue.push(Entry(0., s));
-  }
-  while(!queue.empty())
-  {
-    const Entry top = queue.top();
-    queue.pop();
-    if(top.first > get(distance, top.second))
-      continue;
-    for(auto h : halfedges_around_target(halfedge(top.second, tm), tm))
-    {
-      const vertex_descriptor w = source(h, tm);
-      const auto& p = get(vpm, w);
-      const auto& q = get(vpm, top.second);
-      const double dx = CGAL::to_double(p.x()) - CGAL::to_double(q.x()),
-                   dy = CGAL::to_double(p.y()) - CGAL::to_double(q.y()),
-                   dz = CGAL::to_double(p.z()) - CGAL::to_double(q.z());
-      const double d = top.first + std::sqrt(dx * dx + dy * dy + dz * dz);
-      if(d <= radius && d < get(distance, w))
-      {
-        put(distance, w, d);
-        queue.push(Entry(d, w));
-      }
-    }
-  }
+  internal::distance_along_edges(tm, vpm, seeds, radius, distance);
 
   CGAL::clear(out);
   std::vector<std::pair<face_descriptor, face_descriptor> > face_pairs;
