@@ -19,10 +19,12 @@ namespace Global_conformal_parameterization {
 /// Parameters of the search for handle separators.
 struct Atlas_options
 {
-  /// Rays shot from each zero to find the straight segments that reach other zeros.
-  int rays_per_zero = 360;
+  /// Rays shot from each zero to find the straight segments that reach other
+  /// zeros (doubled, with `search_length`, in up to two wider searches when
+  /// the first finds no separators).
+  int rays_per_zero = 720;
   /// Longest segment considered, in units of the square root of the flat area of the map.
-  double search_length = 1.5;
+  double search_length = 2.;
   /// Candidate segments tried per separator, shortest first.
   std::size_t candidates_per_separator = 400;
 };

@@ -303,10 +303,19 @@ public:
 
     if(g > 1 && !(find_zeros(atlas.failure) && place_zeros(atlas.failure)))
       return atlas;
-    std::size_t budget = parameters_.candidates_per_step * std::size_t(g);
-    if(!add_separators(g - 1, budget, atlas.failure))
+    // Wider searches (twice the rays and the reach, twice again) only when
+    // the first finds no separators.
+    bool found = false;
+    for(int attempt = 0; attempt < 3 && !found; ++attempt)
+    {
+      atlas.failure.clear();
+      std::size_t budget = parameters_.candidates_per_step * std::size_t(g);
+      found = add_separators(g - 1, budget, atlas.failure);
+      parameters_.rays_per_zero *= 2;
+      parameters_.search_length *= 2.;
+    }
+    if(!found)
       return atlas;
-    atlas.failure.clear();
     atlas.separators = separators_;
     build_charts(atlas);
     return atlas;
@@ -324,27 +333,38 @@ private:
     return 0.5 * cross2(uv_[3 * f + 1] - uv_[3 * f], uv_[3 * f + 2] - uv_[3 * f]);
   }
 
+  // The zeros of the form, from the discrete index. A vertex of index +1
+  // next to one of index -1 (within a few rings) is an artefact of a coarse
+  // mesh near a zero, a dipole that the map does not see: both are dropped.
   bool find_zeros(std::string& failure)
   {
-    const std::vector<int> index = vertex_indices(m_, form_);
+    std::vector<int> index = vertex_indices(m_, form_);
+    for(std::size_t v = 0; v < index.size(); ++v)
+    {
+      while(index[v] > 0)
+      {
+        const int partner = nearby_vertex(int(v), 3, [&](int w) { return index[std::size_t(w)] < 0; });
+        if(partner == no_index)
+        {
+          failure = "the form has a vertex of positive index (" + std::to_string(v) +
+                    ") with no zero nearby: the mesh is too coarse for handle separation";
+          return false;
+        }
+        --index[v];
+        ++index[std::size_t(partner)];
+      }
+    }
     int total = 0;
     for(std::size_t v = 0; v < index.size(); ++v)
     {
-      if(index[v] > 0)
+      if(index[v] < -1)
       {
-        failure = "the form has a vertex of positive index (" + std::to_string(v) +
-                  "): the mesh is too coarse near a zero for handle separation";
+        failure = "the form has a zero of multiplicity " + std::to_string(-index[v]) + " at vertex " +
+                  std::to_string(v) + "; handle separation needs simple zeros: choose another form";
         return false;
       }
       if(index[v] < 0)
       {
-        if(index[v] < -1)
-        {
-          failure = "the form has a zero of multiplicity " + std::to_string(-index[v]) +
-                    " at vertex " + std::to_string(v) +
-                    "; handle separation needs simple zeros: choose another form";
-          return false;
-        }
         zeros_.push_back(int(v));
         total -= index[v];
       }
@@ -356,6 +376,34 @@ private:
     }
     used_.assign(zeros_.size(), 0);
     return true;
+  }
+
+  // The first vertex, breadth first from v within `rings` rings (v excluded),
+  // that satisfies `accept`, or no_index.
+  template <class Predicate>
+  int nearby_vertex(int v, int rings, Predicate accept) const
+  {
+    std::vector<int> layer(1, v), seen(1, v);
+    std::vector<int> corners;
+    std::vector<Complex> shifts;
+    for(int ring = 0; ring < rings; ++ring)
+    {
+      std::vector<int> next_layer;
+      for(int u : layer)
+        if(star_of(u, corners, shifts))
+          for(int c : corners)
+          {
+            const int w = m_.target(c);
+            if(std::find(seen.begin(), seen.end(), w) != seen.end())
+              continue;
+            if(accept(w))
+              return w;
+            seen.push_back(w);
+            next_layer.push_back(w);
+          }
+      layer.swap(next_layer);
+    }
+    return no_index;
   }
 
   // Straight segments from zero `from` that reach other unused zeros of its
@@ -477,8 +525,8 @@ private:
     return false;
   }
 
-  // Moves each zero to the nearest vertex (breadth first, a few rings) where
-  // `place_branch_point` succeeds.
+  // Moves each zero to the nearest vertex (itself, or breadth first within
+  // four rings) where `place_branch_point` succeeds.
   bool place_zeros(std::string& failure)
   {
     std::vector<char> taken(m_.number_of_vertices, 0);
@@ -486,32 +534,18 @@ private:
       taken[std::size_t(z)] = 1;
     for(int& zero : zeros_)
     {
-      std::vector<int> queue(1, zero);
-      bool placed = false;
-      for(std::size_t k = 0; k < queue.size() && k < 64; ++k)
-      {
-        const int u = queue[k];
-        if((u == zero || !taken[std::size_t(u)]) && place_branch_point(u))
-        {
-          taken[std::size_t(zero)] = 0;
-          taken[std::size_t(u)] = 1;
-          zero = u;
-          placed = true;
-          break;
-        }
-        std::vector<int> corners;
-        std::vector<Complex> shifts;
-        if(star_of(u, corners, shifts))
-          for(int c : corners)
-            if(std::find(queue.begin(), queue.end(), m_.target(c)) == queue.end())
-              queue.push_back(m_.target(c));
-      }
-      if(!placed)
+      const int u = place_branch_point(zero) ? zero : nearby_vertex(zero, 4, [&](int w) {
+        return !taken[std::size_t(w)] && place_branch_point(w);
+      });
+      if(u == no_index)
       {
         failure = "the map folds near the zero at vertex " + std::to_string(zero) +
                   " and no vertex nearby can carry the branch point: refine the mesh there";
         return false;
       }
+      taken[std::size_t(zero)] = 0;
+      taken[std::size_t(u)] = 1;
+      zero = u;
     }
     return true;
   }
