@@ -622,6 +622,13 @@ TEST_CASE("The atlas reports what it cannot do", "[atlas]")
   GCP::Holomorphic_one_forms<Surface_mesh> torus_forms(torus);
   CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(2), torus_maps.chart, torus_maps.uv).code ==
         GCP::ERROR_WRONG_PARAMETER);
+  GCP::Atlas_options no_rays;
+  no_rays.rays_per_zero = 0;
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), torus_maps.chart, torus_maps.uv, no_rays).code ==
+        GCP::ERROR_WRONG_PARAMETER);
+  Eigen::VectorXcd not_finite = Eigen::VectorXcd::Ones(1);
+  not_finite[0] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(torus_forms.conformal_atlas(not_finite, torus_maps.chart, torus_maps.uv).code == GCP::ERROR_WRONG_PARAMETER);
   for(auto f : faces(torus))
     CHECK(get(torus_maps.chart, f) == -1); // nothing written on failure
 }

@@ -20,6 +20,7 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <cmath>
 #include <complex>
 #include <memory>
 #include <string>
@@ -303,12 +304,17 @@ public:
   {
     typedef typename boost::property_traits<HalfedgeUVMap>::value_type Point_2;
     Conformal_atlas<vertex_descriptor> result;
-    if(!is_valid() || is_bordered() || Eigen::Index(coefficients.size()) != forms_.cols())
+    const bool good_options = options.rays_per_zero >= 1 && options.rays_per_zero <= (1 << 20) &&
+                              options.search_length > 0. && std::isfinite(options.search_length) &&
+                              options.candidates_per_separator >= 1;
+    if(!is_valid() || is_bordered() || Eigen::Index(coefficients.size()) != forms_.cols() || !good_options ||
+       !coefficients.allFinite())
     {
       result.code = !is_valid() ? code_ : ERROR_WRONG_PARAMETER;
       result.message = !is_valid() ? message_
                        : is_bordered() ? "the conformal atlas is defined for closed meshes"
-                                       : "wrong number of coefficients";
+                       : !good_options ? "Atlas_options out of range (rays >= 1, search length > 0, candidates >= 1)"
+                                       : "the coefficients must be number_of_forms() finite numbers";
       return result;
     }
     internal::Atlas_parameters parameters;
