@@ -56,6 +56,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -138,6 +139,7 @@ struct Case_result
   double total_ms_runs[8] = {0};
   int runs = 0;
   double floor_factor_ms = 0., floor_solves_ms = 0., floor_ms = 0.;  // the fastest variant
+  double floor_single_solves_ms = 0., floor_blocked_solves_ms = 0.;    // its 2g solves, both ways
   double floor_variant_ms[3] = {0., 0., 0.};  // factorization + solves of each variant (best of the runs)
   int floor_variant = -1;                     // the fastest variant
   int floor_is_cholmod = 0;
@@ -213,57 +215,45 @@ bool prepare_mesh(const Case& c, Mesh& mesh, std::string& error)
 }
 
 // ---------------------------------------------------------------------------
-// The floor: the pinned cotangent Laplacian of the library (the same matrix,
-// assembled here from the same Hodge star and the same pinned vertex),
-// factored by the fastest factorization we have, plus the 2g back-solves.
-// Only the factorization (symbolic + numeric) and the back-solves are timed.
-// With CHOLMOD, three orderings are tried (CHOLMOD's default choice, AMD only,
-// METIS only) and the fastest is the floor.
+// The floor: the pinned cotangent Laplacian of the library (the same matrix and
+// right-hand sides, built by the library's own functions from the same Hodge
+// star and the same pinned vertex), factored by the fastest factorization we
+// have, plus the 2g back-solves, done both one at a time and blocked like the
+// library does; the faster counts. Only the factorization (symbolic + numeric) and
+// the back-solves are timed. With CHOLMOD, three orderings are tried (CHOLMOD's
+// default choice, AMD only, METIS only) and the fastest is the floor.
 
 struct Floor_problem
 {
   Eigen::SparseMatrix<double> laplacian;
-  std::vector<Eigen::VectorXd> rhs;
+  Eigen::MatrixXd rhs;   // n x 2g
 };
 
 Floor_problem floor_problem(const GCP::internal::Topology_data& topology)
 {
   namespace I = GCP::internal;
-  const I::Indexed_mesh& m = topology.mesh;
-  const int n = int(m.number_of_vertices) - 1;
-  // The same matrix as the library's (vertex 0 pinned), collected as triplets.
-  struct Triplet_sink
-  {
-    std::vector<Eigen::Triplet<double> > triplets;
-    void add_coef(int i, int j, double value) { triplets.emplace_back(i, j, value); }
-  } sink;
-  sink.triplets.reserve(4 * m.number_of_edges);
-  const std::vector<double> star = I::hodge_star_1(m);
-  I::assemble_pinned_laplacian(m, star, 0, sink);
-  std::vector<Eigen::Triplet<double> >& triplets = sink.triplets;
+  const std::vector<double> star = I::hodge_star_1(topology.mesh);
   Floor_problem problem;
-  problem.laplacian.resize(n, n);
-  problem.laplacian.setFromTriplets(triplets.begin(), triplets.end());
-  for(const std::vector<signed char>& cocycle : topology.cocycles)
-  {
-    Eigen::VectorXd flux(Eigen::Index(m.number_of_edges));
-    for(std::size_t e = 0; e < m.number_of_edges; ++e)
-      flux[Eigen::Index(e)] = star[e] * cocycle[e];
-    problem.rhs.push_back(I::codifferential_sum(m, flux).tail(n));
-  }
+  I::build_pinned_laplacian(topology.mesh, star, 0, problem.laplacian);
+  I::cocycle_right_hand_sides(topology, star, 0, 0, topology.cocycles.size(), problem.rhs);
   return problem;
 }
 
+struct Floor_timing
+{
+  double factor_ms = 0., single_solves_ms = 0., blocked_solves_ms = 0.;
+  double solves_ms() const { return std::min(single_solves_ms, blocked_solves_ms); }
+};
+
 // `configure(solver)` is called before the factorization (CHOLMOD options).
 template <class Factorization, class Configure>
-bool time_floor(const Floor_problem& problem, const Configure& configure, double& factor_ms, double& solves_ms,
-                std::string& error)
+bool time_floor(const Floor_problem& problem, const Configure& configure, Floor_timing& timing, std::string& error)
 {
   Factorization solver;
   configure(solver);
   auto clock = Clock::now();
   solver.compute(problem.laplacian);
-  factor_ms = ms_since(clock);
+  timing.factor_ms = ms_since(clock);
   if(solver.info() != Eigen::Success)
   {
     error = "floor factorization failed";
@@ -272,12 +262,22 @@ bool time_floor(const Floor_problem& problem, const Configure& configure, double
   clock = Clock::now();
   Eigen::VectorXd x(problem.laplacian.rows());
   double check = 0.;
-  for(const Eigen::VectorXd& b : problem.rhs)
+  for(Eigen::Index k = 0; k < problem.rhs.cols(); ++k)
   {
-    x = solver.solve(b);
+    x = solver.solve(problem.rhs.col(k));
     check += x[0];
   }
-  solves_ms = ms_since(clock);
+  timing.single_solves_ms = ms_since(clock);
+  // Blocked as in the library: by chunks of columns, the buffers reused.
+  clock = Clock::now();
+  Eigen::MatrixXd X;
+  for(Eigen::Index k0 = 0; k0 < problem.rhs.cols(); k0 += Eigen::Index(GCP::internal::solve_chunk))
+  {
+    const Eigen::Index count = std::min(Eigen::Index(GCP::internal::solve_chunk), problem.rhs.cols() - k0);
+    X = solver.solve(problem.rhs.middleCols(k0, count));
+    check += X(0, 0);
+  }
+  timing.blocked_solves_ms = ms_since(clock);
   if(!std::isfinite(check))
   {
     error = "floor back-solve failed";
@@ -453,26 +453,75 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
   r.peak_is_reset = reset_peak_rss() ? 1 : 0;
   const long maxrss_before = self_maxrss_kb();
 
+  // Pipeline and floor runs alternate (pipeline, floor variants, pipeline, ...)
+  // so that both are timed with the allocator equally warm: a first run in a
+  // process pays for fresh pages, which on our VM cost up to half the time.
+  // The peak RSS is read after the first pipeline run, before the floor exists.
   Pipeline_run best;
   best.total_ms = std::numeric_limits<double>::infinity();
-  for(int i = 0; i < settings.repeat; ++i)
-  {
+  const auto run_once = [&]() {
     Pipeline_run run;
     Eigen::MatrixXcd omega;
     if(!run_pipeline(mesh, GCP::Default_solver_traits(), run, &omega, error, &r.genus, &r.period_symmetry))
-    {
-      set_message(r.message, error);
-      return;
-    }
-    if(i < 8)
-      r.total_ms_runs[i] = run.total_ms;
+      return false;
+    if(r.runs < 8)
+      r.total_ms_runs[r.runs] = run.total_ms;
     ++r.runs;
     r.omega_re = omega(0, 0).real();
     r.omega_im = omega(0, 0).imag();
     if(run.total_ms < best.total_ms)
       best = run;
+    return true;
+  };
+  if(!run_once())
+  {
+    set_message(r.message, error);
+    return;
   }
   r.peak_rss_kb = r.peak_is_reset ? status_kb("VmHWM") : std::max(self_maxrss_kb(), maxrss_before);
+
+  // The topology (indexed mesh and cocycles) for the floor's matrix and
+  // right-hand sides; computed outside any timing.
+  std::unique_ptr<GCP::Surface_topology<Mesh> > topology;
+  Floor_problem problem;
+  if(settings.floor)
+  {
+    topology.reset(new GCP::Surface_topology<Mesh>(mesh));
+    problem = floor_problem(topology->data());
+    r.floor_is_cholmod = floor_is_cholmod ? 1 : 0;
+    r.floor_ms = std::numeric_limits<double>::infinity();
+    for(int variant = 0; variant < number_of_floor_variants; ++variant)
+      r.floor_variant_ms[variant] = std::numeric_limits<double>::infinity();
+  }
+  for(int i = 0; i < settings.repeat; ++i)
+  {
+    for(int variant = 0; settings.floor && variant < number_of_floor_variants; ++variant)
+    {
+      Floor_timing t;
+      const auto configure = [variant](Floor_factorization& solver) { configure_floor(solver, variant); };
+      if(!time_floor<Floor_factorization>(problem, configure, t, error))
+      {
+        set_message(r.message, error);
+        return;
+      }
+      const double total = t.factor_ms + t.solves_ms();
+      r.floor_variant_ms[variant] = std::min(r.floor_variant_ms[variant], total);
+      if(total < r.floor_ms)
+      {
+        r.floor_ms = total;
+        r.floor_factor_ms = t.factor_ms;
+        r.floor_solves_ms = t.solves_ms();
+        r.floor_single_solves_ms = t.single_solves_ms;
+        r.floor_blocked_solves_ms = t.blocked_solves_ms;
+        r.floor_variant = variant;
+      }
+    }
+    if(i + 1 < settings.repeat && !run_once())
+    {
+      set_message(r.message, error);
+      return;
+    }
+  }
   r.validation_ms = best.stages.validation_ms;
   r.topology_ms = best.stages.topology_ms;
   r.assembly_ms = best.stages.assembly_ms;
@@ -481,38 +530,6 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
   r.periods_ms = best.stages.periods_ms;
   r.integration_ms = best.integration_ms;
   r.total_ms = best.total_ms;
-
-  if(settings.floor)
-  {
-    // The topology (indexed mesh and cocycles) for the floor's matrix and
-    // right-hand sides; computed outside any timing.
-    GCP::Surface_topology<Mesh> topology(mesh);
-    r.floor_is_cholmod = floor_is_cholmod ? 1 : 0;
-    r.floor_ms = std::numeric_limits<double>::infinity();
-    const Floor_problem problem = floor_problem(topology.data());
-    for(int variant = 0; variant < number_of_floor_variants; ++variant)
-    {
-      r.floor_variant_ms[variant] = std::numeric_limits<double>::infinity();
-      for(int i = 0; i < settings.repeat; ++i)
-      {
-        double f = 0., s = 0.;
-        const auto configure = [variant](Floor_factorization& solver) { configure_floor(solver, variant); };
-        if(!time_floor<Floor_factorization>(problem, configure, f, s, error))
-        {
-          set_message(r.message, error);
-          return;
-        }
-        r.floor_variant_ms[variant] = std::min(r.floor_variant_ms[variant], f + s);
-        if(f + s < r.floor_ms)
-        {
-          r.floor_ms = f + s;
-          r.floor_factor_ms = f;
-          r.floor_solves_ms = s;
-          r.floor_variant = variant;
-        }
-      }
-    }
-  }
   r.child_maxrss_kb = self_maxrss_kb();
   r.ok = 1;
 }
@@ -736,7 +753,7 @@ void usage()
     "  --max-faces N      skip cases with more than N faces\n"
     "  --cgal-max-faces N run CGAL DCM / LSCM only up to N faces\n"
     "  --only A,B         only the cases whose name contains A or B\n"
-    "  --repeat N         runs of the pipeline and of the floor per case, best kept (default 2)\n"
+    "  --repeat N         runs of the pipeline and of the floor per case, alternating, best kept (default 2)\n"
     "  --no-cgal          skip CGAL DCM / LSCM\n"
     "  --no-floor         skip the floor\n"
     "  --no-fork          run the cases in this process (for perf; RSS is then cumulative)\n"
@@ -868,8 +885,10 @@ int main(int argc, char** argv)
                                          "(`Eigen::CholmodSupernodalLLT`: CHOLMOD's default ordering choice, AMD only, "
                                          "METIS only; symbolic + numeric)"
                                        : "Eigen SimplicialLDLT (CHOLMOD absent)")
-     << " of the same pinned cotangent Laplacian, + 2g back-solves. "
-     << "Pipeline and floor: best of " << settings.repeat << " runs in the same child process; "
+     << " of the same pinned cotangent Laplacian, + 2g back-solves (the faster of one at a time and one "
+        "blocked solve). "
+     << "Pipeline and floor: best of " << settings.repeat << " runs in the same child process, alternating "
+        "(pipeline, floor, pipeline, ...) so that both run with the allocator equally warm; "
      << "CGAL DCM / LSCM: one run each, on a disk of about the same face count lifted to z = 0.1 (x^2 - y^2). "
      << "Total = Holomorphic_one_forms constructor (validation, topology, assembly, factorization, solves, periods) "
      << "+ integrate() of Phi_1, wall clock; mesh reading / generation / subdivision not included. "
@@ -965,7 +984,7 @@ int main(int argc, char** argv)
 
     // Details.
     md << "Details: disk face counts of the CGAL runs, the floor's split, memory, and a sanity value.\n\n"
-       << "| mesh | V | E | disk faces | floor factor ms | floor solves ms | floor:";
+       << "| mesh | V | E | disk faces | floor factor ms | floor solves ms (one by one / blocked) | floor:";
     for(int v = 0; v < number_of_floor_variants; ++v)
       md << (v ? " / " : " ") << floor_variant_names[v];
     md << " ms | fastest | untimed overhead ms | mesh RSS MB "
@@ -984,7 +1003,8 @@ int main(int argc, char** argv)
       sym << std::scientific << std::setprecision(1) << r.period_symmetry;
       md << "| " << cases[i].name << " | " << grouped(r.vertices) << " | " << grouped(r.edges) << " | "
          << (case_rings[i] != 0 && it != disks.end() ? grouped(it->second.faces) : std::string("n/a")) << " | "
-         << fixed(r.floor_factor_ms, 0) << " | " << fixed(r.floor_solves_ms, 0) << " | ";
+         << fixed(r.floor_factor_ms, 0) << " | " << fixed(r.floor_solves_ms, 0) << " ("
+         << fixed(r.floor_single_solves_ms, 0) << " / " << fixed(r.floor_blocked_solves_ms, 0) << ") | ";
       for(int v = 0; v < number_of_floor_variants; ++v)
         md << (v ? " / " : "") << fixed(r.floor_variant_ms[v], 0);
       md << " | " << (r.floor_variant >= 0 ? floor_variant_names[r.floor_variant] : "n/a") << " | "

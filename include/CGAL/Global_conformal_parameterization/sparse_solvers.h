@@ -8,11 +8,15 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <Eigen/Dense>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #if defined(GCP_HAS_CHOLMOD)
 #include <Eigen/CholmodSupport>
 #endif
+
+#include <type_traits>
+#include <utility>
 
 namespace CGAL {
 namespace Global_conformal_parameterization {
@@ -49,6 +53,14 @@ public:
 };
 /// \ingroup PkgGlobalConformalParameterizationForms
 /// The fastest solver available at build time: CHOLMOD when present, else LDLT.
+///
+/// Any model of `SparseLinearAlgebraWithFactorTraits_d` can replace it. The
+/// Laplacian is factored once by `factor(A, D)`; when the traits class has a
+/// member `solver()` returning an Eigen sparse solver (every
+/// `CGAL::Eigen_solver_traits`, so all the traits of this file), the 2g
+/// right-hand sides are then solved together as one n x 2g matrix (CHOLMOD's
+/// supernodal solve reads its factor once for all of them); any other model
+/// gets one `linear_solver(B, X)` call per right-hand side.
 typedef Cholmod_solver_traits Default_solver_traits;
 /// \ingroup PkgGlobalConformalParameterizationForms
 /// Name of `Default_solver_traits`, for reports.
@@ -70,6 +82,46 @@ struct Solver_from_parameters
     return parameters::choose_parameter<type>(parameters::get_parameter(np, internal_np::sparse_linear_solver));
   }
 };
+
+// True when `solver.solver()` is an Eigen sparse solver, whose solve() takes a
+// matrix of right-hand sides.
+template <class SolverTraits, class = void>
+struct Has_eigen_solver : std::false_type {};
+template <class SolverTraits>
+struct Has_eigen_solver<SolverTraits, std::void_t<decltype(std::declval<SolverTraits&>().solver().solve(
+                                          std::declval<const Eigen::MatrixXd&>()))> > : std::true_type {};
+
+// Solves A X = B for all the columns of B, A being the matrix given to
+// `solver.factor(A, denominator)`; X is divided by the denominator. One blocked
+// solve when the solver allows it (2g single solves would read CHOLMOD's
+// factor 2g times), else one `linear_solver()` call per column.
+template <class SolverTraits>
+bool solve_columns(SolverTraits& solver, typename SolverTraits::NT denominator, const Eigen::MatrixXd& B,
+                   Eigen::MatrixXd& X)
+{
+  if constexpr(Has_eigen_solver<SolverTraits>::value)
+  {
+    (void)denominator; // always 1 for Eigen
+    X = solver.solver().solve(B);
+    return solver.solver().info() == Eigen::Success;
+  }
+  else
+  {
+    const Eigen::Index n = B.rows();
+    typename SolverTraits::Vector b(n), x(n);
+    X.resize(n, B.cols());
+    for(Eigen::Index k = 0; k < B.cols(); ++k)
+    {
+      for(Eigen::Index i = 0; i < n; ++i)
+        b[i] = B(i, k);
+      if(!solver.linear_solver(b, x))
+        return false;
+      for(Eigen::Index i = 0; i < n; ++i)
+        X(i, k) = double(x[i] / denominator);
+    }
+    return true;
+  }
+}
 } // namespace internal
 /// \endcond
 

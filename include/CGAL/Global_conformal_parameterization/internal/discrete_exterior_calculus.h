@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -87,33 +88,96 @@ void assemble_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>&
   }
 }
 
-// True for the solver matrices that can be built from an assembled Eigen
-// matrix (CGAL::Eigen_sparse_matrix), which lets the assembly reserve its
-// triplets instead of growing them one add_coef() at a time.
+// The pinned Laplacian written straight into compressed columns: the
+// off-diagonal entries are scattered from the edges, each column gets its
+// diagonal and is sorted by row (a handful of entries). No triplet list, no
+// copy: at 1M faces the triplets alone were 100 MB of fresh pages.
+inline void build_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>& star, int pinned,
+                                   Eigen::SparseMatrix<double>& laplacian)
+{
+  const int n = int(m.number_of_vertices) - 1;
+  auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
+  laplacian.resize(n, n);
+  int* const start = laplacian.outerIndexPtr();   // n + 1 zeros after resize()
+  std::vector<double> diagonal(std::size_t(n), 0.);
+  for(std::size_t e = 0; e < m.number_of_edges; ++e)
+  {
+    const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
+    if(a != pinned) diagonal[std::size_t(reduced(a))] += star[e];
+    if(b != pinned) diagonal[std::size_t(reduced(b))] += star[e];
+    if(a != pinned && b != pinned)
+    {
+      ++start[reduced(a) + 1];
+      ++start[reduced(b) + 1];
+    }
+  }
+  for(int c = 0; c < n; ++c)
+    start[c + 1] += start[c] + 1; // + 1: the diagonal
+  laplacian.resizeNonZeros(start[n]);
+  int* const row = laplacian.innerIndexPtr();
+  double* const value = laplacian.valuePtr();
+  std::vector<int> fill(start, start + n);
+  for(std::size_t e = 0; e < m.number_of_edges; ++e)
+  {
+    const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
+    if(a == pinned || b == pinned)
+      continue;
+    const int ra = reduced(a), rb = reduced(b);
+    row[fill[ra]] = rb;
+    value[fill[ra]++] = -star[e];
+    row[fill[rb]] = ra;
+    value[fill[rb]++] = -star[e];
+  }
+  // Sort each column (a stable insertion sort), and merge the entries of two
+  // edges joining the same vertices (a valid mesh may have such a pair).
+  int kept = 0;
+  for(int c = 0; c < n; ++c)
+  {
+    const int first = start[c], last = start[c + 1] - 1;
+    row[last] = c;
+    value[last] = diagonal[std::size_t(c)];
+    for(int i = first + 1; i <= last; ++i)
+      for(int j = i; j > first && row[j - 1] > row[j]; --j)
+      {
+        std::swap(row[j - 1], row[j]);
+        std::swap(value[j - 1], value[j]);
+      }
+    start[c] = kept;
+    for(int i = first; i <= last; ++i)
+      if(i > first && row[i] == row[kept - 1])
+        value[kept - 1] += value[i];
+      else
+      {
+        row[kept] = row[i];
+        value[kept++] = value[i];
+      }
+  }
+  start[n] = kept;
+  laplacian.resizeNonZeros(kept);
+}
+
+// True for the solver matrices that wrap an Eigen::SparseMatrix<double> we can
+// write into (CGAL::Eigen_sparse_matrix), which get build_pinned_laplacian()
+// instead of one add_coef() per entry.
 template <class Matrix, class = void>
-struct Built_from_eigen_matrix : std::false_type {};
+struct Wraps_eigen_matrix : std::false_type {};
 template <class Matrix>
-struct Built_from_eigen_matrix<Matrix, typename std::enable_if<
-  std::is_constructible<Matrix, const typename Matrix::EigenType&>::value>::type> : std::true_type {};
+struct Wraps_eigen_matrix<Matrix, typename std::enable_if<
+  std::is_same<typename Matrix::EigenType, Eigen::SparseMatrix<double> >::value &&
+  std::is_constructible<Matrix, const typename Matrix::EigenType&>::value &&
+  std::is_same<decltype(std::declval<Matrix&>().eigen_object()), typename Matrix::EigenType&>::value>::type>
+  : std::true_type {};
 
 // The pinned Laplacian in the solver's matrix type.
 template <class Matrix>
 Matrix make_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>& star, int pinned)
 {
   const int n = int(m.number_of_vertices) - 1;
-  if constexpr(Built_from_eigen_matrix<Matrix>::value)
+  if constexpr(Wraps_eigen_matrix<Matrix>::value)
   {
-    typedef typename Matrix::EigenType Eigen_matrix;
-    struct Triplets
-    {
-      std::vector<Eigen::Triplet<double> > entries;
-      void add_coef(int i, int j, double value) { entries.emplace_back(i, j, value); }
-    } triplets;
-    triplets.entries.reserve(4 * m.number_of_edges);
-    assemble_pinned_laplacian(m, star, pinned, triplets);
-    Eigen_matrix assembled(n, n);
-    assembled.setFromTriplets(triplets.entries.begin(), triplets.entries.end());
-    return Matrix(assembled);
+    Matrix laplacian{typename Matrix::EigenType()}; // already "built": eigen_object() assembles nothing
+    build_pinned_laplacian(m, star, pinned, laplacian.eigen_object());
+    return laplacian;
   }
   else
   {
@@ -121,18 +185,6 @@ Matrix make_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>& s
     assemble_pinned_laplacian(m, star, pinned, laplacian);
     return laplacian;
   }
-}
-
-// (d0^T x)(v): sum of x over the edges ending at v minus over those starting at v.
-inline Eigen::VectorXd codifferential_sum(const Indexed_mesh& m, const Eigen::VectorXd& x)
-{
-  Eigen::VectorXd result = Eigen::VectorXd::Zero(Eigen::Index(m.number_of_vertices));
-  for(std::size_t e = 0; e < m.number_of_edges; ++e)
-  {
-    result[m.edge_vertices[e][1]] += x[Eigen::Index(e)];
-    result[m.edge_vertices[e][0]] -= x[Eigen::Index(e)];
-  }
-  return result;
 }
 
 // Values of a 1-form along the three halfedges of face f.
@@ -145,39 +197,45 @@ std::array<double, 3> along_face(const Indexed_mesh& m, const EdgeValues& form, 
   return v;
 }
 
-// Largest |d omega| over faces, relative to the largest |omega| on an edge of the face.
-inline double closedness_residual(const Indexed_mesh& m, const Eigen::VectorXd& form)
+// Largest |d omega| over faces and over the columns of `forms`, relative to
+// the largest |omega| on an edge of the face.
+inline double closedness_residual(const Indexed_mesh& m, const Eigen::MatrixXd& forms)
 {
   double worst = 0.;
-  for(std::size_t f = 0; f < m.number_of_faces; ++f)
-  {
-    const std::array<double, 3> v = along_face(m, form, int(f));
-    const double scale = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2]), 1e-300});
-    worst = std::max(worst, std::abs(v[0] + v[1] + v[2]) / scale);
-  }
+  for(Eigen::Index k = 0; k < forms.cols(); ++k)
+    for(std::size_t f = 0; f < m.number_of_faces; ++f)
+    {
+      const std::array<double, 3> v = along_face(m, forms.col(k), int(f));
+      const double scale = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2]), 1e-300});
+      worst = std::max(worst, std::abs(v[0] + v[1] + v[2]) / scale);
+    }
   return worst;
 }
 
-// Largest |d0^T *1 omega| over vertices, relative to the sum of the absolute
-// values of its terms (so 1e-16 means round-off).
+// Largest |d0^T *1 omega| over vertices and over the columns of `forms`,
+// relative to the sum of the absolute values of its terms (so 1e-16 means
+// round-off). Two per-vertex buffers, reused for every column.
 inline double coclosedness_residual(const Indexed_mesh& m, const std::vector<double>& star,
-                                    const Eigen::VectorXd& form)
+                                    const Eigen::MatrixXd& forms)
 {
-  Eigen::VectorXd flux(Eigen::Index(m.number_of_edges)), magnitude(Eigen::Index(m.number_of_edges));
-  for(std::size_t e = 0; e < m.number_of_edges; ++e)
-  {
-    flux[Eigen::Index(e)] = star[e] * form[Eigen::Index(e)];
-    magnitude[Eigen::Index(e)] = std::abs(flux[Eigen::Index(e)]);
-  }
-  const Eigen::VectorXd divergence = codifferential_sum(m, flux);
-  Eigen::VectorXd total = Eigen::VectorXd::Zero(Eigen::Index(m.number_of_vertices));
-  for(std::size_t e = 0; e < m.number_of_edges; ++e)
-    for(int v : m.edge_vertices[e])
-      total[v] += magnitude[Eigen::Index(e)];
+  std::vector<double> divergence(m.number_of_vertices), total(m.number_of_vertices);
   double worst = 0.;
-  for(Eigen::Index v = 0; v < divergence.size(); ++v)
-    if(total[v] > 0.)
-      worst = std::max(worst, std::abs(divergence[v]) / total[v]);
+  for(Eigen::Index k = 0; k < forms.cols(); ++k)
+  {
+    std::fill(divergence.begin(), divergence.end(), 0.);
+    std::fill(total.begin(), total.end(), 0.);
+    for(std::size_t e = 0; e < m.number_of_edges; ++e)
+    {
+      const double flux = star[e] * forms(Eigen::Index(e), k);
+      divergence[std::size_t(m.edge_vertices[e][1])] += flux;
+      divergence[std::size_t(m.edge_vertices[e][0])] -= flux;
+      total[std::size_t(m.edge_vertices[e][0])] += std::abs(flux);
+      total[std::size_t(m.edge_vertices[e][1])] += std::abs(flux);
+    }
+    for(std::size_t v = 0; v < m.number_of_vertices; ++v)
+      if(total[v] > 0.)
+        worst = std::max(worst, std::abs(divergence[v]) / total[v]);
+  }
   return worst;
 }
 

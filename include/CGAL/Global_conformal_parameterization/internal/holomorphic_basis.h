@@ -6,12 +6,14 @@
 
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
+#include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
 #include <CGAL/Global_conformal_parameterization/internal/Topology_data.h>
 #include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
 
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -32,6 +34,7 @@ struct Holomorphic_basis
   Eigen::MatrixXd conjugate;       // Lambda: *omega_i = sum_j Lambda_ji omega_j, K Lambda = G
   Eigen::MatrixXd symplectic_conjugate; // P^-1 Lambda P, the same in the symplectic basis
   Eigen::MatrixXcd period_matrix;  // g x g
+  Eigen::MatrixXcd normalization;  // 2g x g, normalized = harmonic * normalization
   Eigen::MatrixXcd normalized;     // E x g, holomorphic forms with a-periods delta_ij
   Form_residuals residuals;
   Stage_timings timings;           // the assembly, factorization, solves and periods stages
@@ -51,47 +54,108 @@ inline Eigen::MatrixXd exact_complex_structure(const Eigen::MatrixXd& lambda, co
   return inverse_root * s * m_eigen.operatorInverseSqrt() * root;
 }
 
-// G = H^T *1 H and W_ij = ∫ omega_i ∧ omega_j, by blocks of faces and edges so
-// that the temporaries stay small: per face, 6 W = X^T M X with X the 3 x r
-// values of the forms along the face's halfedges and M the antisymmetric
-// matrix of the per-face wedge of Gu & Yau (eq. 10), 6 ∫_f a ∧ b = det [a; b; 1 1 1].
+// G = H^T *1 H and W_ij = ∫ omega_i ∧ omega_j, by blocks of edges so that the
+// temporaries stay small. Per face, 6 ∫_f a ∧ b = det [a; b; 1 1 1] = a^T M b
+// (the per-face wedge of Gu & Yau, eq. 10) with (M b)_i = b_{i+1} - b_{i+2}
+// along the face's halfedges; summed over the faces and grouped by edge,
+// 6 W = H^T Z with Z_e = sum over the halfedges h of e of sign(h) (M b)_h.
+// G is symmetric and W antisymmetric: only their lower triangles are computed.
 inline void gram_and_wedge(const Indexed_mesh& m, const std::vector<double>& star, const Eigen::MatrixXd& harmonic,
                            Eigen::MatrixXd& gram, Eigen::MatrixXd& wedge)
 {
-  const Eigen::Index rank = harmonic.cols(), block = 4096;
-  gram = Eigen::MatrixXd::Zero(rank, rank);
-  wedge = Eigen::MatrixXd::Zero(rank, rank);
-  const Eigen::Index ne = harmonic.rows();
-  Eigen::MatrixXd weighted(block, rank);
+  const Eigen::Index rank = harmonic.cols(), block = 4096, ne = harmonic.rows();
+  Eigen::MatrixXd lower_gram = Eigen::MatrixXd::Zero(rank, rank), lower_wedge = Eigen::MatrixXd::Zero(rank, rank);
+  Eigen::MatrixXd weighted(block, rank), z(block, rank);
+  // Z_e = sum_j sign_j omega(edge_j) over the (up to) four other edges of the
+  // faces of e, the same for every form: found once per block.
+  const std::size_t slots = std::size_t(block);
+  std::vector<std::array<int, 4> > other_edge(slots);
+  std::vector<std::array<double, 4> > other_sign(slots);
+  // The (one or two) halfedges of each edge, from halfedge_edge alone.
+  std::vector<std::array<int, 2> > sides(std::size_t(ne), {{no_index, no_index}});
+  for(std::size_t h = 0; h < 3 * m.number_of_faces; ++h)
+  {
+    std::array<int, 2>& side = sides[std::size_t(m.halfedge_edge[h])];
+    side[side[0] == no_index ? 0 : 1] = int(h);
+  }
   for(Eigen::Index e0 = 0; e0 < ne; e0 += block)
   {
     const Eigen::Index n = std::min(block, ne - e0);
-    weighted.topRows(n) = Eigen::Map<const Eigen::VectorXd>(star.data() + e0, n).asDiagonal() *
-                          harmonic.middleRows(e0, n);
-    gram.noalias() += harmonic.middleRows(e0, n).transpose() * weighted.topRows(n);
-  }
-  const Eigen::Index nf = Eigen::Index(m.number_of_faces);
-  Eigen::MatrixXd x(3 * block, rank), y(3 * block, rank);
-  for(Eigen::Index f0 = 0; f0 < nf; f0 += block)
-  {
-    const Eigen::Index n = std::min(block, nf - f0);
-    for(Eigen::Index f = 0; f < n; ++f)
-      for(int i = 0; i < 3; ++i)
+    for(Eigen::Index i = 0; i < n; ++i)
+    {
+      const int e = int(e0 + i);
+      for(int s = 0; s < 2; ++s)
       {
-        const int h = int(3 * (f0 + f)) + i;
-        x.row(3 * f + i) = double(m.halfedge_sign[h]) * harmonic.row(m.halfedge_edge[h]);
+        const int h = sides[std::size_t(e)][std::size_t(s)];
+        if(h == no_index) // a border edge has one face: a zero term
+        {
+          other_edge[i][2 * s] = other_edge[i][2 * s + 1] = e;
+          other_sign[i][2 * s] = other_sign[i][2 * s + 1] = 0.;
+          continue;
+        }
+        const int next = Indexed_mesh::next(h), prev = Indexed_mesh::prev(h);
+        other_edge[i][2 * s] = m.halfedge_edge[next];
+        other_edge[i][2 * s + 1] = m.halfedge_edge[prev];
+        other_sign[i][2 * s] = double(m.halfedge_sign[h] * m.halfedge_sign[next]);
+        other_sign[i][2 * s + 1] = -double(m.halfedge_sign[h] * m.halfedge_sign[prev]);
       }
-    // (M x)_i = x_{i+1} - x_{i+2}: det [a; b; 1 1 1] = a^T M b.
-    for(Eigen::Index f = 0; f < n; ++f)
-      for(int i = 0; i < 3; ++i)
-        y.row(3 * f + i) = x.row(3 * f + (i + 1) % 3) - x.row(3 * f + (i + 2) % 3);
-    wedge.noalias() += x.topRows(3 * n).transpose() * y.topRows(3 * n);
+    }
+    // Column by column: the edges of neighbouring faces are close in a column,
+    // where a row of the column-major `harmonic` spans 2g cache lines.
+    for(Eigen::Index k = 0; k < rank; ++k)
+    {
+      const double* form = harmonic.col(k).data();
+      for(Eigen::Index i = 0; i < n; ++i)
+      {
+        const std::array<int, 4>& o = other_edge[std::size_t(i)];
+        const std::array<double, 4>& c = other_sign[std::size_t(i)];
+        weighted(i, k) = star[std::size_t(e0 + i)] * form[e0 + i];
+        z(i, k) = (c[0] * form[o[0]] + c[1] * form[o[1]]) + (c[2] * form[o[2]] + c[3] * form[o[3]]);
+      }
+    }
+    const auto h_block = harmonic.middleRows(e0, n).transpose();
+    lower_gram.triangularView<Eigen::Lower>() += h_block * weighted.topRows(n);
+    lower_wedge.triangularView<Eigen::Lower>() += h_block * z.topRows(n);
   }
-  wedge /= 6.;
+  gram = lower_gram.selfadjointView<Eigen::Lower>();
+  const Eigen::MatrixXd strict = lower_wedge.triangularView<Eigen::StrictlyLower>();
+  wedge = (strict - strict.transpose()) / 6.;
 }
 
+// The right-hand sides d0^T *1 zeta_k of the harmonic projections of the
+// cocycles zeta_k, k = first .. first + count - 1, one column each, without
+// the row of the pinned vertex.
+inline void cocycle_right_hand_sides(const Topology_data& topology, const std::vector<double>& star, int pinned,
+                                     std::size_t first, std::size_t count, Eigen::MatrixXd& rhs)
+{
+  const Indexed_mesh& m = topology.mesh;
+  auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
+  rhs.setZero(Eigen::Index(m.number_of_vertices) - 1, Eigen::Index(count));
+  for(std::size_t k = 0; k < count; ++k)
+  {
+    const std::vector<signed char>& zeta = topology.cocycles[first + k];
+    double* column = rhs.col(Eigen::Index(k)).data();
+    for(std::size_t e = 0; e < m.number_of_edges; ++e)
+    {
+      if(zeta[e] == 0)
+        continue;
+      const double flux = star[e] * zeta[e];
+      const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
+      if(b != pinned) column[reduced(b)] += flux;
+      if(a != pinned) column[reduced(a)] -= flux;
+    }
+  }
+}
+
+// Right-hand sides per blocked solve: the factor is read once per chunk, and
+// the n x chunk buffers (ours and the solver's) are small enough to be reused
+// from one chunk to the next instead of being fresh pages, which on the
+// machines we measured cost more than the solve itself.
+constexpr std::size_t solve_chunk = 16;
+
 // Solves for the harmonic basis with one factorization of the Laplacian and
-// 2g back-solves, then the conjugates, the period matrix and the residuals.
+// blocked solves of its 2g right-hand sides, then the conjugates, the
+// period matrix and the residuals.
 // `pinned` is the vertex whose potential is fixed to 0 (removing the
 // constant kernel exactly; no regularisation).
 template <class SolverTraits>
@@ -99,12 +163,10 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
                                      bool exact_structure, Holomorphic_basis& basis, std::string& message)
 {
   typedef typename SolverTraits::Matrix Matrix;
-  typedef typename SolverTraits::Vector Vector;
   typedef typename SolverTraits::NT NT;
 
   const Indexed_mesh& m = topology.mesh;
   const Eigen::Index ne = Eigen::Index(m.number_of_edges);
-  const int n = int(m.number_of_vertices) - 1;
   const int rank = int(topology.cocycles.size());
   const int g = rank / 2;
   auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
@@ -124,25 +186,27 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
     return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
   }
 
+  // omega_k = zeta_k - d0 f_k, with f_k = 0 at the pinned vertex.
   basis.harmonic.resize(ne, rank);
-  Vector rhs(n), potential(n);
-  Eigen::VectorXd flux(ne);
-  for(int k = 0; k < rank; ++k)
+  Eigen::MatrixXd rhs, potentials;
+  for(std::size_t k0 = 0; k0 < std::size_t(rank); k0 += solve_chunk)
   {
-    for(Eigen::Index e = 0; e < ne; ++e)
-      flux[e] = basis.star[e] * topology.cocycles[k][e];
-    const Eigen::VectorXd divergence = codifferential_sum(m, flux);
-    for(int v = 0; v <= n; ++v)
-      if(v != pinned)
-        rhs[reduced(v)] = divergence[v];
-    if(!solver.linear_solver(rhs, potential))
+    const std::size_t count = std::min(solve_chunk, std::size_t(rank) - k0);
+    cocycle_right_hand_sides(topology, basis.star, pinned, k0, count, rhs);
+    if(!solve_columns(solver, denominator, rhs, potentials))
     {
       message = "a back-solve with the cotangent Laplacian failed";
       return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
     }
-    auto f = [&](int v) { return v == pinned ? 0. : double(potential[reduced(v)] / denominator); };
-    for(Eigen::Index e = 0; e < ne; ++e)
-      basis.harmonic(e, k) = topology.cocycles[k][e] - (f(m.edge_vertices[e][1]) - f(m.edge_vertices[e][0]));
+    for(std::size_t k = 0; k < count; ++k)
+    {
+      const std::vector<signed char>& zeta = topology.cocycles[k0 + k];
+      const double* potential = potentials.col(Eigen::Index(k)).data();
+      auto f = [&](int v) { return v == pinned ? 0. : potential[reduced(v)]; };
+      double* form = basis.harmonic.col(Eigen::Index(k0 + k)).data();
+      for(Eigen::Index e = 0; e < ne; ++e)
+        form[e] = zeta[std::size_t(e)] - (f(m.edge_vertices[e][1]) - f(m.edge_vertices[e][0]));
+    }
   }
 
   basis.timings.solves_ms = elapsed_ms(clock);
@@ -166,22 +230,17 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   const Eigen::MatrixXcd A_inv = A.inverse();
   basis.period_matrix = B * A_inv;
 
-  // Phi = (H P_a + i H P L_a) A^-1 = H C with the small 2g x g matrix C, so
-  // that no E-sized temporary is made but the result.
-  const Eigen::MatrixXcd C = (P.leftCols(g).cast<std::complex<double> >() +
-                              I * (P * L.leftCols(g)).cast<std::complex<double> >()) * A_inv;
-  basis.normalized.resize(ne, g);
-  basis.normalized.real() = basis.harmonic * C.real();
-  basis.normalized.imag() = basis.harmonic * C.imag();
+  // Phi = (H P_a + i H P L_a) A^-1 = H C with the small 2g x g matrix C (the
+  // normalization), so that no E-sized temporary is made but the result.
+  basis.normalization = (P.leftCols(g).cast<std::complex<double> >() +
+                         I * (P * L.leftCols(g)).cast<std::complex<double> >()) * A_inv;
+  basis.normalized.noalias() = basis.harmonic * basis.normalization; // real x complex: one product
 
   // Residuals.
   Form_residuals& r = basis.residuals;
   r = Form_residuals();
-  for(int k = 0; k < rank; ++k)
-  {
-    r.closedness = std::max(r.closedness, closedness_residual(m, basis.harmonic.col(k)));
-    r.coclosedness = std::max(r.coclosedness, coclosedness_residual(m, basis.star, basis.harmonic.col(k)));
-  }
+  r.closedness = closedness_residual(m, basis.harmonic);
+  r.coclosedness = coclosedness_residual(m, basis.star, basis.harmonic);
   r.intersection_form = (basis.wedge - K).cwiseAbs().maxCoeff();
   // Relative to |I|_F = sqrt(2g), so that the figure does not grow with the genus.
   r.conjugate = (basis.conjugate * basis.conjugate + Eigen::MatrixXd::Identity(rank, rank)).norm() /

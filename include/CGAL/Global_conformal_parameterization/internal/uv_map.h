@@ -56,9 +56,18 @@ inline std::vector<std::complex<double> > integrate_over_fundamental_domain(
   return uv;
 }
 
-inline double angle_between(double ax, double ay, double bx, double by)
+// |angle(a, b) - angle(u, v)| for the unsigned angles between two pairs of
+// plane vectors, with one atan2 instead of two: both angles are
+// atan2(|cross|, dot) in [0, pi], so their difference is the argument of
+// (dot_ab + i |cross_ab|) conj(dot_uv + i |cross_uv|).
+inline double angle_difference(double ax, double ay, double bx, double by,
+                               double ux, double uy, double vx, double vy)
 {
-  return std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by);
+  const double c1 = std::abs(ax * by - ay * bx), d1 = ax * bx + ay * by;
+  const double c2 = std::abs(ux * vy - uy * vx), d2 = ux * vx + uy * vy;
+  if((c1 == 0. && d1 == 0.) || (c2 == 0. && d2 == 0.)) // a zero vector: its angle counts as 0
+    return std::abs(std::atan2(c1, d1) - std::atan2(c2, d2));
+  return std::abs(std::atan2(c1 * d2 - d1 * c2, d1 * d2 + c1 * c2));
 }
 
 inline Map_distortion measure_distortion(const Indexed_mesh& m, const std::vector<std::complex<double> >& uv)
@@ -84,11 +93,11 @@ inline Map_distortion measure_distortion(const Indexed_mesh& m, const std::vecto
     for(int c = 0; c < 3; ++c)
     {
       const int a = (c + 1) % 3, b = (c + 2) % 3;
-      const double surface_angle = angle_between(surface[a][0] - surface[c][0], surface[a][1] - surface[c][1],
-                                                 surface[b][0] - surface[c][0], surface[b][1] - surface[c][1]);
       const std::complex<double> u = uv[3 * f + a] - uv[3 * f + c], v = uv[3 * f + b] - uv[3 * f + c];
-      const double plane_angle = angle_between(u.real(), u.imag(), v.real(), v.imag());
-      const double error = std::abs(plane_angle - surface_angle) * degrees;
+      const double error = angle_difference(u.real(), u.imag(), v.real(), v.imag(),
+                                            surface[a][0] - surface[c][0], surface[a][1] - surface[c][1],
+                                            surface[b][0] - surface[c][0], surface[b][1] - surface[c][1]) *
+                           degrees;
       angle_sum += error;
       d.angle_max_deg = std::max(d.angle_max_deg, error);
     }
