@@ -407,6 +407,20 @@ TEST_CASE("Automatic topology modification makes the map of spot more uniform", 
   REQUIRE(r.non_uniformity.size() >= 2);
   CHECK(r.methods.front() == GCP::Map_method::SPHERE);
   CHECK(r.methods.back() == GCP::Map_method::HOLOMORPHIC_FORM);
+  // The sphere map reports the same measure of its chord triangles (on a
+  // copy of the mesh, whose other face order moves the dipoles a little),
+  // large for spot, small for a round sphere.
+  auto sphere = get(CGAL::dynamic_vertex_property_t<Kernel::Point_3>(), sm);
+  const GCP::Genus_zero_map_result spot_map = GCP::conformal_map_to_sphere(sm, sphere);
+  REQUIRE(spot_map.code == GCP::OK);
+  CHECK_THAT(spot_map.distortion.log_area_scale_std, Catch::Matchers::WithinRel(r.non_uniformity.front(), 1e-4));
+  CHECK(spot_map.distortion.area_scale_min < spot_map.distortion.area_scale_max);
+  const Surface_mesh round = read_mesh<Surface_mesh>("sphere.obj");
+  auto round_image = get(CGAL::dynamic_vertex_property_t<Kernel::Point_3>(), round);
+  const GCP::Genus_zero_map_result round_map = GCP::conformal_map_to_sphere(round, round_image);
+  REQUIRE(round_map.code == GCP::OK);
+  CHECK(round_map.distortion.log_area_scale_std < 0.05);
+  CHECK(spot_map.distortion.log_area_scale_std > 1.);
   for(std::size_t k = 1; k < r.non_uniformity.size(); ++k)
     CHECK(r.non_uniformity[k] < r.non_uniformity[k - 1]);
   CHECK(r.non_uniformity.back() < r.non_uniformity.front());

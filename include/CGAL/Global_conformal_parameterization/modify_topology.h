@@ -286,7 +286,7 @@ Measured_mesh<TriangleMesh> measure_mesh(const TriangleMesh& tm, const Solver& s
     put(star_image, v, 0.);
     put(star_area, v, 0.);
   }
-  double log_sum = 0., log_square_sum = 0., area_sum = 0.;
+  Area_scale_statistics scales;
   for(face_descriptor f : faces(tm))
   {
     const halfedge_descriptor h = halfedge(f, tm);
@@ -298,16 +298,11 @@ Measured_mesh<TriangleMesh> measure_mesh(const TriangleMesh& tm, const Solver& s
       put(star_image, v, get(star_image, v) + get(image_area, f));
       put(star_area, v, get(star_area, v) + area);
     }
-    const double factor = get(image_area, f) / area;
-    if(factor > 0.) // a face mapped to a point carries no factor, as in Map_distortion
-    {
-      log_sum += area * std::log(factor);
-      log_square_sum += area * std::log(factor) * std::log(factor);
-      area_sum += area;
-    }
+    scales.add(area, get(image_area, f) / area);
   }
-  const double mean = log_sum / area_sum;
-  result.non_uniformity = std::sqrt(std::max(log_square_sum / area_sum - mean * mean, 0.));
+  Map_distortion measured;
+  scales.write(measured);
+  result.non_uniformity = measured.log_area_scale_std;
 
   double smallest = std::numeric_limits<double>::infinity();
   for(vertex_descriptor v : vertices(tm))

@@ -7,6 +7,7 @@
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
+#include <CGAL/Global_conformal_parameterization/internal/uv_map.h>
 
 #include <Eigen/Dense>
 
@@ -151,6 +152,7 @@ inline Map_distortion spherical_distortion(const Indexed_mesh& m, const std::vec
 {
   const double degrees = 180. / 3.14159265358979323846;
   Map_distortion d;
+  Area_scale_statistics scales;
   double sum = 0.;
   auto angle = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
     const std::array<double, 3> n = cross(a, b);
@@ -171,8 +173,14 @@ inline Map_distortion spherical_distortion(const Indexed_mesh& m, const std::vec
     const std::array<double, 3> n = cross(difference(image[v[1]], image[v[0]]), difference(image[v[2]], image[v[0]]));
     if(dot(n, image[v[0]]) < 0.)
       ++d.flipped_faces;
+    // The conformal factor of the chord triangle.
+    const std::array<double, 3> s = cross(difference(m.points[v[1]], m.points[v[0]]),
+                                          difference(m.points[v[2]], m.points[v[0]]));
+    const double surface_area = 0.5 * std::sqrt(dot(s, s));
+    scales.add(surface_area, 0.5 * std::sqrt(dot(n, n)) / surface_area);
   }
   d.angle_mean_deg = sum / (3. * double(m.number_of_faces));
+  scales.write(d);
   return d;
 }
 

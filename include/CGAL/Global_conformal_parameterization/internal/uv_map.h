@@ -70,13 +70,46 @@ inline double angle_difference(double ax, double ay, double bx, double by,
   return std::abs(std::atan2(c1 * d2 - d1 * c2, d1 * d2 + c1 * c2));
 }
 
+// Conformal factors of the faces of a map (image area over surface area):
+// their range and the area-weighted standard deviation of their log.
+class Area_scale_statistics
+{
+public:
+  void add(double surface_area, double scale)
+  {
+    min_ = std::min(min_, scale);
+    max_ = std::max(max_, scale);
+    if(scale > 0.)
+    {
+      const double l = std::log(scale);
+      log_sum_ += surface_area * l;
+      log_square_sum_ += surface_area * l * l;
+      area_sum_ += surface_area;
+    }
+  }
+
+  void write(Map_distortion& d) const
+  {
+    d.area_scale_min = min_;
+    d.area_scale_max = max_;
+    if(area_sum_ > 0.)
+    {
+      const double mean = log_sum_ / area_sum_;
+      d.log_area_scale_std = std::sqrt(std::max(log_square_sum_ / area_sum_ - mean * mean, 0.));
+    }
+  }
+
+private:
+  double min_ = std::numeric_limits<double>::infinity(), max_ = 0.;
+  double log_sum_ = 0., log_square_sum_ = 0., area_sum_ = 0.;
+};
+
 inline Map_distortion measure_distortion(const Indexed_mesh& m, const std::vector<std::complex<double> >& uv)
 {
   const double degrees = 180. / 3.14159265358979323846;
   Map_distortion d;
-  d.area_scale_min = std::numeric_limits<double>::infinity();
-  d.area_scale_max = 0.;
-  double angle_sum = 0., qc_sum = 0., log_sum = 0., log_square_sum = 0., area_sum = 0.;
+  Area_scale_statistics scales;
+  double angle_sum = 0., qc_sum = 0.;
   for(std::size_t f = 0; f < m.number_of_faces; ++f)
   {
     // The surface triangle in an orthonormal frame of its plane.
@@ -114,25 +147,12 @@ inline Map_distortion measure_distortion(const Indexed_mesh& m, const std::vecto
     d.qc_max = std::max(d.qc_max, qc);
     if(det < 0.)
       ++d.flipped_faces;
-    const double scale = std::abs(det);
-    d.area_scale_min = std::min(d.area_scale_min, scale);
-    d.area_scale_max = std::max(d.area_scale_max, scale);
-    const double area = 0.5 * l1 * y2;
-    if(scale > 0.)
-    {
-      log_sum += area * std::log(scale);
-      log_square_sum += area * std::log(scale) * std::log(scale);
-      area_sum += area;
-    }
+    scales.add(0.5 * l1 * y2, std::abs(det));
   }
   const double corners = 3. * double(m.number_of_faces);
   d.angle_mean_deg = angle_sum / corners;
   d.qc_mean = qc_sum / double(m.number_of_faces);
-  if(area_sum > 0.)
-  {
-    const double mean = log_sum / area_sum;
-    d.log_area_scale_std = std::sqrt(std::max(log_square_sum / area_sum - mean * mean, 0.));
-  }
+  scales.write(d);
   return d;
 }
 
