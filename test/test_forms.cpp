@@ -240,6 +240,26 @@ TEST_CASE("Surface_mesh and Polyhedron_3 give identical period matrices", "[form
   }
 }
 
+namespace {
+
+// A model of the solver concept without `solver()`: the library then solves
+// the 2g right-hand sides one at a time instead of in one block.
+class Column_by_column_LDLT
+{
+public:
+  typedef GCP::LDLT_solver_traits::NT NT;
+  typedef GCP::LDLT_solver_traits::Vector Vector;
+  typedef GCP::LDLT_solver_traits::Matrix Matrix;
+  bool factor(const Matrix& A, NT& D) { return inner_.factor(A, D); }
+  bool linear_solver(const Vector& B, Vector& X) { return inner_.linear_solver(B, X); }
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D) { return inner_.linear_solver(A, B, X, D); }
+
+private:
+  GCP::LDLT_solver_traits inner_;
+};
+
+} // namespace
+
 TEST_CASE("LDLT, conjugate gradients and CHOLMOD agree", "[forms]")
 {
   const Surface_mesh sm = read_data("double-torus.obj");
@@ -251,6 +271,12 @@ TEST_CASE("LDLT, conjugate gradients and CHOLMOD agree", "[forms]")
   REQUIRE(ldlt.is_valid());
   REQUIRE(cg.is_valid());
   CHECK((ldlt.period_matrix() - cg.period_matrix()).cwiseAbs().maxCoeff() < 1e-8);
+  // Blocked and column-by-column back-solves give the same forms.
+  STATIC_REQUIRE(GCP::internal::Has_eigen_solver<GCP::LDLT_solver_traits>::value);
+  STATIC_REQUIRE(!GCP::internal::Has_eigen_solver<Column_by_column_LDLT>::value);
+  GCP::Holomorphic_one_forms<Surface_mesh, Column_by_column_LDLT> by_column(sm);
+  REQUIRE(by_column.is_valid());
+  CHECK((ldlt.period_matrix() - by_column.period_matrix()).cwiseAbs().maxCoeff() < 1e-12);
 #if defined(GCP_HAS_CHOLMOD)
   GCP::Holomorphic_one_forms<Surface_mesh, GCP::Cholmod_solver_traits> cholmod(sm);
   REQUIRE(cholmod.is_valid());
