@@ -116,7 +116,6 @@ public:
       }
       code_ = internal::compute_holomorphic_basis(topology_.data(), solver_, 0, options.exact_complex_structure,
                                                   basis_, message_);
-      forms_ = std::move(basis_.normalized); // integrate() and holomorphic_form() read forms_ only
       return;
     }
 
@@ -179,7 +178,10 @@ public:
   int period_genus() const { return is_bordered() ? cover_topology_.genus : topology_.genus(); }
   /// Number of basis forms that `integrate()` combines: g when closed (the
   /// normalized forms \f$\Phi_j\f$), 2g + b - 1 when bordered (the symmetric forms).
-  std::size_t number_of_forms() const { return std::size_t(forms_.cols()); }
+  std::size_t number_of_forms() const
+  {
+    return std::size_t(is_bordered() ? forms_.cols() : basis_.normalization.cols());
+  }
   /// @}
 
   /// \name Forms and periods
@@ -208,7 +210,7 @@ public:
   template <class EdgeComplexMap>
   void holomorphic_form(const Eigen::VectorXcd& coefficients, EdgeComplexMap form_map) const
   {
-    const Eigen::VectorXcd form = forms_ * coefficients;
+    const Eigen::VectorXcd form = combination(coefficients);
     const auto& d = topology_.descriptors();
     for(std::size_t e = 0; e < d.edges.size(); ++e)
       put(form_map, d.edges[e], double(d.edge_orientation[e]) * form[Eigen::Index(e)]);
@@ -307,7 +309,7 @@ public:
     const bool good_options = options.rays_per_zero >= 1 && options.rays_per_zero <= (1 << 20) &&
                               options.search_length > 0. && std::isfinite(options.search_length) &&
                               options.candidates_per_separator >= 1;
-    if(!is_valid() || is_bordered() || Eigen::Index(coefficients.size()) != forms_.cols() || !good_options ||
+    if(!is_valid() || is_bordered() || std::size_t(coefficients.size()) != number_of_forms() || !good_options ||
        !coefficients.allFinite())
     {
       result.code = !is_valid() ? code_ : ERROR_WRONG_PARAMETER;
@@ -321,7 +323,7 @@ public:
     parameters.rays_per_zero = options.rays_per_zero;
     parameters.search_length = options.search_length;
     parameters.candidates_per_step = options.candidates_per_separator;
-    const Eigen::VectorXcd form = forms_ * coefficients;
+    const Eigen::VectorXcd form = combination(coefficients);
     const internal::Atlas_data atlas = internal::Atlas_builder(topology_.data(), form, parameters).run();
     if(!atlas.failure.empty())
     {
@@ -404,7 +406,7 @@ public:
   /// \param coefficients `number_of_forms()` complex coefficients.
   std::vector<Zero_point> zeros(const Eigen::VectorXcd& coefficients) const
   {
-    const std::vector<int> index = internal::vertex_indices(topology_.data().mesh, forms_ * coefficients);
+    const std::vector<int> index = internal::vertex_indices(topology_.data().mesh, combination(coefficients));
     std::vector<Zero_point> result;
     for(std::size_t v = 0; v < index.size(); ++v)
       if(index[v] != 0)
@@ -421,7 +423,7 @@ public:
   {
     const internal::Indexed_mesh& m = topology_.data().mesh;
     std::vector<vertex_descriptor> result;
-    for(int v : internal::strict_local_minima(m, internal::stretching_factor(m, forms_ * coefficients)))
+    for(int v : internal::strict_local_minima(m, internal::stretching_factor(m, combination(coefficients))))
       result.push_back(topology_.descriptors().vertices[v]);
     return result;
   }
@@ -441,14 +443,24 @@ private:
   const internal::Uniformity_measure& uniformity() const
   {
     if(!uniformity_)
-      uniformity_ = std::make_shared<internal::Uniformity_measure>(topology_.data().mesh, forms_);
+      uniformity_ = std::make_shared<internal::Uniformity_measure>(
+        topology_.data().mesh, is_bordered() ? forms_ : Eigen::MatrixXcd(basis_.harmonic * basis_.normalization));
     return *uniformity_;
   }
 
   std::vector<std::complex<double> > corner_coordinates(const Eigen::VectorXcd& coefficients) const
   {
     return internal::integrate_over_fundamental_domain(topology_.data().mesh, topology_.data().cut,
-                                                       forms_ * coefficients);
+                                                       combination(coefficients));
+  }
+
+  // The edge values of sum_j c_j Phi_j. Closed meshes keep only the harmonic
+  // basis and the 2g x g normalization, not the E x g normalized forms.
+  Eigen::VectorXcd combination(const Eigen::VectorXcd& coefficients) const
+  {
+    if(is_bordered())
+      return forms_ * coefficients;
+    return basis_.harmonic * (basis_.normalization * coefficients);
   }
 
   Surface_topology<TriangleMesh> topology_;
@@ -456,7 +468,7 @@ private:
   Error_code code_ = OK;
   std::string message_;
   internal::Holomorphic_basis basis_;   // of the mesh, or of its double cover
-  Eigen::MatrixXcd forms_;              // E x number_of_forms(), the forms integrate() combines
+  Eigen::MatrixXcd forms_;              // bordered: E x number_of_forms(), the symmetric forms
   internal::Double_cover cover_;
   internal::Topology_data cover_topology_;
   double cover_topology_ms_ = 0.;

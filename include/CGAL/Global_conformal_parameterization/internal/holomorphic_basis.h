@@ -34,8 +34,7 @@ struct Holomorphic_basis
   Eigen::MatrixXd conjugate;       // Lambda: *omega_i = sum_j Lambda_ji omega_j, K Lambda = G
   Eigen::MatrixXd symplectic_conjugate; // P^-1 Lambda P, the same in the symplectic basis
   Eigen::MatrixXcd period_matrix;  // g x g
-  Eigen::MatrixXcd normalization;  // 2g x g, normalized = harmonic * normalization
-  Eigen::MatrixXcd normalized;     // E x g, holomorphic forms with a-periods delta_ij
+  Eigen::MatrixXcd normalization;  // 2g x g: harmonic * normalization are the forms with a-periods delta_ij
   Form_residuals residuals;
   Stage_timings timings;           // the assembly, factorization, solves and periods stages
 };
@@ -231,10 +230,10 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   basis.period_matrix = B * A_inv;
 
   // Phi = (H P_a + i H P L_a) A^-1 = H C with the small 2g x g matrix C (the
-  // normalization), so that no E-sized temporary is made but the result.
+  // normalization): the E x g forms are never stored, a combination of them
+  // costs one product H (C c).
   basis.normalization = (P.leftCols(g).cast<std::complex<double> >() +
                          I * (P * L.leftCols(g)).cast<std::complex<double> >()) * A_inv;
-  basis.normalized.noalias() = basis.harmonic * basis.normalization; // real x complex: one product
 
   // Residuals.
   Form_residuals& r = basis.residuals;
