@@ -257,16 +257,9 @@ public:
   template <class HalfedgeUVMap>
   Map_distortion integrate(const Eigen::VectorXcd& coefficients, HalfedgeUVMap uv_map) const
   {
-    typedef typename boost::property_traits<HalfedgeUVMap>::value_type Point_2;
-    const internal::Indexed_mesh& m = topology_.data().mesh;
     const std::vector<std::complex<double> > uv = corner_coordinates(coefficients);
-    const auto& d = topology_.descriptors();
-    for(std::size_t h = 0; h < uv.size(); ++h)
-    {
-      const std::complex<double>& z = uv[internal::Indexed_mesh::next(int(h))];
-      put(uv_map, d.halfedges[h], Point_2(z.real(), z.imag()));
-    }
-    return internal::measure_distortion(m, uv);
+    write_corners(uv, uv_map);
+    return internal::measure_distortion(topology_.data().mesh, uv);
   }
 
   /// The conformal atlas of the map of \f$\sum_j c_j \Phi_j\f$ on a closed mesh
@@ -304,7 +297,6 @@ public:
                                                      HalfedgeUVMap uv_map,
                                                      const Atlas_options& options = Atlas_options()) const
   {
-    typedef typename boost::property_traits<HalfedgeUVMap>::value_type Point_2;
     Conformal_atlas<vertex_descriptor> result;
     const bool good_options = options.rays_per_zero >= 1 && options.rays_per_zero <= (1 << 20) &&
                               options.search_length > 0. && std::isfinite(options.search_length) &&
@@ -319,12 +311,8 @@ public:
                                        : "the coefficients must be number_of_forms() finite numbers";
       return result;
     }
-    internal::Atlas_parameters parameters;
-    parameters.rays_per_zero = options.rays_per_zero;
-    parameters.search_length = options.search_length;
-    parameters.candidates_per_step = options.candidates_per_separator;
     const Eigen::VectorXcd form = combination(coefficients);
-    const internal::Atlas_data atlas = internal::Atlas_builder(topology_.data(), form, parameters).run();
+    const internal::Atlas_data atlas = internal::Atlas_builder(topology_.data(), form, options).run();
     if(!atlas.failure.empty())
     {
       result.code = ERROR_ATLAS_FAILED;
@@ -334,24 +322,8 @@ public:
     const auto& d = topology_.descriptors();
     for(std::size_t f = 0; f < atlas.face_chart.size(); ++f)
       put(chart_map, d.faces[f], atlas.face_chart[f]);
-    for(std::size_t h = 0; h < atlas.corner_uv.size(); ++h)
-    {
-      const std::complex<double>& z = atlas.corner_uv[internal::Indexed_mesh::next(int(h))];
-      put(uv_map, d.halfedges[h], Point_2(z.real(), z.imag()));
-    }
-    for(const internal::Atlas_chart_data& c : atlas.charts)
-    {
-      Atlas_chart chart;
-      chart.domain = c.domain;
-      chart.faces = c.faces;
-      chart.boundary_loops = c.boundary_loops;
-      chart.flat_area = c.flat_area;
-      chart.covering = c.flat_area / c.domain.signed_area();
-      chart.flipped_faces = c.flipped_faces;
-      chart.intersection_number = c.intersection;
-      chart.closure_residual = c.closure_residual;
-      result.charts.push_back(chart);
-    }
+    write_corners(atlas.corner_uv, uv_map);
+    result.charts = atlas.charts;
     for(const internal::Separator_data& s : atlas.separators)
     {
       Handle_separator<vertex_descriptor> separator;
@@ -452,6 +424,20 @@ private:
   {
     return internal::integrate_over_fundamental_domain(topology_.data().mesh, topology_.data().cut,
                                                        combination(coefficients));
+  }
+
+  // Writes corner coordinates (corner h = source of indexed halfedge h) into
+  // the user's map, which holds the corner at target(h) of each halfedge h.
+  template <class HalfedgeUVMap>
+  void write_corners(const std::vector<std::complex<double> >& uv, HalfedgeUVMap uv_map) const
+  {
+    typedef typename boost::property_traits<HalfedgeUVMap>::value_type Point_2;
+    const auto& d = topology_.descriptors();
+    for(std::size_t h = 0; h < uv.size(); ++h)
+    {
+      const std::complex<double>& z = uv[internal::Indexed_mesh::next(int(h))];
+      put(uv_map, d.halfedges[h], Point_2(z.real(), z.imag()));
+    }
   }
 
   // The edge values of sum_j c_j Phi_j. Closed meshes keep only the harmonic

@@ -5,6 +5,7 @@
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_CONFORMAL_ATLAS_H
 
 #include <CGAL/Global_conformal_parameterization/Chart_domain.h>
+#include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/internal/Topology_data.h>
 #include <CGAL/Global_conformal_parameterization/internal/uv_map.h>
 #include <CGAL/Global_conformal_parameterization/internal/zeros.h>
@@ -225,25 +226,14 @@ public:
     return no_index;
   }
 
-  const std::vector<Complex>& corner_coordinates() const { return uv_; }
+  // A corner at v (a halfedge leaving v).
+  int corner_of(int v) const { return star_[std::size_t(star_begin_[v])]; }
 
 private:
   const Indexed_mesh& m_;
   const std::vector<Complex>& uv_;
   std::vector<int> star_begin_;
   std::vector<int> star_;
-};
-
-// One chart of the atlas, on the indexed mesh.
-struct Atlas_chart_data
-{
-  Chart_domain domain;
-  std::size_t faces = 0;
-  int boundary_loops = 0;
-  double flat_area = 0.;
-  std::size_t flipped_faces = 0;
-  long long intersection = 0;      // of the two basis cycles of the handle (+-1)
-  double closure_residual = 0.;    // largest period of a loop that is null-homologous
 };
 
 struct Separator_data
@@ -259,30 +249,19 @@ struct Atlas_data
   std::string failure;             // empty on success
   std::vector<int> face_chart;     // F
   std::vector<Complex> corner_uv;  // 3F, corner h = source of halfedge h
-  std::vector<Atlas_chart_data> charts;
+  std::vector<Atlas_chart> charts;
   std::vector<Separator_data> separators;
   double transition_residual = 0.; // across separator edges: how far from a translation
-};
-
-struct Atlas_parameters
-{
-  int rays_per_zero = 360;
-  double search_length = 1.5;      // times the square root of the flat area
-  std::size_t candidates_per_step = 400;
 };
 
 // The atlas builder; one object per computation.
 class Atlas_builder
 {
 public:
-  Atlas_builder(const Topology_data& topology, const Eigen::VectorXcd& form, const Atlas_parameters& parameters)
-    : topo_(topology), m_(topology.mesh), form_(form), parameters_(parameters),
-      uv_(integrate_over_fundamental_domain(m_, topology.cut, form)), traced_uv_(uv_), tracer_(m_, traced_uv_),
-      corner_of_vertex_(topology.mesh.number_of_vertices, 0)
-  {
-    for(std::size_t h = 0; h < m_.face_vertex.size(); ++h)
-      corner_of_vertex_[std::size_t(m_.face_vertex[h])] = int(h);
-  }
+  Atlas_builder(const Topology_data& topology, const Eigen::VectorXcd& form, const Atlas_options& options)
+    : topo_(topology), m_(topology.mesh), form_(form), options_(options),
+      uv_(integrate_over_fundamental_domain(m_, topology.cut, form)), traced_uv_(uv_), tracer_(m_, traced_uv_)
+  {}
 
   Atlas_data run()
   {
@@ -309,10 +288,10 @@ public:
     for(int attempt = 0; attempt < 3 && !found; ++attempt)
     {
       atlas.failure.clear();
-      std::size_t budget = parameters_.candidates_per_step * std::size_t(g);
+      std::size_t budget = options_.candidates_per_separator * std::size_t(g);
       found = add_separators(g - 1, budget, atlas.failure);
-      parameters_.rays_per_zero *= 2;
-      parameters_.search_length *= 2.;
+      options_.rays_per_zero *= 2;
+      options_.search_length *= 2.;
     }
     if(!found)
       return atlas;
@@ -416,8 +395,8 @@ private:
       if(!used_[i] && zeros_[i] != from)
         target[std::size_t(zeros_[i])] = 1;
     const double pi = 3.14159265358979323846;
-    const double reach = parameters_.search_length * std::sqrt(flat_area_);
-    const int rays = parameters_.rays_per_zero;
+    const double reach = options_.search_length * std::sqrt(flat_area_);
+    const int rays = options_.rays_per_zero;
     for(int k = 0; k < rays; ++k)
     {
       // An irrational offset keeps the rays off the edges through `from`.
@@ -442,7 +421,7 @@ private:
     }
   }
 
-  int first_corner(int v) const { return corner_of_vertex_[std::size_t(v)]; }
+  int first_corner(int v) const { return tracer_.corner_of(v); }
 
   // The corners around v counterclockwise (halfedges leaving v), each with
   // the translation from the first corner's frame to its own.
@@ -637,16 +616,14 @@ private:
   }
 
   // Flood fill of region r across non-separator edges from `seed`, relabelling to `label`.
-  std::size_t relabel(int seed, int r, int label)
+  void relabel(int seed, int r, int label)
   {
     std::vector<int> stack(1, seed);
     region_[std::size_t(seed)] = label;
-    std::size_t count = 0;
     while(!stack.empty())
     {
       const int f = stack.back();
       stack.pop_back();
-      ++count;
       for(int h = 3 * f; h < 3 * f + 3; ++h)
       {
         const int t = m_.twin[h];
@@ -660,7 +637,6 @@ private:
         }
       }
     }
-    return count;
   }
 
   // Tries a candidate: both halves must reach the other zero, form a simple
@@ -675,14 +651,16 @@ private:
     std::vector<int> loop = paths[0];
     for(std::size_t i = paths[1].size() - 1; i-- > 1;)
       loop.push_back(paths[1][i]);
+    std::vector<int> sorted = loop;
+    std::sort(sorted.begin(), sorted.end());
+    if(std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      return false; // not simple
     std::vector<int> loop_edges;
-    std::vector<char> in_loop(m_.number_of_vertices, 0);
     for(std::size_t i = 0; i < loop.size(); ++i)
     {
       const int a = loop[i], b = loop[(i + 1) % loop.size()];
-      if(in_loop[std::size_t(a)] || on_separator_[std::size_t(a)])
-        return false; // not simple, or touches an earlier separator
-      in_loop[std::size_t(a)] = 1;
+      if(on_separator_[std::size_t(a)])
+        return false; // touches an earlier separator
       const int e = tracer_.edge_between(a, b);
       if(e == no_index)
         return false;
@@ -712,9 +690,7 @@ private:
                    interior_zeros(r, c) == 2 * genus_b - 2;
       }
       if(!accepted)
-        for(std::size_t f = 0; f < region_.size(); ++f)
-          if(region_[f] == label)
-            region_[f] = r;
+        relabel(side_a, label, r);
     }
     if(!accepted)
     {
@@ -736,26 +712,32 @@ private:
     return true;
   }
 
-  struct Search_state
+  // Undoes the last `try_candidate()` that succeeded: its region takes back
+  // the part it gave away, and the loop's edges, vertices and zeros are free again.
+  void remove_last_separator()
   {
-    std::vector<int> region, separator_of_edge;
-    std::vector<char> blocked, on_separator, used;
-    std::vector<Separator_data> separators;
-  };
-
-  Search_state state() const
-  {
-    return Search_state{region_, separator_of_edge_, blocked_, on_separator_, used_, separators_};
-  }
-
-  void restore(const Search_state& s)
-  {
-    region_ = s.region;
-    separator_of_edge_ = s.separator_of_edge;
-    blocked_ = s.blocked;
-    on_separator_ = s.on_separator;
-    used_ = s.used;
-    separators_ = s.separators;
+    const Separator_data& s = separators_.back();
+    const int id = int(separators_.size()) - 1, part = id + 1; // the label of the part it cut off
+    int region = no_index;                                     // the region it was cut from
+    for(std::size_t e = 0; e < separator_of_edge_.size(); ++e)
+      if(separator_of_edge_[e] == id)
+      {
+        const int h = m_.edge_halfedge[e];
+        for(int f : {Indexed_mesh::face_of(h), Indexed_mesh::face_of(m_.twin[h])})
+          if(region_[std::size_t(f)] != part)
+            region = region_[std::size_t(f)];
+        separator_of_edge_[e] = no_index;
+        blocked_[e] = 0;
+      }
+    for(int& r : region_)
+      if(r == part)
+        r = region;
+    for(int v : s.vertices)
+      on_separator_[std::size_t(v)] = 0;
+    for(std::size_t i = 0; i < zeros_.size(); ++i)
+      if(zeros_[i] == s.first_zero || zeros_[i] == s.second_zero)
+        used_[i] = 0;
+    separators_.pop_back();
   }
 
   // Depth-first search for `remaining` more separators: the candidates of
@@ -775,7 +757,7 @@ private:
     std::vector<Candidate> tried;
     for(const Candidate& c : candidates)
     {
-      if(tried.size() == parameters_.candidates_per_step || budget == 0)
+      if(tried.size() == options_.candidates_per_separator || budget == 0)
         break;
       const double tolerance = 1e-9 * std::abs(c.segment);
       bool repeated = false;
@@ -786,12 +768,11 @@ private:
         continue;
       tried.push_back(c);
       --budget;
-      const Search_state before = state();
       if(try_candidate(c))
       {
         if(add_separators(remaining - 1, budget, failure))
           return true;
-        restore(before);
+        remove_last_separator();
       }
     }
     if(failure.empty())
@@ -816,13 +797,13 @@ private:
     const int charts = int(separators_.size()) + 1;
     atlas.face_chart = region_;
     atlas.corner_uv.assign(3 * nf, Complex(0., 0.));
-    atlas.charts.assign(std::size_t(charts), Atlas_chart_data());
+    atlas.charts.assign(std::size_t(charts), Atlas_chart());
     std::vector<Complex> offset(nf, Complex(0., 0.));
     std::vector<long long> numbers(nf * n, 0);
     std::vector<char> placed(nf, 0);
     for(int r = 0; r < charts; ++r)
     {
-      Atlas_chart_data& chart = atlas.charts[std::size_t(r)];
+      Atlas_chart& chart = atlas.charts[std::size_t(r)];
       Integer_span_with_periods lattice(n);
       int root = no_index;
       for(std::size_t f = 0; f < nf && root == no_index; ++f)
@@ -879,7 +860,7 @@ private:
       const Integer_matrix_type& K = topo_.intersection_form;
       for(std::size_t i = 0; i < n; ++i)
         for(std::size_t j = 0; j < n; ++j)
-          chart.intersection += lattice.row(0)[i] * K(Eigen::Index(i), Eigen::Index(j)) * lattice.row(1)[j];
+          chart.intersection_number += lattice.row(0)[i] * K(Eigen::Index(i), Eigen::Index(j)) * lattice.row(1)[j];
       chart.domain = reduced_domain(lattice.period(0), lattice.period(1));
       place_chart(r, offset, chart, atlas);
     }
@@ -904,24 +885,23 @@ private:
     return domain;
   }
 
-  void place_chart(int r, const std::vector<Complex>& offset, Atlas_chart_data& chart, Atlas_data& atlas) const
+  void place_chart(int r, const std::vector<Complex>& offset, Atlas_chart& chart, Atlas_data& atlas) const
   {
     // Centre the chart on the middle of its first slit, so the slit lies inside.
     Chart_domain& domain = chart.domain;
     domain.origin = Complex(0., 0.);
+    std::vector<int> corners;
+    std::vector<Complex> shifts;
+    bool centred = false;
     for(const Separator_data& s : atlas.separators)
-    {
-      bool found = false;
-      for(std::size_t h = 0; h < m_.face_vertex.size() && !found; ++h)
-        if(m_.face_vertex[h] == s.first_zero && region_[std::size_t(Indexed_mesh::face_of(int(h)))] == r)
-        {
-          const Complex zero = uv_[h] + offset[std::size_t(Indexed_mesh::face_of(int(h)))];
-          domain.origin = zero + 0.5 * s.segment - 0.5 * (domain.first_side + domain.second_side);
-          found = true;
-        }
-      if(found)
-        break;
-    }
+      if(!centred && star_of(s.first_zero, corners, shifts))
+        for(int h : corners)
+          if(!centred && region_[std::size_t(Indexed_mesh::face_of(h))] == r)
+          {
+            const Complex zero = uv_[std::size_t(h)] + offset[std::size_t(Indexed_mesh::face_of(h))];
+            domain.origin = zero + 0.5 * s.segment - 0.5 * (domain.first_side + domain.second_side);
+            centred = true;
+          }
     for(std::size_t f = 0; f < m_.number_of_faces; ++f)
     {
       if(region_[f] != r)
@@ -937,6 +917,7 @@ private:
       if(area <= 0.)
         ++chart.flipped_faces;
     }
+    chart.covering = chart.flat_area / domain.signed_area();
   }
 
   // Across each separator edge, the two charts' coordinates of the edge's
@@ -957,11 +938,10 @@ private:
   const Topology_data& topo_;
   const Indexed_mesh& m_;
   const Eigen::VectorXcd& form_;
-  Atlas_parameters parameters_;
+  Atlas_options options_;
   std::vector<Complex> uv_;           // the map of the fundamental domain
   std::vector<Complex> traced_uv_;    // the same, with each zero moved to where its star winds twice
   Flat_tracer tracer_;
-  std::vector<int> corner_of_vertex_;
   double flat_area_ = 0.;
   std::vector<int> zeros_;
   std::vector<char> used_;
