@@ -928,19 +928,19 @@ int main(int argc, char** argv)
         {
           Disk_result d;
           d.ok = 1;
-          Disk_result dcm, lscm;
-          run_forked<Disk_result>(settings.fork, [&](Disk_result& out) {
-            std::string e;
-            time_cgal_parameterizer<SMP::Discrete_conformal_map_parameterizer_3<Mesh> >(rings, out.dcm_ms, out.faces, e);
-            out.ok = e.empty() ? 1 : 0;
-            set_message(out.message, e);
-          }, dcm);
-          run_forked<Disk_result>(settings.fork, [&](Disk_result& out) {
-            std::string e;
-            time_cgal_parameterizer<SMP::LSCM_parameterizer_3<Mesh> >(rings, out.lscm_ms, out.faces, e);
-            out.ok = e.empty() ? 1 : 0;
-            set_message(out.message, e);
-          }, lscm);
+          // Each CGAL parameterizer in its own child process, timed into `ms`.
+          auto time_disk = [&](auto parameterizer, double Disk_result::*ms) {
+            Disk_result result;
+            run_forked<Disk_result>(settings.fork, [&](Disk_result& out) {
+              std::string e;
+              time_cgal_parameterizer<decltype(parameterizer)>(rings, out.*ms, out.faces, e);
+              out.ok = e.empty() ? 1 : 0;
+              set_message(out.message, e);
+            }, result);
+            return result;
+          };
+          const Disk_result dcm = time_disk(SMP::Discrete_conformal_map_parameterizer_3<Mesh>(), &Disk_result::dcm_ms);
+          const Disk_result lscm = time_disk(SMP::LSCM_parameterizer_3<Mesh>(), &Disk_result::lscm_ms);
           d.faces = dcm.faces;
           d.dcm_ms = dcm.ok ? dcm.dcm_ms : std::numeric_limits<double>::quiet_NaN();
           d.lscm_ms = lscm.ok ? lscm.lscm_ms : std::numeric_limits<double>::quiet_NaN();
