@@ -21,6 +21,8 @@ option(GCP_USE_PCH "Precompile the heavy CGAL/Eigen/Catch2 headers of the test e
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.66 REQUIRED)
+# Holomorphic_one_forms computes the topology on a second thread.
+find_package(Threads REQUIRED)
 
 # Optional sparse Cholesky solver (SuiteSparse CHOLMOD). Defines the target
 # Global_conformal_parameterization::CHOLMOD, which carries GCP_HAS_CHOLMOD=1.
@@ -42,7 +44,7 @@ target_include_directories(Global_conformal_parameterization INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(Global_conformal_parameterization INTERFACE cxx_std_17)
-target_link_libraries(Global_conformal_parameterization INTERFACE CGAL::CGAL Eigen3::Eigen)
+target_link_libraries(Global_conformal_parameterization INTERFACE CGAL::CGAL Eigen3::Eigen Threads::Threads)
 # Inside this build tree every consumer (tests, examples, benchmarks) gets
 # CHOLMOD and GCP_HAS_CHOLMOD=1 when enabled. The installed target does not
 # force it on users: they link Global_conformal_parameterization::CHOLMOD.

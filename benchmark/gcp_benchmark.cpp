@@ -134,10 +134,11 @@ struct Case_result
   long faces = 0, vertices = 0, edges = 0;
   int genus = 0;
   double prepare_ms = 0.;     // reading + subdivision / generation (not counted)
-  double validation_ms = 0., topology_ms = 0., assembly_ms = 0., factorization_ms = 0., solves_ms = 0.,
+  double validation_ms = 0., topology_ms = 0., homology_ms = 0., assembly_ms = 0., factorization_ms = 0., solves_ms = 0.,
          periods_ms = 0., integration_ms = 0., total_ms = 0.;  // best run (by total)
   double total_ms_runs[8] = {0};
   int runs = 0;
+  int concurrent_homology = 0;  // 1 when the homology ran beside the factorization
   double floor_factor_ms = 0., floor_solves_ms = 0., floor_ms = 0.;  // the fastest variant
   double floor_single_solves_ms = 0., floor_blocked_solves_ms = 0.;    // its 2g solves, both ways
   double floor_variant_ms[3] = {0., 0., 0.};  // factorization + solves of each variant (best of the runs)
@@ -493,7 +494,10 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
     for(int variant = 0; variant < number_of_floor_variants; ++variant)
       r.floor_variant_ms[variant] = std::numeric_limits<double>::infinity();
   }
-  for(int i = 0; i < settings.repeat; ++i)
+  // Small cases get more runs: they are cheap, and the best of two is often
+  // still a run with a cold heap.
+  const int repeats = r.faces < 400000 ? std::max(settings.repeat, 5) : settings.repeat;
+  for(int i = 0; i < repeats; ++i)
   {
     for(int variant = 0; settings.floor && variant < number_of_floor_variants; ++variant)
     {
@@ -516,7 +520,7 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
         r.floor_variant = variant;
       }
     }
-    if(i + 1 < settings.repeat && !run_once())
+    if(i + 1 < repeats && !run_once())
     {
       set_message(r.message, error);
       return;
@@ -524,6 +528,8 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
   }
   r.validation_ms = best.stages.validation_ms;
   r.topology_ms = best.stages.topology_ms;
+  r.homology_ms = best.stages.homology_ms;
+  r.concurrent_homology = best.stages.concurrent_topology ? 1 : 0;
   r.assembly_ms = best.stages.assembly_ms;
   r.factorization_ms = best.stages.factorization_ms;
   r.solves_ms = best.stages.solves_ms;
@@ -753,7 +759,7 @@ void usage()
     "  --max-faces N      skip cases with more than N faces\n"
     "  --cgal-max-faces N run CGAL DCM / LSCM only up to N faces\n"
     "  --only A,B         only the cases whose name contains A or B\n"
-    "  --repeat N         runs of the pipeline and of the floor per case, alternating, best kept (default 2)\n"
+    "  --repeat N         runs of the pipeline and of the floor per case, alternating, best kept (default 2; at least 5 below 400k faces)\n"
     "  --no-cgal          skip CGAL DCM / LSCM\n"
     "  --no-floor         skip the floor\n"
     "  --no-fork          run the cases in this process (for perf; RSS is then cumulative)\n"
@@ -887,10 +893,12 @@ int main(int argc, char** argv)
                                        : "Eigen SimplicialLDLT (CHOLMOD absent)")
      << " of the same pinned cotangent Laplacian, + 2g back-solves (the faster of one at a time and one "
         "blocked solve). "
-     << "Pipeline and floor: best of " << settings.repeat << " runs in the same child process, alternating "
+     << "Pipeline and floor: best of " << settings.repeat << " runs (at least 5 below 400k faces) in the same child "
+        "process, alternating "
         "(pipeline, floor, pipeline, ...) so that both run with the allocator equally warm; "
      << "CGAL DCM / LSCM: one run each, on a disk of about the same face count lifted to z = 0.1 (x^2 - y^2). "
-     << "Total = Holomorphic_one_forms constructor (validation, topology, assembly, factorization, solves, periods) "
+     << "Total = Holomorphic_one_forms constructor (validation, topology, assembly, factorization, solves, periods; "
+        "the homology runs on a second thread beside assembly and factorization, marked (beside)) "
      << "+ integrate() of Phi_1, wall clock; mesh reading / generation / subdivision not included. "
      << "Peak RSS: VmHWM of the case's own child process, reset after the mesh was built (the mesh is included).\n\n";
   for(const std::string& n : notes)
@@ -954,16 +962,16 @@ int main(int argc, char** argv)
       }
     }
 
-    md << "| mesh | faces | genus | validation+topology ms | assembly ms | factorization ms | solves ms | periods ms "
+    md << "| mesh | faces | genus | validation+indexing ms | homology ms | assembly ms | factorization ms | solves ms | periods ms "
           "| integration ms | total ms | floor ms | total/floor | CGAL DCM ms | DCM/ours | CGAL LSCM ms | LSCM/ours "
           "| peak RSS MB | bytes/face |\n"
-       << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+       << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for(std::size_t i = 0; i < cases.size(); ++i)
     {
       const Case_result& r = results[i];
       if(!r.ok)
       {
-        md << "| " << cases[i].name << " | failed: " << r.message << " | | | | | | | | | | | | | | | | |\n";
+        md << "| " << cases[i].name << " | failed: " << r.message << " | | | | | | | | | | | | | | | | | |\n";
         continue;
       }
       const auto it = disks.find(case_rings[i]);
@@ -972,7 +980,8 @@ int main(int argc, char** argv)
       const double lscm = has_disk ? it->second.lscm_ms : std::numeric_limits<double>::quiet_NaN();
       const double peak_bytes = double(r.peak_rss_kb) * 1024.;
       md << "| " << cases[i].name << " | " << grouped(r.faces) << " | " << r.genus << " | "
-         << fixed(r.validation_ms + r.topology_ms, 0) << " | " << fixed(r.assembly_ms, 0) << " | "
+         << fixed(r.validation_ms + r.topology_ms - r.homology_ms, 0) << " | " << fixed(r.homology_ms, 0)
+         << (r.concurrent_homology ? " (beside)" : "") << " | " << fixed(r.assembly_ms, 0) << " | "
          << fixed(r.factorization_ms, 0) << " | " << fixed(r.solves_ms, 0) << " | " << fixed(r.periods_ms, 0)
          << " | " << fixed(r.integration_ms, 0) << " | " << fixed(r.total_ms, 0) << " | "
          << (settings.floor ? fixed(r.floor_ms, 0) : "n/a") << " | "
@@ -996,8 +1005,10 @@ int main(int argc, char** argv)
       if(!r.ok)
         continue;
       const auto it = disks.find(case_rings[i]);
-      const double stages = r.validation_ms + r.topology_ms + r.assembly_ms + r.factorization_ms + r.solves_ms +
-                            r.periods_ms + r.integration_ms;
+      // The stages on the critical path: a concurrent homology overlaps
+      // assembly and factorization.
+      const double stages = r.validation_ms + r.topology_ms - (r.concurrent_homology ? r.homology_ms : 0.) +
+                            r.assembly_ms + r.factorization_ms + r.solves_ms + r.periods_ms + r.integration_ms;
       std::ostringstream omega, sym;
       omega << std::setprecision(6) << r.omega_re << (r.omega_im < 0 ? " - " : " + ") << std::abs(r.omega_im) << "i";
       sym << std::scientific << std::setprecision(1) << r.period_symmetry;

@@ -549,6 +549,7 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   report["residuals"]["mirror_symmetry"] = r.mirror_symmetry;
   const GCP::Stage_timings t = forms.timings();
   report["timings_ms"] = {{"validation", t.validation_ms}, {"topology", t.topology_ms},
+                          {"homology", t.homology_ms}, {"homology_concurrent", t.concurrent_topology},
                           {"assembly", t.assembly_ms}, {"factorization", t.factorization_ms},
                           {"solves", t.solves_ms}, {"periods", t.periods_ms},
                           {"integration", integration_ms}};
@@ -569,7 +570,8 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   std::cout << "map of form " << options.form << ": mean angle error " << d.angle_mean_deg << " deg, max "
             << d.angle_max_deg << " deg, mean sigma1/sigma2 " << d.qc_mean << "\n";
   if(options.verbose)
-    std::cout << "timings (ms): validation " << t.validation_ms << ", topology " << t.topology_ms << ", assembly "
+    std::cout << "timings (ms): validation " << t.validation_ms << ", topology " << t.topology_ms << " (homology "
+              << t.homology_ms << (t.concurrent_topology ? ", beside the factorization" : "") << "), assembly "
               << t.assembly_ms << ", factorization " << t.factorization_ms << ", solves " << t.solves_ms
               << ", periods " << t.periods_ms << ", integration " << integration_ms << "\n";
 

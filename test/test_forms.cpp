@@ -240,6 +240,28 @@ TEST_CASE("Surface_mesh and Polyhedron_3 give identical period matrices", "[form
   }
 }
 
+TEST_CASE("The homology beside the factorization changes no digit", "[forms]")
+{
+  for(const char* name : {"eight.off", "torus.obj", "boot.obj"})
+  {
+    SECTION(name)
+    {
+      const Surface_mesh sm = read_data(name);
+      GCP::Holomorphic_options sequential;
+      sequential.concurrent_topology = false;
+      GCP::Holomorphic_one_forms<Surface_mesh> a(sm), b(sm, sequential);
+      REQUIRE(a.is_valid());
+      REQUIRE(b.is_valid());
+      CHECK(a.timings().concurrent_topology);
+      CHECK(!b.timings().concurrent_topology);
+      CHECK(a.timings().homology_ms > 0.);
+      CHECK(a.period_matrix() == b.period_matrix());
+      CHECK(a.harmonic_gram() == b.harmonic_gram());
+      CHECK(a.topology().intersection_form() == b.topology().intersection_form());
+    }
+  }
+}
+
 namespace {
 
 // A model of the solver concept without `solver()`: the library then solves

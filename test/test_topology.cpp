@@ -16,7 +16,10 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <numeric>
+#include <random>
 #include <map>
 #include <set>
 #include <string>
@@ -73,6 +76,22 @@ void check_topology(const Mesh& tm, int expected_genus, std::size_t expected_bou
   CHECK(topology.number_of_primal_tree_edges() == V - 1);
   CHECK(topology.number_of_dual_tree_edges() == (closed ? F - 1 : F));
   REQUIRE(topology.number_of_generators() == rank);
+
+  // Turning around each vertex meets each of its edges once: every edge is
+  // met twice in all, from its two ends, and leads to its other end.
+  {
+    const GCP::internal::Indexed_mesh& m = topology.data().mesh;
+    std::vector<int> meetings(m.number_of_edges, 0);
+    bool leads_to_other_end = true;
+    for(std::size_t v = 0; v < m.number_of_vertices; ++v)
+      m.for_each_vertex_neighbor(int(v), [&](int w, int e) {
+        ++meetings[std::size_t(e)];
+        const std::array<int, 2>& ends = m.edge_vertices[std::size_t(e)];
+        leads_to_other_end = leads_to_other_end && ((ends[0] == int(v) && ends[1] == w) || (ends[1] == int(v) && ends[0] == w));
+      });
+    CHECK(leads_to_other_end);
+    CHECK(std::count(meetings.begin(), meetings.end(), 2) == std::ptrdiff_t(m.number_of_edges));
+  }
 
   // Generators are simple closed loops of existing halfedges.
   std::vector<std::vector<halfedge_descriptor> > loops;
@@ -260,6 +279,24 @@ TEST_CASE("Exact topology of generated tori and planar domains", "[topology]")
   REQUIRE(GCP::make_planar_disk(1., 6, sm));
   check_topology(sm, 0, 1);
   check_cut_graph_is_a_disk(sm);
+}
+
+TEST_CASE("The radix order of loop lengths is a stable sort by decreasing length", "[topology]")
+{
+  std::mt19937 random(3);
+  std::uniform_int_distribution<int> small(0, 20);
+  std::uniform_real_distribution<double> spread(0., 1e6);
+  for(int trial = 0; trial < 4; ++trial)
+  {
+    // Many ties (small integers), zeros, and values spread over many binades.
+    std::vector<double> weight(trial == 0 ? 0 : 5000 * trial);
+    for(std::size_t i = 0; i < weight.size(); ++i)
+      weight[i] = (i % 3 == 0) ? double(small(random)) : spread(random) * std::pow(10., -double(small(random)));
+    std::vector<int> expected(weight.size());
+    std::iota(expected.begin(), expected.end(), 0);
+    std::stable_sort(expected.begin(), expected.end(), [&](int a, int b) { return weight[a] > weight[b]; });
+    CHECK(GCP::internal::decreasing_order(weight) == expected);
+  }
 }
 
 TEST_CASE("Surface_mesh and Polyhedron_3 give identical topology", "[topology]")

@@ -39,6 +39,10 @@ struct Holomorphic_options
   /// only in the limit of refinement) by the exact complex structure
   /// \f$\Lambda(-\Lambda^2)^{-1/2}\f$; the period matrix is then exactly symmetric.
   bool exact_complex_structure = false;
+  /// On a closed mesh, compute the homology (tree-cotree, cocycles,
+  /// intersection form, cut graph) on a second thread while the Laplacian is
+  /// assembled and factored. The results are the same either way.
+  bool concurrent_topology = true;
 };
 
 /// \ingroup PkgGlobalConformalParameterizationForms
@@ -97,8 +101,26 @@ public:
                                  const Holomorphic_options& options = Holomorphic_options(),
                                  const Solver_traits& solver = Solver_traits(),
                                  const NamedParameters& np = CGAL::parameters::default_values())
-    : topology_(tm, options.topology, np), solver_(solver)
+    : topology_(tm, options.topology, np, internal::Deferred_homology()), solver_(solver)
   {
+    if(topology_.is_closed() && topology_.genus() > 0)
+    {
+      // The homology is needed only from the back-solves on.
+      code_ = internal::compute_holomorphic_basis(
+        topology_.data(), solver_, 0, options.exact_complex_structure,
+        [this]() {
+          topology_.compute_homology();
+          return topology_.is_valid();
+        },
+        options.concurrent_topology, basis_, message_);
+      if(!topology_.is_valid())
+      {
+        code_ = topology_.error_code();
+        message_ = topology_.error_message();
+      }
+      return;
+    }
+    topology_.compute_homology();
     if(!topology_.is_valid())
     {
       code_ = topology_.error_code();
@@ -107,15 +129,9 @@ public:
     }
     if(topology_.is_closed())
     {
-      if(topology_.genus() == 0)
-      {
-        code_ = ERROR_NO_HOLOMORPHIC_FORMS;
-        message_ = "the mesh is a closed surface of genus 0, which has no holomorphic one-form; "
-                   "map it to the sphere instead";
-        return;
-      }
-      code_ = internal::compute_holomorphic_basis(topology_.data(), solver_, 0, options.exact_complex_structure,
-                                                  basis_, message_);
+      code_ = ERROR_NO_HOLOMORPHIC_FORMS;
+      message_ = "the mesh is a closed surface of genus 0, which has no holomorphic one-form; "
+                 "map it to the sphere instead";
       return;
     }
 
@@ -140,7 +156,7 @@ public:
       return;
     }
     code_ = internal::compute_holomorphic_basis(cover_topology_, solver_, 0, options.exact_complex_structure,
-                                                basis_, message_);
+                                                [] { return true; }, false, basis_, message_);
     if(code_ != OK)
       return;
     const internal::Symmetric_forms symmetric =
@@ -165,6 +181,7 @@ public:
     Stage_timings t = basis_.timings;
     t.validation_ms = topology_.timings().validation_ms;
     t.topology_ms = topology_.timings().topology_ms + cover_topology_ms_;
+    t.homology_ms = topology_.timings().homology_ms;
     return t;
   }
   /// The exact topology (valid whenever the input mesh was valid).
@@ -444,9 +461,13 @@ private:
   // basis and the 2g x g normalization, not the E x g normalized forms.
   Eigen::VectorXcd combination(const Eigen::VectorXcd& coefficients) const
   {
+    Eigen::VectorXcd values(is_bordered() ? forms_.rows() : basis_.harmonic.rows());
+    internal::advise_huge_pages(values.data(), std::size_t(values.size()) * sizeof(std::complex<double>));
     if(is_bordered())
-      return forms_ * coefficients;
-    return basis_.harmonic * (basis_.normalization * coefficients);
+      values.noalias() = forms_ * coefficients;
+    else
+      values.noalias() = basis_.harmonic * (basis_.normalization * coefficients);
+    return values;
   }
 
   Surface_topology<TriangleMesh> topology_;

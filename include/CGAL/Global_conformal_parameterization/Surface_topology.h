@@ -105,7 +105,19 @@ public:
   explicit Surface_topology(const TriangleMesh& tm,
                             const Topology_options& options = Topology_options(),
                             const NamedParameters& np = CGAL::parameters::default_values())
-    : tm_(tm)
+    : Surface_topology(tm, options, np, internal::Deferred_homology())
+  {
+    compute_homology();
+  }
+
+  /// \cond SKIP_IN_MANUAL
+  // Validation, indexing and the counts (boundary loops, Euler characteristic,
+  // genus) only; `compute_homology()` completes the object. This lets
+  // `Holomorphic_one_forms` compute the homology beside the factorization.
+  template <class NamedParameters>
+  Surface_topology(const TriangleMesh& tm, const Topology_options& options, const NamedParameters& np,
+                   internal::Deferred_homology)
+    : tm_(tm), options_(options)
   {
     auto clock = std::chrono::steady_clock::now();
     const Validation_report report = validate_triangle_mesh(tm, np);
@@ -127,15 +139,29 @@ public:
                  std::to_string(data_.mesh.number_of_vertices) + " vertices)";
       return;
     }
-    internal::compute_topology(data_, int(options.base_vertex),
-                               options.strategy == Tree_cotree_strategy::SHORTEST_LOOPS);
+    internal::count_topology(data_);
     timings_.topology_ms = internal::elapsed_ms(clock);
+  }
+
+  // Tree-cotree, generators, cocycles, intersection form, symplectic basis
+  // and cut graph, after the deferred constructor. Reads the indexed mesh
+  // only, and writes nothing that another reader of it uses.
+  void compute_homology()
+  {
+    if(!is_valid())
+      return;
+    const auto clock = std::chrono::steady_clock::now();
+    internal::compute_homology(data_, int(options_.base_vertex),
+                               options_.strategy == Tree_cotree_strategy::SHORTEST_LOOPS);
+    timings_.homology_ms = internal::elapsed_ms(clock);
+    timings_.topology_ms += timings_.homology_ms;
     if(!data_.failure.empty())
     {
       code_ = ERROR_TOPOLOGY_CHECK_FAILED;
       message_ = "exact check failed: " + data_.failure;
     }
   }
+  /// \endcond
 
   /// \name Status
   /// @{
@@ -269,6 +295,7 @@ private:
   }
 
   const TriangleMesh& tm_;
+  Topology_options options_;
   Error_code code_ = OK;
   std::string message_;
   Stage_timings timings_;

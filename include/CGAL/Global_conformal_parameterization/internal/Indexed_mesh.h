@@ -4,6 +4,8 @@
 #ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_INDEXED_MESH_H
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_INDEXED_MESH_H
 
+#include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/number_utils.h>
@@ -48,6 +50,7 @@ struct Indexed_mesh
   std::vector<signed char> halfedge_sign;  // 3F, +1 or -1
   std::vector<std::array<int, 2> > edge_vertices; // E, (smaller, larger)
   std::vector<int> edge_halfedge;          // E, a halfedge of the edge (the interior one on the border)
+  std::vector<int> vertex_halfedge;        // V, a halfedge leaving the vertex (see for_each_vertex_neighbor)
   std::vector<std::array<double, 3> > points; // V
 
   static int face_of(int h) { return h / 3; }
@@ -56,6 +59,29 @@ struct Indexed_mesh
   int source(int h) const { return face_vertex[h]; }
   int target(int h) const { return face_vertex[next(h)]; }
   bool is_border_edge(int e) const { return twin[edge_halfedge[e]] == no_index; }
+
+  // Calls f(neighbor, edge) for each edge at vertex v, turning from
+  // vertex_halfedge[v] across the faces around v: the halfedge after h is the
+  // twin of prev(h). A border vertex starts at its outgoing border halfedge
+  // and ends with the incoming one. No storage: the twin array is the
+  // adjacency.
+  template <class Function>
+  void for_each_vertex_neighbor(int v, Function f) const
+  {
+    const int start = vertex_halfedge[v];
+    int h = start;
+    do
+    {
+      f(target(h), halfedge_edge[h]);
+      const int p = prev(h);
+      if(twin[p] == no_index)
+      {
+        f(source(p), halfedge_edge[p]);
+        return;
+      }
+      h = twin[p];
+    } while(h != start);
+  }
 
   double squared_length(int e) const
   {
@@ -116,16 +142,25 @@ inline std::vector<std::vector<int> > boundary_loops(const Indexed_mesh& m)
 
 // Numbers the edges of a mesh whose face_vertex and twin arrays are set, in
 // order of first appearance over the halfedges, and fills halfedge_edge,
-// halfedge_sign, edge_vertices and edge_halfedge.
+// halfedge_sign, edge_vertices, edge_halfedge and vertex_halfedge (the
+// outgoing border halfedge at a border vertex, so that turning around it
+// meets every face).
 inline void index_edges(Indexed_mesh& mesh)
 {
   const std::size_t nh = mesh.face_vertex.size();
-  mesh.halfedge_edge.resize(nh);
-  mesh.halfedge_sign.resize(nh);
+  assign_large(mesh.vertex_halfedge, mesh.number_of_vertices, no_index);
+  for(std::size_t h = 0; h < nh; ++h)
+  {
+    int& out = mesh.vertex_halfedge[mesh.face_vertex[h]];
+    if(out == no_index || mesh.twin[h] == no_index)
+      out = int(h);
+  }
+  assign_large(mesh.halfedge_edge, nh);
+  assign_large(mesh.halfedge_sign, nh);
   mesh.edge_vertices.clear();
   mesh.edge_halfedge.clear();
-  mesh.edge_vertices.reserve(nh / 2 + 1);
-  mesh.edge_halfedge.reserve(nh / 2 + 1);
+  reserve_large(mesh.edge_vertices, nh / 2 + 1);
+  reserve_large(mesh.edge_halfedge, nh / 2 + 1);
   for(std::size_t h = 0; h < nh; ++h)
   {
     const int t = mesh.twin[h];
@@ -165,8 +200,8 @@ void build_indexed_mesh(const TriangleMesh& tm, VertexPointMap vpm,
   mesh.number_of_faces = std::size_t(std::distance(faces(tm).begin(), faces(tm).end()));
   const std::size_t nh = 3 * mesh.number_of_faces;
 
-  descriptors.vertices.reserve(mesh.number_of_vertices);
-  mesh.points.reserve(mesh.number_of_vertices);
+  reserve_large(descriptors.vertices, mesh.number_of_vertices);
+  reserve_large(mesh.points, mesh.number_of_vertices);
   int vi = 0;
   for(vertex_descriptor v : vertices(tm))
   {
@@ -176,9 +211,9 @@ void build_indexed_mesh(const TriangleMesh& tm, VertexPointMap vpm,
     mesh.points.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
   }
 
-  mesh.face_vertex.resize(nh);
-  descriptors.halfedges.resize(nh);
-  descriptors.faces.reserve(mesh.number_of_faces);
+  assign_large(mesh.face_vertex, nh);
+  assign_large(descriptors.halfedges, nh);
+  reserve_large(descriptors.faces, mesh.number_of_faces);
   int fi = 0;
   for(face_descriptor f : faces(tm))
   {
@@ -203,7 +238,7 @@ void build_indexed_mesh(const TriangleMesh& tm, VertexPointMap vpm,
     ++fi;
   }
 
-  mesh.twin.resize(nh);
+  assign_large(mesh.twin, nh);
   for(std::size_t h = 0; h < nh; ++h)
   {
     const halfedge_descriptor opp = opposite(descriptors.halfedges[h], tm);
@@ -212,8 +247,8 @@ void build_indexed_mesh(const TriangleMesh& tm, VertexPointMap vpm,
   index_edges(mesh);
   // Edge descriptors as `edges(tm)` gives them: for some models (Surface_mesh)
   // `edge(h, tm)` remembers h, so `halfedge(edge(h, tm), tm)` is not canonical.
-  descriptors.edges.resize(mesh.number_of_edges);
-  descriptors.edge_orientation.resize(mesh.number_of_edges);
+  assign_large(descriptors.edges, mesh.number_of_edges);
+  assign_large(descriptors.edge_orientation, mesh.number_of_edges);
   for(typename GT::edge_descriptor ed : edges(tm))
   {
     const halfedge_descriptor hd = halfedge(ed, tm);

@@ -35,6 +35,10 @@ struct Topology_data
   std::string failure;                                 // non-empty if an exactness check failed
 };
 
+// Tag of the constructor of `Surface_topology` that leaves the homology for
+// later (see `Surface_topology::compute_homology()`).
+struct Deferred_homology {};
+
 // Milliseconds since `start`.
 inline double elapsed_ms(const std::chrono::steady_clock::time_point& start)
 {
@@ -49,14 +53,24 @@ inline double loop_length(const Indexed_mesh& m, const std::vector<int>& loop)
   return length;
 }
 
-// Computes the exact topology of the (already indexed, valid) mesh.
-inline void compute_topology(Topology_data& data, int root_vertex, bool shortest_loops)
+// The counts of the (already indexed, valid) mesh: boundary loops, Euler
+// characteristic, genus. Linear and cheap: enough to decide what to solve
+// before the homology is known.
+inline void count_topology(Topology_data& data)
 {
   const Indexed_mesh& m = data.mesh;
   data.boundary_loops = boundary_loops(m).size();
   data.euler_characteristic = (long long)(m.number_of_vertices) - (long long)(m.number_of_edges) +
                               (long long)(m.number_of_faces);
   data.genus = int((2 - data.euler_characteristic - (long long)(data.boundary_loops)) / 2);
+}
+
+// The homology of the counted mesh: tree-cotree, generators, cocycles,
+// exact intersection form and symplectic basis (closed meshes), cut graph.
+// Reads `data.mesh` only, so it may run beside other readers of the mesh.
+inline void compute_homology(Topology_data& data, int root_vertex, bool shortest_loops)
+{
+  const Indexed_mesh& m = data.mesh;
 
   compute_tree_cotree(m, root_vertex, shortest_loops, data.tree_cotree);
   const std::vector<int>& leftovers = data.tree_cotree.leftovers;
@@ -89,6 +103,13 @@ inline void compute_topology(Topology_data& data, int root_vertex, bool shortest
       data.failure = "the intersection form is not unimodular";
   }
   data.cut = cut_graph(m, data.tree_cotree, closed);
+}
+
+// Computes the exact topology of the (already indexed, valid) mesh.
+inline void compute_topology(Topology_data& data, int root_vertex, bool shortest_loops)
+{
+  count_topology(data);
+  compute_homology(data, root_vertex, shortest_loops);
 }
 
 } // namespace internal

@@ -5,6 +5,7 @@
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_DISCRETE_EXTERIOR_CALCULUS_H
 
 #include <CGAL/Global_conformal_parameterization/internal/Indexed_mesh.h>
+#include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -60,7 +61,7 @@ inline double face_area(const Indexed_mesh& m, int f)
 // the Laplacian d0^T *1 d0 is still positive semi-definite.
 inline std::vector<double> hodge_star_1(const Indexed_mesh& m)
 {
-  std::vector<double> star(m.number_of_edges, 0.);
+  std::vector<double> star = large_vector<double>(m.number_of_edges, 0.);
   for(std::size_t f = 0; f < m.number_of_faces; ++f)
     for(int c = 0; c < 3; ++c)
       star[m.halfedge_edge[3 * f + (c + 1) % 3]] += 0.5 * corner_cotangent(m, int(f), c);
@@ -99,7 +100,7 @@ inline void build_pinned_laplacian(const Indexed_mesh& m, const std::vector<doub
   auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
   laplacian.resize(n, n);
   int* const start = laplacian.outerIndexPtr();   // n + 1 zeros after resize()
-  std::vector<double> diagonal(std::size_t(n), 0.);
+  std::vector<double> diagonal = large_vector<double>(std::size_t(n), 0.);
   for(std::size_t e = 0; e < m.number_of_edges; ++e)
   {
     const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
@@ -116,7 +117,11 @@ inline void build_pinned_laplacian(const Indexed_mesh& m, const std::vector<doub
   laplacian.resizeNonZeros(start[n]);
   int* const row = laplacian.innerIndexPtr();
   double* const value = laplacian.valuePtr();
-  std::vector<int> fill(start, start + n);
+  advise_huge_pages(row, std::size_t(start[n]) * sizeof(int));
+  advise_huge_pages(value, std::size_t(start[n]) * sizeof(double));
+  std::vector<int> fill;
+  reserve_large(fill, std::size_t(n));
+  fill.assign(start, start + n);
   for(std::size_t e = 0; e < m.number_of_edges; ++e)
   {
     const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];

@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -129,7 +130,9 @@ inline void cocycle_right_hand_sides(const Topology_data& topology, const std::v
 {
   const Indexed_mesh& m = topology.mesh;
   auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
-  rhs.setZero(Eigen::Index(m.number_of_vertices) - 1, Eigen::Index(count));
+  rhs.resize(Eigen::Index(m.number_of_vertices) - 1, Eigen::Index(count));
+  advise_huge_pages(rhs.data(), std::size_t(rhs.size()) * sizeof(double));
+  rhs.setZero();
   for(std::size_t k = 0; k < count; ++k)
   {
     const std::vector<signed char>& zeta = topology.cocycles[first + k];
@@ -157,19 +160,27 @@ constexpr std::size_t solve_chunk = 16;
 // period matrix and the residuals.
 // `pinned` is the vertex whose potential is fixed to 0 (removing the
 // constant kernel exactly; no regularisation).
-template <class SolverTraits>
+// `homology()` completes `topology` (generators, cocycles, intersection form)
+// and returns false if it failed (the caller reports why); with `concurrent`
+// it runs on a second thread while the Laplacian, which needs only
+// `topology.mesh`, is assembled and factored: on one core of two, CHOLMOD's
+// symbolic phase and small supernodes leave the other idle.
+template <class SolverTraits, class Homology>
 Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits& solver, int pinned,
-                                     bool exact_structure, Holomorphic_basis& basis, std::string& message)
+                                     bool exact_structure, Homology homology, bool concurrent,
+                                     Holomorphic_basis& basis, std::string& message)
 {
   typedef typename SolverTraits::Matrix Matrix;
   typedef typename SolverTraits::NT NT;
 
   const Indexed_mesh& m = topology.mesh;
   const Eigen::Index ne = Eigen::Index(m.number_of_edges);
-  const int rank = int(topology.cocycles.size());
-  const int g = rank / 2;
   auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
 
+  std::future<bool> homology_done;
+  if(concurrent)
+    homology_done = std::async(std::launch::async, homology);
+  basis.timings.concurrent_topology = concurrent;
   auto clock = std::chrono::steady_clock::now();
   basis.star = hodge_star_1(m);
   const Matrix laplacian = make_pinned_laplacian<Matrix>(m, basis.star, pinned);
@@ -178,15 +189,20 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   NT denominator = 1;
   const bool factored = solver.factor(laplacian, denominator);
   basis.timings.factorization_ms = elapsed_ms(clock);
+  if(!(concurrent ? homology_done.get() : homology()))
+    return ERROR_TOPOLOGY_CHECK_FAILED;
   clock = std::chrono::steady_clock::now();
   if(!factored)
   {
     message = "the factorization of the cotangent Laplacian failed";
     return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
   }
+  const int rank = int(topology.cocycles.size());
+  const int g = rank / 2;
 
   // omega_k = zeta_k - d0 f_k, with f_k = 0 at the pinned vertex.
   basis.harmonic.resize(ne, rank);
+  advise_huge_pages(basis.harmonic.data(), std::size_t(basis.harmonic.size()) * sizeof(double));
   Eigen::MatrixXd rhs, potentials;
   for(std::size_t k0 = 0; k0 < std::size_t(rank); k0 += solve_chunk)
   {

@@ -5,17 +5,15 @@
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_TREE_COTREE_H
 
 #include <CGAL/Global_conformal_parameterization/internal/Indexed_mesh.h>
-
-#include <boost/property_map/property_map.hpp> // before disjoint_sets: get() on raw pointers
-#include <boost/pending/disjoint_sets.hpp>
+#include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <numeric>
-#include <queue>
+#include <cstdint>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -37,6 +35,7 @@ struct Rooted_tree
   std::vector<int> parent_edge;  // per node, no_index at the root
   std::vector<int> parent_node;  // per node, no_index at the root
   std::vector<int> order;        // nodes, parents first
+  std::vector<int> depth;        // per node, number of tree edges to the root
 };
 
 // The tree-cotree decomposition of a mesh (Eppstein 2003): a spanning tree T of
@@ -49,158 +48,300 @@ struct Tree_cotree
   Rooted_tree primal;              // over vertices
   Rooted_tree dual;                // over faces (+ the border node)
   std::vector<double> distance;    // per vertex, along T from its root (graph distance for BFS)
-  std::vector<int> depth;          // per vertex, number of T edges to the root
   std::vector<char> in_primal_tree;  // per edge
   std::vector<char> in_dual_tree;    // per edge
   std::vector<int> leftovers;      // edges, shortest loop first
 };
 
-// An undirected graph in compressed rows, with 32-bit indices: the links of
-// node v are [first[v], first[v + 1]), each to `neighbor` through mesh edge
-// `edge`. (Boost's compressed_sparse_row_graph was measured first: with its
-// 64-bit indices and arc copies, building it cost more than the searches.)
-struct Adjacency
-{
-  std::vector<int> first, neighbor, edge;
-};
-
-// Links (a_i, b_i) standing for mesh edges edges_i.
-inline Adjacency make_adjacency(std::size_t n, const std::vector<std::array<int, 2> >& links,
-                                const std::vector<int>& edges)
-{
-  Adjacency g;
-  g.first.assign(n + 1, 0);
-  for(const std::array<int, 2>& l : links)
-  {
-    ++g.first[l[0] + 1];
-    ++g.first[l[1] + 1];
-  }
-  std::partial_sum(g.first.begin(), g.first.end(), g.first.begin());
-  g.neighbor.resize(g.first.back());
-  g.edge.resize(g.first.back());
-  std::vector<int> fill(g.first.begin(), g.first.end() - 1);
-  for(std::size_t i = 0; i < links.size(); ++i)
-  {
-    const int a = links[i][0], b = links[i][1];
-    g.neighbor[fill[a]] = b;
-    g.edge[fill[a]++] = edges[i];
-    g.neighbor[fill[b]] = a;
-    g.edge[fill[b]++] = edges[i];
-  }
-  return g;
-}
+// Every search below walks the mesh's own arrays (turning around vertices,
+// crossing halfedges to faces): no adjacency lists are built, since on large
+// meshes allocating and filling fresh memory costs more than the searches.
 
 inline void reset_tree(Rooted_tree& tree, std::size_t n, int root)
 {
   tree.root = root;
-  tree.parent_edge.assign(n, no_index);
-  tree.parent_node.assign(n, no_index);
+  assign_large(tree.parent_edge, n, no_index);
+  assign_large(tree.parent_node, n, no_index);
+  assign_large(tree.depth, n, 0);
   tree.order.clear();
-  tree.order.reserve(n);
+  reserve_large(tree.order, n);
+  tree.order.push_back(root);
 }
 
-inline void breadth_first_tree(const Adjacency& g, int root, Rooted_tree& tree)
+inline void attach(Rooted_tree& tree, int node, int parent, int edge)
 {
-  const std::size_t n = g.first.size() - 1;
-  reset_tree(tree, n, root);
-  std::vector<char> reached(n, 0);
+  tree.parent_node[node] = parent;
+  tree.parent_edge[node] = edge;
+  tree.depth[node] = tree.depth[parent] + 1;
+}
+
+// A binary min-heap of node indices keyed by `key`, with decrease-key:
+// V entries at most, where a heap of (key, node) pairs with lazy deletion
+// would hold one entry per relaxed edge. Ties go to the smaller index, so the
+// search does not depend on the heap's internals.
+class Indexed_min_heap
+{
+public:
+  Indexed_min_heap(std::size_t n, const std::vector<double>& key) : key_(key), position_(large_vector(n, absent)) {}
+
+  bool empty() const { return heap_.empty(); }
+
+  // Inserts `node`, or moves it up after its key decreased.
+  void push_or_decrease(int node)
+  {
+    if(position_[node] == absent)
+    {
+      position_[node] = int(heap_.size());
+      heap_.push_back(node);
+    }
+    sift_up(position_[node]);
+  }
+
+  int pop()
+  {
+    const int top = heap_.front();
+    position_[top] = done;
+    const int last = heap_.back();
+    heap_.pop_back();
+    if(!heap_.empty())
+    {
+      heap_.front() = last;
+      position_[last] = 0;
+      sift_down(0);
+    }
+    return top;
+  }
+
+  bool is_done(int node) const { return position_[node] == done; }
+
+private:
+  static constexpr int absent = -1, done = -2;
+
+  bool less(int a, int b) const { return key_[a] < key_[b] || (key_[a] == key_[b] && a < b); }
+
+  void place(int node, int i)
+  {
+    heap_[i] = node;
+    position_[node] = i;
+  }
+
+  void sift_up(int i)
+  {
+    const int node = heap_[i];
+    while(i > 0 && less(node, heap_[(i - 1) / 2]))
+    {
+      place(heap_[(i - 1) / 2], i);
+      i = (i - 1) / 2;
+    }
+    place(node, i);
+  }
+
+  void sift_down(int i)
+  {
+    const int n = int(heap_.size()), node = heap_[i];
+    for(;;)
+    {
+      int child = 2 * i + 1;
+      if(child >= n)
+        break;
+      if(child + 1 < n && less(heap_[child + 1], heap_[child]))
+        ++child;
+      if(!less(heap_[child], node))
+        break;
+      place(heap_[child], i);
+      i = child;
+    }
+    place(node, i);
+  }
+
+  const std::vector<double>& key_;
+  std::vector<int> position_;
+  std::vector<int> heap_;
+};
+
+// Breadth-first tree of the vertices from `root`.
+inline void breadth_first_vertex_tree(const Indexed_mesh& m, int root, Rooted_tree& tree)
+{
+  reset_tree(tree, m.number_of_vertices, root);
+  std::vector<char> reached = large_vector<char>(m.number_of_vertices, 0);
   reached[root] = 1;
-  tree.order.push_back(root);
   for(std::size_t head = 0; head < tree.order.size(); ++head)
   {
     const int v = tree.order[head];
-    for(int i = g.first[v]; i < g.first[v + 1]; ++i)
-    {
-      const int w = g.neighbor[i];
+    m.for_each_vertex_neighbor(v, [&](int w, int e) {
       if(reached[w])
-        continue;
+        return;
       reached[w] = 1;
-      tree.parent_node[w] = v;
-      tree.parent_edge[w] = g.edge[i];
+      attach(tree, w, v, e);
       tree.order.push_back(w);
-    }
+    });
   }
 }
 
 // Dijkstra from `root` with edge weights `length`; fills `distance`.
-inline void shortest_path_tree(const Adjacency& g, int root, const std::vector<double>& length,
+inline void shortest_path_tree(const Indexed_mesh& m, int root, const std::vector<double>& length,
                                Rooted_tree& tree, std::vector<double>& distance)
 {
-  const std::size_t n = g.first.size() - 1;
-  reset_tree(tree, n, root);
-  distance.assign(n, std::numeric_limits<double>::infinity());
-  std::vector<char> done(n, 0);
-  typedef std::pair<double, int> Entry;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+  reset_tree(tree, m.number_of_vertices, root);
+  tree.order.clear();
+  assign_large(distance, m.number_of_vertices, std::numeric_limits<double>::infinity());
   distance[root] = 0.;
-  queue.push(Entry(0., root));
-  while(!queue.empty())
+  Indexed_min_heap heap(m.number_of_vertices, distance);
+  heap.push_or_decrease(root);
+  while(!heap.empty())
   {
-    const int v = queue.top().second;
-    queue.pop();
-    if(done[v])
-      continue;
-    done[v] = 1;
+    const int v = heap.pop();
     tree.order.push_back(v);
-    for(int i = g.first[v]; i < g.first[v + 1]; ++i)
-    {
-      const int w = g.neighbor[i];
-      const double d = distance[v] + length[g.edge[i]];
-      if(!done[w] && d < distance[w])
-      {
-        distance[w] = d;
-        tree.parent_node[w] = v;
-        tree.parent_edge[w] = g.edge[i];
-        queue.push(Entry(d, w));
-      }
-    }
+    if(tree.parent_node[v] != no_index)
+      tree.depth[v] = tree.depth[tree.parent_node[v]] + 1;
+    m.for_each_vertex_neighbor(v, [&](int w, int e) {
+      const double d = distance[v] + length[e];
+      if(heap.is_done(w) || !(d < distance[w]))
+        return;
+      distance[w] = d;
+      tree.parent_node[w] = v;
+      tree.parent_edge[w] = e;
+      heap.push_or_decrease(w);
+    });
   }
 }
 
-// Maximum spanning forest by Kruskal's rule over `links`, taken in the order of
-// decreasing `weight`; returns which links were kept.
-inline std::vector<char> maximum_spanning_forest(std::size_t n, const std::vector<std::array<int, 2> >& links,
-                                                 const std::vector<double>& weight)
+// The order of `weight` from the largest to the smallest, ties in index order
+// (a stable sort), by a radix sort of the weights' bit patterns: for
+// non-negative doubles the order of the patterns as unsigned integers is the
+// order of the values.
+inline std::vector<int> decreasing_order(const std::vector<double>& weight)
 {
-  std::vector<int> by_weight(links.size());
-  std::iota(by_weight.begin(), by_weight.end(), 0);
-  std::stable_sort(by_weight.begin(), by_weight.end(),
-                   [&](int a, int b) { return weight[a] > weight[b]; });
-  std::vector<int> rank(n, 0), parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  boost::disjoint_sets<int*, int*> sets(rank.data(), parent.data());
-  std::vector<char> kept(links.size(), 0);
-  for(int i : by_weight)
+  const std::size_t n = weight.size();
+  std::vector<std::uint64_t> key = large_vector<std::uint64_t>(n), key_buffer = large_vector<std::uint64_t>(n);
+  std::vector<int> order = large_vector<int>(n), order_buffer = large_vector<int>(n);
+  for(std::size_t i = 0; i < n; ++i)
   {
-    const int a = sets.find_set(links[i][0]), b = sets.find_set(links[i][1]);
-    if(a == b)
-      continue;
-    sets.link(a, b);
-    kept[i] = 1;
+    std::uint64_t bits;
+    std::memcpy(&bits, &weight[i], sizeof bits);
+    key[i] = ~bits; // increasing ~bits is decreasing weight
+    order[i] = int(i);
   }
-  return kept;
+  const int digit_bits = 8; // 256 buckets: the scattered writes stay in cache
+  const std::size_t buckets = std::size_t(1) << digit_bits;
+  std::vector<std::size_t> count(buckets);
+  for(int shift = 0; shift < 64; shift += digit_bits)
+  {
+    std::fill(count.begin(), count.end(), 0);
+    for(std::uint64_t k : key)
+      ++count[(k >> shift) & (buckets - 1)];
+    if(n == 0 || count[(key[0] >> shift) & (buckets - 1)] == n)
+      continue; // every key has this digit: the pass would not move anything
+    std::size_t sum = 0;
+    for(std::size_t& c : count)
+    {
+      const std::size_t here = c;
+      c = sum;
+      sum += here;
+    }
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const std::size_t slot = count[(key[i] >> shift) & (buckets - 1)]++;
+      key_buffer[slot] = key[i];
+      order_buffer[slot] = order[i];
+    }
+    key.swap(key_buffer);
+    order.swap(order_buffer);
+  }
+  return order;
 }
 
-// The links kept by `selected`.
-inline Adjacency make_sub_adjacency(std::size_t n, const std::vector<std::array<int, 2> >& links,
-                                    const std::vector<int>& edges, const std::vector<char>& selected)
+// Union-find over n nodes, by size with path halving.
+class Disjoint_sets
 {
-  std::vector<std::array<int, 2> > kept_links;
-  std::vector<int> kept_edges;
-  for(std::size_t i = 0; i < links.size(); ++i)
-    if(selected[i])
-    {
-      kept_links.push_back(links[i]);
-      kept_edges.push_back(edges[i]);
-    }
-  return make_adjacency(n, kept_links, kept_edges);
-}
+public:
+  explicit Disjoint_sets(std::size_t n) : parent_(large_vector<int>(n)), size_(large_vector<int>(n, 1))
+  {
+    std::iota(parent_.begin(), parent_.end(), 0);
+  }
+
+  int find(int a)
+  {
+    while(parent_[a] != a)
+      a = parent_[a] = parent_[parent_[a]];
+    return a;
+  }
+
+  // Joins the sets of a and b; false if they were already one.
+  bool unite(int a, int b)
+  {
+    a = find(a);
+    b = find(b);
+    if(a == b)
+      return false;
+    if(size_[a] < size_[b])
+      std::swap(a, b);
+    parent_[b] = a;
+    size_[a] += size_[b];
+    return true;
+  }
+
+private:
+  std::vector<int> parent_, size_;
+};
 
 // The dual node across halfedge h: the face of its twin, or the border node.
 inline int dual_neighbor(const Indexed_mesh& m, int h)
 {
   const int t = m.twin[h];
   return t == no_index ? int(m.number_of_faces) : Indexed_mesh::face_of(t);
+}
+
+// Kruskal's rule over the dual graph (faces and the border node): the edges
+// in `order` are taken in turn and kept, in `kept`, when they join two
+// components. Edges already flagged in `kept` are not considered again.
+inline void dual_spanning_forest(const Indexed_mesh& m, const std::vector<int>& order, std::vector<char>& kept)
+{
+  Disjoint_sets sets(m.number_of_faces + 1);
+  for(int e : order)
+  {
+    const int h = m.edge_halfedge[e];
+    if(sets.unite(Indexed_mesh::face_of(h), dual_neighbor(m, h)))
+      kept[e] = 1;
+  }
+}
+
+// The tree of the dual graph over the edges flagged in `tree_edge`, rooted
+// at `root` and reached breadth first; with `tree_edge` spanning, this is a
+// rooted spanning tree. The border node's links are its border edges.
+inline void breadth_first_dual_tree(const Indexed_mesh& m, const std::vector<char>& tree_edge, int root,
+                                    Rooted_tree& tree)
+{
+  const int border_node = int(m.number_of_faces);
+  reset_tree(tree, m.number_of_faces + 1, root);
+  std::vector<char> reached = large_vector<char>(m.number_of_faces + 1, 0);
+  reached[root] = 1;
+  auto visit = [&](int node, int parent, int e) {
+    if(reached[node] || !tree_edge[e])
+      return;
+    reached[node] = 1;
+    attach(tree, node, parent, e);
+    tree.order.push_back(node);
+  };
+  for(std::size_t head = 0; head < tree.order.size(); ++head)
+  {
+    const int f = tree.order[head];
+    if(f == border_node)
+    {
+      for(std::size_t e = 0; e < m.number_of_edges; ++e)
+        if(m.is_border_edge(int(e)))
+          visit(Indexed_mesh::face_of(m.edge_halfedge[e]), f, int(e));
+      continue;
+    }
+    for(int h = 3 * f; h < 3 * f + 3; ++h)
+      visit(dual_neighbor(m, h), f, m.halfedge_edge[h]);
+  }
+  if(!reached[border_node])
+  {
+    tree.parent_edge.pop_back();
+    tree.parent_node.pop_back();
+    tree.depth.pop_back();
+  }
 }
 
 // Tree-cotree decomposition rooted at `root_vertex`.
@@ -212,62 +353,59 @@ inline int dual_neighbor(const Indexed_mesh& m, int h)
 inline void compute_tree_cotree(const Indexed_mesh& m, int root_vertex, bool shortest_loops,
                                 Tree_cotree& tc)
 {
-  const std::size_t nv = m.number_of_vertices, ne = m.number_of_edges, nf = m.number_of_faces;
-  std::vector<double> length(ne, 1.);
+  const std::size_t ne = m.number_of_edges, nf = m.number_of_faces;
+  std::vector<double> length;
   if(shortest_loops)
+  {
+    assign_large(length, ne);
     for(std::size_t e = 0; e < ne; ++e)
       length[e] = std::sqrt(m.squared_length(int(e)));
-
-  // Primal tree.
-  std::vector<int> all_edges(ne);
-  std::iota(all_edges.begin(), all_edges.end(), 0);
-  const Adjacency vertex_graph = make_adjacency(nv, m.edge_vertices, all_edges);
-  if(shortest_loops)
-    shortest_path_tree(vertex_graph, root_vertex, length, tc.primal, tc.distance);
+    shortest_path_tree(m, root_vertex, length, tc.primal, tc.distance);
+  }
   else
-    breadth_first_tree(vertex_graph, root_vertex, tc.primal);
+  {
+    breadth_first_vertex_tree(m, root_vertex, tc.primal);
+    assign_large(tc.distance, m.number_of_vertices);
+    for(std::size_t v = 0; v < m.number_of_vertices; ++v)
+      tc.distance[v] = double(tc.primal.depth[v]);
+  }
+  assign_large(tc.in_primal_tree, ne, char(0));
+  for(int e : tc.primal.parent_edge)
+    if(e != no_index)
+      tc.in_primal_tree[e] = 1;
 
-  tc.in_primal_tree.assign(ne, 0);
-  tc.depth.assign(nv, 0);
-  if(!shortest_loops)
-    tc.distance.assign(nv, 0.);
-  for(int v : tc.primal.order)
-    if(tc.primal.parent_edge[v] != no_index)
-    {
-      tc.in_primal_tree[tc.primal.parent_edge[v]] = 1;
-      tc.depth[v] = tc.depth[tc.primal.parent_node[v]] + 1;
-      if(!shortest_loops)
-        tc.distance[v] = tc.distance[tc.primal.parent_node[v]] + 1.;
-    }
-
-  // Dual tree over the edges not in T.
+  // The loop length of every edge not in T, and whether there is a border.
   bool has_border = false;
-  std::vector<std::array<int, 2> > dual_links;
   std::vector<int> dual_edges;
   std::vector<double> loop_length;
-  dual_links.reserve(ne - nv + 1);
-  dual_edges.reserve(ne - nv + 1);
-  loop_length.reserve(ne - nv + 1);
+  reserve_large(dual_edges, ne - m.number_of_vertices + 1);
+  reserve_large(loop_length, ne - m.number_of_vertices + 1);
   for(std::size_t e = 0; e < ne; ++e)
   {
     if(tc.in_primal_tree[e])
       continue;
-    const int h = m.edge_halfedge[e];
     has_border = has_border || m.is_border_edge(int(e));
-    dual_links.push_back({{Indexed_mesh::face_of(h), dual_neighbor(m, h)}});
     dual_edges.push_back(int(e));
-    loop_length.push_back(tc.distance[m.edge_vertices[e][0]] + length[e] + tc.distance[m.edge_vertices[e][1]]);
+    loop_length.push_back(tc.distance[m.edge_vertices[e][0]] + (shortest_loops ? length[e] : 1.) +
+                          tc.distance[m.edge_vertices[e][1]]);
   }
-  const std::size_t dual_nodes = nf + (has_border ? 1 : 0);
   const int dual_root = has_border ? int(nf) : 0;
-  if(shortest_loops)
-    breadth_first_tree(make_sub_adjacency(dual_nodes, dual_links, dual_edges,
-                                          maximum_spanning_forest(dual_nodes, dual_links, loop_length)),
-                       dual_root, tc.dual);
-  else
-    breadth_first_tree(make_adjacency(dual_nodes, dual_links, dual_edges), dual_root, tc.dual);
 
-  tc.in_dual_tree.assign(ne, 0);
+  // C: the maximum spanning tree, or all non-T edges for a breadth-first C
+  // (the search then keeps the first link reaching each face).
+  assign_large(tc.in_dual_tree, ne, char(0));
+  if(shortest_loops)
+  {
+    std::vector<int> order = decreasing_order(loop_length);
+    for(int& i : order)
+      i = dual_edges[i];
+    dual_spanning_forest(m, order, tc.in_dual_tree);
+  }
+  else
+    for(int e : dual_edges)
+      tc.in_dual_tree[e] = 1;
+  breadth_first_dual_tree(m, tc.in_dual_tree, dual_root, tc.dual);
+  std::fill(tc.in_dual_tree.begin(), tc.in_dual_tree.end(), 0);
   for(int e : tc.dual.parent_edge)
     if(e != no_index)
       tc.in_dual_tree[e] = 1;
@@ -296,8 +434,8 @@ inline std::vector<int> generator_loop(const Indexed_mesh& m, const Tree_cotree&
     path.push_back(directed_edge(pe, m.edge_vertices[pe][1] == v));
     v = tc.primal.parent_node[v];
   };
-  while(tc.depth[w] > tc.depth[u]) step_up(w, up_from_w);
-  while(tc.depth[u] > tc.depth[w]) step_up(u, up_from_u);
+  while(tc.primal.depth[w] > tc.primal.depth[u]) step_up(w, up_from_w);
+  while(tc.primal.depth[u] > tc.primal.depth[w]) step_up(u, up_from_u);
   while(u != w) { step_up(w, up_from_w); step_up(u, up_from_u); }
 
   std::vector<int> loop;
@@ -309,27 +447,39 @@ inline std::vector<int> generator_loop(const Indexed_mesh& m, const Tree_cotree&
   return loop;
 }
 
+
 // The integer cocycle dual to leftover edge `k_edge`: 1 on it, 0 on T and on
-// the other leftovers, and on C the values that make it closed, found by
-// peeling C from its leaves. Values are in {-1, 0, 1}.
+// the other leftovers, and on C the values that make it closed. It is the
+// dual loop through k_edge and the path of C between its two sides: each
+// face on that path, from both sides up to their lowest common ancestor,
+// gets its parent edge's value from the closedness of the face. Values are in
+// {-1, 0, 1}; the work is the length of the path.
 inline std::vector<signed char> dual_cocycle(const Indexed_mesh& m, const Tree_cotree& tc, int k_edge)
 {
-  std::vector<signed char> zeta(m.number_of_edges, 0);
+  std::vector<signed char> zeta = large_vector<signed char>(m.number_of_edges, 0);
   zeta[k_edge] = 1;
-  const std::vector<int>& order = tc.dual.order;
-  for(auto it = order.rbegin(); it != order.rend(); ++it)
-  {
-    const int f = *it;
-    const int pe = tc.dual.parent_edge[f];
-    if(pe == no_index || f >= int(m.number_of_faces))
-      continue;
+  const Rooted_tree& c = tc.dual;
+  auto close_face = [&](int f) {
+    const int pe = c.parent_edge[f];
     int sum = 0, pe_sign = 0;
     for(int h = 3 * f; h < 3 * f + 3; ++h)
     {
-      if(m.halfedge_edge[h] == pe) { pe_sign = m.halfedge_sign[h]; continue; }
-      sum += m.halfedge_sign[h] * zeta[m.halfedge_edge[h]];
+      if(m.halfedge_edge[h] == pe)
+        pe_sign = m.halfedge_sign[h];
+      else
+        sum += m.halfedge_sign[h] * zeta[m.halfedge_edge[h]];
     }
     zeta[pe] = static_cast<signed char>(-pe_sign * sum);
+    return c.parent_node[f];
+  };
+  const int h = m.edge_halfedge[k_edge];
+  int a = Indexed_mesh::face_of(h), b = dual_neighbor(m, h);
+  while(c.depth[a] > c.depth[b]) a = close_face(a);
+  while(c.depth[b] > c.depth[a]) b = close_face(b);
+  while(a != b)
+  {
+    a = close_face(a);
+    b = close_face(b);
   }
   return zeta;
 }
@@ -340,77 +490,63 @@ inline std::vector<signed char> dual_cocycle(const Indexed_mesh& m, const Tree_c
 // cut graph is T plus the leftovers, pruned.
 inline std::vector<char> cut_graph(const Indexed_mesh& m, const Tree_cotree& tc, bool closed)
 {
-  const std::size_t ne = m.number_of_edges, nf = m.number_of_faces;
-  std::vector<char> cut(ne, 0);
-  std::vector<char> glued(ne, 0);
+  const std::size_t ne = m.number_of_edges;
+  std::vector<char> glued;
   if(closed)
     glued = tc.in_dual_tree;
   else
   {
-    std::vector<std::array<int, 2> > links;
-    std::vector<double> preference;
-    std::vector<int> link_edges;
-    for(std::size_t e = 0; e < ne; ++e)
-    {
-      if(m.is_border_edge(int(e)))
-        continue;
-      const int h = m.edge_halfedge[e];
-      links.push_back({{Indexed_mesh::face_of(h), Indexed_mesh::face_of(m.twin[h])}});
-      link_edges.push_back(int(e));
-      preference.push_back(tc.in_dual_tree[e] ? 2. : (tc.in_primal_tree[e] ? 0. : 1.));
-    }
-    const std::vector<char> kept = maximum_spanning_forest(nf, links, preference);
-    for(std::size_t i = 0; i < links.size(); ++i)
-      glued[link_edges[i]] = kept[i];
+    // A spanning forest of the faces through interior edges, preferring the
+    // edges of C, then the other edges not in T, then those of T.
+    std::vector<int> order;
+    reserve_large(order, ne);
+    for(int preference = 2; preference >= 0; --preference)
+      for(std::size_t e = 0; e < ne; ++e)
+        if(!m.is_border_edge(int(e)) &&
+           (tc.in_dual_tree[e] ? 2 : (tc.in_primal_tree[e] ? 0 : 1)) == preference)
+          order.push_back(int(e));
+    assign_large(glued, ne, char(0));
+    dual_spanning_forest(m, order, glued);
   }
 
-  std::vector<int> degree(m.number_of_vertices, 0);
+  std::vector<char> cut = large_vector<char>(ne, 0);
+  std::vector<int> degree = large_vector<int>(m.number_of_vertices, 0);
+  std::size_t remaining = 0;
   for(std::size_t e = 0; e < ne; ++e)
   {
-    cut[e] = !glued[e] && !m.is_border_edge(int(e));
-    if(cut[e] || m.is_border_edge(int(e)))
+    const bool border = m.is_border_edge(int(e));
+    cut[e] = !glued[e] && !border;
+    remaining += cut[e] ? 1 : 0;
+    if(cut[e] || border)
       for(int v : m.edge_vertices[e])
         ++degree[v];
   }
-  // Incident cut edges of each vertex, to prune in O(V + E).
-  std::vector<int> first(m.number_of_vertices + 1, 0), incident;
-  for(std::size_t e = 0; e < ne; ++e)
-    if(cut[e])
-      for(int v : m.edge_vertices[e])
-        ++first[v + 1];
-  std::partial_sum(first.begin(), first.end(), first.begin());
-  incident.resize(first.back());
-  std::vector<int> fill(first.begin(), first.end() - 1);
-  for(std::size_t e = 0; e < ne; ++e)
-    if(cut[e])
-      for(int v : m.edge_vertices[e])
-        incident[fill[v]++] = int(e);
 
+  // Prune: a vertex with one cut edge left loses it, in O(V + E).
   std::vector<int> stack;
   for(std::size_t v = 0; v < m.number_of_vertices; ++v)
     if(degree[v] == 1)
       stack.push_back(int(v));
   int last_removed = no_index;
-  std::size_t remaining = std::count(cut.begin(), cut.end(), 1);
   while(!stack.empty())
   {
     const int v = stack.back();
     stack.pop_back();
     if(degree[v] != 1)
       continue;
-    for(int i = first[v]; i < first[v + 1]; ++i)
-    {
-      const int e = incident[i];
-      if(!cut[e])
-        continue;
-      cut[e] = 0;
-      --remaining;
-      last_removed = e;
-      for(int w : m.edge_vertices[e])
-        if(--degree[w] == 1)
-          stack.push_back(w);
-      break;
-    }
+    int dangling = no_index;
+    m.for_each_vertex_neighbor(v, [&](int, int e) {
+      if(cut[e])
+        dangling = e;
+    });
+    if(dangling == no_index)
+      continue; // its one edge is a border edge
+    cut[dangling] = 0;
+    --remaining;
+    last_removed = dangling;
+    for(int w : m.edge_vertices[dangling])
+      if(--degree[w] == 1)
+        stack.push_back(w);
   }
   // A closed sphere prunes to nothing; one edge keeps it a disk.
   if(closed && remaining == 0 && last_removed != no_index)

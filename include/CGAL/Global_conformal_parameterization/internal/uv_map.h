@@ -6,6 +6,7 @@
 
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
+#include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
 
 #include <Eigen/Core>
 
@@ -27,11 +28,11 @@ inline std::vector<std::complex<double> > integrate_over_fundamental_domain(
   const Indexed_mesh& m, const std::vector<char>& cut, const Eigen::VectorXcd& form)
 {
   const std::size_t nf = m.number_of_faces;
-  std::vector<std::complex<double> > uv(3 * nf);
-  std::vector<char> placed(nf, 0);
+  std::vector<std::complex<double> > uv = large_vector<std::complex<double> >(3 * nf);
+  std::vector<char> placed = large_vector<char>(nf, 0);
   auto along = [&](int h) { return double(m.halfedge_sign[h]) * form[m.halfedge_edge[h]]; };
   std::vector<int> queue;
-  queue.reserve(nf);
+  reserve_large(queue, nf);
   uv[0] = 0.;
   uv[1] = along(0);
   uv[2] = uv[1] + along(1);
