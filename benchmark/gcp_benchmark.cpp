@@ -495,12 +495,25 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
       r.floor_variant_ms[variant] = std::numeric_limits<double>::infinity();
   }
   // Small cases get more runs: they are cheap, and the best of two is often
-  // still a run with a cold heap.
+  // still a run with a cold heap. A pipeline run follows every floor run, so
+  // that both minima are taken over as many samples (the floor's over all its
+  // variants, which on most meshes are the same AMD ordering).
   const int repeats = r.faces < 400000 ? std::max(settings.repeat, 5) : settings.repeat;
+  const int floor_variants = settings.floor ? number_of_floor_variants : 1;
   for(int i = 0; i < repeats; ++i)
   {
-    for(int variant = 0; settings.floor && variant < number_of_floor_variants; ++variant)
+    for(int variant = 0; variant < floor_variants; ++variant)
     {
+      const bool last = i + 1 == repeats && variant + 1 == floor_variants;
+      if(!settings.floor)
+      {
+        if(!last && !run_once())
+        {
+          set_message(r.message, error);
+          return;
+        }
+        continue;
+      }
       Floor_timing t;
       const auto configure = [variant](Floor_factorization& solver) { configure_floor(solver, variant); };
       if(!time_floor<Floor_factorization>(problem, configure, t, error))
@@ -519,11 +532,11 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
         r.floor_blocked_solves_ms = t.blocked_solves_ms;
         r.floor_variant = variant;
       }
-    }
-    if(i + 1 < repeats && !run_once())
-    {
-      set_message(r.message, error);
-      return;
+      if(!last && !run_once())
+      {
+        set_message(r.message, error);
+        return;
+      }
     }
   }
   r.validation_ms = best.stages.validation_ms;
@@ -759,7 +772,8 @@ void usage()
     "  --max-faces N      skip cases with more than N faces\n"
     "  --cgal-max-faces N run CGAL DCM / LSCM only up to N faces\n"
     "  --only A,B         only the cases whose name contains A or B\n"
-    "  --repeat N         runs of the pipeline and of the floor per case, alternating, best kept (default 2; at least 5 below 400k faces)\n"
+    "  --repeat N         runs of each floor variant per case, each followed by a pipeline run, best kept\n"
+    "                     (default 2; at least 5 below 400k faces)\n"
     "  --no-cgal          skip CGAL DCM / LSCM\n"
     "  --no-floor         skip the floor\n"
     "  --no-fork          run the cases in this process (for perf; RSS is then cumulative)\n"
@@ -893,8 +907,8 @@ int main(int argc, char** argv)
                                        : "Eigen SimplicialLDLT (CHOLMOD absent)")
      << " of the same pinned cotangent Laplacian, + 2g back-solves (the faster of one at a time and one "
         "blocked solve). "
-     << "Pipeline and floor: best of " << settings.repeat << " runs (at least 5 below 400k faces) in the same child "
-        "process, alternating "
+     << "Pipeline and floor: best of " << settings.repeat << " runs (at least 5 below 400k faces) of each floor "
+        "variant and as many pipeline runs in all, in the same child process, alternating "
         "(pipeline, floor, pipeline, ...) so that both run with the allocator equally warm; "
      << "CGAL DCM / LSCM: one run each, on a disk of about the same face count lifted to z = 0.1 (x^2 - y^2). "
      << "Total = Holomorphic_one_forms constructor (validation, topology, assembly, factorization, solves, periods; "

@@ -464,9 +464,19 @@ private:
     Eigen::VectorXcd values(is_bordered() ? forms_.rows() : basis_.harmonic.rows());
     internal::advise_huge_pages(values.data(), std::size_t(values.size()) * sizeof(std::complex<double>));
     if(is_bordered())
+    {
       values.noalias() = forms_ * coefficients;
-    else
-      values.noalias() = basis_.harmonic * (basis_.normalization * coefficients);
+      return values;
+    }
+    // Column by column: Eigen's product of a real matrix and a complex vector
+    // is not vectorized, a real column times a complex scalar is.
+    const Eigen::VectorXcd weights = basis_.normalization * coefficients;
+    values.setZero();
+    for(Eigen::Index k = 0; k < weights.size(); ++k)
+    {
+      values.real() += weights[k].real() * basis_.harmonic.col(k);
+      values.imag() += weights[k].imag() * basis_.harmonic.col(k);
+    }
     return values;
   }
 

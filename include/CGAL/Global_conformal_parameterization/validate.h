@@ -841,38 +841,44 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
     }
   }
 
-  // 6. Connected components over faces, through their shared edges.
-  std::vector<std::size_t> component(nf, V::none);
+  // 6. Connected components over faces, through their shared edges, by
+  // union-find in face order: neighbouring faces are mostly close in that
+  // order, where a depth-first search jumps across the mesh. Each root is the
+  // smallest face of its set (parents precede their children), so one pass
+  // in increasing order points every face at its root, and components come
+  // in the order of their first face.
   std::vector<std::size_t> component_sizes;
   {
-    std::vector<face_descriptor> stack;
-    for(face_descriptor seed : faces(tm))
+    std::vector<std::size_t> parent(nf);
+    for(std::size_t i = 0; i < nf; ++i) parent[i] = i;
+    auto find = [&parent](std::size_t a) {
+      while(parent[a] != a)
+        a = parent[a] = parent[parent[a]];
+      return a;
+    };
+    for(face_descriptor f : faces(tm))
     {
-      if(component[get(face_index, seed)] != V::none) continue;
-      const std::size_t c = component_sizes.size();
-      std::size_t size = 0;
-      stack.clear();
-      stack.push_back(seed);
-      component[get(face_index, seed)] = c;
-      while(!stack.empty())
+      const std::size_t i = get(face_index, f);
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
       {
-        const face_descriptor f = stack.back();
-        stack.pop_back();
-        ++size;
-        for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
-        {
-          const halfedge_descriptor o = opposite(h, tm);
-          if(is_border(o, tm)) continue;
-          const face_descriptor g = face(o, tm);
-          std::size_t& cg = component[get(face_index, g)];
-          if(cg == V::none)
-          {
-            cg = c;
-            stack.push_back(g);
-          }
-        }
+        const halfedge_descriptor o = opposite(h, tm);
+        if(is_border(o, tm)) continue;
+        const std::size_t j = get(face_index, face(o, tm));
+        if(j >= i) continue; // each shared edge once
+        const std::size_t a = find(i), b = find(j);
+        if(a != b) parent[(std::max)(a, b)] = (std::min)(a, b);
       }
-      component_sizes.push_back(size);
+    }
+    std::vector<std::size_t> number(nf, V::none); // per root, its component
+    for(std::size_t i = 0; i < nf; ++i)
+    {
+      parent[i] = parent[parent[i]];
+      if(parent[i] == i)
+      {
+        number[i] = component_sizes.size();
+        component_sizes.push_back(0);
+      }
+      ++component_sizes[number[parent[i]]];
     }
   }
   report.number_of_components = component_sizes.size() + isolated;

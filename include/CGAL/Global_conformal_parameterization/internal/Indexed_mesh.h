@@ -222,18 +222,18 @@ void build_indexed_mesh(const TriangleMesh& tm, VertexPointMap vpm,
     hs[0] = halfedge(f, tm);
     hs[1] = next(hs[0], tm);
     hs[2] = next(hs[1], tm);
+    // source(hs[i]) = target(hs[i - 1]).
+    const int vs[3] = {get(vertex_index, target(hs[2], tm)), get(vertex_index, target(hs[0], tm)),
+                       get(vertex_index, target(hs[1], tm))};
     // Rotate so that corner 0 holds the smallest vertex index.
-    int first = 0;
-    for(int i = 1; i < 3; ++i)
-      if(get(vertex_index, source(hs[i], tm)) < get(vertex_index, source(hs[first], tm)))
-        first = i;
+    const int first = vs[0] < vs[1] ? (vs[0] < vs[2] ? 0 : 2) : (vs[1] < vs[2] ? 1 : 2);
     for(int i = 0; i < 3; ++i)
     {
-      const halfedge_descriptor hd = hs[(first + i) % 3];
+      const int c = (first + i) % 3;
       const int h = 3 * fi + i;
-      mesh.face_vertex[h] = get(vertex_index, source(hd, tm));
-      descriptors.halfedges[h] = hd;
-      put(halfedge_index, hd, h);
+      mesh.face_vertex[h] = vs[c];
+      descriptors.halfedges[h] = hs[c];
+      put(halfedge_index, hs[c], h);
     }
     ++fi;
   }

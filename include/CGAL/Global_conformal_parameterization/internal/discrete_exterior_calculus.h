@@ -173,33 +173,28 @@ struct Wraps_eigen_matrix<Matrix, typename std::enable_if<
   std::is_same<decltype(std::declval<Matrix&>().eigen_object()), typename Matrix::EigenType&>::value>::type>
   : std::true_type {};
 
-// The pinned Laplacian in the solver's matrix type.
+// An empty n x n matrix of the solver's type, ready for the assembly below.
+template <class Matrix>
+Matrix empty_laplacian(int n)
+{
+  if constexpr(Wraps_eigen_matrix<Matrix>::value)
+    return Matrix(typename Matrix::EigenType()); // already "built": eigen_object() assembles nothing
+  else
+    return Matrix(n, n);
+}
+
+// The pinned Laplacian in the solver's matrix type. One named result, so that
+// it is returned without a copy: CGAL's Eigen_sparse_matrix declares a
+// destructor, hence has no move constructor.
 template <class Matrix>
 Matrix make_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>& star, int pinned)
 {
-  const int n = int(m.number_of_vertices) - 1;
+  Matrix laplacian = empty_laplacian<Matrix>(int(m.number_of_vertices) - 1);
   if constexpr(Wraps_eigen_matrix<Matrix>::value)
-  {
-    Matrix laplacian{typename Matrix::EigenType()}; // already "built": eigen_object() assembles nothing
     build_pinned_laplacian(m, star, pinned, laplacian.eigen_object());
-    return laplacian;
-  }
   else
-  {
-    Matrix laplacian(n, n);
     assemble_pinned_laplacian(m, star, pinned, laplacian);
-    return laplacian;
-  }
-}
-
-// Values of a 1-form along the three halfedges of face f.
-template <class EdgeValues>
-std::array<double, 3> along_face(const Indexed_mesh& m, const EdgeValues& form, int f)
-{
-  std::array<double, 3> v;
-  for(int i = 0; i < 3; ++i)
-    v[i] = m.halfedge_sign[3 * f + i] * double(form[m.halfedge_edge[3 * f + i]]);
-  return v;
+  return laplacian;
 }
 
 // Largest |d omega| over faces and over the columns of `forms`, relative to
@@ -208,12 +203,18 @@ inline double closedness_residual(const Indexed_mesh& m, const Eigen::MatrixXd& 
 {
   double worst = 0.;
   for(Eigen::Index k = 0; k < forms.cols(); ++k)
-    for(std::size_t f = 0; f < m.number_of_faces; ++f)
+  {
+    const double* form = forms.col(k).data();
+    for(std::size_t h = 0; h < 3 * m.number_of_faces; h += 3)
     {
-      const std::array<double, 3> v = along_face(m, forms.col(k), int(f));
-      const double scale = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2]), 1e-300});
-      worst = std::max(worst, std::abs(v[0] + v[1] + v[2]) / scale);
+      const double a = m.halfedge_sign[h] * form[m.halfedge_edge[h]];
+      const double b = m.halfedge_sign[h + 1] * form[m.halfedge_edge[h + 1]];
+      const double c = m.halfedge_sign[h + 2] * form[m.halfedge_edge[h + 2]];
+      const double scale = std::max(std::max(std::abs(a), std::abs(b)), std::max(std::abs(c), 1e-300));
+      if(std::abs(a + b + c) > worst * scale) // divides only when the worst grows
+        worst = std::abs(a + b + c) / scale;
     }
+  }
   return worst;
 }
 

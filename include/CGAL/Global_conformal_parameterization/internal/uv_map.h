@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <complex>
+#include <future>
 #include <vector>
 
 namespace CGAL {
@@ -89,6 +90,15 @@ public:
     }
   }
 
+  void merge(const Area_scale_statistics& other)
+  {
+    min_ = std::min(min_, other.min_);
+    max_ = std::max(max_, other.max_);
+    log_sum_ += other.log_sum_;
+    log_square_sum_ += other.log_square_sum_;
+    area_sum_ += other.area_sum_;
+  }
+
   void write(Map_distortion& d) const
   {
     d.area_scale_min = min_;
@@ -105,56 +115,104 @@ private:
   double log_sum_ = 0., log_square_sum_ = 0., area_sum_ = 0.;
 };
 
+// Running sums of the distortion of a set of faces.
+class Distortion_sums
+{
+public:
+  void add_faces(const Indexed_mesh& m, const std::vector<std::complex<double> >& uv, std::size_t first,
+                 std::size_t last)
+  {
+    const double degrees = 180. / 3.14159265358979323846;
+    for(std::size_t f = first; f < last; ++f)
+    {
+      // The surface triangle in an orthonormal frame of its plane.
+      const std::array<double, 3>& p0 = m.points[m.face_vertex[3 * f]];
+      const std::array<double, 3> e1 = difference(m.points[m.face_vertex[3 * f + 1]], p0);
+      const std::array<double, 3> e2 = difference(m.points[m.face_vertex[3 * f + 2]], p0);
+      const double l1 = std::sqrt(dot(e1, e1));
+      const double x2 = dot(e1, e2) / l1;
+      const std::array<double, 3> n = cross(e1, e2);
+      const double y2 = std::sqrt(dot(n, n)) / l1;
+      const double surface[3][2] = {{0., 0.}, {l1, 0.}, {x2, y2}};
+      const std::complex<double> q1 = uv[3 * f + 1] - uv[3 * f], q2 = uv[3 * f + 2] - uv[3 * f];
+
+      for(int c = 0; c < 3; ++c)
+      {
+        const int a = (c + 1) % 3, b = (c + 2) % 3;
+        const std::complex<double> u = uv[3 * f + a] - uv[3 * f + c], v = uv[3 * f + b] - uv[3 * f + c];
+        const double error = angle_difference(u.real(), u.imag(), v.real(), v.imag(),
+                                              surface[a][0] - surface[c][0], surface[a][1] - surface[c][1],
+                                              surface[b][0] - surface[c][0], surface[b][1] - surface[c][1]) *
+                             degrees;
+        angle_sum_ += error;
+        d_.angle_max_deg = std::max(d_.angle_max_deg, error);
+      }
+
+      // Jacobian J = [q1 q2] [s1 s2]^-1 with s1 = (l1, 0), s2 = (x2, y2).
+      const double j00 = q1.real() / l1, j10 = q1.imag() / l1;
+      const double j01 = (q2.real() - x2 * j00) / y2, j11 = (q2.imag() - x2 * j10) / y2;
+      const double det = j00 * j11 - j01 * j10;
+      const double frobenius2 = j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11;
+      const double disc = std::sqrt(std::max(frobenius2 * frobenius2 - 4. * det * det, 0.));
+      const double s1 = std::sqrt(0.5 * (frobenius2 + disc)), s2 = std::sqrt(std::max(0.5 * (frobenius2 - disc), 0.));
+      const double qc = s2 > 0. ? s1 / s2 : std::numeric_limits<double>::infinity();
+      qc_sum_ += qc;
+      d_.qc_max = std::max(d_.qc_max, qc);
+      if(det < 0.)
+        ++d_.flipped_faces;
+      scales_.add(0.5 * l1 * y2, std::abs(det));
+      ++faces_;
+    }
+  }
+
+  void merge(const Distortion_sums& other)
+  {
+    angle_sum_ += other.angle_sum_;
+    qc_sum_ += other.qc_sum_;
+    faces_ += other.faces_;
+    d_.angle_max_deg = std::max(d_.angle_max_deg, other.d_.angle_max_deg);
+    d_.qc_max = std::max(d_.qc_max, other.d_.qc_max);
+    d_.flipped_faces += other.d_.flipped_faces;
+    scales_.merge(other.scales_);
+  }
+
+  Map_distortion result() const
+  {
+    Map_distortion d = d_;
+    d.angle_mean_deg = angle_sum_ / (3. * double(faces_));
+    d.qc_mean = qc_sum_ / double(faces_);
+    scales_.write(d);
+    return d;
+  }
+
+private:
+  Map_distortion d_;
+  Area_scale_statistics scales_;
+  double angle_sum_ = 0., qc_sum_ = 0.;
+  std::size_t faces_ = 0;
+};
+
+// Faces from which measure_distortion() uses a second thread (measured: about
+// 0.1 us per face, so 0.2M faces take 20 ms, and a thread 0.05 ms).
+constexpr std::size_t faces_per_distortion_thread = 200000;
+
+// The distortion of the map given by corner coordinates; on large meshes the
+// faces are split between two threads (their sums are merged in a fixed
+// order, so the result does not depend on timing).
 inline Map_distortion measure_distortion(const Indexed_mesh& m, const std::vector<std::complex<double> >& uv)
 {
-  const double degrees = 180. / 3.14159265358979323846;
-  Map_distortion d;
-  Area_scale_statistics scales;
-  double angle_sum = 0., qc_sum = 0.;
-  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+  const std::size_t nf = m.number_of_faces;
+  Distortion_sums first_half, second_half;
+  if(nf < faces_per_distortion_thread)
   {
-    // The surface triangle in an orthonormal frame of its plane.
-    const std::array<double, 3>& p0 = m.points[m.face_vertex[3 * f]];
-    const std::array<double, 3> e1 = difference(m.points[m.face_vertex[3 * f + 1]], p0);
-    const std::array<double, 3> e2 = difference(m.points[m.face_vertex[3 * f + 2]], p0);
-    const double l1 = std::sqrt(dot(e1, e1));
-    const double x2 = dot(e1, e2) / l1;
-    const std::array<double, 3> n = cross(e1, e2);
-    const double y2 = std::sqrt(dot(n, n)) / l1;
-    const double surface[3][2] = {{0., 0.}, {l1, 0.}, {x2, y2}};
-    const std::complex<double> q1 = uv[3 * f + 1] - uv[3 * f], q2 = uv[3 * f + 2] - uv[3 * f];
-
-    for(int c = 0; c < 3; ++c)
-    {
-      const int a = (c + 1) % 3, b = (c + 2) % 3;
-      const std::complex<double> u = uv[3 * f + a] - uv[3 * f + c], v = uv[3 * f + b] - uv[3 * f + c];
-      const double error = angle_difference(u.real(), u.imag(), v.real(), v.imag(),
-                                            surface[a][0] - surface[c][0], surface[a][1] - surface[c][1],
-                                            surface[b][0] - surface[c][0], surface[b][1] - surface[c][1]) *
-                           degrees;
-      angle_sum += error;
-      d.angle_max_deg = std::max(d.angle_max_deg, error);
-    }
-
-    // Jacobian J = [q1 q2] [s1 s2]^-1 with s1 = (l1, 0), s2 = (x2, y2).
-    const double j00 = q1.real() / l1, j10 = q1.imag() / l1;
-    const double j01 = (q2.real() - x2 * j00) / y2, j11 = (q2.imag() - x2 * j10) / y2;
-    const double det = j00 * j11 - j01 * j10;
-    const double frobenius2 = j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11;
-    const double disc = std::sqrt(std::max(frobenius2 * frobenius2 - 4. * det * det, 0.));
-    const double s1 = std::sqrt(0.5 * (frobenius2 + disc)), s2 = std::sqrt(std::max(0.5 * (frobenius2 - disc), 0.));
-    const double qc = s2 > 0. ? s1 / s2 : std::numeric_limits<double>::infinity();
-    qc_sum += qc;
-    d.qc_max = std::max(d.qc_max, qc);
-    if(det < 0.)
-      ++d.flipped_faces;
-    scales.add(0.5 * l1 * y2, std::abs(det));
+    first_half.add_faces(m, uv, 0, nf);
+    return first_half.result();
   }
-  const double corners = 3. * double(m.number_of_faces);
-  d.angle_mean_deg = angle_sum / corners;
-  d.qc_mean = qc_sum / double(m.number_of_faces);
-  scales.write(d);
-  return d;
+  std::future<void> other = std::async(std::launch::async, [&]() { second_half.add_faces(m, uv, nf / 2, nf); });
+  first_half.add_faces(m, uv, 0, nf / 2);
+  other.get();
+  first_half.merge(second_half);
+  return first_half.result();
 }
 
 // The image of each boundary loop under a map given by corner coordinates,
