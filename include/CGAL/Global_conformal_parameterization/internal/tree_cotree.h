@@ -7,13 +7,16 @@
 #include <CGAL/Global_conformal_parameterization/internal/Indexed_mesh.h>
 #include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
 
+#include <boost/property_map/property_map.hpp> // before disjoint_sets: get() on raw pointers
+#include <boost/pending/disjoint_sets.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
-#include <numeric>
 #include <cstdint>
 #include <cstring>
+#include <limits>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -57,6 +60,7 @@ struct Tree_cotree
 // crossing halfedges to faces): no adjacency lists are built, since on large
 // meshes allocating and filling fresh memory costs more than the searches.
 
+// A tree of n nodes, none reached yet.
 inline void reset_tree(Rooted_tree& tree, std::size_t n, int root)
 {
   tree.root = root;
@@ -65,7 +69,6 @@ inline void reset_tree(Rooted_tree& tree, std::size_t n, int root)
   assign_large(tree.depth, n, 0);
   tree.order.clear();
   reserve_large(tree.order, n);
-  tree.order.push_back(root);
 }
 
 inline void attach(Rooted_tree& tree, int node, int parent, int edge)
@@ -165,6 +168,7 @@ inline void breadth_first_vertex_tree(const Indexed_mesh& m, int root, Rooted_tr
   reset_tree(tree, m.number_of_vertices, root);
   std::vector<char> reached = large_vector<char>(m.number_of_vertices, 0);
   reached[root] = 1;
+  tree.order.push_back(root);
   for(std::size_t head = 0; head < tree.order.size(); ++head)
   {
     const int v = tree.order[head];
@@ -183,7 +187,6 @@ inline void shortest_path_tree(const Indexed_mesh& m, int root, const std::vecto
                                Rooted_tree& tree, std::vector<double>& distance)
 {
   reset_tree(tree, m.number_of_vertices, root);
-  tree.order.clear();
   assign_large(distance, m.number_of_vertices, std::numeric_limits<double>::infinity());
   distance[root] = 0.;
   Indexed_min_heap heap(m.number_of_vertices, distance);
@@ -251,40 +254,6 @@ inline std::vector<int> decreasing_order(const std::vector<double>& weight)
   return order;
 }
 
-// Union-find over n nodes, by size with path halving.
-class Disjoint_sets
-{
-public:
-  explicit Disjoint_sets(std::size_t n) : parent_(large_vector<int>(n)), size_(large_vector<int>(n, 1))
-  {
-    std::iota(parent_.begin(), parent_.end(), 0);
-  }
-
-  int find(int a)
-  {
-    while(parent_[a] != a)
-      a = parent_[a] = parent_[parent_[a]];
-    return a;
-  }
-
-  // Joins the sets of a and b; false if they were already one.
-  bool unite(int a, int b)
-  {
-    a = find(a);
-    b = find(b);
-    if(a == b)
-      return false;
-    if(size_[a] < size_[b])
-      std::swap(a, b);
-    parent_[b] = a;
-    size_[a] += size_[b];
-    return true;
-  }
-
-private:
-  std::vector<int> parent_, size_;
-};
-
 // The dual node across halfedge h: the face of its twin, or the border node.
 inline int dual_neighbor(const Indexed_mesh& m, int h)
 {
@@ -297,25 +266,34 @@ inline int dual_neighbor(const Indexed_mesh& m, int h)
 // components. Edges already flagged in `kept` are not considered again.
 inline void dual_spanning_forest(const Indexed_mesh& m, const std::vector<int>& order, std::vector<char>& kept)
 {
-  Disjoint_sets sets(m.number_of_faces + 1);
+  const std::size_t nodes = m.number_of_faces + 1;
+  std::vector<int> rank = large_vector<int>(nodes, 0), parent = large_vector<int>(nodes);
+  std::iota(parent.begin(), parent.end(), 0);
+  boost::disjoint_sets<int*, int*> sets(rank.data(), parent.data());
   for(int e : order)
   {
     const int h = m.edge_halfedge[e];
-    if(sets.unite(Indexed_mesh::face_of(h), dual_neighbor(m, h)))
-      kept[e] = 1;
+    const int a = sets.find_set(Indexed_mesh::face_of(h)), b = sets.find_set(dual_neighbor(m, h));
+    if(a == b)
+      continue;
+    sets.link(a, b);
+    kept[e] = 1;
   }
 }
 
 // The tree of the dual graph over the edges flagged in `tree_edge`, rooted
 // at `root` and reached breadth first; with `tree_edge` spanning, this is a
-// rooted spanning tree. The border node's links are its border edges.
-inline void breadth_first_dual_tree(const Indexed_mesh& m, const std::vector<char>& tree_edge, int root,
-                                    Rooted_tree& tree)
+// rooted spanning tree. The border node (index F, present when `has_border`)
+// has its border edges as links.
+inline void breadth_first_dual_tree(const Indexed_mesh& m, const std::vector<char>& tree_edge, bool has_border,
+                                    int root, Rooted_tree& tree)
 {
   const int border_node = int(m.number_of_faces);
-  reset_tree(tree, m.number_of_faces + 1, root);
-  std::vector<char> reached = large_vector<char>(m.number_of_faces + 1, 0);
+  const std::size_t nodes = m.number_of_faces + (has_border ? 1 : 0);
+  reset_tree(tree, nodes, root);
+  std::vector<char> reached = large_vector<char>(nodes, 0);
   reached[root] = 1;
+  tree.order.push_back(root);
   auto visit = [&](int node, int parent, int e) {
     if(reached[node] || !tree_edge[e])
       return;
@@ -335,12 +313,6 @@ inline void breadth_first_dual_tree(const Indexed_mesh& m, const std::vector<cha
     }
     for(int h = 3 * f; h < 3 * f + 3; ++h)
       visit(dual_neighbor(m, h), f, m.halfedge_edge[h]);
-  }
-  if(!reached[border_node])
-  {
-    tree.parent_edge.pop_back();
-    tree.parent_node.pop_back();
-    tree.depth.pop_back();
   }
 }
 
@@ -404,7 +376,7 @@ inline void compute_tree_cotree(const Indexed_mesh& m, int root_vertex, bool sho
   else
     for(int e : dual_edges)
       tc.in_dual_tree[e] = 1;
-  breadth_first_dual_tree(m, tc.in_dual_tree, dual_root, tc.dual);
+  breadth_first_dual_tree(m, tc.in_dual_tree, has_border, dual_root, tc.dual);
   std::fill(tc.in_dual_tree.begin(), tc.in_dual_tree.end(), 0);
   for(int e : tc.dual.parent_edge)
     if(e != no_index)
