@@ -480,7 +480,8 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
     report["lattice_minima"] = forms.lattice_minima(8);
   const GCP::Form_residuals& r = forms.residuals();
   report["residuals"] = {{"closedness", r.closedness}, {"coclosedness", r.coclosedness},
-                         {"intersection_form", r.intersection_form}, {"conjugate", r.conjugate},
+                         {"intersection_form", r.intersection_form}, {"gram_symmetry", r.gram_symmetry},
+                         {"conjugate", r.conjugate},
                          {"period_symmetry", r.period_symmetry},
                          {"im_period_min_eigenvalue", r.im_period_min_eigenvalue}};
 
@@ -563,8 +564,8 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
               << forms.reduced_modulus() << "\n";
   std::cout.precision(3);
   std::cout << "residuals: closedness " << r.closedness << ", co-closedness " << r.coclosedness
-            << ", |W-K| " << r.intersection_form << ", |Lambda^2+I| " << r.conjugate << ", |Omega-Omega^T|/|Omega| "
-            << r.period_symmetry << ", min eig Im Omega " << r.im_period_min_eigenvalue << "\n";
+            << ", |W-K| " << r.intersection_form << ", |G'-G'^T|/|G'| " << r.gram_symmetry << ", |Lambda^2+I| "
+            << r.conjugate << ", |Omega-Omega^T|/|Omega| " << r.period_symmetry << ", min eig Im Omega " << r.im_period_min_eigenvalue << "\n";
   std::cout << "zeros of form " << options.form << ": " << zeros.size() << " vertices, " << zero_count
             << " counted with multiplicity\n";
   std::cout << "map of form " << options.form << ": mean angle error " << d.angle_mean_deg << " deg, max "

@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <complex>
+#include <map>
 #include <random>
 #include <string>
 
@@ -144,9 +145,23 @@ TEST_CASE("Real closed meshes of genus 1 to 12: invariants and residuals", "[for
       // The wedge matrix of the harmonic forms is the exact intersection form.
       const Eigen::MatrixXd K = forms.topology().intersection_form().cast<double>();
       CHECK((forms.wedge_matrix() - K).cwiseAbs().maxCoeff() < 1e-8);
-      // G is symmetric positive definite.
+      // G, computed from the sparse cocycles as <zeta_k, omega_l>, is the Gram
+      // matrix of the forms, sum_e *1(e) omega_k(e) omega_l(e), and positive definite.
       const Eigen::MatrixXd& G = forms.harmonic_gram();
-      CHECK((G - G.transpose()).norm() < 1e-12 * G.norm());
+      CHECK(r.gram_symmetry < 1e-12);
+      const auto& d = forms.topology().descriptors();
+      const std::vector<double> star = GCP::internal::hodge_star_1(forms.topology().data().mesh);
+      Eigen::MatrixXd H(Eigen::Index(d.edges.size()), 2 * g);
+      for(Eigen::Index k = 0; k < 2 * g; ++k)
+      {
+        std::map<Surface_mesh::Edge_index, double> values;
+        forms.harmonic_form(std::size_t(k), boost::make_assoc_property_map(values));
+        for(std::size_t e = 0; e < d.edges.size(); ++e)
+          H(Eigen::Index(e), k) = values[d.edges[e]];
+      }
+      const Eigen::MatrixXd dense_gram =
+        H.transpose() * Eigen::Map<const Eigen::VectorXd>(star.data(), Eigen::Index(star.size())).asDiagonal() * H;
+      CHECK((G - dense_gram).norm() < 1e-10 * G.norm());
       CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(G).eigenvalues().minCoeff() > 0.);
       // Zeros: the vertex indices sum to the Euler characteristic exactly, so
       // every basis form has 2g - 2 zeros counted with multiplicity.
@@ -346,20 +361,22 @@ TEST_CASE("Per-face wedge and star-wedge match the smooth formulas", "[forms]")
     const std::array<double, 3> wa = values(a), wb = values(b);
     const double area = 0.5 * twice_area;
     const std::array<double, 3> axb = GCP::internal::cross(a, b);
-    // The library's Gram and wedge matrices of the two forms on this triangle:
+    // The library's per-face wedge and Hodge star on this triangle:
     // ∫_T omega ∧ tau = area <n, a x b> (the per-face wedge of Gu & Yau, eq. 10),
     // ∫_T omega ∧ *tau = area <a, b> = 1/2 sum_i cot(theta_i) omega(d_i) tau(d_i).
-    const std::vector<double> star = GCP::internal::hodge_star_1(m);
-    Eigen::MatrixXd forms(3, 2), gram, wedge;
-    for(int e = 0; e < 3; ++e)
+    std::array<double, 3> along_a, along_b; // the values along the face's halfedges
+    for(int i = 0; i < 3; ++i)
     {
-      forms(e, 0) = wa[e];
-      forms(e, 1) = wb[e];
+      along_a[i] = m.halfedge_sign[i] * wa[m.halfedge_edge[i]];
+      along_b[i] = m.halfedge_sign[i] * wb[m.halfedge_edge[i]];
     }
-    GCP::internal::gram_and_wedge(m, star, forms, gram, wedge);
-    CHECK_THAT(wedge(0, 1), WithinAbs(area * GCP::internal::dot(n, axb), 1e-12));
-    CHECK_THAT(wedge(1, 0), WithinAbs(-area * GCP::internal::dot(n, axb), 1e-12));
-    CHECK_THAT(gram(0, 1), WithinAbs(area * GCP::internal::dot(a, b), 1e-9 * (1. + std::abs(area))));
+    const std::array<double, 3> c = GCP::internal::wedge_coefficients(along_a);
+    const std::array<double, 3> c_swapped = GCP::internal::wedge_coefficients(along_b);
+    const double wedge = (c[0] * along_b[0] + c[1] * along_b[1] + c[2] * along_b[2]) / 6.;
+    const double swapped = (c_swapped[0] * along_a[0] + c_swapped[1] * along_a[1] + c_swapped[2] * along_a[2]) / 6.;
+    CHECK_THAT(wedge, WithinAbs(area * GCP::internal::dot(n, axb), 1e-12));
+    CHECK_THAT(swapped, WithinAbs(-area * GCP::internal::dot(n, axb), 1e-12));
+    const std::vector<double> star = GCP::internal::hodge_star_1(m);
     double star_wedge = 0.;
     for(int e = 0; e < 3; ++e) star_wedge += star[e] * wa[e] * wb[e];
     CHECK_THAT(star_wedge, WithinAbs(area * GCP::internal::dot(a, b), 1e-9 * (1. + std::abs(area))));

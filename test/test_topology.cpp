@@ -145,6 +145,14 @@ void check_topology(const Mesh& tm, int expected_genus, std::size_t expected_bou
         period += along(h);
       CHECK(period == (j == k ? 1 : 0));
     }
+    // The support that the solvers read the cocycle along: every edge where
+    // it is non-zero, each once.
+    std::vector<int> support = topology.data().cocycle_supports[k];
+    const std::vector<signed char>& zeta = topology.data().cocycles[k];
+    std::sort(support.begin(), support.end());
+    CHECK(std::adjacent_find(support.begin(), support.end()) == support.end());
+    CHECK(std::size_t(std::count_if(support.begin(), support.end(), [&](int e) { return zeta[std::size_t(e)] != 0; })) ==
+          std::size_t(zeta.size() - std::size_t(std::count(zeta.begin(), zeta.end(), 0))));
   }
 
   // Intersection form and symplectic basis (closed meshes).

@@ -160,7 +160,8 @@ public:
     if(code_ != OK)
       return;
     const internal::Symmetric_forms symmetric =
-      internal::symmetric_forms(cover_, cover_topology_, basis_.harmonic, basis_.conjugate,
+      internal::symmetric_forms(cover_, cover_topology_, internal::harmonic_forms(basis_, cover_topology_),
+                                basis_.conjugate,
                                 topology_.data().generators, topology_.number_of_edges());
     forms_ = symmetric.forms;
     basis_.residuals.mirror_symmetry = std::max(symmetric.symmetry, symmetric.mirror_integrality);
@@ -216,8 +217,9 @@ public:
     const auto& d = topology_.descriptors();
     for(std::size_t e = 0; e < d.edges.size(); ++e)
     {
-      const Eigen::Index i = Eigen::Index(e), j = Eigen::Index(k);
-      put(form_map, d.edges[e], d.edge_orientation[e] * (is_bordered() ? forms_(i, j).real() : basis_.harmonic(i, j)));
+      const double value = is_bordered() ? forms_(Eigen::Index(e), Eigen::Index(k)).real()
+                                         : internal::harmonic_value(basis_, topology_.data(), Eigen::Index(k), e);
+      put(form_map, d.edges[e], d.edge_orientation[e] * value);
     }
   }
 
@@ -433,7 +435,7 @@ private:
   {
     if(!uniformity_)
       uniformity_ = std::make_shared<internal::Uniformity_measure>(
-        topology_.data().mesh, is_bordered() ? forms_ : Eigen::MatrixXcd(basis_.harmonic * basis_.normalization));
+        topology_.data().mesh, is_bordered() ? forms_ : normalized_forms());
     return *uniformity_;
   }
 
@@ -457,27 +459,28 @@ private:
     }
   }
 
-  // The edge values of sum_j c_j Phi_j. Closed meshes keep only the harmonic
-  // basis and the 2g x g normalization, not the E x g normalized forms.
+  // The edge values of sum_j c_j Phi_j. Closed meshes keep only the
+  // potentials of the harmonic basis and the 2g x g normalization, not the
+  // E x g normalized forms.
   Eigen::VectorXcd combination(const Eigen::VectorXcd& coefficients) const
   {
-    Eigen::VectorXcd values(is_bordered() ? forms_.rows() : basis_.harmonic.rows());
-    internal::advise_huge_pages(values.data(), std::size_t(values.size()) * sizeof(std::complex<double>));
     if(is_bordered())
     {
+      Eigen::VectorXcd values(forms_.rows());
+      internal::advise_huge_pages(values.data(), std::size_t(values.size()) * sizeof(std::complex<double>));
       values.noalias() = forms_ * coefficients;
       return values;
     }
-    // Column by column: Eigen's product of a real matrix and a complex vector
-    // is not vectorized, a real column times a complex scalar is.
-    const Eigen::VectorXcd weights = basis_.normalization * coefficients;
-    values.setZero();
-    for(Eigen::Index k = 0; k < weights.size(); ++k)
-    {
-      values.real() += weights[k].real() * basis_.harmonic.col(k);
-      values.imag() += weights[k].imag() * basis_.harmonic.col(k);
-    }
-    return values;
+    return internal::combine_harmonic_forms(basis_, topology_.data(), basis_.normalization * coefficients);
+  }
+
+  // Closed mesh: the E x g normalized forms Phi_j, column by column.
+  Eigen::MatrixXcd normalized_forms() const
+  {
+    Eigen::MatrixXcd forms(Eigen::Index(topology_.number_of_edges()), basis_.normalization.cols());
+    for(Eigen::Index j = 0; j < forms.cols(); ++j)
+      forms.col(j) = internal::combine_harmonic_forms(basis_, topology_.data(), basis_.normalization.col(j));
+    return forms;
   }
 
   Surface_topology<TriangleMesh> topology_;

@@ -18,8 +18,14 @@ struct Form_residuals
   double closedness = 0.;
   /// Largest \f$|d_0^T \star_1 \omega|\f$ at a vertex, relative to the sum of the absolute values of its terms.
   double coclosedness = 0.;
-  /// \f$\max |W - K|\f$, W the wedge matrix of the harmonic forms, K the exact intersection form.
+  /// \f$\max |W - K|\f$, W the wedge matrix of the harmonic forms, K the exact intersection form
+  /// (W depends on the cohomology classes only: this measures round-off).
   double intersection_form = 0.;
+  /// \f$\|G' - G'^T\|_F / \|G'\|_F\f$ for the Gram matrix computed as
+  /// \f$G'_{kl} = \langle \zeta_k, \omega_l \rangle\f$ from the integer cocycles \f$\zeta_k\f$:
+  /// it equals \f$\langle \omega_k, \omega_l \rangle\f$, symmetric, for exactly co-closed forms
+  /// (the Gram matrix reported is the symmetric part).
+  double gram_symmetry = 0.;
   /// \f$\|\Lambda^2 + I\|_F / \|I\|_F\f$, \f$\|I\|_F = \sqrt{2g}\f$ (falls at second order under refinement).
   double conjugate = 0.;
   /// \f$\|\Omega - \Omega^T\|_F / \|\Omega\|_F\f$.

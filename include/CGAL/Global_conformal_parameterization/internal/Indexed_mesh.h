@@ -12,6 +12,7 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <array>
 #include <iterator>
 #include <cstddef>
@@ -104,6 +105,23 @@ struct Mesh_descriptors
   std::vector<typename GT::edge_descriptor> edges;          // as edges(tm) lists them
   std::vector<signed char> edge_orientation;                // +1 if halfedge(e, tm) runs smaller -> larger
 };
+
+// The faces on either side of `edges`, each once, in increasing order.
+inline std::vector<int> faces_of_edges(const Indexed_mesh& m, const std::vector<int>& edges)
+{
+  std::vector<int> faces;
+  faces.reserve(2 * edges.size());
+  for(int e : edges)
+  {
+    const int h = m.edge_halfedge[std::size_t(e)];
+    faces.push_back(Indexed_mesh::face_of(h));
+    if(m.twin[std::size_t(h)] != no_index)
+      faces.push_back(Indexed_mesh::face_of(m.twin[std::size_t(h)]));
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
+}
 
 // Per vertex, 1 if it is on a border edge.
 inline std::vector<char> border_vertices(const Indexed_mesh& m)

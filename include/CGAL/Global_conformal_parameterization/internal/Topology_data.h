@@ -29,6 +29,7 @@ struct Topology_data
   std::vector<std::vector<int> > generators;           // directed edges (see tree_cotree.h)
   std::vector<double> generator_lengths;
   std::vector<std::vector<signed char> > cocycles;    // per generator, per edge
+  std::vector<std::vector<int> > cocycle_supports;     // per generator: the edges where its cocycle may be nonzero
   Integer_matrix_type intersection_form;               // exact K
   Symplectic_reduction symplectic;                      // closed meshes only
   std::vector<char> cut;                               // per edge
@@ -77,11 +78,12 @@ inline void compute_homology(Topology_data& data, int root_vertex, bool shortest
   data.generators.clear();
   data.generator_lengths.clear();
   data.cocycles.clear();
-  for(int e : leftovers)
+  data.cocycle_supports.assign(leftovers.size(), std::vector<int>());
+  for(std::size_t k = 0; k < leftovers.size(); ++k)
   {
-    data.generators.push_back(generator_loop(m, data.tree_cotree, e));
+    data.generators.push_back(generator_loop(m, data.tree_cotree, leftovers[k]));
     data.generator_lengths.push_back(loop_length(m, data.generators.back()));
-    data.cocycles.push_back(dual_cocycle(m, data.tree_cotree, e));
+    data.cocycles.push_back(dual_cocycle(m, data.tree_cotree, leftovers[k], data.cocycle_supports[k]));
   }
 
   // On a bordered mesh the wedge of cocycles depends on their representatives:
@@ -91,7 +93,7 @@ inline void compute_homology(Topology_data& data, int root_vertex, bool shortest
   data.symplectic = Symplectic_reduction();
   if(closed)
   {
-    const Integer_matrix_type six_k = six_times_wedge_matrix(m, data.cocycles);
+    const Integer_matrix_type six_k = six_times_wedge_matrix(m, data.cocycles, data.cocycle_supports);
     data.intersection_form = six_k / 6;
     if(data.intersection_form * 6 != six_k)
       data.failure = "the wedge of two integer cocycles is not an integer";

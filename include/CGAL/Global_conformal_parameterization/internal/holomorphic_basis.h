@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <utility>
 #include <future>
 #include <string>
 #include <vector>
@@ -29,8 +30,12 @@ namespace internal {
 struct Holomorphic_basis
 {
   std::vector<double> star;        // *1 per edge
-  Eigen::MatrixXd harmonic;        // E x 2g, column k is omega_k, omega_k(gamma_j) = delta_kj
-  Eigen::MatrixXd gram;            // G = H^T *1 H
+  // omega_k = zeta_k - d0 f_k, omega_k(gamma_j) = delta_kj: column k holds the
+  // potential f_k at every vertex but `pinned`, where it is 0. The E x 2g
+  // forms are not stored: they are evaluated from the cocycles and these.
+  int pinned = 0;
+  Eigen::MatrixXd potentials;      // (V - 1) x 2g
+  Eigen::MatrixXd gram;            // G_kl = <omega_k, omega_l>_*1
   Eigen::MatrixXd wedge;           // W_ij = ∫ omega_i ∧ omega_j
   Eigen::MatrixXd conjugate;       // Lambda: *omega_i = sum_j Lambda_ji omega_j, K Lambda = G
   Eigen::MatrixXd symplectic_conjugate; // P^-1 Lambda P, the same in the symplectic basis
@@ -54,72 +59,133 @@ inline Eigen::MatrixXd exact_complex_structure(const Eigen::MatrixXd& lambda, co
   return inverse_root * s * m_eigen.operatorInverseSqrt() * root;
 }
 
-// G = H^T *1 H and W_ij = ∫ omega_i ∧ omega_j, by blocks of edges so that the
-// temporaries stay small. Per face, 6 ∫_f a ∧ b = det [a; b; 1 1 1] = a^T M b
-// (the per-face wedge of Gu & Yau, eq. 10) with (M b)_i = b_{i+1} - b_{i+2}
-// along the face's halfedges; summed over the faces and grouped by edge,
-// 6 W = H^T Z with Z_e = sum over the halfedges h of e of sign(h) (M b)_h.
-// G is symmetric and W antisymmetric: only their lower triangles are computed.
-inline void gram_and_wedge(const Indexed_mesh& m, const std::vector<double>& star, const Eigen::MatrixXd& harmonic,
-                           Eigen::MatrixXd& gram, Eigen::MatrixXd& wedge)
+// f_k(v), the potential of harmonic form k at vertex v.
+inline double potential(const Holomorphic_basis& basis, Eigen::Index k, int v)
 {
-  const Eigen::Index rank = harmonic.cols(), block = 4096, ne = harmonic.rows();
-  Eigen::MatrixXd lower_gram = Eigen::MatrixXd::Zero(rank, rank), lower_wedge = Eigen::MatrixXd::Zero(rank, rank);
-  Eigen::MatrixXd weighted(block, rank), z(block, rank);
-  // Z_e = sum_j sign_j omega(edge_j) over the (up to) four other edges of the
-  // faces of e, the same for every form: found once per block.
-  const std::size_t slots = std::size_t(block);
-  std::vector<std::array<int, 4> > other_edge(slots);
-  std::vector<std::array<double, 4> > other_sign(slots);
-  // The (one or two) halfedges of each edge, from halfedge_edge alone.
-  std::vector<std::array<int, 2> > sides(std::size_t(ne), {{no_index, no_index}});
-  for(std::size_t h = 0; h < 3 * m.number_of_faces; ++h)
-  {
-    std::array<int, 2>& side = sides[std::size_t(m.halfedge_edge[h])];
-    side[side[0] == no_index ? 0 : 1] = int(h);
-  }
-  for(Eigen::Index e0 = 0; e0 < ne; e0 += block)
-  {
-    const Eigen::Index n = std::min(block, ne - e0);
-    for(Eigen::Index i = 0; i < n; ++i)
+  return v == basis.pinned ? 0. : basis.potentials(v < basis.pinned ? v : v - 1, k);
+}
+
+// omega_k(e) = zeta_k(e) - (f_k(b) - f_k(a)) for edge e = a -> b.
+inline double harmonic_value(const Holomorphic_basis& basis, const Topology_data& topology, Eigen::Index k,
+                             std::size_t e)
+{
+  const std::array<int, 2>& ab = topology.mesh.edge_vertices[e];
+  return topology.cocycles[std::size_t(k)][e] - (potential(basis, k, ab[1]) - potential(basis, k, ab[0]));
+}
+
+// Writes the E values of omega_k into `form`.
+inline void harmonic_form(const Holomorphic_basis& basis, const Topology_data& topology, Eigen::Index k,
+                          double* form)
+{
+  for(std::size_t e = 0; e < topology.mesh.number_of_edges; ++e)
+    form[e] = harmonic_value(basis, topology, k, e);
+}
+
+// All the harmonic forms, E x 2g.
+inline Eigen::MatrixXd harmonic_forms(const Holomorphic_basis& basis, const Topology_data& topology)
+{
+  Eigen::MatrixXd forms(Eigen::Index(topology.mesh.number_of_edges), basis.potentials.cols());
+  for(Eigen::Index k = 0; k < forms.cols(); ++k)
+    harmonic_form(basis, topology, k, forms.col(k).data());
+  return forms;
+}
+
+// sum_k w_k omega_k = sum_k w_k zeta_k - d0 (sum_k w_k f_k): one product of
+// the potentials, the cocycles along their supports, one pass over the edges.
+inline Eigen::VectorXcd combine_harmonic_forms(const Holomorphic_basis& basis, const Topology_data& topology,
+                                               const Eigen::VectorXcd& weights)
+{
+  const Indexed_mesh& m = topology.mesh;
+  const Eigen::VectorXd re = basis.potentials * weights.real(), im = basis.potentials * weights.imag();
+  auto f = [&](int v) {
+    if(v == basis.pinned)
+      return std::complex<double>(0.);
+    const Eigen::Index i = v < basis.pinned ? v : v - 1;
+    return std::complex<double>(re[i], im[i]);
+  };
+  Eigen::VectorXcd values(Eigen::Index(m.number_of_edges));
+  advise_huge_pages(values.data(), std::size_t(values.size()) * sizeof(std::complex<double>));
+  for(std::size_t e = 0; e < m.number_of_edges; ++e)
+    values[Eigen::Index(e)] = f(m.edge_vertices[e][0]) - f(m.edge_vertices[e][1]);
+  for(Eigen::Index k = 0; k < weights.size(); ++k)
+    for(int e : topology.cocycle_supports[std::size_t(k)])
+      values[e] += weights[k] * double(topology.cocycles[std::size_t(k)][std::size_t(e)]);
+  return values;
+}
+
+// The Gram and wedge matrices of the harmonic forms omega_l = zeta_l - d0 f_l,
+// from the sparse cocycles zeta_k:
+//   G'_kl = <zeta_k, omega_l>_*1   and   W_kl = ∫ zeta_k ∧ omega_l.
+// G' is the Gram matrix <omega_k, omega_l> because the difference
+// <d0 f_k, omega_l> = -f_k . (d0^T *1 omega_l) vanishes with the co-closedness
+// of omega_l (f_k is 0 at the pinned vertex, the one vertex where
+// d0^T *1 omega_l is not solved for): its asymmetry measures how far the
+// forms are from co-closed. W is the wedge matrix because ∫ d0 f ∧ omega = 0
+// for a closed omega on a closed surface (per face: wedge_coefficients()).
+// The work is the cocycles' support times 2g, where
+// H^T *1 H costs E (2g)^2.
+inline void gram_and_wedge(const Topology_data& topology, Holomorphic_basis& basis)
+{
+  const Indexed_mesh& m = topology.mesh;
+  const std::vector<std::vector<signed char> >& cocycles = topology.cocycles;
+  const std::vector<std::vector<int> >& supports = topology.cocycle_supports;
+  const Eigen::Index rank = basis.potentials.cols();
+  basis.gram.setZero(rank, rank);
+  basis.wedge.setZero(rank, rank);
+  // Row k of G' (and of W) is sum_e c_e omega_l(e) over a few edges e: their
+  // coefficients live in a scratch array cleared along the list. Each
+  // omega_l(e) is evaluated as an O(1) value: merging the terms of the
+  // potentials on the vertices instead would subtract potentials that grow
+  // with the size of the mesh and lose digits.
+  struct Coefficients { double gram = 0., wedge = 0.; };
+  std::vector<Coefficients> on_edge(m.number_of_edges);
+  std::vector<char> listed(m.number_of_edges, 0);
+  std::vector<int> edges;
+  auto add = [&](int e, double gram, double wedge) {
+    if(!listed[std::size_t(e)])
     {
-      const int e = int(e0 + i);
-      for(int s = 0; s < 2; ++s)
-      {
-        const int h = sides[std::size_t(e)][std::size_t(s)];
-        if(h == no_index) // a border edge has one face: a zero term
-        {
-          other_edge[i][2 * s] = other_edge[i][2 * s + 1] = e;
-          other_sign[i][2 * s] = other_sign[i][2 * s + 1] = 0.;
-          continue;
-        }
-        const int next = Indexed_mesh::next(h), prev = Indexed_mesh::prev(h);
-        other_edge[i][2 * s] = m.halfedge_edge[next];
-        other_edge[i][2 * s + 1] = m.halfedge_edge[prev];
-        other_sign[i][2 * s] = double(m.halfedge_sign[h] * m.halfedge_sign[next]);
-        other_sign[i][2 * s + 1] = -double(m.halfedge_sign[h] * m.halfedge_sign[prev]);
-      }
+      listed[std::size_t(e)] = 1;
+      edges.push_back(e);
     }
-    // Column by column: the edges of neighbouring faces are close in a column,
-    // where a row of the column-major `harmonic` spans 2g cache lines.
-    for(Eigen::Index k = 0; k < rank; ++k)
+    on_edge[std::size_t(e)].gram += gram;
+    on_edge[std::size_t(e)].wedge += wedge;
+  };
+  for(Eigen::Index k = 0; k < rank; ++k)
+  {
+    const std::vector<signed char>& zeta = cocycles[std::size_t(k)];
+    for(int e : supports[std::size_t(k)])
+      if(zeta[std::size_t(e)] != 0)
+        add(e, basis.star[std::size_t(e)] * zeta[std::size_t(e)], 0.);
+    for(int f : faces_of_edges(m, supports[std::size_t(k)]))
     {
-      const double* form = harmonic.col(k).data();
-      for(Eigen::Index i = 0; i < n; ++i)
-      {
-        const std::array<int, 4>& o = other_edge[std::size_t(i)];
-        const std::array<double, 4>& c = other_sign[std::size_t(i)];
-        weighted(i, k) = star[std::size_t(e0 + i)] * form[e0 + i];
-        z(i, k) = (c[0] * form[o[0]] + c[1] * form[o[1]]) + (c[2] * form[o[2]] + c[3] * form[o[3]]);
-      }
+      const std::size_t h = 3 * std::size_t(f);
+      std::array<int, 3> a;
+      for(std::size_t i = 0; i < 3; ++i)
+        a[i] = m.halfedge_sign[h + i] * zeta[std::size_t(m.halfedge_edge[h + i])];
+      const std::array<int, 3> c = wedge_coefficients(a);
+      for(std::size_t i = 0; i < 3; ++i)
+        if(c[i] != 0)
+          add(m.halfedge_edge[h + i], 0., m.halfedge_sign[h + i] * c[i] / 6.);
     }
-    const auto h_block = harmonic.middleRows(e0, n).transpose();
-    lower_gram.triangularView<Eigen::Lower>() += h_block * weighted.topRows(n);
-    lower_wedge.triangularView<Eigen::Lower>() += h_block * z.topRows(n);
+    for(Eigen::Index l = 0; l < rank; ++l)
+    {
+      double g_kl = 0., w_kl = 0.;
+      for(int e : edges)
+      {
+        const double omega = harmonic_value(basis, topology, l, std::size_t(e));
+        g_kl += on_edge[std::size_t(e)].gram * omega;
+        w_kl += on_edge[std::size_t(e)].wedge * omega;
+      }
+      basis.gram(k, l) = g_kl;
+      basis.wedge(k, l) = w_kl;
+    }
+    for(int e : edges)
+    {
+      on_edge[std::size_t(e)] = Coefficients();
+      listed[std::size_t(e)] = 0;
+    }
+    edges.clear();
   }
-  gram = lower_gram.selfadjointView<Eigen::Lower>();
-  const Eigen::MatrixXd strict = lower_wedge.triangularView<Eigen::StrictlyLower>();
-  wedge = (strict - strict.transpose()) / 6.;
 }
 
 // The right-hand sides d0^T *1 zeta_k of the harmonic projections of the
@@ -137,9 +203,9 @@ inline void cocycle_right_hand_sides(const Topology_data& topology, const std::v
   {
     const std::vector<signed char>& zeta = topology.cocycles[first + k];
     double* column = rhs.col(Eigen::Index(k)).data();
-    for(std::size_t e = 0; e < m.number_of_edges; ++e)
+    for(int e : topology.cocycle_supports[first + k])
     {
-      if(zeta[e] == 0)
+      if(zeta[std::size_t(e)] == 0)
         continue;
       const double flux = star[e] * zeta[e];
       const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
@@ -174,8 +240,6 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   typedef typename SolverTraits::NT NT;
 
   const Indexed_mesh& m = topology.mesh;
-  const Eigen::Index ne = Eigen::Index(m.number_of_edges);
-  auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
 
   std::future<bool> homology_done;
   if(concurrent)
@@ -201,33 +265,33 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   const int g = rank / 2;
 
   // omega_k = zeta_k - d0 f_k, with f_k = 0 at the pinned vertex.
-  basis.harmonic.resize(ne, rank);
-  advise_huge_pages(basis.harmonic.data(), std::size_t(basis.harmonic.size()) * sizeof(double));
-  Eigen::MatrixXd rhs, potentials;
+  basis.pinned = pinned;
+  Eigen::MatrixXd rhs, chunk_potentials;
   for(std::size_t k0 = 0; k0 < std::size_t(rank); k0 += solve_chunk)
   {
     const std::size_t count = std::min(solve_chunk, std::size_t(rank) - k0);
+    const bool whole = count == std::size_t(rank); // then the solution is the result
     cocycle_right_hand_sides(topology, basis.star, pinned, k0, count, rhs);
-    if(!solve_columns(solver, denominator, rhs, potentials))
+    if(!solve_columns(solver, denominator, rhs, whole ? basis.potentials : chunk_potentials))
     {
       message = "a back-solve with the cotangent Laplacian failed";
       return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
     }
-    for(std::size_t k = 0; k < count; ++k)
-    {
-      const std::vector<signed char>& zeta = topology.cocycles[k0 + k];
-      const double* potential = potentials.col(Eigen::Index(k)).data();
-      auto f = [&](int v) { return v == pinned ? 0. : potential[reduced(v)]; };
-      double* form = basis.harmonic.col(Eigen::Index(k0 + k)).data();
-      for(Eigen::Index e = 0; e < ne; ++e)
-        form[e] = zeta[std::size_t(e)] - (f(m.edge_vertices[e][1]) - f(m.edge_vertices[e][0]));
-    }
+    if(whole)
+      break;
+    if(k0 == 0)
+      basis.potentials.resize(rhs.rows(), rank);
+    basis.potentials.middleCols(Eigen::Index(k0), Eigen::Index(count)) = chunk_potentials;
   }
 
   basis.timings.solves_ms = elapsed_ms(clock);
   clock = std::chrono::steady_clock::now();
 
-  gram_and_wedge(m, basis.star, basis.harmonic, basis.gram, basis.wedge);
+  basis.residuals = Form_residuals();
+  gram_and_wedge(topology, basis);
+  const double gram_norm = basis.gram.norm();
+  basis.residuals.gram_symmetry = gram_norm > 0. ? (basis.gram - basis.gram.transpose()).norm() / gram_norm : 0.;
+  basis.gram = (0.5 * (basis.gram + basis.gram.transpose())).eval();
   const Eigen::MatrixXd K = topology.intersection_form.cast<double>();
   basis.conjugate = K.partialPivLu().solve(basis.gram);
   if(exact_structure)
@@ -253,9 +317,15 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
 
   // Residuals.
   Form_residuals& r = basis.residuals;
-  r = Form_residuals();
-  r.closedness = closedness_residual(m, basis.harmonic);
-  r.coclosedness = coclosedness_residual(m, basis.star, basis.harmonic);
+  // Each form is evaluated into one reused buffer (no E x 2g array) by the
+  // pass over the edges of the co-closedness, then read by the closedness.
+  std::vector<double> form(m.number_of_edges), divergence, total;
+  for(Eigen::Index k = 0; k < rank; ++k)
+  {
+    auto evaluate = [&](std::size_t e) { return form[e] = harmonic_value(basis, topology, k, e); };
+    r.coclosedness = larger(r.coclosedness, coclosedness_residual(m, basis.star, evaluate, divergence, total));
+    r.closedness = larger(r.closedness, closedness_residual(m, form.data()));
+  }
   r.intersection_form = (basis.wedge - K).cwiseAbs().maxCoeff();
   // Relative to |I|_F = sqrt(2g), so that the figure does not grow with the genus.
   r.conjugate = (basis.conjugate * basis.conjugate + Eigen::MatrixXd::Identity(rank, rank)).norm() /

@@ -5,11 +5,13 @@
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_INTEGER_TOPOLOGY_H
 
 #include <CGAL/Global_conformal_parameterization/internal/Indexed_mesh.h>
+#include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
 
 #include <CGAL/Exact_integer.h>
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdlib>
 #include <limits>
 #include <utility>
@@ -25,44 +27,34 @@ typedef Eigen::Matrix<long long, Eigen::Dynamic, Eigen::Dynamic> Integer_matrix_
 // (SGP 2003, eq. 10): on a face with oriented edges d0, d1, d2,
 // 6 ∫_T a ∧ b = det [a(d); b(d); 1 1 1]. The sum is taken over the faces where
 // some cochain is non-zero only, so the cost is the total support size times
-// the number of cochains meeting in a face.
+// the number of cochains meeting in a face; `supports[k]` lists (at least)
+// the edges where cochain k is non-zero.
 inline Integer_matrix_type six_times_wedge_matrix(const Indexed_mesh& m,
-                                                  const std::vector<std::vector<signed char> >& cochains)
+                                                  const std::vector<std::vector<signed char> >& cochains,
+                                                  const std::vector<std::vector<int> >& supports)
 {
   const int n = int(cochains.size());
   Integer_matrix_type six_k = Integer_matrix_type::Zero(n, n);
   // Faces touched by each cochain, then cochains touching each face.
   std::vector<std::vector<int> > face_cochains(m.number_of_faces);
   for(int k = 0; k < n; ++k)
-  {
-    std::vector<int> touched;
-    for(std::size_t e = 0; e < m.number_of_edges; ++e)
-      if(cochains[k][e] != 0)
-      {
-        const int h = m.edge_halfedge[e];
-        touched.push_back(Indexed_mesh::face_of(h));
-        if(m.twin[h] != no_index)
-          touched.push_back(Indexed_mesh::face_of(m.twin[h]));
-      }
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-    for(int f : touched)
-      face_cochains[f].push_back(k);
-  }
+    for(int f : faces_of_edges(m, supports[std::size_t(k)]))
+      face_cochains[std::size_t(f)].push_back(k);
   for(std::size_t f = 0; f < m.number_of_faces; ++f)
   {
     const std::vector<int>& ks = face_cochains[f];
     for(std::size_t a = 0; a < ks.size(); ++a)
       for(std::size_t b = a + 1; b < ks.size(); ++b)
       {
-        long long x[3], y[3];
+        std::array<long long, 3> x, y;
         for(int i = 0; i < 3; ++i)
         {
           const int h = int(3 * f) + i;
           x[i] = m.halfedge_sign[h] * cochains[ks[a]][m.halfedge_edge[h]];
           y[i] = m.halfedge_sign[h] * cochains[ks[b]][m.halfedge_edge[h]];
         }
-        const long long det = x[0] * (y[1] - y[2]) - x[1] * (y[0] - y[2]) + x[2] * (y[0] - y[1]);
+        const std::array<long long, 3> c = wedge_coefficients(x);
+        const long long det = c[0] * y[0] + c[1] * y[1] + c[2] * y[2];
         six_k(ks[a], ks[b]) += det;
         six_k(ks[b], ks[a]) -= det;
       }

@@ -425,11 +425,14 @@ inline std::vector<int> generator_loop(const Indexed_mesh& m, const Tree_cotree&
 // dual loop through k_edge and the path of C between its two sides: each
 // face on that path, from both sides up to their lowest common ancestor,
 // gets its parent edge's value from the closedness of the face. Values are in
-// {-1, 0, 1}; the work is the length of the path.
-inline std::vector<signed char> dual_cocycle(const Indexed_mesh& m, const Tree_cotree& tc, int k_edge)
+// {-1, 0, 1}; the work is the length of the path, whose edges (k_edge
+// first, then the parent edges set) are the cocycle's `support`.
+inline std::vector<signed char> dual_cocycle(const Indexed_mesh& m, const Tree_cotree& tc, int k_edge,
+                                             std::vector<int>& support)
 {
   std::vector<signed char> zeta = large_vector<signed char>(m.number_of_edges, 0);
   zeta[k_edge] = 1;
+  support.assign(1, k_edge);
   const Rooted_tree& c = tc.dual;
   auto close_face = [&](int f) {
     const int pe = c.parent_edge[f];
@@ -442,6 +445,7 @@ inline std::vector<signed char> dual_cocycle(const Indexed_mesh& m, const Tree_c
         sum += m.halfedge_sign[h] * zeta[m.halfedge_edge[h]];
     }
     zeta[pe] = static_cast<signed char>(-pe_sign * sum);
+    support.push_back(pe);
     return c.parent_node[f];
   };
   const int h = m.edge_halfedge[k_edge];
