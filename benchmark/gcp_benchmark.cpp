@@ -269,14 +269,16 @@ bool time_floor(const Floor_problem& problem, const Configure& configure, Floor_
     check += x[0];
   }
   timing.single_solves_ms = ms_since(clock);
-  // Blocked as in the library: by chunks of columns, the buffers reused.
+  // Blocked as in the library: by chunks of columns, each solved in place into
+  // one n x 2g result advised for huge pages beforehand.
   clock = Clock::now();
-  Eigen::MatrixXd X;
+  Eigen::MatrixXd X(problem.rhs.rows(), problem.rhs.cols());
+  GCP::internal::advise_huge_pages(X.data(), std::size_t(X.size()) * sizeof(double));
   for(Eigen::Index k0 = 0; k0 < problem.rhs.cols(); k0 += Eigen::Index(GCP::internal::solve_chunk))
   {
     const Eigen::Index count = std::min(Eigen::Index(GCP::internal::solve_chunk), problem.rhs.cols() - k0);
-    X = solver.solve(problem.rhs.middleCols(k0, count));
-    check += X(0, 0);
+    X.middleCols(k0, count) = solver.solve(problem.rhs.middleCols(k0, count));
+    check += X(0, k0);
   }
   timing.blocked_solves_ms = ms_since(clock);
   if(!std::isfinite(check))

@@ -94,11 +94,13 @@ struct Has_eigen_solver<SolverTraits, std::void_t<decltype(std::declval<SolverTr
 // Solves A X = B for all the columns of B, A being the matrix given to
 // `solver.factor(A, denominator)`; X is divided by the denominator. One blocked
 // solve when the solver allows it (2g single solves would read CHOLMOD's
-// factor 2g times), else one `linear_solver()` call per column.
+// factor 2g times), else one `linear_solver()` call per column. X has the
+// size of B and is written in place (it may be a block of a wider matrix).
 template <class SolverTraits>
 bool solve_columns(SolverTraits& solver, typename SolverTraits::NT denominator, const Eigen::MatrixXd& B,
-                   Eigen::MatrixXd& X)
+                   Eigen::Ref<Eigen::MatrixXd> X)
 {
+  CGAL_precondition(X.rows() == B.rows() && X.cols() == B.cols());
   if constexpr(Has_eigen_solver<SolverTraits>::value)
   {
     (void)denominator; // always 1 for Eigen
@@ -109,7 +111,6 @@ bool solve_columns(SolverTraits& solver, typename SolverTraits::NT denominator, 
   {
     const Eigen::Index n = B.rows();
     typename SolverTraits::Vector b(n), x(n);
-    X.resize(n, B.cols());
     for(Eigen::Index k = 0; k < B.cols(); ++k)
     {
       for(Eigen::Index i = 0; i < n; ++i)

@@ -266,22 +266,19 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
 
   // omega_k = zeta_k - d0 f_k, with f_k = 0 at the pinned vertex.
   basis.pinned = pinned;
-  Eigen::MatrixXd rhs, chunk_potentials;
+  // The solutions are written in place into storage advised beforehand.
+  basis.potentials.resize(Eigen::Index(m.number_of_vertices) - 1, rank);
+  advise_huge_pages(basis.potentials.data(), std::size_t(basis.potentials.size()) * sizeof(double));
+  Eigen::MatrixXd rhs;
   for(std::size_t k0 = 0; k0 < std::size_t(rank); k0 += solve_chunk)
   {
     const std::size_t count = std::min(solve_chunk, std::size_t(rank) - k0);
-    const bool whole = count == std::size_t(rank); // then the solution is the result
     cocycle_right_hand_sides(topology, basis.star, pinned, k0, count, rhs);
-    if(!solve_columns(solver, denominator, rhs, whole ? basis.potentials : chunk_potentials))
+    if(!solve_columns(solver, denominator, rhs, basis.potentials.middleCols(Eigen::Index(k0), Eigen::Index(count))))
     {
       message = "a back-solve with the cotangent Laplacian failed";
       return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
     }
-    if(whole)
-      break;
-    if(k0 == 0)
-      basis.potentials.resize(rhs.rows(), rank);
-    basis.potentials.middleCols(Eigen::Index(k0), Eigen::Index(count)) = chunk_potentials;
   }
 
   basis.timings.solves_ms = elapsed_ms(clock);
