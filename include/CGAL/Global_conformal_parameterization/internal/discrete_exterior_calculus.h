@@ -68,13 +68,17 @@ inline std::vector<double> hodge_star_1(const Indexed_mesh& m)
   return star;
 }
 
+// The row of vertex v != pinned in the pinned Laplacian and its right-hand
+// sides and solutions: the rows are the vertices, renumbered past `pinned`.
+inline int pinned_row(int v, int pinned) { return v < pinned ? v : v - 1; }
+
 // The cotangent Laplacian d0^T *1 d0 with vertex `pinned` removed (rows and
 // columns renumbered past it), assembled through the solver's matrix type
 // (symmetric types keep one triangle).
 template <class Matrix>
 void assemble_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>& star, int pinned, Matrix& laplacian)
 {
-  auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
+  auto reduced = [pinned](int v) { return pinned_row(v, pinned); };
   for(std::size_t e = 0; e < m.number_of_edges; ++e)
   {
     const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
@@ -97,7 +101,7 @@ inline void build_pinned_laplacian(const Indexed_mesh& m, const std::vector<doub
                                    Eigen::SparseMatrix<double>& laplacian)
 {
   const int n = int(m.number_of_vertices) - 1;
-  auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
+  auto reduced = [pinned](int v) { return pinned_row(v, pinned); };
   laplacian.resize(n, n);
   int* const start = laplacian.outerIndexPtr();   // n + 1 zeros after resize()
   std::vector<double> diagonal = large_vector<double>(std::size_t(n), 0.);

@@ -47,7 +47,7 @@ Error_code dipole_maps(const Indexed_mesh& m, SolverTraits& solver, const std::v
   int pinned = 0;
   while(in_a_pole(pinned))
     ++pinned;
-  auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
+  auto reduced = [pinned](int v) { return pinned_row(v, pinned); };
 
   const Matrix laplacian = make_pinned_laplacian<Matrix>(m, hodge_star_1(m), pinned);
   NT denominator = 1;

@@ -62,7 +62,7 @@ inline Eigen::MatrixXd exact_complex_structure(const Eigen::MatrixXd& lambda, co
 // f_k(v), the potential of harmonic form k at vertex v.
 inline double potential(const Holomorphic_basis& basis, Eigen::Index k, int v)
 {
-  return v == basis.pinned ? 0. : basis.potentials(v < basis.pinned ? v : v - 1, k);
+  return v == basis.pinned ? 0. : basis.potentials(pinned_row(v, basis.pinned), k);
 }
 
 // omega_k(e) = zeta_k(e) - (f_k(b) - f_k(a)) for edge e = a -> b.
@@ -73,20 +73,13 @@ inline double harmonic_value(const Holomorphic_basis& basis, const Topology_data
   return topology.cocycles[std::size_t(k)][e] - (potential(basis, k, ab[1]) - potential(basis, k, ab[0]));
 }
 
-// Writes the E values of omega_k into `form`.
-inline void harmonic_form(const Holomorphic_basis& basis, const Topology_data& topology, Eigen::Index k,
-                          double* form)
-{
-  for(std::size_t e = 0; e < topology.mesh.number_of_edges; ++e)
-    form[e] = harmonic_value(basis, topology, k, e);
-}
-
 // All the harmonic forms, E x 2g.
 inline Eigen::MatrixXd harmonic_forms(const Holomorphic_basis& basis, const Topology_data& topology)
 {
   Eigen::MatrixXd forms(Eigen::Index(topology.mesh.number_of_edges), basis.potentials.cols());
   for(Eigen::Index k = 0; k < forms.cols(); ++k)
-    harmonic_form(basis, topology, k, forms.col(k).data());
+    for(std::size_t e = 0; e < topology.mesh.number_of_edges; ++e)
+      forms(Eigen::Index(e), k) = harmonic_value(basis, topology, k, e);
   return forms;
 }
 
@@ -100,7 +93,7 @@ inline Eigen::VectorXcd combine_harmonic_forms(const Holomorphic_basis& basis, c
   auto f = [&](int v) {
     if(v == basis.pinned)
       return std::complex<double>(0.);
-    const Eigen::Index i = v < basis.pinned ? v : v - 1;
+    const int i = pinned_row(v, basis.pinned);
     return std::complex<double>(re[i], im[i]);
   };
   Eigen::VectorXcd values(Eigen::Index(m.number_of_edges));
@@ -195,7 +188,7 @@ inline void cocycle_right_hand_sides(const Topology_data& topology, const std::v
                                      std::size_t first, std::size_t count, Eigen::MatrixXd& rhs)
 {
   const Indexed_mesh& m = topology.mesh;
-  auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
+  auto reduced = [pinned](int v) { return pinned_row(v, pinned); };
   rhs.resize(Eigen::Index(m.number_of_vertices) - 1, Eigen::Index(count));
   advise_huge_pages(rhs.data(), std::size_t(rhs.size()) * sizeof(double));
   rhs.setZero();
