@@ -23,9 +23,12 @@ set(GCP_CHOLMOD_FOUND FALSE)
 
 find_path(GCP_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
 find_library(GCP_CHOLMOD_LIBRARY NAMES cholmod libcholmod)
-mark_as_advanced(GCP_CHOLMOD_INCLUDE_DIR GCP_CHOLMOD_LIBRARY)
+# The package sets SuiteSparse's allocator (SuiteSparse_config), which lives
+# in libsuitesparseconfig.
+find_library(GCP_SUITESPARSECONFIG_LIBRARY NAMES suitesparseconfig libsuitesparseconfig.so.5)
+mark_as_advanced(GCP_CHOLMOD_INCLUDE_DIR GCP_CHOLMOD_LIBRARY GCP_SUITESPARSECONFIG_LIBRARY)
 
-if(NOT GCP_CHOLMOD_INCLUDE_DIR OR NOT GCP_CHOLMOD_LIBRARY)
+if(NOT GCP_CHOLMOD_INCLUDE_DIR OR NOT GCP_CHOLMOD_LIBRARY OR NOT GCP_SUITESPARSECONFIG_LIBRARY)
   return()
 endif()
 
@@ -38,6 +41,7 @@ extern "C" {
 }
 int main()
 {
+  SuiteSparse_config.malloc_func = SuiteSparse_config.malloc_func;
   cholmod_common c;
   cholmod_start(&c);
   cholmod_sparse* A = cholmod_speye(2, 2, CHOLMOD_REAL, &c);
@@ -51,17 +55,17 @@ int main()
 ]=])
 
 # The result variables are cached by check_cxx_source_compiles, keyed on the
-# library path, so a changed GCP_CHOLMOD_LIBRARY is probed again.
-string(MAKE_C_IDENTIFIER "${GCP_CHOLMOD_LIBRARY}" _gcp_cholmod_key)
+# library paths, so a changed library is probed again.
+string(MAKE_C_IDENTIFIER "${GCP_CHOLMOD_LIBRARY}_${GCP_SUITESPARSECONFIG_LIBRARY}" _gcp_cholmod_key)
 
 cmake_push_check_state(RESET)
 set(CMAKE_REQUIRED_QUIET TRUE)
 set(CMAKE_REQUIRED_INCLUDES "${GCP_CHOLMOD_INCLUDE_DIR}")
-set(CMAKE_REQUIRED_LIBRARIES "${GCP_CHOLMOD_LIBRARY}")
+set(CMAKE_REQUIRED_LIBRARIES "${GCP_CHOLMOD_LIBRARY}" "${GCP_SUITESPARSECONFIG_LIBRARY}")
 check_cxx_source_compiles("${_gcp_cholmod_probe}" GCP_CHOLMOD_LINKS_ALONE_${_gcp_cholmod_key})
 cmake_pop_check_state()
 
-set(_gcp_cholmod_libs "${GCP_CHOLMOD_LIBRARY}")
+set(_gcp_cholmod_libs "${GCP_CHOLMOD_LIBRARY}" "${GCP_SUITESPARSECONFIG_LIBRARY}")
 
 if(NOT GCP_CHOLMOD_LINKS_ALONE_${_gcp_cholmod_key})
   # Add what CHOLMOD itself depends on.
@@ -103,7 +107,7 @@ if(NOT GCP_CHOLMOD_LINKS_ALONE_${_gcp_cholmod_key})
   cmake_push_check_state(RESET)
   set(CMAKE_REQUIRED_QUIET TRUE)
   set(CMAKE_REQUIRED_INCLUDES "${GCP_CHOLMOD_INCLUDE_DIR}")
-  set(CMAKE_REQUIRED_LIBRARIES "${GCP_CHOLMOD_LIBRARY}" ${_gcp_cholmod_deps})
+  set(CMAKE_REQUIRED_LIBRARIES ${_gcp_cholmod_libs} ${_gcp_cholmod_deps})
   check_cxx_source_compiles("${_gcp_cholmod_probe}" GCP_CHOLMOD_LINKS_WITH_DEPS_${_gcp_cholmod_key})
   cmake_pop_check_state()
 

@@ -321,6 +321,56 @@ TEST_CASE("LDLT, conjugate gradients and CHOLMOD agree", "[forms]")
 #endif
 }
 
+#if defined(GCP_HAS_CHOLMOD)
+TEST_CASE("CHOLMOD solves in place, in blocks of any width", "[forms]")
+{
+  // A shifted 5-point Laplacian on a 20 x 25 grid: symmetric positive definite.
+  const int nx = 20, ny = 25, n = nx * ny;
+  std::vector<Eigen::Triplet<double> > entries;
+  for(int i = 0; i < nx; ++i)
+    for(int j = 0; j < ny; ++j)
+    {
+      const int v = i * ny + j;
+      entries.emplace_back(v, v, 4.5);
+      if(i + 1 < nx) { entries.emplace_back(v, v + ny, -1.); entries.emplace_back(v + ny, v, -1.); }
+      if(j + 1 < ny) { entries.emplace_back(v, v + 1, -1.); entries.emplace_back(v + 1, v, -1.); }
+    }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> uniform(-1., 1.);
+  const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(n, 40, [&]() { return uniform(random); });
+  const Eigen::MatrixXd expected = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> >(A).solve(B);
+
+  GCP::Cholmod_supernodal_llt solver;
+  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(n, 40);
+  CHECK(!solver.solve_in_place(B, X)); // nothing factored yet
+  // Constructing the solver advised SuiteSparse's allocations (nobody else set them here).
+  CHECK(SuiteSparse_config.malloc_func == &GCP::internal::advised_malloc);
+  CHECK(SuiteSparse_config.calloc_func == &GCP::internal::advised_calloc);
+  solver.compute(A);
+  REQUIRE(solver.info() == Eigen::Success);
+  // Blocks of 16, 16 and 8 columns, then 16 again: the workspace is reshaped
+  // for the narrower block and back.
+  const int starts[] = {0, 16, 32, 8}, widths[] = {16, 16, 8, 16};
+  for(int b = 0; b < 4; ++b)
+  {
+    X.middleCols(starts[b], widths[b]).setZero();
+    REQUIRE(solver.solve_in_place(B.middleCols(starts[b], widths[b]), X.middleCols(starts[b], widths[b])));
+    CHECK((X.middleCols(starts[b], widths[b]) - expected.middleCols(starts[b], widths[b])).cwiseAbs().maxCoeff() < 1e-12);
+  }
+  // Blocks that are not contiguous (rows of a taller matrix) are solved too.
+  Eigen::MatrixXd taller = Eigen::MatrixXd::Zero(n + 3, 5);
+  Eigen::MatrixXd taller_b = Eigen::MatrixXd::Zero(n + 3, 5);
+  taller_b.topRows(n) = B.leftCols(5);
+  REQUIRE(solver.solve_in_place(taller_b.topRows(n), taller.topRows(n)));
+  CHECK((taller.topRows(n) - expected.leftCols(5)).cwiseAbs().maxCoeff() < 1e-12);
+  // The in-place solve is the one the package uses for CHOLMOD.
+  STATIC_REQUIRE(GCP::internal::Has_in_place_solve<GCP::Cholmod_solver_traits>::value);
+  STATIC_REQUIRE(!GCP::internal::Has_in_place_solve<GCP::LDLT_solver_traits>::value);
+}
+#endif
+
 TEST_CASE("Per-face wedge and star-wedge match the smooth formulas", "[forms]")
 {
   // Random triangles in space and constant forms omega(d) = <a, d>, tau(d) = <b, d>

@@ -15,6 +15,10 @@
 #include <Eigen/CholmodSupport>
 #endif
 
+#include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
+
+#include <cstdlib>
+#include <mutex>
 #include <type_traits>
 #include <utility>
 
@@ -33,24 +37,151 @@ typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<doub
 typedef CGAL::Eigen_solver_traits<Eigen::ConjugateGradient<Eigen::SparseMatrix<double> > > CG_solver_traits;
 
 #if defined(GCP_HAS_CHOLMOD) || defined(DOXYGEN_RUNNING)
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// SuiteSparse allocates through the function pointers of its global
+// `SuiteSparse_config`. The factor of a 1M-face Laplacian is a few hundred MB
+// of fresh memory, paid for 4 KiB page by page (see large_arrays.h): with the
+// blocks of at least 4 MiB advised for transparent huge pages the CHOLMOD
+// factorization of the 1M-face torus took 2.6 s instead of 3.3 s, at 300k
+// faces 0.61 s instead of 0.87 s (manual, Performance). The wrappers return
+// the C library's own blocks, so `free` still releases them.
+inline void* advised_malloc(std::size_t bytes)
+{
+  void* block = std::malloc(bytes);
+  advise_huge_pages(block, bytes);
+  return block;
+}
+
+inline void* advised_calloc(std::size_t count, std::size_t size)
+{
+  void* block = std::calloc(count, size);
+  if(block != nullptr) // calloc checked count * size for overflow
+    advise_huge_pages(block, count * size);
+  return block;
+}
+
+// Installs the wrappers once, only over the C library's own functions (an
+// allocator the application installed is left alone).
+inline void advise_suitesparse_allocations()
+{
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if(SuiteSparse_config.malloc_func == &std::malloc)
+      SuiteSparse_config.malloc_func = &advised_malloc;
+    if(SuiteSparse_config.calloc_func == &std::calloc)
+      SuiteSparse_config.calloc_func = &advised_calloc;
+  });
+}
+
+// A column-major dense block seen by CHOLMOD, without a copy.
+inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index cols)
+{
+  cholmod_dense view;
+  view.nrow = std::size_t(rows);
+  view.ncol = std::size_t(cols);
+  view.nzmax = std::size_t(rows) * std::size_t(cols);
+  view.d = std::size_t(rows);
+  view.x = data;
+  view.z = nullptr;
+  view.xtype = CHOLMOD_REAL;
+  view.dtype = CHOLMOD_DOUBLE;
+  return view;
+}
+} // namespace internal
+/// \endcond
+
 /// \ingroup PkgGlobalConformalParameterizationForms
-/// SuiteSparse CHOLMOD supernodal Cholesky through Eigen; defined when the
-/// macro `GCP_HAS_CHOLMOD` is (the CMake package does it when CHOLMOD is found).
+/// CHOLMOD's supernodal \f$LL^T\f$ with the AMD ordering and solves written
+/// in place: `solve_in_place(B, X)` solves into the caller's storage (no
+/// solution matrix allocated and copied per call, as `solve()` does) and
+/// keeps CHOLMOD's solve workspace from one call to the next.
+///
 /// The fill-reducing ordering is AMD alone: CHOLMOD's default also tries
 /// METIS on large matrices, which on the cotangent Laplacians of 1M-face
 /// meshes cost as much as the numeric factorization and never won
 /// (`bash scripts/benchmark.sh`: 5.8 s against 3.8 s for the factorization at 1M faces).
-class Cholmod_solver_traits
-  : public CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > >
+///
+/// Constructing one installs, once per process, allocation functions in
+/// SuiteSparse's global `SuiteSparse_config` that advise the blocks of at
+/// least 4 MiB for transparent huge pages (Linux; elsewhere they only
+/// allocate), unless the application has installed its own allocator.
+/// They call `std::malloc` / `std::calloc`, so every block stays one that
+/// `std::free` releases.
+class Cholmod_supernodal_llt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> >
 {
 public:
   /// Creates the solver with the AMD ordering.
-  Cholmod_solver_traits()
+  Cholmod_supernodal_llt()
   {
-    solver().cholmod().nmethods = 1;
-    solver().cholmod().method[0].ordering = CHOLMOD_AMD;
+    internal::advise_suitesparse_allocations();
+    cholmod().nmethods = 1;
+    cholmod().method[0].ordering = CHOLMOD_AMD;
   }
+  Cholmod_supernodal_llt(const Cholmod_supernodal_llt&) = delete;
+  Cholmod_supernodal_llt& operator=(const Cholmod_supernodal_llt&) = delete;
+  ~Cholmod_supernodal_llt()
+  {
+    cholmod_free_dense(&solve_workspace_, &cholmod());
+    cholmod_free_dense(&supernode_workspace_, &cholmod());
+  }
+
+  /// Solves \f$A X = B\f$ with the factored matrix, writing into `X`.
+  /// Returns `false` if the solve failed (or nothing is factored).
+  /// \pre `X` has the size of `B`.
+  bool solve_in_place(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X)
+  {
+    CGAL_precondition(X.rows() == B.rows() && X.cols() == B.cols());
+    if(m_cholmodFactor == nullptr || !m_factorizationIsOk || Eigen::Index(m_cholmodFactor->n) != B.rows())
+      return false;
+    if(B.outerStride() != B.rows() || X.outerStride() != X.rows()) // not contiguous column-major blocks
+    {
+      X = solve(B);
+      return info() == Eigen::Success;
+    }
+    cholmod_dense b = internal::cholmod_view(const_cast<double*>(B.data()), B.rows(), B.cols());
+    cholmod_dense x = internal::cholmod_view(X.data(), X.rows(), X.cols());
+    // CHOLMOD reuses a solution of the right size; should it ever allocate
+    // its own instead, the result is copied and that block freed.
+    cholmod_dense* solution = &x;
+    // cholmod_solve2 reallocates a workspace whose shape differs from the one
+    // it needs (a narrower last block, say): reshaping it in place when it is
+    // large enough saves the fresh pages (900 faults for the soccer ball's
+    // 16-column blocks).
+    reshape_workspace(solve_workspace_, std::size_t(B.rows()), std::size_t(B.cols()));
+    reshape_workspace(supernode_workspace_, std::size_t(B.cols()), m_cholmodFactor->maxesize);
+    const int ok = cholmod_solve2(CHOLMOD_A, m_cholmodFactor, &b, nullptr, &solution, nullptr,
+                                  &solve_workspace_, &supernode_workspace_, &cholmod());
+    if(solution != &x)
+    {
+      if(ok && solution != nullptr)
+        X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(solution->x), X.rows(), X.cols());
+      cholmod_free_dense(&solution, &cholmod());
+    }
+    return ok && cholmod().status == CHOLMOD_OK;
+  }
+
+private:
+  // A column-major workspace of `rows x cols` on the storage it already has.
+  static void reshape_workspace(cholmod_dense* workspace, std::size_t rows, std::size_t cols)
+  {
+    if(workspace != nullptr && workspace->nzmax >= rows * cols)
+    {
+      workspace->nrow = rows;
+      workspace->ncol = cols;
+      workspace->d = rows;
+    }
+  }
+
+  cholmod_dense* solve_workspace_ = nullptr;     // Y of cholmod_solve2, n x (number of columns)
+  cholmod_dense* supernode_workspace_ = nullptr; // E of cholmod_solve2
 };
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// SuiteSparse CHOLMOD supernodal Cholesky (`Cholmod_supernodal_llt`, AMD
+/// ordering); defined when the macro `GCP_HAS_CHOLMOD` is (the CMake package
+/// does it when CHOLMOD is found).
+typedef CGAL::Eigen_solver_traits<Cholmod_supernodal_llt> Cholmod_solver_traits;
 /// \ingroup PkgGlobalConformalParameterizationForms
 /// The fastest solver available at build time: CHOLMOD when present, else LDLT.
 ///
@@ -58,8 +189,9 @@ public:
 /// Laplacian is factored once by `factor(A, D)`; when the traits class has a
 /// member `solver()` returning an Eigen sparse solver (every
 /// `CGAL::Eigen_solver_traits`, so all the traits of this file), the 2g
-/// right-hand sides are then solved together as one n x 2g matrix (CHOLMOD's
-/// supernodal solve reads its factor once for all of them); any other model
+/// right-hand sides are then solved together in blocks of 16 columns (CHOLMOD's
+/// supernodal solve reads its factor once per block), in place when the solver
+/// has `solve_in_place(B, X)` like `Cholmod_supernodal_llt`; any other model
 /// gets one `linear_solver(B, X)` call per right-hand side.
 typedef Cholmod_solver_traits Default_solver_traits;
 /// \ingroup PkgGlobalConformalParameterizationForms
@@ -96,12 +228,25 @@ struct Has_eigen_solver<SolverTraits, std::void_t<decltype(std::declval<SolverTr
 // solve when the solver allows it (2g single solves would read CHOLMOD's
 // factor 2g times), else one `linear_solver()` call per column. X has the
 // size of B and is written in place (it may be a block of a wider matrix).
+// True when `solver.solver()` solves in place (`Cholmod_supernodal_llt`).
+template <class SolverTraits, class = void>
+struct Has_in_place_solve : std::false_type {};
+template <class SolverTraits>
+struct Has_in_place_solve<SolverTraits, std::void_t<decltype(std::declval<SolverTraits&>().solver().solve_in_place(
+                                            std::declval<const Eigen::MatrixXd&>(), std::declval<Eigen::Ref<Eigen::MatrixXd> >()))> >
+  : std::true_type {};
+
 template <class SolverTraits>
 bool solve_columns(SolverTraits& solver, typename SolverTraits::NT denominator, const Eigen::MatrixXd& B,
                    Eigen::Ref<Eigen::MatrixXd> X)
 {
   CGAL_precondition(X.rows() == B.rows() && X.cols() == B.cols());
-  if constexpr(Has_eigen_solver<SolverTraits>::value)
+  if constexpr(Has_in_place_solve<SolverTraits>::value)
+  {
+    (void)denominator; // always 1 for Eigen
+    return solver.solver().solve_in_place(B, X);
+  }
+  else if constexpr(Has_eigen_solver<SolverTraits>::value)
   {
     (void)denominator; // always 1 for Eigen
     X = solver.solver().solve(B);
