@@ -222,7 +222,9 @@ bool prepare_mesh(const Case& c, Mesh& mesh, std::string& error)
 // have, plus the 2g back-solves, done both one at a time and blocked like the
 // library does; the faster counts. Only the factorization (symbolic + numeric) and
 // the back-solves are timed. With CHOLMOD, three orderings are tried (CHOLMOD's
-// default choice, AMD only, METIS only) and the fastest is the floor.
+// default choice, AMD only, METIS only) and the fastest is the floor; the
+// factorization is the library's Cholmod_supernodal_llt (huge-page advice for
+// CHOLMOD's allocations, blocked solves in place), the fastest way we know.
 
 struct Floor_problem
 {
@@ -239,6 +241,28 @@ Floor_problem floor_problem(const GCP::internal::Topology_data& topology)
   I::cocycle_right_hand_sides(topology, star, 0, 0, topology.cocycles.size(), problem.rhs);
   return problem;
 }
+
+#if defined(GCP_HAS_CHOLMOD)
+// The library's CHOLMOD supernodal LLT: its huge-page advice and in-place
+// solves are the fastest way we know to call CHOLMOD.
+typedef GCP::Cholmod_supernodal_llt Floor_factorization;
+constexpr bool floor_is_cholmod = true;
+constexpr int number_of_floor_variants = 3;
+const char* const floor_variant_names[number_of_floor_variants] = {"CHOLMOD default", "AMD", "METIS"};
+void configure_floor(Floor_factorization& solver, int variant)
+{
+  if(variant == 0)
+    solver.cholmod().nmethods = 0; // CHOLMOD's own choice
+  else
+    solver.cholmod().method[0].ordering = variant == 1 ? CHOLMOD_AMD : CHOLMOD_METIS;
+}
+#else
+typedef Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > Floor_factorization;
+constexpr bool floor_is_cholmod = false;
+constexpr int number_of_floor_variants = 1;
+const char* const floor_variant_names[number_of_floor_variants] = {"Eigen SimplicialLDLT"};
+void configure_floor(Floor_factorization&, int) {}
+#endif
 
 struct Floor_timing
 {
@@ -277,7 +301,16 @@ bool time_floor(const Floor_problem& problem, const Configure& configure, Floor_
   for(Eigen::Index k0 = 0; k0 < problem.rhs.cols(); k0 += Eigen::Index(GCP::internal::solve_chunk))
   {
     const Eigen::Index count = std::min(Eigen::Index(GCP::internal::solve_chunk), problem.rhs.cols() - k0);
-    X.middleCols(k0, count) = solver.solve(problem.rhs.middleCols(k0, count));
+    if constexpr(floor_is_cholmod)
+    {
+      if(!solver.solve_in_place(problem.rhs.middleCols(k0, count), X.middleCols(k0, count)))
+      {
+        error = "floor back-solve failed";
+        return false;
+      }
+    }
+    else
+      X.middleCols(k0, count) = solver.solve(problem.rhs.middleCols(k0, count));
     check += X(0, k0);
   }
   timing.blocked_solves_ms = ms_since(clock);
@@ -289,26 +322,6 @@ bool time_floor(const Floor_problem& problem, const Configure& configure, Floor_
   return true;
 }
 
-#if defined(GCP_HAS_CHOLMOD)
-typedef Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > Floor_factorization;
-constexpr bool floor_is_cholmod = true;
-constexpr int number_of_floor_variants = 3;
-const char* const floor_variant_names[number_of_floor_variants] = {"CHOLMOD default", "AMD", "METIS"};
-void configure_floor(Floor_factorization& solver, int variant)
-{
-  if(variant == 1 || variant == 2)
-  {
-    solver.cholmod().nmethods = 1;
-    solver.cholmod().method[0].ordering = variant == 1 ? CHOLMOD_AMD : CHOLMOD_METIS;
-  }
-}
-#else
-typedef Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > Floor_factorization;
-constexpr bool floor_is_cholmod = false;
-constexpr int number_of_floor_variants = 1;
-const char* const floor_variant_names[number_of_floor_variants] = {"Eigen SimplicialLDLT"};
-void configure_floor(Floor_factorization&, int) {}
-#endif
 
 // ---------------------------------------------------------------------------
 // One run of the library's pipeline on `mesh`: the constructor of
@@ -904,11 +917,11 @@ int main(int argc, char** argv)
   md << "## gcp_benchmark\n\n"
      << "Machine: " << machine << ". Solver of the pipeline: `" << GCP::default_solver_name() << "`. "
      << "Floor: " << (floor_is_cholmod ? "the fastest of three CHOLMOD supernodal LLT factorizations "
-                                         "(`Eigen::CholmodSupernodalLLT`: CHOLMOD's default ordering choice, AMD only, "
-                                         "METIS only; symbolic + numeric)"
+                                         "(the library's `Cholmod_supernodal_llt`, whose CHOLMOD allocations are advised for huge pages: "
+                                         "CHOLMOD's default ordering choice, AMD only, METIS only; symbolic + numeric)"
                                        : "Eigen SimplicialLDLT (CHOLMOD absent)")
-     << " of the same pinned cotangent Laplacian, + 2g back-solves (the faster of one at a time and one "
-        "blocked solve). "
+     << " of the same pinned cotangent Laplacian, + 2g back-solves (the faster of one at a time and "
+        "blocks of 16 solved in place). "
      << "Pipeline and floor: best of " << settings.repeat << " runs (at least 5 below 400k faces) of each floor "
         "variant and as many pipeline runs in all, in the same child process, alternating "
         "(pipeline, floor, pipeline, ...) so that both run with the allocator equally warm; "
