@@ -41,7 +41,8 @@ extern "C" {
 }
 int main()
 {
-  SuiteSparse_config.malloc_func = SuiteSparse_config.malloc_func;
+  int version[3];
+  SuiteSparse_version(version);
   cholmod_common c;
   cholmod_start(&c);
   cholmod_sparse* A = cholmod_speye(2, 2, CHOLMOD_REAL, &c);

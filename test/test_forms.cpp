@@ -346,8 +346,7 @@ TEST_CASE("CHOLMOD solves in place, in blocks of any width", "[forms]")
   Eigen::MatrixXd X = Eigen::MatrixXd::Zero(n, 40);
   CHECK(!solver.solve_in_place(B, X)); // nothing factored yet
   // Constructing the solver advised SuiteSparse's allocations (nobody else set them here).
-  CHECK(SuiteSparse_config.malloc_func == &GCP::internal::advised_malloc);
-  CHECK(SuiteSparse_config.calloc_func == &GCP::internal::advised_calloc);
+  CHECK(GCP::internal::suitesparse_allocations_advised());
   solver.compute(A);
   REQUIRE(solver.info() == Eigen::Success);
   // Blocks of 16, 16 and 8 columns, then 16 again: the workspace is reshaped

@@ -61,16 +61,35 @@ inline void* advised_calloc(std::size_t count, std::size_t size)
   return block;
 }
 
+// SuiteSparse's allocation functions (a struct member before SuiteSparse 7,
+// accessors since).
+inline bool suitesparse_allocations_advised()
+{
+#if SUITESPARSE_MAIN_VERSION >= 7
+  return SuiteSparse_config_malloc_func_get() == &advised_malloc &&
+         SuiteSparse_config_calloc_func_get() == &advised_calloc;
+#else
+  return SuiteSparse_config.malloc_func == &advised_malloc && SuiteSparse_config.calloc_func == &advised_calloc;
+#endif
+}
+
 // Installs the wrappers once, only over the C library's own functions (an
 // allocator the application installed is left alone).
 inline void advise_suitesparse_allocations()
 {
   static std::once_flag once;
   std::call_once(once, [] {
+#if SUITESPARSE_MAIN_VERSION >= 7
+    if(SuiteSparse_config_malloc_func_get() == &std::malloc)
+      SuiteSparse_config_malloc_func_set(&advised_malloc);
+    if(SuiteSparse_config_calloc_func_get() == &std::calloc)
+      SuiteSparse_config_calloc_func_set(&advised_calloc);
+#else
     if(SuiteSparse_config.malloc_func == &std::malloc)
       SuiteSparse_config.malloc_func = &advised_malloc;
     if(SuiteSparse_config.calloc_func == &std::calloc)
       SuiteSparse_config.calloc_func = &advised_calloc;
+#endif
   });
 }
 
@@ -118,8 +137,11 @@ public:
     cholmod().nmethods = 1;
     cholmod().method[0].ordering = CHOLMOD_AMD;
   }
+  /// Not copyable: CHOLMOD's factor and workspace are owned once.
   Cholmod_supernodal_llt(const Cholmod_supernodal_llt&) = delete;
+  /// Not copyable.
   Cholmod_supernodal_llt& operator=(const Cholmod_supernodal_llt&) = delete;
+  /// Frees the solve workspace (the base class frees the factor).
   ~Cholmod_supernodal_llt()
   {
     cholmod_free_dense(&solve_workspace_, &cholmod());
