@@ -17,8 +17,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdint>
+#include <cstdlib>
 #include <map>
 #include <random>
 #include <string>
@@ -311,6 +314,10 @@ TEST_CASE("LDLT, conjugate gradients and CHOLMOD agree", "[forms]")
   // Blocked and column-by-column back-solves give the same forms.
   STATIC_REQUIRE(GCP::internal::Has_eigen_solver<GCP::LDLT_solver_traits>::value);
   STATIC_REQUIRE(!GCP::internal::Has_eigen_solver<Column_by_column_LDLT>::value);
+  // Eigen solvers are analysed beside the homology and factored after it; others in one call.
+  STATIC_REQUIRE(GCP::internal::Has_pattern_analysis<GCP::LDLT_solver_traits>::value);
+  STATIC_REQUIRE(GCP::internal::Has_pattern_analysis<GCP::CG_solver_traits>::value);
+  STATIC_REQUIRE(!GCP::internal::Has_pattern_analysis<Column_by_column_LDLT>::value);
   GCP::Holomorphic_one_forms<Surface_mesh, Column_by_column_LDLT> by_column(sm);
   REQUIRE(by_column.is_valid());
   CHECK((ldlt.period_matrix() - by_column.period_matrix()).cwiseAbs().maxCoeff() < 1e-12);
@@ -347,6 +354,23 @@ TEST_CASE("CHOLMOD solves in place, in blocks of any width", "[forms]")
   CHECK(!solver.solve_in_place(B, X)); // nothing factored yet
   // Constructing the solver advised SuiteSparse's allocations (nobody else set them here).
   CHECK(GCP::internal::suitesparse_allocations_advised());
+  // Large blocks on whole huge pages (Linux), zeroed by calloc; all of them freed by free().
+  for(const std::size_t bytes : {std::size_t(100), std::size_t(3) << 20, (std::size_t(5) << 20) + 8})
+  {
+    unsigned char* block = static_cast<unsigned char*>(GCP::internal::advised_calloc(bytes, 1));
+    REQUIRE(block != nullptr);
+    CHECK(std::all_of(block, block + bytes, [](unsigned char c) { return c == 0; }));
+#if defined(__linux__)
+    if(bytes >= GCP::internal::huge_aligned_bytes)
+      CHECK(reinterpret_cast<std::uintptr_t>(block) % GCP::internal::huge_page_bytes == 0);
+#endif
+    std::free(block);
+    void* plain = GCP::internal::advised_malloc(bytes);
+    REQUIRE(plain != nullptr);
+    std::free(plain);
+  }
+  volatile std::size_t too_many = std::size_t(-1) / 2; // not a constant: no compile-time overflow warning
+  CHECK(GCP::internal::advised_calloc(too_many, 4) == nullptr); // count * size overflows
   solver.compute(A);
   REQUIRE(solver.info() == Eigen::Success);
   // Blocks of 16, 16 and 8 columns, then 16 again: the workspace is reshaped
@@ -366,6 +390,7 @@ TEST_CASE("CHOLMOD solves in place, in blocks of any width", "[forms]")
   CHECK((taller.topRows(n) - expected.leftCols(5)).cwiseAbs().maxCoeff() < 1e-12);
   // The in-place solve is the one the package uses for CHOLMOD.
   STATIC_REQUIRE(GCP::internal::Has_in_place_solve<GCP::Cholmod_solver_traits>::value);
+  STATIC_REQUIRE(GCP::internal::Has_pattern_analysis<GCP::Cholmod_solver_traits>::value);
   STATIC_REQUIRE(!GCP::internal::Has_in_place_solve<GCP::LDLT_solver_traits>::value);
 }
 #endif

@@ -18,6 +18,7 @@
 #include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <type_traits>
 #include <utility>
@@ -41,24 +42,43 @@ typedef CGAL::Eigen_solver_traits<Eigen::ConjugateGradient<Eigen::SparseMatrix<d
 namespace internal {
 // SuiteSparse allocates through the function pointers of its global
 // `SuiteSparse_config`. The factor of a 1M-face Laplacian is a few hundred MB
-// of fresh memory, paid for 4 KiB page by page (see large_arrays.h): with the
-// blocks of at least 4 MiB advised for transparent huge pages the CHOLMOD
-// factorization of the 1M-face torus took 2.6 s instead of 3.3 s, at 300k
-// faces 0.61 s instead of 0.87 s (manual, Performance). The wrappers return
-// the C library's own blocks, so `free` still releases them.
+// of fresh memory, and the analysis allocates dozens of n-sized arrays, all
+// paid for 4 KiB page by page when first written (see large_arrays.h). Blocks
+// of at least `huge_aligned_bytes` are therefore allocated on whole 2 MiB
+// pages advised for transparent huge pages: one fault per 2 MiB. Measured
+// with `gcp_benchmark` (manual, Performance): the floor's factorization of the
+// 1M-face torus 3420 -> 2381 ms with the blocks of at least 4 MiB advised;
+// advising the blocks from 1 MiB on, on aligned pages, removed the remaining
+// 2100-2800 faults of the pipeline's symbolic analysis at 300k faces. The
+// blocks come from `std::aligned_alloc` or `std::malloc`, so `free` (and
+// `realloc`) still take them; the rounding costs at most 1 MiB per block.
+constexpr std::size_t huge_aligned_bytes = std::size_t(1) << 20;
+
 inline void* advised_malloc(std::size_t bytes)
 {
-  void* block = std::malloc(bytes);
-  advise_huge_pages(block, bytes);
-  return block;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if(bytes >= huge_aligned_bytes && bytes <= std::size_t(-1) - huge_page_bytes)
+  {
+    const std::size_t rounded = (bytes + huge_page_bytes - 1) & ~(huge_page_bytes - 1);
+    void* block = std::aligned_alloc(huge_page_bytes, rounded);
+    if(block != nullptr)
+      (void)madvise(block, rounded, MADV_HUGEPAGE); // advice only: failure is harmless
+    return block;
+  }
+#endif
+  return std::malloc(bytes);
 }
 
 inline void* advised_calloc(std::size_t count, std::size_t size)
 {
-  void* block = std::calloc(count, size);
-  if(block != nullptr) // calloc checked count * size for overflow
-    advise_huge_pages(block, count * size);
-  return block;
+  if(size != 0 && count <= std::size_t(-1) / size && count * size >= huge_aligned_bytes)
+  {
+    void* block = advised_malloc(count * size);
+    if(block != nullptr)
+      std::memset(block, 0, count * size);
+    return block;
+  }
+  return std::calloc(count, size);
 }
 
 // SuiteSparse's allocation functions (a struct member before SuiteSparse 7,
@@ -122,11 +142,14 @@ inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index 
 /// (`bash scripts/benchmark.sh`: 5.8 s against 3.8 s for the factorization at 1M faces).
 ///
 /// Constructing one installs, once per process, allocation functions in
-/// SuiteSparse's global `SuiteSparse_config` that advise the blocks of at
-/// least 4 MiB for transparent huge pages (Linux; elsewhere they only
-/// allocate), unless the application has installed its own allocator.
-/// They call `std::malloc` / `std::calloc`, so every block stays one that
-/// `std::free` releases.
+/// SuiteSparse's global `SuiteSparse_config` (malloc and calloc) that put
+/// the blocks of at least 1 MiB on whole 2 MiB pages advised for transparent
+/// huge pages (Linux; elsewhere they are plain `std::malloc` / `std::calloc`),
+/// unless the application has installed its own allocator. Every block
+/// comes from `std::aligned_alloc`, `std::malloc` or `std::calloc`, so
+/// `std::free` and `std::realloc` still take it. On the benchmark machine a
+/// first write to a 4 KiB page costs about 10 us: the factorization of a
+/// 1M-face torus went from 3.4 to 2.4 s.
 class Cholmod_supernodal_llt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> >
 {
 public:
@@ -250,6 +273,17 @@ struct Has_eigen_solver<SolverTraits, std::void_t<decltype(std::declval<SolverTr
 // solve when the solver allows it (2g single solves would read CHOLMOD's
 // factor 2g times), else one `linear_solver()` call per column. X has the
 // size of B and is written in place (it may be a block of a wider matrix).
+// True when `solver.solver()` is an Eigen sparse solver whose symbolic
+// analysis can run apart from its numeric factorization (analyzePattern(),
+// then factorize(), on the matrix given to `factor()`).
+template <class SolverTraits, class = void>
+struct Has_pattern_analysis : std::false_type {};
+template <class SolverTraits>
+struct Has_pattern_analysis<SolverTraits, std::void_t<
+    decltype(std::declval<SolverTraits&>().solver().analyzePattern(std::declval<typename SolverTraits::Matrix&>().eigen_object())),
+    decltype(std::declval<SolverTraits&>().solver().factorize(std::declval<typename SolverTraits::Matrix&>().eigen_object())),
+    decltype(std::declval<SolverTraits&>().solver().info())> > : std::true_type {};
+
 // True when `solver.solver()` solves in place (`Cholmod_supernodal_llt`).
 template <class SolverTraits, class = void>
 struct Has_in_place_solve : std::false_type {};

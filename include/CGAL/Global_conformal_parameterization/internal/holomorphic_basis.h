@@ -222,8 +222,12 @@ constexpr std::size_t solve_chunk = 16;
 // `homology()` completes `topology` (generators, cocycles, intersection form)
 // and returns false if it failed (the caller reports why); with `concurrent`
 // it runs on a second thread while the Laplacian, which needs only
-// `topology.mesh`, is assembled and factored: on one core of two, CHOLMOD's
-// symbolic phase and small supernodes leave the other idle.
+// `topology.mesh`, is assembled and analysed (fill-reducing ordering and
+// symbolic factorization, one core), and is waited for before the numeric
+// factorization, which CHOLMOD runs on every core: a homology still running
+// then took a core from it (1M-face torus: 2703 ms against the floor's
+// 2381 for the same factorization). Solvers that cannot be analysed apart
+// (no `solver().analyzePattern()`) are factored in one call beside the homology.
 template <class SolverTraits, class Homology>
 Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits& solver, int pinned,
                                      bool exact_structure, Homology homology, bool concurrent,
@@ -244,9 +248,28 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   basis.timings.assembly_ms = elapsed_ms(clock);
   clock = std::chrono::steady_clock::now();
   NT denominator = 1;
-  const bool factored = solver.factor(laplacian, denominator);
-  basis.timings.factorization_ms = elapsed_ms(clock);
-  if(!(concurrent ? homology_done.get() : homology()))
+  bool factored = false;
+  bool homology_ok = false;
+  if constexpr(Has_pattern_analysis<SolverTraits>::value)
+  {
+    solver.solver().analyzePattern(laplacian.eigen_object());
+    basis.timings.factorization_ms = elapsed_ms(clock);
+    homology_ok = concurrent ? homology_done.get() : homology();
+    clock = std::chrono::steady_clock::now();
+    if(homology_ok && solver.solver().info() == Eigen::Success)
+    {
+      solver.solver().factorize(laplacian.eigen_object());
+      factored = solver.solver().info() == Eigen::Success;
+    }
+    basis.timings.factorization_ms += elapsed_ms(clock);
+  }
+  else
+  {
+    factored = solver.factor(laplacian, denominator);
+    basis.timings.factorization_ms = elapsed_ms(clock);
+    homology_ok = concurrent ? homology_done.get() : homology();
+  }
+  if(!homology_ok)
     return ERROR_TOPOLOGY_CHECK_FAILED;
   clock = std::chrono::steady_clock::now();
   if(!factored)
