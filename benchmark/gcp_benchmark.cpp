@@ -927,7 +927,7 @@ int main(int argc, char** argv)
         "(pipeline, floor, pipeline, ...) so that both run with the allocator equally warm; "
      << "CGAL DCM / LSCM: one run each, on a disk of about the same face count lifted to z = 0.1 (x^2 - y^2). "
      << "Total = Holomorphic_one_forms constructor (validation, topology, assembly, factorization, solves, periods; "
-        "the homology runs on a second thread beside assembly and factorization, marked (beside)) "
+        "the homology runs on a second thread beside assembly and the symbolic factorization, marked (beside)) "
      << "+ integrate() of Phi_1, wall clock; mesh reading / generation / subdivision not included. "
      << "Peak RSS: VmHWM of the case's own child process, reset after the mesh was built (the mesh is included).\n\n";
   for(const std::string& n : notes)
