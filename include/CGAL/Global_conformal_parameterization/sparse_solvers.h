@@ -268,11 +268,6 @@ template <class SolverTraits>
 struct Has_eigen_solver<SolverTraits, std::void_t<decltype(std::declval<SolverTraits&>().solver().solve(
                                           std::declval<const Eigen::MatrixXd&>()))> > : std::true_type {};
 
-// Solves A X = B for all the columns of B, A being the matrix given to
-// `solver.factor(A, denominator)`; X is divided by the denominator. One blocked
-// solve when the solver allows it (2g single solves would read CHOLMOD's
-// factor 2g times), else one `linear_solver()` call per column. X has the
-// size of B and is written in place (it may be a block of a wider matrix).
 // True when `solver.solver()` is an Eigen sparse solver whose symbolic
 // analysis can run apart from its numeric factorization (analyzePattern(),
 // then factorize(), on the matrix given to `factor()`).
@@ -292,6 +287,11 @@ struct Has_in_place_solve<SolverTraits, std::void_t<decltype(std::declval<Solver
                                             std::declval<const Eigen::MatrixXd&>(), std::declval<Eigen::Ref<Eigen::MatrixXd> >()))> >
   : std::true_type {};
 
+// Solves A X = B for all the columns of B, A being the matrix given to
+// `solver.factor(A, denominator)`; X is divided by the denominator. One blocked
+// solve when the solver allows it (2g single solves would read CHOLMOD's
+// factor 2g times), else one `linear_solver()` call per column. X has the
+// size of B and is written in place (it may be a block of a wider matrix).
 template <class SolverTraits>
 bool solve_columns(SolverTraits& solver, typename SolverTraits::NT denominator, const Eigen::MatrixXd& B,
                    Eigen::Ref<Eigen::MatrixXd> X)
