@@ -141,7 +141,7 @@ struct Case_result
   int concurrent_homology = 0;  // 1 when the homology ran beside the factorization
   double floor_factor_ms = 0., floor_solves_ms = 0., floor_ms = 0.;  // the fastest variant
   double floor_single_solves_ms = 0., floor_blocked_solves_ms = 0.;    // its 2g solves, both ways
-  double floor_variant_ms[3] = {0., 0., 0.};  // factorization + solves of each variant (best of the runs)
+  double floor_variant_ms[4] = {0., 0., 0., 0.};  // factorization + solves of each variant (best of the runs)
   int floor_variant = -1;                     // the fastest variant
   int floor_is_cholmod = 0;
   long mesh_rss_kb = 0;       // RSS before the pipeline (the mesh alone, after malloc_trim)
@@ -221,10 +221,12 @@ bool prepare_mesh(const Case& c, Mesh& mesh, std::string& error)
 // star and the same pinned vertex), factored by the fastest factorization we
 // have, plus the 2g back-solves, done both one at a time and blocked like the
 // library does; the faster counts. Only the factorization (symbolic + numeric) and
-// the back-solves are timed. With CHOLMOD, three orderings are tried (CHOLMOD's
-// default choice, AMD only, METIS only) and the fastest is the floor; the
-// factorization is the library's Cholmod_supernodal_llt (huge-page advice for
-// CHOLMOD's allocations, blocked solves in place), the fastest way we know.
+// the back-solves are timed. With CHOLMOD, four variants are tried (CHOLMOD's
+// default ordering choice, AMD only, METIS only, all three with CHOLMOD's
+// OpenMP loops run serially; AMD with CHOLMOD's own OpenMP teams) and the
+// fastest is the floor; the factorization is the library's
+// Cholmod_supernodal_llt (huge-page advice for CHOLMOD's allocations, serial
+// OpenMP loops by default, blocked solves in place), the fastest way we know.
 
 struct Floor_problem
 {
@@ -247,15 +249,19 @@ Floor_problem floor_problem(const GCP::internal::Topology_data& topology)
 // solves are the fastest way we know to call CHOLMOD.
 typedef GCP::Cholmod_supernodal_llt Floor_factorization;
 constexpr bool floor_is_cholmod = true;
-constexpr int number_of_floor_variants = 3;
-const char* const floor_variant_names[number_of_floor_variants] = {"CHOLMOD default", "AMD", "METIS"};
+constexpr int number_of_floor_variants = 4;
+const char* const floor_variant_names[number_of_floor_variants] = {"CHOLMOD default", "AMD", "METIS",
+                                                                   "AMD, CHOLMOD's OpenMP teams"};
 void configure_floor(Floor_factorization& solver, int variant)
 {
   if(variant == 0)
     solver.cholmod().nmethods = 0; // CHOLMOD's own choice
   else
-    solver.cholmod().method[0].ordering = variant == 1 ? CHOLMOD_AMD : CHOLMOD_METIS;
+    solver.cholmod().method[0].ordering = variant == 2 ? CHOLMOD_METIS : CHOLMOD_AMD;
+  solver.set_serial_openmp_loops(variant != 3);
 }
+static_assert(number_of_floor_variants <= int(sizeof(Case_result::floor_variant_ms) / sizeof(double)),
+              "room for every floor variant");
 #else
 typedef Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > Floor_factorization;
 constexpr bool floor_is_cholmod = false;
@@ -569,7 +575,8 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
 }
 
 // CGAL's DCM and LSCM on a disk of about `target_faces` faces, lifted to
-// z = 0.1 (x^2 - y^2). Each one is timed once (parameterize() only).
+// z = 0.1 (x^2 - y^2), parameterize() timed alone: the best of
+// `cgal_runs(faces)` runs in one process, like the pipeline's best of several.
 std::size_t disk_rings(std::size_t target_faces)
 {
   return std::max<std::size_t>(1, std::size_t(std::lround(std::sqrt(double(target_faces) / 6.))));
@@ -585,6 +592,8 @@ void make_lifted_disk(std::size_t rings, Mesh& disk)
   }
 }
 
+int cgal_runs(std::size_t faces) { return faces < 400000 ? 3 : 1; }
+
 template <class Parameterizer>
 void time_cgal_parameterizer(std::size_t rings, double& ms, long& faces_out, std::string& error)
 {
@@ -593,11 +602,18 @@ void time_cgal_parameterizer(std::size_t rings, double& ms, long& faces_out, std
   faces_out = long(faces(disk).size());
   const halfedge_descriptor bhd = CGAL::Polygon_mesh_processing::longest_border(disk).first;
   auto uv = disk.add_property_map<vertex_descriptor, Point_2>("v:uv").first;
-  const auto start = Clock::now();
-  const SMP::Error_code code = SMP::parameterize(disk, Parameterizer(), bhd, uv);
-  ms = ms_since(start);
-  if(code != SMP::OK)
-    error = SMP::get_error_message(code);
+  ms = std::numeric_limits<double>::infinity();
+  for(int run = 0; run < cgal_runs(std::size_t(faces_out)); ++run)
+  {
+    const auto start = Clock::now();
+    const SMP::Error_code code = SMP::parameterize(disk, Parameterizer(), bhd, uv);
+    ms = std::min(ms, ms_since(start));
+    if(code != SMP::OK)
+    {
+      error = SMP::get_error_message(code);
+      return;
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -916,16 +932,19 @@ int main(int argc, char** argv)
   std::ostringstream md;
   md << "## gcp_benchmark\n\n"
      << "Machine: " << machine << ". Solver of the pipeline: `" << GCP::default_solver_name() << "`. "
-     << "Floor: " << (floor_is_cholmod ? "the fastest of three CHOLMOD supernodal LLT factorizations "
+     << "Floor: " << (floor_is_cholmod ? "the fastest of four CHOLMOD supernodal LLT factorizations "
                                          "(the library's `Cholmod_supernodal_llt`, whose CHOLMOD allocations are advised for huge pages: "
-                                         "CHOLMOD's default ordering choice, AMD only, METIS only; symbolic + numeric)"
+                                         "CHOLMOD's default ordering choice, AMD only, METIS only, these three with CHOLMOD's OpenMP "
+                                         "loops run serially as in the library, and AMD with CHOLMOD's own OpenMP teams; "
+                                         "symbolic + numeric)"
                                        : "Eigen SimplicialLDLT (CHOLMOD absent)")
      << " of the same pinned cotangent Laplacian, + 2g back-solves (the faster of one at a time and "
         "blocks of 16 solved in place). "
      << "Pipeline and floor: best of " << settings.repeat << " runs (at least 5 below 400k faces) of each floor "
         "variant and as many pipeline runs in all, in the same child process, alternating "
         "(pipeline, floor, pipeline, ...) so that both run with the allocator equally warm; "
-     << "CGAL DCM / LSCM: one run each, on a disk of about the same face count lifted to z = 0.1 (x^2 - y^2). "
+     << "CGAL DCM / LSCM: each in its own child process, best of 3 runs below 400k faces (else one), on a disk "
+        "of about the same face count lifted to z = 0.1 (x^2 - y^2). "
      << "Total = Holomorphic_one_forms constructor (validation, topology, assembly, factorization, solves, periods; "
         "the homology runs on a second thread beside assembly and the symbolic factorization, marked (beside)) "
      << "+ integrate() of Phi_1, wall clock; mesh reading / generation / subdivision not included. "

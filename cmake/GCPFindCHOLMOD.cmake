@@ -3,7 +3,8 @@
 #
 #   Global_conformal_parameterization::CHOLMOD  an INTERFACE IMPORTED target
 #       carrying the include directory of cholmod.h, the libraries to link,
-#       and the compile definition GCP_HAS_CHOLMOD=1;
+#       and the compile definition GCP_HAS_CHOLMOD=1 (and, when the OpenMP
+#       runtime's API links, that runtime and GCP_HAS_OPENMP_RUNTIME=1);
 #   GCP_CHOLMOD_FOUND                            TRUE or FALSE.
 #
 # A shared libcholmod normally brings its own dependencies (AMD, COLAMD,
@@ -121,11 +122,45 @@ if(NOT GCP_CHOLMOD_LINKS_ALONE_${_gcp_cholmod_key})
   list(APPEND _gcp_cholmod_libs ${_gcp_cholmod_deps})
 endif()
 
+# CHOLMOD runs some loops of its numeric factorization in OpenMP teams; the
+# package runs them serially (see Cholmod_supernodal_llt) through the OpenMP
+# runtime's API, linked without compiling anything with OpenMP. The runtime
+# is the one the compiler's OpenMP support names (libgomp with GCC, the one
+# Debian's CHOLMOD uses); if a program calling omp_set_max_active_levels()
+# does not link, the loops keep CHOLMOD's teams.
+set(_gcp_cholmod_definitions "GCP_HAS_CHOLMOD=1")
+set(_gcp_cholmod_includes "${GCP_CHOLMOD_INCLUDE_DIR}")
+find_package(OpenMP QUIET COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  string(MAKE_C_IDENTIFIER "${OpenMP_CXX_LIBRARIES}" _gcp_openmp_key)
+  cmake_push_check_state(RESET)
+  set(CMAKE_REQUIRED_QUIET TRUE)
+  set(CMAKE_REQUIRED_INCLUDES ${OpenMP_CXX_INCLUDE_DIRS})
+  set(CMAKE_REQUIRED_LIBRARIES ${OpenMP_CXX_LIBRARIES})
+  check_cxx_source_compiles([=[
+#include <omp.h>
+int main()
+{
+  const int levels = omp_get_max_active_levels();
+  omp_set_max_active_levels(0);
+  omp_set_max_active_levels(levels);
+  return 0;
+}
+]=] GCP_OPENMP_RUNTIME_LINKS_${_gcp_openmp_key})
+  cmake_pop_check_state()
+  if(GCP_OPENMP_RUNTIME_LINKS_${_gcp_openmp_key})
+    list(APPEND _gcp_cholmod_libs ${OpenMP_CXX_LIBRARIES})
+    list(APPEND _gcp_cholmod_includes ${OpenMP_CXX_INCLUDE_DIRS})
+    list(APPEND _gcp_cholmod_definitions "GCP_HAS_OPENMP_RUNTIME=1")
+  endif()
+  unset(_gcp_openmp_key)
+endif()
+
 add_library(Global_conformal_parameterization::CHOLMOD INTERFACE IMPORTED)
 set_target_properties(Global_conformal_parameterization::CHOLMOD PROPERTIES
-  INTERFACE_INCLUDE_DIRECTORIES "${GCP_CHOLMOD_INCLUDE_DIR}"
+  INTERFACE_INCLUDE_DIRECTORIES "${_gcp_cholmod_includes}"
   INTERFACE_LINK_LIBRARIES "${_gcp_cholmod_libs}"
-  INTERFACE_COMPILE_DEFINITIONS "GCP_HAS_CHOLMOD=1")
+  INTERFACE_COMPILE_DEFINITIONS "${_gcp_cholmod_definitions}")
 set(GCP_CHOLMOD_FOUND TRUE)
 set(GCP_CHOLMOD_LIBRARIES "${_gcp_cholmod_libs}")
 
@@ -133,3 +168,5 @@ unset(_gcp_cholmod_probe)
 unset(_gcp_cholmod_key)
 unset(_gcp_cholmod_libs)
 unset(_gcp_cholmod_deps)
+unset(_gcp_cholmod_definitions)
+unset(_gcp_cholmod_includes)

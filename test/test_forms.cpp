@@ -393,6 +393,57 @@ TEST_CASE("CHOLMOD solves in place, in blocks of any width", "[forms]")
   STATIC_REQUIRE(GCP::internal::Has_pattern_analysis<GCP::Cholmod_solver_traits>::value);
   STATIC_REQUIRE(!GCP::internal::Has_in_place_solve<GCP::LDLT_solver_traits>::value);
 }
+
+TEST_CASE("CHOLMOD's OpenMP loops run serially, with the same factor", "[forms]")
+{
+  // A 5-point Laplacian on a 70 x 70 grid, shifted: its top supernodes are
+  // large enough for CHOLMOD's OpenMP loops.
+  const int side = 70, n = side * side;
+  std::vector<Eigen::Triplet<double> > entries;
+  for(int v = 0; v < n; ++v)
+  {
+    entries.emplace_back(v, v, 4.01);
+    if(v % side + 1 < side) { entries.emplace_back(v, v + 1, -1.); entries.emplace_back(v + 1, v, -1.); }
+    if(v + side < n) { entries.emplace_back(v, v + side, -1.); entries.emplace_back(v + side, v, -1.); }
+  }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(n, 3, [](Eigen::Index i, Eigen::Index j) {
+    return std::sin(double(i + 7 * j));
+  });
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+  const int levels = omp_get_max_active_levels();
+  {
+    GCP::internal::Serial_openmp_scope outer;
+    CHECK(omp_get_max_active_levels() == 0);
+    {
+      GCP::internal::Serial_openmp_scope inner;
+      CHECK(omp_get_max_active_levels() == 0);
+    }
+    CHECK(omp_get_max_active_levels() == 0); // the outer scope still holds
+  }
+  CHECK(omp_get_max_active_levels() == levels);
+#endif
+  GCP::Cholmod_supernodal_llt serial, teams;
+  CHECK(serial.serial_openmp_loops());
+  teams.set_serial_openmp_loops(false);
+  serial.compute(A);
+  teams.compute(A);
+  REQUIRE(serial.info() == Eigen::Success);
+  REQUIRE(teams.info() == Eigen::Success);
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+  CHECK(omp_get_max_active_levels() == levels); // restored after the factorization
+#endif
+  const Eigen::MatrixXd x_serial = serial.solve(B), x_teams = teams.solve(B);
+  CHECK((A * x_serial - B).norm() < 1e-12 * B.norm());
+  // The loops only clear, copy and add disjoint entries: the same bits.
+  CHECK(x_serial == x_teams);
+  // factorize() after analyzePattern() serializes the same way.
+  serial.analyzePattern(A);
+  serial.factorize(A);
+  REQUIRE(serial.info() == Eigen::Success);
+  CHECK(Eigen::MatrixXd(serial.solve(B)) == x_teams);
+}
 #endif
 
 TEST_CASE("Per-face wedge and star-wedge match the smooth formulas", "[forms]")

@@ -14,12 +14,16 @@
 #if defined(GCP_HAS_CHOLMOD)
 #include <Eigen/CholmodSupport>
 #endif
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+#include <omp.h>
+#endif
 
 #include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
 
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <type_traits>
 #include <utility>
 
@@ -113,6 +117,59 @@ inline void advise_suitesparse_allocations()
   });
 }
 
+// CHOLMOD 3 (SuiteSparse 5, Debian 12) clears, fills and assembles every large
+// supernode of the numeric factorization in OpenMP loops with a team size
+// fixed at compile time (4), whatever the number of cores, while its BLAS runs
+// threads of its own. On the 2-core benchmark machine those teams
+// oversubscribe the cores: with the loops run serially (BLAS keeping its
+// threads) the numeric factorization took 20-40% less time (torus 1M
+// 2052 -> 1587 ms, soccer ball 119 -> 95 ms, best of 6 alternating runs).
+// While a scope lives, the OpenMP runtime's max-active-levels is 0, so that
+// every parallel region runs on its calling thread. The setting is
+// process-wide (libgomp), so concurrent scopes are counted and the last one
+// out restores the value the first one found. Without the OpenMP runtime's
+// API (GCP_HAS_OPENMP_RUNTIME undefined) a scope does nothing.
+class Serial_openmp_scope
+{
+public:
+  Serial_openmp_scope()
+  {
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+    std::lock_guard<std::mutex> lock(state().mutex);
+    if(state().depth++ == 0)
+    {
+      state().saved_levels = omp_get_max_active_levels();
+      omp_set_max_active_levels(0);
+    }
+#endif
+  }
+  ~Serial_openmp_scope()
+  {
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+    std::lock_guard<std::mutex> lock(state().mutex);
+    if(--state().depth == 0)
+      omp_set_max_active_levels(state().saved_levels);
+#endif
+  }
+  Serial_openmp_scope(const Serial_openmp_scope&) = delete;
+  Serial_openmp_scope& operator=(const Serial_openmp_scope&) = delete;
+
+private:
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+  struct State
+  {
+    std::mutex mutex;
+    int depth = 0;
+    int saved_levels = 1;
+  };
+  static State& state()
+  {
+    static State shared;
+    return shared;
+  }
+#endif
+};
+
 // A column-major dense block seen by CHOLMOD, without a copy.
 inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index cols)
 {
@@ -150,8 +207,23 @@ inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index 
 /// `std::free` and `std::realloc` still take it. On the benchmark machine a
 /// first write to a 4 KiB page costs about 10 us: the factorization of a
 /// 1M-face torus went from 3.4 to 2.4 s.
+///
+/// CHOLMOD's own OpenMP loops (clearing, filling and assembling supernodes)
+/// run serially during `factorize()` and `compute()` by default, while its
+/// BLAS keeps its threads: CHOLMOD 3 gives those loops a fixed team of 4
+/// threads, which on the 2-core benchmark machine competed with BLAS for the
+/// cores (the numeric factorization took 20-40% less time serially, at
+/// 58k-1M faces). The switch is the OpenMP runtime's max-active-levels, set to
+/// 0 for the duration of the call and then restored: it is process-wide, so
+/// parallel regions of other threads started meanwhile also run serially.
+/// `set_serial_openmp_loops(false)` keeps CHOLMOD's teams. The results are
+/// the same either way. Without the OpenMP runtime's API at build time
+/// (macro `GCP_HAS_OPENMP_RUNTIME`, set by the CMake package when it links)
+/// the setting has no effect.
 class Cholmod_supernodal_llt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> >
 {
+  typedef Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > Base;
+
 public:
   /// Creates the solver with the AMD ordering.
   Cholmod_supernodal_llt()
@@ -169,6 +241,29 @@ public:
   {
     cholmod_free_dense(&solve_workspace_, &cholmod());
     cholmod_free_dense(&supernode_workspace_, &cholmod());
+  }
+
+  /// Whether `factorize()` and `compute()` run CHOLMOD's OpenMP loops serially (default `true`).
+  bool serial_openmp_loops() const { return serial_openmp_loops_; }
+  /// Sets whether `factorize()` and `compute()` run CHOLMOD's OpenMP loops serially.
+  void set_serial_openmp_loops(bool serial) { serial_openmp_loops_ = serial; }
+
+  /// The numeric factorization of `matrix`, after `analyzePattern()` of a
+  /// matrix with its pattern.
+  void factorize(const MatrixType& matrix)
+  {
+    std::optional<internal::Serial_openmp_scope> serial;
+    if(serial_openmp_loops_)
+      serial.emplace();
+    Base::factorize(matrix);
+  }
+
+  /// The symbolic analysis and the numeric factorization of `matrix`.
+  Cholmod_supernodal_llt& compute(const MatrixType& matrix)
+  {
+    analyzePattern(matrix);
+    factorize(matrix);
+    return *this;
   }
 
   /// Solves \f$A X = B\f$ with the factored matrix, writing into `X`.
@@ -218,6 +313,7 @@ private:
     }
   }
 
+  bool serial_openmp_loops_ = true;
   cholmod_dense* solve_workspace_ = nullptr;     // Y of cholmod_solve2, n x (number of columns)
   cholmod_dense* supernode_workspace_ = nullptr; // E of cholmod_solve2
 };
