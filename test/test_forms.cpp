@@ -159,13 +159,46 @@ TEST_CASE("Real closed meshes of genus 1 to 12: invariants and residuals", "[for
       {
         std::map<Surface_mesh::Edge_index, double> values;
         forms.harmonic_form(std::size_t(k), boost::make_assoc_property_map(values));
-        for(std::size_t e = 0; e < d.edges.size(); ++e)
-          H(Eigen::Index(e), k) = values[d.edges[e]];
+        for(std::size_t e = 0; e < d.edges.size(); ++e) // in the orientation of the indexed edge
+          H(Eigen::Index(e), k) = d.edge_orientation[e] * values[d.edges[e]];
       }
       const Eigen::MatrixXd dense_gram =
         H.transpose() * Eigen::Map<const Eigen::VectorXd>(star.data(), Eigen::Index(star.size())).asDiagonal() * H;
       CHECK((G - dense_gram).norm() < 1e-10 * G.norm());
       CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(G).eigenvalues().minCoeff() > 0.);
+      // The residuals, measured in blocks of forms, are those of the forms one
+      // by one: the largest |d omega| per face relative to its largest edge
+      // value, and |d0^T *1 omega| per vertex relative to the sum of its terms.
+      const GCP::internal::Indexed_mesh& m = forms.topology().data().mesh;
+      double closedness = 0., coclosedness = 0.;
+      for(Eigen::Index k = 0; k < 2 * g; ++k)
+      {
+        std::vector<double> divergence(m.number_of_vertices, 0.), total(m.number_of_vertices, 0.);
+        for(std::size_t e = 0; e < m.number_of_edges; ++e)
+        {
+          const double flux = star[e] * H(Eigen::Index(e), k);
+          divergence[std::size_t(m.edge_vertices[e][1])] += flux;
+          divergence[std::size_t(m.edge_vertices[e][0])] -= flux;
+          total[std::size_t(m.edge_vertices[e][0])] += std::abs(flux);
+          total[std::size_t(m.edge_vertices[e][1])] += std::abs(flux);
+        }
+        for(std::size_t v = 0; v < m.number_of_vertices; ++v)
+          if(total[v] > 0.)
+            coclosedness = (std::max)(coclosedness, std::abs(divergence[v]) / total[v]);
+        for(std::size_t h = 0; h < 3 * m.number_of_faces; h += 3)
+        {
+          double sum = 0., scale = 1e-300;
+          for(std::size_t i = h; i < h + 3; ++i)
+          {
+            const double value = m.halfedge_sign[i] * H(Eigen::Index(m.halfedge_edge[i]), k);
+            sum += value;
+            scale = (std::max)(scale, std::abs(value));
+          }
+          closedness = (std::max)(closedness, std::abs(sum) / scale);
+        }
+      }
+      CHECK(r.closedness == Approx(closedness).epsilon(1e-9));
+      CHECK(r.coclosedness == Approx(coclosedness).epsilon(1e-9));
       // Zeros: the vertex indices sum to the Euler characteristic exactly, so
       // every basis form has 2g - 2 zeros counted with multiplicity.
       for(std::size_t k = 0; k < forms.number_of_forms(); ++k)
