@@ -956,12 +956,13 @@ int main(int argc, char** argv)
         "of about the same face count lifted to z = 0.1 (x^2 - y^2). "
      << "Total = Holomorphic_one_forms constructor (validation, topology, assembly, factorization, solves, periods; "
         "the homology runs on a second thread beside assembly and the symbolic factorization, marked (beside)) "
-     << "+ integrate() of Phi_1, wall clock; mesh reading / generation / subdivision not included. "
+     << "+ integrate() of Phi_1 into a UV map created once per case, wall clock; mesh reading / generation / "
+        "subdivision not included. "
      << "Peak RSS: VmHWM of the case's own child process, reset after the mesh was built (the mesh is included).\n\n";
   for(const std::string& n : notes)
     md << "Note: " << n << ".\n\n";
 
-  std::vector<Case_result> results(cases.size());
+  std::vector<Case_result> results(settings.solvers_only ? 0 : cases.size()); // the cases run
   std::map<std::size_t, Disk_result> disks;   // by number of rings
   std::vector<std::size_t> case_rings(cases.size(), 0);
   const auto bench_start = Clock::now();
