@@ -166,9 +166,9 @@ TEST_CASE("Real closed meshes of genus 1 to 12: invariants and residuals", "[for
         H.transpose() * Eigen::Map<const Eigen::VectorXd>(star.data(), Eigen::Index(star.size())).asDiagonal() * H;
       CHECK((G - dense_gram).norm() < 1e-10 * G.norm());
       CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(G).eigenvalues().minCoeff() > 0.);
-      // The residuals, measured in blocks of forms, are those of the forms one
-      // by one: the largest |d omega| per face relative to its largest edge
-      // value, and |d0^T *1 omega| per vertex relative to the sum of its terms.
+      // The reported residuals are those recomputed here from the public forms:
+      // the largest |d omega| per face relative to its largest edge value, and
+      // |d0^T *1 omega| per vertex relative to the sum of its terms.
       const GCP::internal::Indexed_mesh& m = forms.topology().data().mesh;
       double closedness = 0., coclosedness = 0.;
       for(Eigen::Index k = 0; k < 2 * g; ++k)
@@ -427,7 +427,7 @@ TEST_CASE("CHOLMOD solves in place, in blocks of any width", "[forms]")
   STATIC_REQUIRE(!GCP::internal::Has_in_place_solve<GCP::LDLT_solver_traits>::value);
 }
 
-TEST_CASE("CHOLMOD's OpenMP loops run serially, with the same factor", "[forms]")
+TEST_CASE("CHOLMOD's OpenMP loops run serially and give the same factor", "[forms]")
 {
   // A 5-point Laplacian on a 70 x 70 grid, shifted: its top supernodes are
   // large enough for CHOLMOD's OpenMP loops.
@@ -471,7 +471,7 @@ TEST_CASE("CHOLMOD's OpenMP loops run serially, with the same factor", "[forms]"
   CHECK((A * x_serial - B).norm() < 1e-12 * B.norm());
   // The loops only clear, copy and add disjoint entries: the same bits.
   CHECK(x_serial == x_teams);
-  // factorize() after analyzePattern() serializes the same way.
+  // factorize() after analyzePattern(), the package's path, gives the same bits too.
   serial.analyzePattern(A);
   serial.factorize(A);
   REQUIRE(serial.info() == Eigen::Success);

@@ -225,10 +225,9 @@ constexpr std::size_t solve_chunk = 16;
 // `topology.mesh`, is assembled and analysed (fill-reducing ordering and
 // symbolic factorization, one core), and is waited for before the numeric
 // factorization, which CHOLMOD runs on every core, so that the homology
-// never takes a core from it (measured, this changed no timing visibly: the
-// pipeline's factorization was slower than the floor's because of fresh
-// pages, mended in sparse_solvers.h). Solvers that cannot be analysed apart
-// (no `solver().analyzePattern()`) are factored in one call beside the homology.
+// never takes a core from it (measured alone, this changed no timing
+// visibly). Solvers that cannot be analysed apart (no
+// `solver().analyzePattern()`) are factored in one call beside the homology.
 template <class SolverTraits, class Homology>
 Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits& solver, int pinned,
                                      bool exact_structure, Homology homology, bool concurrent,
