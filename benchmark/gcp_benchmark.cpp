@@ -137,6 +137,7 @@ struct Case_result
   double prepare_ms = 0.;     // reading + subdivision / generation (not counted)
   double validation_ms = 0., topology_ms = 0., homology_ms = 0., assembly_ms = 0., factorization_ms = 0., solves_ms = 0.,
          periods_ms = 0., integration_ms = 0., total_ms = 0.;  // best run (by total)
+  double homology_wait_ms = 0.;  // the best run's wait for its concurrent homology
   double total_ms_runs[8] = {0};
   int runs = 0;
   int concurrent_homology = 0;  // 1 when the homology ran beside the factorization
@@ -574,6 +575,7 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
   r.concurrent_homology = best.stages.concurrent_topology ? 1 : 0;
   r.assembly_ms = best.stages.assembly_ms;
   r.factorization_ms = best.stages.factorization_ms;
+  r.homology_wait_ms = best.stages.homology_wait_ms;
   r.solves_ms = best.stages.solves_ms;
   r.periods_ms = best.stages.periods_ms;
   r.integration_ms = best.integration_ms;
@@ -955,7 +957,7 @@ int main(int argc, char** argv)
      << "CGAL DCM / LSCM: each in its own child process, best of 3 runs below 400k faces (else one), on a disk "
         "of about the same face count lifted to z = 0.1 (x^2 - y^2). "
      << "Total = Holomorphic_one_forms constructor (validation, topology, assembly, factorization, solves, periods; "
-        "the homology runs on a second thread beside assembly and the symbolic factorization, marked (beside)) "
+        "the homology runs on a second thread beside assembly and factorization, marked (beside), and the solves wait for it if it is not done) "
      << "+ integrate() of Phi_1 into a UV map created once per case, wall clock; mesh reading / generation / "
         "subdivision not included. "
      << "Peak RSS: VmHWM of the case's own child process, reset after the mesh was built (the mesh is included).\n\n";
@@ -1039,7 +1041,8 @@ int main(int argc, char** argv)
       const double peak_bytes = double(r.peak_rss_kb) * 1024.;
       md << "| " << cases[i].name << " | " << grouped(r.faces) << " | " << r.genus << " | "
          << fixed(r.validation_ms + r.topology_ms - r.homology_ms, 0) << " | " << fixed(r.homology_ms, 0)
-         << (r.concurrent_homology ? " (beside)" : "") << " | " << fixed(r.assembly_ms, 0) << " | "
+         << (r.concurrent_homology ? " (beside, waited " + fixed(r.homology_wait_ms, 0) + ")" : std::string())
+         << " | " << fixed(r.assembly_ms, 0) << " | "
          << fixed(r.factorization_ms, 0) << " | " << fixed(r.solves_ms, 0) << " | " << fixed(r.periods_ms, 0)
          << " | " << fixed(r.integration_ms, 0) << " | " << fixed(r.total_ms, 0) << " | "
          << (settings.floor ? fixed(r.floor_ms, 0) : "n/a") << " | "
@@ -1064,9 +1067,9 @@ int main(int argc, char** argv)
         continue;
       const auto it = disks.find(case_rings[i]);
       // The stages on the critical path: a concurrent homology overlaps
-      // assembly and factorization.
+      // assembly and factorization, and what it outlasts them by is the wait.
       const double stages = r.validation_ms + r.topology_ms - (r.concurrent_homology ? r.homology_ms : 0.) +
-                            r.assembly_ms + r.factorization_ms + r.solves_ms + r.periods_ms + r.integration_ms;
+                            r.assembly_ms + r.factorization_ms + r.homology_wait_ms + r.solves_ms + r.periods_ms + r.integration_ms;
       std::ostringstream omega, sym;
       omega << std::setprecision(6) << r.omega_re << (r.omega_im < 0 ? " - " : " + ") << std::abs(r.omega_im) << "i";
       sym << std::scientific << std::setprecision(1) << r.period_symmetry;

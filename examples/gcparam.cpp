@@ -552,7 +552,8 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   report["timings_ms"] = {{"validation", t.validation_ms}, {"topology", t.topology_ms},
                           {"homology", t.homology_ms}, {"homology_concurrent", t.concurrent_topology},
                           {"assembly", t.assembly_ms}, {"factorization", t.factorization_ms},
-                          {"solves", t.solves_ms}, {"periods", t.periods_ms},
+                          {"symbolic_factorization", t.symbolic_factorization_ms},
+                          {"homology_wait", t.homology_wait_ms}, {"solves", t.solves_ms}, {"periods", t.periods_ms},
                           {"integration", integration_ms}};
 
   std::cout.precision(10);
@@ -573,7 +574,8 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   if(options.verbose)
     std::cout << "timings (ms): validation " << t.validation_ms << ", topology " << t.topology_ms << " (homology "
               << t.homology_ms << (t.concurrent_topology ? ", beside the factorization" : "") << "), assembly "
-              << t.assembly_ms << ", factorization " << t.factorization_ms << ", solves " << t.solves_ms
+              << t.assembly_ms << ", factorization " << t.factorization_ms << " (symbolic "
+              << t.symbolic_factorization_ms << "), wait for the homology " << t.homology_wait_ms << ", solves " << t.solves_ms
               << ", periods " << t.periods_ms << ", integration " << integration_ms << "\n";
 
   if(options.atlas)

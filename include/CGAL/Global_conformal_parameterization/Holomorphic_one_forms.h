@@ -41,11 +41,8 @@ struct Holomorphic_options
   bool exact_complex_structure = false;
   /// On a closed mesh, compute the homology (tree-cotree, cocycles,
   /// intersection form, cut graph) on a second thread while the Laplacian is
-  /// assembled and its symbolic factorization computed (the fill-reducing
-  /// ordering, on one core); the numeric factorization, which CHOLMOD runs
-  /// on every core, starts once the homology is done. Solvers without a
-  /// separate `solver().analyzePattern()` are factored in one call beside the
-  /// homology. The results are the same either way.
+  /// assembled and factored; the back-solves, whose right-hand sides are the
+  /// cocycles, wait for it. The results are the same either way.
   bool concurrent_topology = true;
 };
 

@@ -74,11 +74,13 @@ struct Stage_timings
   double topology_ms = 0.;      ///< Indexing, tree-cotree, cocycles, intersection form, symplectic basis, cut graph.
   double homology_ms = 0.;      ///< The part of `topology_ms` after indexing: tree-cotree to cut graph.
   double assembly_ms = 0.;      ///< Hodge star and Laplacian assembly.
-  double factorization_ms = 0.; ///< Factorization of the Laplacian (symbolic + numeric; not the wait for the homology between them).
+  double factorization_ms = 0.; ///< Factorization of the Laplacian, symbolic and numeric.
+  double symbolic_factorization_ms = 0.; ///< The symbolic part of `factorization_ms` (0 when the solver has none apart).
+  double homology_wait_ms = 0.; ///< Time the back-solves waited for the concurrent homology after the factorization.
   double solves_ms = 0.;        ///< The 2g back-solves and the harmonic forms.
   double periods_ms = 0.;       ///< Gram and wedge matrices, conjugates, period matrix, residuals.
   /// True when the homology (`homology_ms`) ran on a second thread
-  /// beside assembly and the symbolic factorization (see
+  /// beside assembly and factorization (see
   /// `Holomorphic_options::concurrent_topology`): the stages then overlap,
   /// and their sum exceeds the wall-clock time.
   bool concurrent_topology = false;

@@ -208,6 +208,28 @@ inline void cocycle_right_hand_sides(const Topology_data& topology, const std::v
   }
 }
 
+// Edge values (edges x forms) from which the residuals use a second thread
+// (a pass over the edges for one form costs about 10 ns per edge, a thread
+// about 50 us).
+constexpr std::size_t edge_forms_per_residual_thread = 100000;
+
+// The closedness and co-closedness residuals of the harmonic forms
+// first..last - 1, merged into `r` (the largest of each). Each form is
+// evaluated into one reused buffer (no E x 2g array) by the pass over the
+// edges of the co-closedness, then read by the closedness.
+inline void add_form_residuals(const Topology_data& topology, const Holomorphic_basis& basis, Eigen::Index first,
+                               Eigen::Index last, Form_residuals& r)
+{
+  const Indexed_mesh& m = topology.mesh;
+  std::vector<double> form = large_vector<double>(m.number_of_edges), divergence, total;
+  for(Eigen::Index k = first; k < last; ++k)
+  {
+    auto evaluate = [&](std::size_t e) { return form[e] = harmonic_value(basis, topology, k, e); };
+    r.coclosedness = larger(r.coclosedness, coclosedness_residual(m, basis.star, evaluate, divergence, total));
+    r.closedness = larger(r.closedness, closedness_residual(m, form.data()));
+  }
+}
+
 // Right-hand sides per blocked solve: the factor is read once per chunk, and
 // the n x chunk buffers (ours and the solver's) are small enough to be reused
 // from one chunk to the next instead of being fresh pages, which on the
@@ -222,12 +244,14 @@ constexpr std::size_t solve_chunk = 16;
 // `homology()` completes `topology` (generators, cocycles, intersection form)
 // and returns false if it failed (the caller reports why); with `concurrent`
 // it runs on a second thread while the Laplacian, which needs only
-// `topology.mesh`, is assembled and analysed (fill-reducing ordering and
-// symbolic factorization, one core), and is waited for before the numeric
-// factorization, which CHOLMOD runs on every core, so that the homology
-// never takes a core from it (measured alone, this changed no timing
-// visibly). Solvers that cannot be analysed apart (no
-// `solver().analyzePattern()`) are factored in one call beside the homology.
+// `topology.mesh`, is assembled and factored, and is waited for before the
+// right-hand sides, which need its cocycles. Waiting for it before the
+// numeric factorization instead (so that it never shares a core with
+// CHOLMOD's BLAS) was slower: at 1M faces the homology outlasts assembly and
+// symbolic analysis by about 200 ms, while the BLAS leaves the second core
+// idle through most of the numeric factorization (torus 1M: 2619 vs 2573 ms
+// best, 3029 vs 2858 ms mean of 8 alternating runs; 300k and 100k faces
+// 2-3% faster too).
 template <class SolverTraits, class Homology>
 Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits& solver, int pinned,
                                      bool exact_structure, Homology homology, bool concurrent,
@@ -249,26 +273,23 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   clock = std::chrono::steady_clock::now();
   NT denominator = 1;
   bool factored = false;
-  bool homology_ok = false;
   if constexpr(Has_pattern_analysis<SolverTraits>::value)
   {
     solver.solver().analyzePattern(laplacian.eigen_object());
-    basis.timings.factorization_ms = elapsed_ms(clock);
-    homology_ok = concurrent ? homology_done.get() : homology();
-    clock = std::chrono::steady_clock::now();
-    if(homology_ok && solver.solver().info() == Eigen::Success)
+    basis.timings.symbolic_factorization_ms = elapsed_ms(clock);
+    if(solver.solver().info() == Eigen::Success)
     {
       solver.solver().factorize(laplacian.eigen_object());
       factored = solver.solver().info() == Eigen::Success;
     }
-    basis.timings.factorization_ms += elapsed_ms(clock);
   }
   else
-  {
     factored = solver.factor(laplacian, denominator);
-    basis.timings.factorization_ms = elapsed_ms(clock);
-    homology_ok = concurrent ? homology_done.get() : homology();
-  }
+  basis.timings.factorization_ms = elapsed_ms(clock);
+  clock = std::chrono::steady_clock::now();
+  const bool homology_ok = concurrent ? homology_done.get() : homology();
+  if(concurrent)
+    basis.timings.homology_wait_ms = elapsed_ms(clock);
   if(!homology_ok)
     return ERROR_TOPOLOGY_CHECK_FAILED;
   clock = std::chrono::steady_clock::now();
@@ -328,16 +349,22 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   basis.normalization = (P.leftCols(g).cast<std::complex<double> >() +
                          I * (P * L.leftCols(g)).cast<std::complex<double> >()) * A_inv;
 
-  // Residuals.
+  // Residuals, the forms split between two threads on large enough problems
+  // (each form is independent, and the largest of the values is the same
+  // whatever the split).
   Form_residuals& r = basis.residuals;
-  // Each form is evaluated into one reused buffer (no E x 2g array) by the
-  // pass over the edges of the co-closedness, then read by the closedness.
-  std::vector<double> form(m.number_of_edges), divergence, total;
-  for(Eigen::Index k = 0; k < rank; ++k)
+  const Eigen::Index split =
+    rank >= 2 && m.number_of_edges * std::size_t(rank) >= edge_forms_per_residual_thread ? rank / 2 : rank;
+  Form_residuals second_half;
+  std::future<void> other;
+  if(split < rank)
+    other = std::async(std::launch::async, [&]() { add_form_residuals(topology, basis, split, rank, second_half); });
+  add_form_residuals(topology, basis, 0, split, r);
+  if(other.valid())
   {
-    auto evaluate = [&](std::size_t e) { return form[e] = harmonic_value(basis, topology, k, e); };
-    r.coclosedness = larger(r.coclosedness, coclosedness_residual(m, basis.star, evaluate, divergence, total));
-    r.closedness = larger(r.closedness, closedness_residual(m, form.data()));
+    other.get();
+    r.closedness = larger(r.closedness, second_half.closedness);
+    r.coclosedness = larger(r.coclosedness, second_half.coclosedness);
   }
   r.intersection_form = (basis.wedge - K).cwiseAbs().maxCoeff();
   // Relative to |I|_F = sqrt(2g), so that the figure does not grow with the genus.
