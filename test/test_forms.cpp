@@ -306,6 +306,10 @@ TEST_CASE("The homology beside the factorization changes no digit", "[forms]")
       CHECK(a.timings().concurrent_topology);
       CHECK(!b.timings().concurrent_topology);
       CHECK(a.timings().homology_ms > 0.);
+      CHECK(a.timings().symbolic_factorization_ms > 0.); // the default solvers analyse apart
+      CHECK(a.timings().symbolic_factorization_ms <= a.timings().factorization_ms);
+      CHECK(a.timings().homology_wait_ms >= 0.);
+      CHECK(b.timings().homology_wait_ms == 0.);
       CHECK(a.period_matrix() == b.period_matrix());
       CHECK(a.harmonic_gram() == b.harmonic_gram());
       CHECK(a.topology().intersection_form() == b.topology().intersection_form());

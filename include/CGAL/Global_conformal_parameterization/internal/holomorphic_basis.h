@@ -209,8 +209,11 @@ inline void cocycle_right_hand_sides(const Topology_data& topology, const std::v
 }
 
 // Edge values (edges x forms) from which the residuals use a second thread
-// (a pass over the edges for one form costs about 10 ns per edge, a thread
-// about 50 us).
+// (about 5 ns per edge and form, measured on the soccer ball: 26 ms for 62
+// forms of 86,400 edges; a thread costs about 50 us). In the pipeline the
+// second core is often shared with OpenBLAS's worker, which spins on
+// sched_yield for about 0.1 s after CHOLMOD's last threaded BLAS call (see
+// the manual, Performance).
 constexpr std::size_t edge_forms_per_residual_thread = 100000;
 
 // The closedness and co-closedness residuals of the harmonic forms
