@@ -26,6 +26,17 @@
 #include <random>
 #include <string>
 
+#if defined(__linux__) && defined(__x86_64__)
+#include <linux/filter.h>
+#include <linux/seccomp.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <cerrno>
+#include <cstddef>
+#endif
+
 namespace GCP = CGAL::Global_conformal_parameterization;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_2 Point_2;
@@ -316,6 +327,68 @@ TEST_CASE("The homology beside the factorization changes no digit", "[forms]")
     }
   }
 }
+
+#if defined(__linux__) && defined(__x86_64__)
+namespace {
+
+// Makes every later clone() and clone3() of this process fail with EAGAIN, as
+// when the system refuses a thread; false if the kernel does not allow it.
+bool deny_new_threads()
+{
+  sock_filter filter[] = {
+    BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, nr)),
+    BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, __NR_clone3, 2, 0),
+    BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, __NR_clone, 1, 0),
+    BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ALLOW),
+    BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ERRNO | (EAGAIN & SECCOMP_RET_DATA)),
+  };
+  sock_fprog program = { static_cast<unsigned short>(sizeof(filter) / sizeof(filter[0])), filter };
+  return prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) == 0 && prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &program) == 0;
+}
+
+} // namespace
+
+TEST_CASE("Where no thread can be started the pipeline runs on one and gives the same digits", "[forms]")
+{
+  // The boot (genus 12) is large enough for the residuals' second thread too.
+  // LDLT: the child must not call OpenBLAS, whose worker threads it lacks.
+  typedef GCP::Holomorphic_one_forms<Surface_mesh, GCP::LDLT_solver_traits> Forms;
+  const Surface_mesh sm = read_data("boot.obj");
+  const Forms threaded(sm);
+  REQUIRE(threaded.is_valid());
+  REQUIRE(threaded.timings().concurrent_topology);
+
+  enum { SAME = 0, NO_SECCOMP = 10, INVALID, CLAIMS_CONCURRENT, DIFFERENT };
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if(child == 0)
+  {
+    int outcome = NO_SECCOMP;
+    if(deny_new_threads())
+    {
+      const Forms alone(sm);
+      if(!alone.is_valid())
+        outcome = INVALID;
+      else if(alone.timings().concurrent_topology)
+        outcome = CLAIMS_CONCURRENT;
+      else if(alone.period_matrix() != threaded.period_matrix() ||
+              alone.residuals().closedness != threaded.residuals().closedness ||
+              alone.residuals().coclosedness != threaded.residuals().coclosedness)
+        outcome = DIFFERENT;
+      else
+        outcome = SAME;
+    }
+    _exit(outcome); // no Catch2 teardown in the child
+  }
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  REQUIRE(WIFEXITED(status));
+  if(WEXITSTATUS(status) == NO_SECCOMP)
+    WARN("seccomp filters are not available: threads could not be denied, nothing was checked");
+  else
+    CHECK(WEXITSTATUS(status) == SAME);
+}
+#endif
 
 namespace {
 

@@ -42,7 +42,10 @@ struct Holomorphic_options
   /// On a closed mesh, compute the homology (tree-cotree, cocycles,
   /// intersection form, cut graph) on a second thread while the Laplacian is
   /// assembled and factored; the back-solves, whose right-hand sides are the
-  /// cocycles, wait for it. The results are the same either way.
+  /// cocycles, wait for it. The results are the same either way. Where the
+  /// system refuses a thread, the homology runs after the factorization
+  /// instead (and `Stage_timings::concurrent_topology` is false); the
+  /// library's other second threads (residuals, distortion) fall back the same way.
   bool concurrent_topology = true;
 };
 

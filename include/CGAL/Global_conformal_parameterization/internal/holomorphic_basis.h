@@ -9,6 +9,7 @@
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
 #include <CGAL/Global_conformal_parameterization/internal/Topology_data.h>
 #include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
+#include <CGAL/Global_conformal_parameterization/internal/second_thread.h>
 
 #include <Eigen/Dense>
 
@@ -18,7 +19,6 @@
 #include <cmath>
 #include <complex>
 #include <utility>
-#include <future>
 #include <string>
 #include <vector>
 
@@ -246,7 +246,8 @@ constexpr std::size_t solve_chunk = 16;
 // constant kernel exactly; no regularisation).
 // `homology()` completes `topology` (generators, cocycles, intersection form)
 // and returns false if it failed (the caller reports why); with `concurrent`
-// it runs on a second thread while the Laplacian, which needs only
+// it runs on a second thread (if the system grants one; else after the
+// factorization, and the timings say so) while the Laplacian, which needs only
 // `topology.mesh`, is assembled and factored, and is waited for before the
 // right-hand sides, which need its cocycles. Waiting for it before the
 // numeric factorization instead (so that it never shares a core with
@@ -267,7 +268,10 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
 
   std::future<bool> homology_done;
   if(concurrent)
-    homology_done = std::async(std::launch::async, homology);
+  {
+    homology_done = start_beside(homology);
+    concurrent = !is_deferred(homology_done); // else it runs after the factorization
+  }
   basis.timings.concurrent_topology = concurrent;
   auto clock = std::chrono::steady_clock::now();
   basis.star = hodge_star_1(m);
@@ -290,7 +294,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
     factored = solver.factor(laplacian, denominator);
   basis.timings.factorization_ms = elapsed_ms(clock);
   clock = std::chrono::steady_clock::now();
-  const bool homology_ok = concurrent ? homology_done.get() : homology();
+  const bool homology_ok = homology_done.valid() ? homology_done.get() : homology();
   if(concurrent)
     basis.timings.homology_wait_ms = elapsed_ms(clock);
   if(!homology_ok)
@@ -361,7 +365,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   Form_residuals second_half;
   std::future<void> other;
   if(split < rank)
-    other = std::async(std::launch::async, [&]() { add_form_residuals(topology, basis, split, rank, second_half); });
+    other = start_beside([&]() { add_form_residuals(topology, basis, split, rank, second_half); });
   add_form_residuals(topology, basis, 0, split, r);
   if(other.valid())
   {

@@ -7,6 +7,7 @@
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
 #include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
+#include <CGAL/Global_conformal_parameterization/internal/second_thread.h>
 
 #include <Eigen/Core>
 
@@ -14,7 +15,6 @@
 #include <cmath>
 #include <limits>
 #include <complex>
-#include <future>
 #include <vector>
 
 namespace CGAL {
@@ -208,7 +208,7 @@ inline Map_distortion measure_distortion(const Indexed_mesh& m, const std::vecto
     first_half.add_faces(m, uv, 0, nf);
     return first_half.result();
   }
-  std::future<void> other = std::async(std::launch::async, [&]() { second_half.add_faces(m, uv, nf / 2, nf); });
+  std::future<void> other = start_beside([&]() { second_half.add_faces(m, uv, nf / 2, nf); });
   first_half.add_faces(m, uv, 0, nf / 2);
   other.get();
   first_half.merge(second_half);
