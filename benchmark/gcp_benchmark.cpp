@@ -13,7 +13,7 @@
 // own. Prints a Markdown table (and writes it to --output FILE).
 //
 // Usage: gcp_benchmark [--quick] [--max-faces N] [--only SUBSTRING] [--repeat N]
-//                      [--no-cgal] [--no-floor] [--no-fork] [--solvers]
+//                      [--settle-ms N] [--no-cgal] [--no-floor] [--no-fork] [--solvers]
 //                      [--data DIR] [--shared-data DIR] [--output FILE.md]
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -59,6 +59,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -453,6 +454,11 @@ struct Settings
   std::size_t cgal_max_faces = std::numeric_limits<std::size_t>::max();
   std::vector<std::string> only;
   int repeat = 2;
+  // Pause before each timed pipeline or floor run. After a threaded BLAS
+  // call OpenBLAS's worker keeps spinning on sched_yield for about 0.1 s
+  // (OPENBLAS_THREAD_TIMEOUT); back to back, a run would start with that
+  // worker holding a core, as a user's first call does not.
+  int settle_ms = 200;
   bool cgal = true;
   bool floor = true;
   bool fork = true;
@@ -490,7 +496,9 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
   Pipeline_run best;
   best.total_ms = std::numeric_limits<double>::infinity();
   const Corner_uv_map uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), std::as_const(mesh));
+  const auto settle = [&settings]() { std::this_thread::sleep_for(std::chrono::milliseconds(settings.settle_ms)); };
   const auto run_once = [&]() {
+    settle();
     Pipeline_run run;
     Eigen::MatrixXcd omega;
     if(!run_pipeline(mesh, GCP::Default_solver_traits(), uv, run, &omega, error, &r.genus, &r.period_symmetry))
@@ -546,6 +554,7 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
       }
       Floor_timing t;
       const auto configure = [variant](Floor_factorization& solver) { configure_floor(solver, variant); };
+      settle();
       if(!time_floor<Floor_factorization>(problem, configure, t, error))
       {
         set_message(r.message, error);
@@ -816,6 +825,8 @@ void usage()
     "  --only A,B         only the cases whose name contains A or B\n"
     "  --repeat N         runs of each floor variant per case, each followed by a pipeline run, best kept\n"
     "                     (default 2; at least 5 below 400k faces)\n"
+    "  --settle-ms N      pause before each timed pipeline or floor run, so that OpenBLAS's threads\n"
+    "                     have stopped spinning (default 200)\n"
     "  --no-cgal          skip CGAL DCM / LSCM\n"
     "  --no-floor         skip the floor\n"
     "  --no-fork          run the cases in this process (for perf; RSS is then cumulative)\n"
@@ -865,6 +876,7 @@ int main(int argc, char** argv)
     else if(a == "--cgal-max-faces") settings.cgal_max_faces = std::stoul(value());
     else if(a == "--only") settings.only = split_commas(value());
     else if(a == "--repeat") settings.repeat = std::max(1, std::stoi(value()));
+    else if(a == "--settle-ms") settings.settle_ms = std::max(0, std::stoi(value()));
     else if(a == "--no-cgal") settings.cgal = false;
     else if(a == "--no-floor") settings.floor = false;
     else if(a == "--no-fork") settings.fork = false;
@@ -953,7 +965,9 @@ int main(int argc, char** argv)
         "blocks of 16 solved in place). "
      << "Pipeline and floor: best of " << settings.repeat << " runs (at least 5 below 400k faces) of each floor "
         "variant and as many pipeline runs in all, in the same child process, alternating "
-        "(pipeline, floor, pipeline, ...) so that both run with the allocator equally warm; "
+        "(pipeline, floor, pipeline, ...) so that both run with the allocator equally warm, each after a pause of "
+     << settings.settle_ms << " ms (OpenBLAS's threads spin for about 0.1 s after a threaded call; a run started "
+        "back to back would share the machine with them); "
      << "CGAL DCM / LSCM: each in its own child process, best of 3 runs below 400k faces (else one), on a disk "
         "of about the same face count lifted to z = 0.1 (x^2 - y^2). "
      << "Total = Holomorphic_one_forms constructor (validation, topology, assembly, factorization, solves, periods; "
