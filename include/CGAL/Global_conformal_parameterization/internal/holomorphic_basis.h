@@ -254,7 +254,7 @@ constexpr std::size_t solve_chunk = 16;
 // CHOLMOD's BLAS) was slower: at 1M faces the homology outlasts assembly and
 // symbolic analysis by about 200 ms, while the BLAS leaves the second core
 // idle through most of the numeric factorization (torus 1M: 2619 vs 2573 ms
-// best, 3029 vs 2858 ms mean of 8 alternating runs; 300k and 100k faces
+// best, 3029 vs 2858 ms mean of 9 alternating runs; 300k and 100k faces
 // 2-3% faster too).
 template <class SolverTraits, class Homology>
 Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits& solver, int pinned,
