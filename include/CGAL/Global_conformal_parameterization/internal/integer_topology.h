@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <limits>
@@ -35,28 +36,34 @@ inline Integer_matrix_type six_times_wedge_matrix(const Indexed_mesh& m,
 {
   const int n = int(cochains.size());
   Integer_matrix_type six_k = Integer_matrix_type::Zero(n, n);
-  // Faces touched by each cochain, then cochains touching each face.
-  std::vector<std::vector<int> > face_cochains(m.number_of_faces);
+  // (face, cochain) for each face next to a cochain's support, sorted so that
+  // the cochains meeting in a face are adjacent: the cost is that of the
+  // supports, not of the mesh.
+  std::vector<std::pair<int, int> > touching;
   for(int k = 0; k < n; ++k)
     for(int f : faces_of_edges(m, supports[std::size_t(k)]))
-      face_cochains[std::size_t(f)].push_back(k);
-  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+      touching.push_back(std::make_pair(f, k));
+  std::sort(touching.begin(), touching.end());
+  for(std::size_t first = 0, last = 0; first < touching.size(); first = last)
   {
-    const std::vector<int>& ks = face_cochains[f];
-    for(std::size_t a = 0; a < ks.size(); ++a)
-      for(std::size_t b = a + 1; b < ks.size(); ++b)
+    const std::size_t f = std::size_t(touching[first].first);
+    while(last < touching.size() && std::size_t(touching[last].first) == f)
+      ++last;
+    for(std::size_t a = first; a < last; ++a)
+      for(std::size_t b = a + 1; b < last; ++b)
       {
+        const int ka = touching[a].second, kb = touching[b].second;
         std::array<long long, 3> x, y;
         for(int i = 0; i < 3; ++i)
         {
           const int h = int(3 * f) + i;
-          x[i] = m.halfedge_sign[h] * cochains[ks[a]][m.halfedge_edge[h]];
-          y[i] = m.halfedge_sign[h] * cochains[ks[b]][m.halfedge_edge[h]];
+          x[i] = m.halfedge_sign[h] * cochains[std::size_t(ka)][m.halfedge_edge[h]];
+          y[i] = m.halfedge_sign[h] * cochains[std::size_t(kb)][m.halfedge_edge[h]];
         }
         const std::array<long long, 3> c = wedge_coefficients(x);
         const long long det = c[0] * y[0] + c[1] * y[1] + c[2] * y[2];
-        six_k(ks[a], ks[b]) += det;
-        six_k(ks[b], ks[a]) -= det;
+        six_k(ka, kb) += det;
+        six_k(kb, ka) -= det;
       }
   }
   return six_k;

@@ -467,62 +467,85 @@ inline std::vector<signed char> dual_cocycle(const Indexed_mesh& m, const Tree_c
 inline std::vector<char> cut_graph(const Indexed_mesh& m, const Tree_cotree& tc, bool closed)
 {
   const std::size_t ne = m.number_of_edges;
-  std::vector<char> glued;
-  if(closed)
-    glued = tc.in_dual_tree;
+  std::vector<char> cut = large_vector<char>(ne, 0);
+  std::size_t remaining = 0;
+  std::vector<int> candidates; // vertices that may have one edge of the cut graph
+  if(closed && !tc.leftovers.empty())
+  {
+    // T plus the leftovers, pruned, is their 2-core: the leftovers and the
+    // subtree of T spanning their ends. Walking up from each end marks the
+    // ends' paths to the root, each tree edge once; every marked vertex then
+    // has two marked edges or more except perhaps the root, at the top of a
+    // stem above the highest branch point, which the pruning removes. The
+    // cost is the length of the loops, not the size of the mesh.
+    for(int e : tc.leftovers)
+    {
+      cut[e] = 1;
+      ++remaining;
+      for(int v : m.edge_vertices[e])
+        for(; v != tc.primal.root && !cut[tc.primal.parent_edge[v]]; v = tc.primal.parent_node[v])
+        {
+          cut[tc.primal.parent_edge[v]] = 1;
+          ++remaining;
+        }
+    }
+    candidates.push_back(tc.primal.root);
+  }
   else
   {
-    // A spanning forest of the faces through interior edges, preferring the
-    // edges of C, then the other edges not in T, then those of T.
-    std::vector<int> order;
-    reserve_large(order, ne);
-    for(int preference = 2; preference >= 0; --preference)
-      for(std::size_t e = 0; e < ne; ++e)
-        if(!m.is_border_edge(int(e)) &&
-           (tc.in_dual_tree[e] ? 2 : (tc.in_primal_tree[e] ? 0 : 1)) == preference)
-          order.push_back(int(e));
-    assign_large(glued, ne, char(0));
-    dual_spanning_forest(m, order, glued);
+    std::vector<char> glued;
+    if(closed)
+      glued = tc.in_dual_tree;
+    else
+    {
+      // A spanning forest of the faces through interior edges, preferring the
+      // edges of C, then the other edges not in T, then those of T.
+      std::vector<int> order;
+      reserve_large(order, ne);
+      for(int preference = 2; preference >= 0; --preference)
+        for(std::size_t e = 0; e < ne; ++e)
+          if(!m.is_border_edge(int(e)) &&
+             (tc.in_dual_tree[e] ? 2 : (tc.in_primal_tree[e] ? 0 : 1)) == preference)
+            order.push_back(int(e));
+      assign_large(glued, ne, char(0));
+      dual_spanning_forest(m, order, glued);
+    }
+    std::vector<int> degree = large_vector<int>(m.number_of_vertices, 0);
+    for(std::size_t e = 0; e < ne; ++e)
+    {
+      const bool border = m.is_border_edge(int(e));
+      cut[e] = !glued[e] && !border;
+      remaining += cut[e] ? 1 : 0;
+      if(cut[e] || border)
+        for(int v : m.edge_vertices[e])
+          ++degree[v];
+    }
+    for(std::size_t v = 0; v < m.number_of_vertices; ++v)
+      if(degree[v] == 1)
+        candidates.push_back(int(v));
   }
 
-  std::vector<char> cut = large_vector<char>(ne, 0);
-  std::vector<int> degree = large_vector<int>(m.number_of_vertices, 0);
-  std::size_t remaining = 0;
-  for(std::size_t e = 0; e < ne; ++e)
-  {
-    const bool border = m.is_border_edge(int(e));
-    cut[e] = !glued[e] && !border;
-    remaining += cut[e] ? 1 : 0;
-    if(cut[e] || border)
-      for(int v : m.edge_vertices[e])
-        ++degree[v];
-  }
-
-  // Prune: a vertex with one cut edge left loses it, in O(V + E).
-  std::vector<int> stack;
-  for(std::size_t v = 0; v < m.number_of_vertices; ++v)
-    if(degree[v] == 1)
-      stack.push_back(int(v));
+  // Prune: a vertex whose only cut or border edge is a cut edge loses it.
   int last_removed = no_index;
-  while(!stack.empty())
+  while(!candidates.empty())
   {
-    const int v = stack.back();
-    stack.pop_back();
-    if(degree[v] != 1)
-      continue;
-    int dangling = no_index;
+    const int v = candidates.back();
+    candidates.pop_back();
+    int edges_left = 0, dangling = no_index;
     m.for_each_vertex_neighbor(v, [&](int, int e) {
       if(cut[e])
         dangling = e;
+      if(cut[e] || m.is_border_edge(e))
+        ++edges_left;
     });
-    if(dangling == no_index)
-      continue; // its one edge is a border edge
+    if(edges_left != 1 || dangling == no_index)
+      continue; // not dangling, or its one edge is a border edge
     cut[dangling] = 0;
     --remaining;
     last_removed = dangling;
     for(int w : m.edge_vertices[dangling])
-      if(--degree[w] == 1)
-        stack.push_back(w);
+      if(w != v)
+        candidates.push_back(w);
   }
   // A closed sphere prunes to nothing; one edge keeps it a disk.
   if(closed && remaining == 0 && last_removed != no_index)
