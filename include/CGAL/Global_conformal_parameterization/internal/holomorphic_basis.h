@@ -125,30 +125,25 @@ inline void gram_and_wedge(const Topology_data& topology, Holomorphic_basis& bas
   const Eigen::Index rank = basis.potentials.cols();
   basis.gram.setZero(rank, rank);
   basis.wedge.setZero(rank, rank);
-  // Row k of G' (and of W) is sum_e c_e omega_l(e) over a few edges e: their
-  // coefficients live in a scratch array cleared along the list. Each
-  // omega_l(e) is evaluated as an O(1) value: merging the terms of the
-  // potentials on the vertices instead would subtract potentials that grow
-  // with the size of the mesh and lose digits.
-  struct Coefficients { double gram = 0., wedge = 0.; };
-  std::vector<Coefficients> on_edge(m.number_of_edges);
-  std::vector<char> listed(m.number_of_edges, 0);
-  std::vector<int> edges;
-  auto add = [&](int e, double gram, double wedge) {
-    if(!listed[std::size_t(e)])
-    {
-      listed[std::size_t(e)] = 1;
-      edges.push_back(e);
-    }
-    on_edge[std::size_t(e)].gram += gram;
-    on_edge[std::size_t(e)].wedge += wedge;
-  };
+  // Row k of G' (and of W) is sum_e c_e omega_l(e) over the few edges e of
+  // zeta_k's support and of the faces beside it. Their coefficients are listed
+  // as terms, sorted by edge (stably: an edge's terms add up in the order
+  // listed) and merged, so that the work and the memory are those of the
+  // support, not of the mesh (with an array per edge, zeroed, the periods
+  // stage of the eight L5, 2.4M edges, took 190 instead of 93-125 ms: the
+  // allocator maps fresh pages for each array above 32 MB). omega_l(e) is
+  // evaluated as an O(1) value: merging
+  // the terms of the potentials on the vertices instead would subtract
+  // potentials that grow with the size of the mesh and lose digits.
+  struct Term { int edge; double gram, wedge; };
+  std::vector<Term> terms;
   for(Eigen::Index k = 0; k < rank; ++k)
   {
     const std::vector<signed char>& zeta = cocycles[std::size_t(k)];
+    terms.clear();
     for(int e : supports[std::size_t(k)])
       if(zeta[std::size_t(e)] != 0)
-        add(e, basis.star[std::size_t(e)] * zeta[std::size_t(e)], 0.);
+        terms.push_back(Term{e, basis.star[std::size_t(e)] * zeta[std::size_t(e)], 0.});
     for(int f : faces_of_edges(m, supports[std::size_t(k)]))
     {
       const std::size_t h = 3 * std::size_t(f);
@@ -158,26 +153,33 @@ inline void gram_and_wedge(const Topology_data& topology, Holomorphic_basis& bas
       const std::array<int, 3> c = wedge_coefficients(a);
       for(std::size_t i = 0; i < 3; ++i)
         if(c[i] != 0)
-          add(m.halfedge_edge[h + i], 0., m.halfedge_sign[h + i] * c[i] / 6.);
+          terms.push_back(Term{m.halfedge_edge[h + i], 0., m.halfedge_sign[h + i] * c[i] / 6.});
     }
+    std::stable_sort(terms.begin(), terms.end(), [](const Term& x, const Term& y) { return x.edge < y.edge; });
+    std::size_t merged = 0;
+    for(const Term& t : terms)
+    {
+      if(merged > 0 && terms[merged - 1].edge == t.edge)
+      {
+        terms[merged - 1].gram += t.gram;
+        terms[merged - 1].wedge += t.wedge;
+      }
+      else
+        terms[merged++] = t;
+    }
+    terms.resize(merged);
     for(Eigen::Index l = 0; l < rank; ++l)
     {
       double g_kl = 0., w_kl = 0.;
-      for(int e : edges)
+      for(const Term& t : terms)
       {
-        const double omega = harmonic_value(basis, topology, l, std::size_t(e));
-        g_kl += on_edge[std::size_t(e)].gram * omega;
-        w_kl += on_edge[std::size_t(e)].wedge * omega;
+        const double omega = harmonic_value(basis, topology, l, std::size_t(t.edge));
+        g_kl += t.gram * omega;
+        w_kl += t.wedge * omega;
       }
       basis.gram(k, l) = g_kl;
       basis.wedge(k, l) = w_kl;
     }
-    for(int e : edges)
-    {
-      on_edge[std::size_t(e)] = Coefficients();
-      listed[std::size_t(e)] = 0;
-    }
-    edges.clear();
   }
 }
 
