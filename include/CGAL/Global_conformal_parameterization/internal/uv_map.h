@@ -58,18 +58,26 @@ inline std::vector<std::complex<double> > integrate_over_fundamental_domain(
   return uv;
 }
 
-// |angle(a, b) - angle(u, v)| for the unsigned angles between two pairs of
-// plane vectors, with one atan2 instead of two: both angles are
-// atan2(|cross|, dot) in [0, pi], so their difference is the argument of
-// (dot_ab + i |cross_ab|) conj(dot_uv + i |cross_uv|).
-inline double angle_difference(double ax, double ay, double bx, double by,
-                               double ux, double uy, double vx, double vy)
+// The unsigned angle between two plane vectors, held as dot + i |cross|,
+// whose argument (in [0, pi]) it is.
+struct Corner_angle
 {
-  const double c1 = std::abs(ax * by - ay * bx), d1 = ax * bx + ay * by;
-  const double c2 = std::abs(ux * vy - uy * vx), d2 = ux * vx + uy * vy;
-  if((c1 == 0. && d1 == 0.) || (c2 == 0. && d2 == 0.)) // a zero vector: its angle counts as 0
-    return std::abs(std::atan2(c1, d1) - std::atan2(c2, d2));
-  return std::abs(std::atan2(c1 * d2 - d1 * c2, d1 * d2 + c1 * c2));
+  double dot, cross;
+  bool has_zero_vector() const { return dot == 0. && cross == 0.; }
+};
+
+inline Corner_angle corner_angle(double ax, double ay, double bx, double by)
+{
+  return Corner_angle{ax * bx + ay * by, std::abs(ax * by - ay * bx)};
+}
+
+// angle(p) - angle(q) with one atan2 instead of two: the argument of
+// p conj(q). An angle at a zero vector counts as 0.
+inline double angle_difference(const Corner_angle& p, const Corner_angle& q)
+{
+  if(p.has_zero_vector() || q.has_zero_vector())
+    return std::atan2(p.cross, p.dot) - std::atan2(q.cross, q.dot);
+  return std::atan2(p.cross * q.dot - p.dot * q.cross, p.dot * q.dot + p.cross * q.cross);
 }
 
 // Conformal factors of the faces of a map (image area over surface area):
@@ -136,16 +144,28 @@ public:
       const double surface[3][2] = {{0., 0.}, {l1, 0.}, {x2, y2}};
       const std::complex<double> q1 = uv[3 * f + 1] - uv[3 * f], q2 = uv[3 * f + 2] - uv[3 * f];
 
+      Corner_angle image[3], original[3];
       for(int c = 0; c < 3; ++c)
       {
         const int a = (c + 1) % 3, b = (c + 2) % 3;
         const std::complex<double> u = uv[3 * f + a] - uv[3 * f + c], v = uv[3 * f + b] - uv[3 * f + c];
-        const double error = angle_difference(u.real(), u.imag(), v.real(), v.imag(),
-                                              surface[a][0] - surface[c][0], surface[a][1] - surface[c][1],
-                                              surface[b][0] - surface[c][0], surface[b][1] - surface[c][1]) *
-                             degrees;
-        angle_sum_ += error;
-        d_.angle_max_deg = std::max(d_.angle_max_deg, error);
+        image[c] = corner_angle(u.real(), u.imag(), v.real(), v.imag());
+        original[c] = corner_angle(surface[a][0] - surface[c][0], surface[a][1] - surface[c][1],
+                                   surface[b][0] - surface[c][0], surface[b][1] - surface[c][1]);
+      }
+      // The angles of each triangle add up to pi (a flipped or flat image
+      // included), so the three errors add up to 0: the third is minus the sum
+      // of the others. Not so where an image edge is zero (its angles count as 0).
+      double error[3];
+      error[0] = angle_difference(image[0], original[0]);
+      error[1] = angle_difference(image[1], original[1]);
+      const bool image_has_zero_edge =
+        image[0].has_zero_vector() || image[1].has_zero_vector() || image[2].has_zero_vector();
+      error[2] = image_has_zero_edge ? angle_difference(image[2], original[2]) : -(error[0] + error[1]);
+      for(double e : error)
+      {
+        angle_sum_ += std::abs(e) * degrees;
+        d_.angle_max_deg = std::max(d_.angle_max_deg, std::abs(e) * degrees);
       }
 
       // Jacobian J = [q1 q2] [s1 s2]^-1 with s1 = (l1, 0), s2 = (x2, y2).
