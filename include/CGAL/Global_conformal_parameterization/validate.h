@@ -10,6 +10,8 @@
 /// stored in, or changed in the input.
 
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
+#include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
+#include <CGAL/Global_conformal_parameterization/internal/second_thread.h>
 
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Kernel_traits.h>
@@ -29,6 +31,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <future>
 #include <iomanip>
 #include <iterator>
 #include <limits>
@@ -73,6 +76,10 @@ namespace internal {
 namespace validation {
 
 constexpr std::size_t none = (std::numeric_limits<std::size_t>::max)();
+
+// Faces from which validate_triangle_mesh() runs its checks in two parts on
+// two threads (a thread costs about 0.1 ms; the checks about 40 ns per face).
+constexpr std::size_t faces_for_two_threads = 50000;
 
 // How many indices a message lists before it abbreviates.
 constexpr std::size_t max_listed = 6;
@@ -717,59 +724,69 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
     return ids;
   };
 
+  // Checks 2 to 6 only read the mesh, and 3 to 5 are safe on any halfedge
+  // structure (every walk is bounded), so they run in two parts: 3, 4, 5 and
+  // 2, 6 (check 6 walks faces, which check 2 must have found to be
+  // triangles). On large meshes the parts run on two threads (at 1M faces
+  // the checks take about 1, 6, 12 and 5, 12 ms). The report is the first
+  // failure in the documented order, as if the checks had run one by one.
+  Validation_report triangles, points, umbrellas;
+
   // 2. Non-triangle faces.
-  for(face_descriptor f : faces(tm))
-  {
-    std::size_t size = 0;
-    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+  auto check_triangles = [&]() {
+    for(face_descriptor f : faces(tm))
     {
-      CGAL_USE(h);
-      if(++size > halfedge_bound) break; // a corrupted cycle; never loops forever
+      std::size_t size = 0;
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+      {
+        CGAL_USE(h);
+        if(++size > halfedge_bound) break; // a corrupted cycle; never loops forever
+      }
+      if(size != 3)
+      {
+        triangles.code = ERROR_NON_TRIANGLE_FACE;
+        std::ostringstream out;
+        out << "face " << get(face_index, f) << " has " << size << " vertices (vertices ";
+        V::write_list(out, face_vertex_indices(f));
+        out << "); only triangles are supported";
+        triangles.message = out.str();
+        return;
+      }
     }
-    if(size != 3)
-    {
-      report.code = ERROR_NON_TRIANGLE_FACE;
-      std::ostringstream out;
-      out << "face " << get(face_index, f) << " has " << size << " vertices (vertices ";
-      V::write_list(out, face_vertex_indices(f));
-      out << "); only triangles are supported";
-      report.message = out.str();
-      return report;
-    }
-  }
+  };
 
-  // 3. Non-finite coordinates.
-  for(vertex_descriptor v : vertices(tm))
-  {
-    std::array<double, 3> xyz;
-    if(V::has_non_finite_coordinate(get(vpm, v), gt, xyz))
+  // 3. Non-finite coordinates, then 4. Degenerate faces.
+  auto check_points = [&]() {
+    for(vertex_descriptor v : vertices(tm))
     {
-      report.code = ERROR_NON_FINITE_COORDINATE;
-      report.message = V::non_finite_message("vertex", get(vertex_index, v), xyz);
-      return report;
+      std::array<double, 3> xyz;
+      if(V::has_non_finite_coordinate(get(vpm, v), gt, xyz))
+      {
+        points.code = ERROR_NON_FINITE_COORDINATE;
+        points.message = V::non_finite_message("vertex", get(vertex_index, v), xyz);
+        return;
+      }
     }
-  }
-
-  // 4. Degenerate faces.
-  for(face_descriptor f : faces(tm))
-  {
-    const halfedge_descriptor h0 = halfedge(f, tm);
-    const halfedge_descriptor h1 = next(h0, tm);
-    const halfedge_descriptor h2 = next(h1, tm);
-    const vertex_descriptor v0 = target(h0, tm), v1 = target(h1, tm), v2 = target(h2, tm);
-    if(v0 != v1 && v1 != v2 && v2 != v0 &&
-       !gt.equal_3_object()(get(vpm, v0), get(vpm, v1)) &&
-       !gt.equal_3_object()(get(vpm, v1), get(vpm, v2)) &&
-       !gt.equal_3_object()(get(vpm, v2), get(vpm, v0)) &&
-       !gt.collinear_3_object()(get(vpm, v0), get(vpm, v1), get(vpm, v2)))
-      continue;
-    const std::array<std::size_t, 3> ids = {{ get(vertex_index, v0), get(vertex_index, v1),
-                                              get(vertex_index, v2) }};
-    report.code = ERROR_DEGENERATE_FACE;
-    report.message = V::degeneracy_message(get(face_index, f), ids,
-                                           get(vpm, v0), get(vpm, v1), get(vpm, v2), gt);
-    return report;
-  }
+    for(face_descriptor f : faces(tm))
+    {
+      const halfedge_descriptor h0 = halfedge(f, tm);
+      const halfedge_descriptor h1 = next(h0, tm);
+      const halfedge_descriptor h2 = next(h1, tm);
+      const vertex_descriptor v0 = target(h0, tm), v1 = target(h1, tm), v2 = target(h2, tm);
+      if(v0 != v1 && v1 != v2 && v2 != v0 &&
+         !gt.equal_3_object()(get(vpm, v0), get(vpm, v1)) &&
+         !gt.equal_3_object()(get(vpm, v1), get(vpm, v2)) &&
+         !gt.equal_3_object()(get(vpm, v2), get(vpm, v0)) &&
+         !gt.collinear_3_object()(get(vpm, v0), get(vpm, v1), get(vpm, v2)))
+        continue;
+      const std::array<std::size_t, 3> ids = {{ get(vertex_index, v0), get(vertex_index, v1),
+                                                get(vertex_index, v2) }};
+      points.code = ERROR_DEGENERATE_FACE;
+      points.message = V::degeneracy_message(get(face_index, f), ids,
+                                             get(vpm, v0), get(vpm, v1), get(vpm, v2), gt);
+      return;
+    }
+  };
 
   // 5. Non-manifold vertices: the umbrella walked from halfedge(v) must reach
   // every halfedge pointing to v, with at most one border halfedge among them.
@@ -780,7 +797,7 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
   // The same walk finds the vertices incident to no face.
   std::size_t isolated = 0;
   vertex_descriptor first_isolated = Graph_traits::null_vertex();
-  {
+  auto check_umbrellas = [&]() {
     std::size_t number_of_halfedges = 0;
     for(halfedge_descriptor h : halfedges(tm)) { CGAL_USE(h); ++number_of_halfedges; }
 
@@ -811,35 +828,34 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
         ++isolated;
       }
     }
+    if(!pinched && total_reached == number_of_halfedges)
+      return;
 
-    if(pinched || total_reached != number_of_halfedges)
+    std::vector<std::size_t> incoming(nv, 0);
+    for(halfedge_descriptor h : halfedges(tm))
+      ++incoming[get(vertex_index, target(h, tm))];
+    for(vertex_descriptor v : vertices(tm))
     {
-      std::vector<std::size_t> incoming(nv, 0);
-      for(halfedge_descriptor h : halfedges(tm))
-        ++incoming[get(vertex_index, target(h, tm))];
-      for(vertex_descriptor v : vertices(tm))
-      {
-        const std::size_t i = get(vertex_index, v);
-        const halfedge_descriptor start = halfedge(v, tm);
-        std::size_t reached = 0, borders = 0;
-        if(start != Graph_traits::null_halfedge())
-          walk(start, incoming[i], reached, borders);
-        if(reached == incoming[i] && borders <= 1) continue;
-        report.code = ERROR_NON_MANIFOLD_VERTEX;
-        std::ostringstream out;
-        out << "vertex " << i << " is non-manifold: its faces form more than one fan (";
-        if(reached != incoming[i])
-          out << "walking around it reaches " << reached << " of the " << incoming[i]
-              << " halfedges that point to it";
-        else
-          out << "walking around it meets " << borders
-              << " border halfedges, where a manifold vertex has at most one";
-        out << "), so the surface is pinched there";
-        report.message = out.str();
-        return report;
-      }
+      const std::size_t i = get(vertex_index, v);
+      const halfedge_descriptor start = halfedge(v, tm);
+      std::size_t reached = 0, borders = 0;
+      if(start != Graph_traits::null_halfedge())
+        walk(start, incoming[i], reached, borders);
+      if(reached == incoming[i] && borders <= 1) continue;
+      umbrellas.code = ERROR_NON_MANIFOLD_VERTEX;
+      std::ostringstream out;
+      out << "vertex " << i << " is non-manifold: its faces form more than one fan (";
+      if(reached != incoming[i])
+        out << "walking around it reaches " << reached << " of the " << incoming[i]
+            << " halfedges that point to it";
+      else
+        out << "walking around it meets " << borders
+            << " border halfedges, where a manifold vertex has at most one";
+      out << "), so the surface is pinched there";
+      umbrellas.message = out.str();
+      return;
     }
-  }
+  };
 
   // 6. Connected components over faces, through their shared edges, by
   // union-find in face order: neighbouring faces are mostly close in that
@@ -848,8 +864,9 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
   // in increasing order points every face at its root, and components come
   // in the order of their first face.
   std::vector<std::size_t> component_sizes;
-  {
-    std::vector<std::size_t> parent(nf);
+  auto count_components = [&]() {
+    // Both per face: advised for huge pages, as fresh 4 KiB pages are slow to fault in.
+    std::vector<std::size_t> parent = internal::large_vector<std::size_t>(nf);
     for(std::size_t i = 0; i < nf; ++i) parent[i] = i;
     auto find = [&parent](std::size_t a) {
       while(parent[a] != a)
@@ -869,7 +886,7 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
         if(a != b) parent[(std::max)(a, b)] = (std::min)(a, b);
       }
     }
-    std::vector<std::size_t> number(nf, V::none); // per root, its component
+    std::vector<std::size_t> number = internal::large_vector<std::size_t>(nf, V::none); // per root, its component
     for(std::size_t i = 0; i < nf; ++i)
     {
       parent[i] = parent[parent[i]];
@@ -880,7 +897,35 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
       }
       ++component_sizes[number[parent[i]]];
     }
+  };
+
+  auto points_and_umbrellas = [&]() {
+    check_points();
+    if(points.is_valid())
+      check_umbrellas();
+  };
+  auto triangles_and_components = [&]() {
+    check_triangles();
+    if(triangles.is_valid())
+      count_components();
+  };
+  if(nf < V::faces_for_two_threads)
+  {
+    triangles_and_components();
+    if(!triangles.is_valid())
+      return triangles;
+    points_and_umbrellas();
   }
+  else
+  {
+    std::future<void> other = internal::start_beside(triangles_and_components);
+    points_and_umbrellas();
+    other.get();
+  }
+  for(const Validation_report* failed : {&triangles, &points, &umbrellas})
+    if(!failed->is_valid())
+      return *failed;
+
   report.number_of_components = component_sizes.size() + isolated;
   if(report.number_of_components > 1)
   {
