@@ -830,7 +830,7 @@ void usage()
     "  --no-cgal          skip CGAL DCM / LSCM\n"
     "  --no-floor         skip the floor\n"
     "  --no-fork          run the cases in this process (for perf; RSS is then cumulative)\n"
-    "  --solvers          also compare LDLT, CG and CHOLMOD on three meshes\n"
+    "  --solvers          also compare LDLT, CG and CHOLMOD on three meshes (--solver: the same)\n"
     "  --solvers-only     only the solver comparison\n"
     "  --data DIR         bundled meshes (default: the repository's data/)\n"
     "  --shared-data DIR  extra meshes (default: <repository>/../shared/data/meshes)\n"
@@ -880,7 +880,7 @@ int main(int argc, char** argv)
     else if(a == "--no-cgal") settings.cgal = false;
     else if(a == "--no-floor") settings.floor = false;
     else if(a == "--no-fork") settings.fork = false;
-    else if(a == "--solvers") settings.solvers = true;
+    else if(a == "--solvers" || a == "--solver") settings.solvers = true;
     else if(a == "--solvers-only") settings.solvers = settings.solvers_only = true;
     else if(a == "--data") settings.data_dir = value();
     else if(a == "--shared-data") settings.shared_dir = value();
