@@ -280,9 +280,9 @@ public:
   template <class HalfedgeUVMap>
   Map_distortion integrate(const Eigen::VectorXcd& coefficients, HalfedgeUVMap uv_map) const
   {
-    const std::vector<std::complex<double> > uv = corner_coordinates(coefficients);
-    write_corners(uv, uv_map);
-    return internal::measure_distortion(topology_.data().mesh, uv);
+    return internal::integrate_and_measure(
+      topology_.data().mesh, topology_.data().cut, combination(coefficients),
+      [&](const std::vector<std::complex<double> >& uv) { write_corners(uv, uv_map); });
   }
 
   /// The conformal atlas of the map of \f$\sum_j c_j \Phi_j\f$ on a closed mesh

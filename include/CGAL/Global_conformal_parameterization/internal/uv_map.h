@@ -12,9 +12,12 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <complex>
+#include <thread>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -23,38 +26,60 @@ namespace internal {
 
 // Integrates a closed complex 1-form over the fundamental domain (the faces
 // glued along every edge not in `cut`), by a breadth-first walk from face 0
-// whose corner 0 is placed at the origin. Returns one complex coordinate per
-// corner, indexed like halfedges: corner h is the source of halfedge h.
-inline std::vector<std::complex<double> > integrate_over_fundamental_domain(
-  const Indexed_mesh& m, const std::vector<char>& cut, const Eigen::VectorXcd& form)
+// whose corner 0 is placed at the origin, into `uv`, sized 3F beforehand: one
+// complex coordinate per corner, indexed like halfedges (corner h is the
+// source of halfedge h). `walk`, empty with room for F faces beforehand (so
+// that it is never reallocated), receives the faces in the order they are
+// placed; `placed`, if given, their number so far, stored with release order
+// once each face's corners are written, for a reader that follows the walk.
+inline void walk_fundamental_domain(const Indexed_mesh& m, const std::vector<char>& cut, const Eigen::VectorXcd& form,
+                                    std::vector<std::complex<double> >& uv, std::vector<int>& walk,
+                                    std::atomic<std::size_t>* placed = nullptr)
 {
-  const std::size_t nf = m.number_of_faces;
-  std::vector<std::complex<double> > uv = large_vector<std::complex<double> >(3 * nf);
-  std::vector<char> placed = large_vector<char>(nf, 0);
+  std::vector<char> reached = large_vector<char>(m.number_of_faces, 0);
   auto along = [&](int h) { return double(m.halfedge_sign[h]) * form[m.halfedge_edge[h]]; };
-  std::vector<int> queue;
-  reserve_large(queue, nf);
+  // Published every `batch` faces, not each: the reader's loads of the
+  // counter would pull its cache line away from the walk at every face.
+  const std::size_t batch = 1024;
+  auto publish = [&]() {
+    if(placed != nullptr && walk.size() % batch == 0)
+      placed->store(walk.size(), std::memory_order_release);
+  };
   uv[0] = 0.;
   uv[1] = along(0);
   uv[2] = uv[1] + along(1);
-  placed[0] = 1;
-  queue.push_back(0);
-  for(std::size_t head = 0; head < queue.size(); ++head)
+  reached[0] = 1;
+  walk.push_back(0);
+  publish();
+  for(std::size_t head = 0; head < walk.size(); ++head)
   {
-    const int f = queue[head];
+    const int f = walk[head];
     for(int h = 3 * f; h < 3 * f + 3; ++h)
     {
       const int t = m.twin[h];
-      if(t == no_index || cut[m.halfedge_edge[h]] || placed[Indexed_mesh::face_of(t)])
+      if(t == no_index || cut[m.halfedge_edge[h]] || reached[Indexed_mesh::face_of(t)])
         continue;
       // t runs target(h) -> source(h): its two ends are already placed.
       uv[t] = uv[Indexed_mesh::next(h)];
       uv[Indexed_mesh::next(t)] = uv[h];
       uv[Indexed_mesh::prev(t)] = uv[Indexed_mesh::next(t)] + along(Indexed_mesh::next(t));
-      placed[Indexed_mesh::face_of(t)] = 1;
-      queue.push_back(Indexed_mesh::face_of(t));
+      reached[Indexed_mesh::face_of(t)] = 1;
+      walk.push_back(Indexed_mesh::face_of(t));
+      publish();
     }
   }
+  if(placed != nullptr)
+    placed->store(walk.size(), std::memory_order_release);
+}
+
+// The corner coordinates of walk_fundamental_domain() alone.
+inline std::vector<std::complex<double> > integrate_over_fundamental_domain(
+  const Indexed_mesh& m, const std::vector<char>& cut, const Eigen::VectorXcd& form)
+{
+  std::vector<std::complex<double> > uv = large_vector<std::complex<double> >(3 * m.number_of_faces);
+  std::vector<int> walk;
+  reserve_large(walk, m.number_of_faces);
+  walk_fundamental_domain(m, cut, form, uv, walk);
   return uv;
 }
 
@@ -127,12 +152,15 @@ private:
 class Distortion_sums
 {
 public:
+  // Adds the faces face_at(i), i = first .. last - 1.
+  template <class FaceAt>
   void add_faces(const Indexed_mesh& m, const std::vector<std::complex<double> >& uv, std::size_t first,
-                 std::size_t last)
+                 std::size_t last, FaceAt face_at)
   {
     const double degrees = 180. / 3.14159265358979323846;
-    for(std::size_t f = first; f < last; ++f)
+    for(std::size_t i = first; i < last; ++i)
     {
+      const std::size_t f = std::size_t(face_at(i));
       // The surface triangle in an orthonormal frame of its plane.
       const std::array<double, 3>& p0 = m.points[m.face_vertex[3 * f]];
       const std::array<double, 3> e1 = difference(m.points[m.face_vertex[3 * f + 1]], p0);
@@ -212,27 +240,109 @@ private:
   std::size_t faces_ = 0;
 };
 
-// Faces from which measure_distortion() uses a second thread (measured: about
-// 0.1 us per face, so 0.2M faces take 20 ms, and a thread 0.05 ms).
-constexpr std::size_t faces_per_distortion_thread = 200000;
+// Faces from which the distortion is measured on two threads (about 0.1 us
+// per face; a thread costs about 0.05 ms).
+constexpr std::size_t faces_per_distortion_thread = 20000;
 
-// The distortion of the map given by corner coordinates; on large meshes the
-// faces are split between two threads (their sums are merged in a fixed
-// order, so the result does not depend on timing).
+// The distortion of a map measured in parts of consecutive faces (in some
+// order), each part into its own sums, merged in the order of the parts: the
+// result does not depend on which thread measured which part.
+class Distortion_in_parts
+{
+public:
+  static constexpr std::size_t faces_per_part = 4096;
+
+  explicit Distortion_in_parts(std::size_t faces)
+    : faces_(faces), sums_(std::max<std::size_t>(1, (faces + faces_per_part - 1) / faces_per_part))
+  {}
+
+  // Takes parts until none is left, each once the first `ready` faces cover
+  // it, or once `over` is set (`ready` is then final, and the faces beyond it
+  // are not measured). Several threads may call it at once.
+  template <class FaceAt>
+  void measure(const Indexed_mesh& m, const std::vector<std::complex<double> >& uv, FaceAt face_at,
+               const std::atomic<std::size_t>& ready, const std::atomic<bool>& over)
+  {
+    for(std::size_t p = next_part_.fetch_add(1); p < sums_.size(); p = next_part_.fetch_add(1))
+    {
+      const std::size_t first = p * faces_per_part, last = std::min(first + faces_per_part, faces_);
+      while(ready.load(std::memory_order_acquire) < last && !over.load(std::memory_order_acquire))
+        std::this_thread::yield();
+      const std::size_t end = std::min(last, ready.load(std::memory_order_acquire));
+      if(first < end)
+        sums_[p].add_faces(m, uv, first, end, face_at);
+    }
+  }
+
+  // After every call of measure() has returned.
+  Map_distortion result() const
+  {
+    Distortion_sums total = sums_.front();
+    for(std::size_t p = 1; p < sums_.size(); ++p)
+      total.merge(sums_[p]);
+    return total.result();
+  }
+
+private:
+  std::size_t faces_;
+  std::vector<Distortion_sums> sums_;
+  std::atomic<std::size_t> next_part_{0};
+};
+
+// The distortion of the map given by corner coordinates, on two threads on
+// large meshes.
 inline Map_distortion measure_distortion(const Indexed_mesh& m, const std::vector<std::complex<double> >& uv)
 {
   const std::size_t nf = m.number_of_faces;
-  Distortion_sums first_half, second_half;
-  if(nf < faces_per_distortion_thread)
+  Distortion_in_parts parts(nf);
+  const std::atomic<std::size_t> ready(nf);
+  const std::atomic<bool> over(true);
+  auto measure = [&]() { parts.measure(m, uv, [](std::size_t i) { return i; }, ready, over); };
+  std::future<void> other;
+  if(nf >= faces_per_distortion_thread)
+    other = start_beside(measure);
+  measure();
+  if(other.valid())
+    other.get();
+  return parts.result();
+}
+
+// walk_fundamental_domain(), then `use(uv)` of its corner coordinates, and
+// the distortion of the map, measured in parts of the walk's order. On large
+// meshes a second thread takes the parts in turn as the walk places them
+// (measuring a face costs more than placing it, so it seldom waits); once the
+// walk is done, and `use` has run, the calling thread takes parts too.
+template <class Use>
+Map_distortion integrate_and_measure(const Indexed_mesh& m, const std::vector<char>& cut, const Eigen::VectorXcd& form,
+                                     Use use)
+{
+  const std::size_t nf = m.number_of_faces;
+  std::vector<std::complex<double> > uv = large_vector<std::complex<double> >(3 * nf);
+  std::vector<int> walk;
+  reserve_large(walk, nf);
+  Distortion_in_parts parts(nf);
+  std::atomic<std::size_t> placed(0);
+  std::atomic<bool> walked(false);
+  // Through the storage, which stays put, not the vector, which the walk grows.
+  const int* const walk_faces = walk.data();
+  auto measure = [&]() { parts.measure(m, uv, [walk_faces](std::size_t i) { return walk_faces[i]; }, placed, walked); };
+  std::future<void> follower;
+  if(nf >= faces_per_distortion_thread)
+    follower = start_beside(measure);
+  // Destroyed before `follower`: even if the walk throws, the follower is
+  // told it is over before the future waits for it.
+  struct Walk_end
   {
-    first_half.add_faces(m, uv, 0, nf);
-    return first_half.result();
-  }
-  std::future<void> other = start_beside([&]() { second_half.add_faces(m, uv, nf / 2, nf); });
-  first_half.add_faces(m, uv, 0, nf / 2);
-  other.get();
-  first_half.merge(second_half);
-  return first_half.result();
+    std::atomic<bool>& walked;
+    ~Walk_end() { walked.store(true, std::memory_order_release); }
+  } walk_end{walked};
+  walk_fundamental_domain(m, cut, form, uv, walk, &placed);
+  walked.store(true, std::memory_order_release);
+  use(std::as_const(uv));
+  measure();
+  if(follower.valid())
+    follower.get();
+  return parts.result();
 }
 
 // The image of each boundary loop under a map given by corner coordinates,
