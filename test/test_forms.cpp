@@ -664,6 +664,14 @@ TEST_CASE("Conformal map of the torus: angle error and seams", "[forms]")
     CHECK(d.angle_mean_deg <= (n == 128 ? 0.7 : 0.35));
     CHECK(d.flipped_faces == 0);
     CHECK(d.qc_mean < 1.05);
+    // From 20,000 faces (here n = 256) two threads measure the distortion in
+    // parts as the walk places the faces: whichever measured which part, the
+    // sums are merged in the same order.
+    const GCP::Map_distortion again = forms.integrate(Eigen::VectorXcd::Ones(1), uv);
+    CHECK(again.angle_mean_deg == d.angle_mean_deg);
+    CHECK(again.angle_max_deg == d.angle_max_deg);
+    CHECK(again.qc_mean == d.qc_mean);
+    CHECK(again.log_area_scale_std == d.log_area_scale_std);
 
     // Genus 1: the map covers its period parallelogram (spanned by 1 and tau)
     // exactly once: no flipped face, and the signed areas of the images add up
