@@ -132,9 +132,9 @@ inline void gram_and_wedge(const Topology_data& topology, Holomorphic_basis& bas
   // support, not of the mesh (with an array per edge, zeroed, the periods
   // stage of the eight L5, 2.4M edges, took 190 instead of 93-125 ms: the
   // allocator maps fresh pages for each array above 32 MB). omega_l(e) is
-  // evaluated as an O(1) value: merging
-  // the terms of the potentials on the vertices instead would subtract
-  // potentials that grow with the size of the mesh and lose digits.
+  // evaluated as an O(1) value: merging the terms of the potentials on the
+  // vertices instead would subtract potentials that grow with the size of
+  // the mesh and lose digits.
   struct Term { int edge; double gram, wedge; };
   std::vector<Term> terms;
   for(Eigen::Index k = 0; k < rank; ++k)
