@@ -138,6 +138,44 @@ TEST_CASE("Exact complex structure squares to -I and gives a symmetric period ma
   CHECK((exact.period_matrix() - galerkin.period_matrix()).norm() < 0.05 * galerkin.period_matrix().norm());
 }
 
+// The harmonic forms as edge values, E x 2g, in the orientation of the
+// indexed edges, read through the public interface.
+Eigen::MatrixXd harmonic_edge_values(const GCP::Holomorphic_one_forms<Surface_mesh>& forms)
+{
+  const auto& d = forms.topology().descriptors();
+  Eigen::MatrixXd H(Eigen::Index(d.edges.size()), 2 * forms.genus());
+  for(Eigen::Index k = 0; k < H.cols(); ++k)
+  {
+    std::map<Surface_mesh::Edge_index, double> values;
+    forms.harmonic_form(std::size_t(k), boost::make_assoc_property_map(values));
+    for(std::size_t e = 0; e < d.edges.size(); ++e)
+      H(Eigen::Index(e), k) = d.edge_orientation[e] * values[d.edges[e]];
+  }
+  return H;
+}
+
+// The Gram matrix H^T *1 H of edge values H, summed over all the edges.
+Eigen::MatrixXd dense_gram(const Eigen::MatrixXd& H, const std::vector<double>& star)
+{
+  return H.transpose() * Eigen::Map<const Eigen::VectorXd>(star.data(), Eigen::Index(star.size())).asDiagonal() * H;
+}
+
+TEST_CASE("Gram and wedge matrices of 10 forms: a block of eight and a part", "[forms]")
+{
+  // The Gram and wedge matrices are evaluated eight forms at a time.
+  Surface_mesh sm;
+  REQUIRE(GCP::make_pretzel(5, 16, 8, sm));
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+  REQUIRE(forms.is_valid());
+  REQUIRE(forms.genus() == 5);
+  const Eigen::MatrixXd& G = forms.harmonic_gram();
+  const std::vector<double> star = GCP::internal::hodge_star_1(forms.topology().data().mesh);
+  CHECK((G - dense_gram(harmonic_edge_values(forms), star)).norm() < 1e-10 * G.norm());
+  CHECK(forms.residuals().gram_symmetry < 1e-12);
+  const Eigen::MatrixXd K = forms.topology().intersection_form().cast<double>();
+  CHECK((forms.wedge_matrix() - K).cwiseAbs().maxCoeff() < 1e-8);
+}
+
 TEST_CASE("Real closed meshes of genus 1 to 12: invariants and residuals", "[forms]")
 {
   for(const char* name : {"torus.obj", "kitten.off", "eight.off", "double-torus.obj", "boot.obj"})
@@ -163,19 +201,9 @@ TEST_CASE("Real closed meshes of genus 1 to 12: invariants and residuals", "[for
       // matrix of the forms, sum_e *1(e) omega_k(e) omega_l(e), and positive definite.
       const Eigen::MatrixXd& G = forms.harmonic_gram();
       CHECK(r.gram_symmetry < 1e-12);
-      const auto& d = forms.topology().descriptors();
       const std::vector<double> star = GCP::internal::hodge_star_1(forms.topology().data().mesh);
-      Eigen::MatrixXd H(Eigen::Index(d.edges.size()), 2 * g);
-      for(Eigen::Index k = 0; k < 2 * g; ++k)
-      {
-        std::map<Surface_mesh::Edge_index, double> values;
-        forms.harmonic_form(std::size_t(k), boost::make_assoc_property_map(values));
-        for(std::size_t e = 0; e < d.edges.size(); ++e) // in the orientation of the indexed edge
-          H(Eigen::Index(e), k) = d.edge_orientation[e] * values[d.edges[e]];
-      }
-      const Eigen::MatrixXd dense_gram =
-        H.transpose() * Eigen::Map<const Eigen::VectorXd>(star.data(), Eigen::Index(star.size())).asDiagonal() * H;
-      CHECK((G - dense_gram).norm() < 1e-10 * G.norm());
+      const Eigen::MatrixXd H = harmonic_edge_values(forms);
+      CHECK((G - dense_gram(H, star)).norm() < 1e-10 * G.norm());
       CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(G).eigenvalues().minCoeff() > 0.);
       // The reported residuals are those recomputed here from the public forms:
       // the largest |d omega| per face relative to its largest edge value, and

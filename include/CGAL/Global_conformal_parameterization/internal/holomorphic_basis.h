@@ -73,6 +73,31 @@ inline double harmonic_value(const Holomorphic_basis& basis, const Topology_data
   return topology.cocycles[std::size_t(k)][e] - (potential(basis, k, ab[1]) - potential(basis, k, ab[0]));
 }
 
+// Forms evaluated together by gram_and_wedge(): a pass over the terms reads
+// the potentials of a block of up to `form_block` forms as one contiguous
+// row per vertex instead of one value from each of as many columns, and
+// looks up a term's edge and vertices once per block instead of once per
+// form.
+constexpr std::size_t form_block = 8;
+
+// The potentials of forms first .. first + width - 1 (width <= form_block)
+// at `vertices`, as rows: those at vertices[i] in rows[i * width ..] (0 at
+// the pinned vertex).
+inline void potential_rows(const Holomorphic_basis& basis, Eigen::Index first, std::size_t width,
+                           const std::vector<int>& vertices, double* rows)
+{
+  std::array<const double*, form_block> columns;
+  for(std::size_t j = 0; j < width; ++j)
+    columns[j] = basis.potentials.col(first + Eigen::Index(j)).data();
+  for(std::size_t i = 0; i < vertices.size(); ++i)
+  {
+    const int v = vertices[i];
+    const std::size_t row = std::size_t(pinned_row(v, basis.pinned));
+    for(std::size_t j = 0; j < width; ++j)
+      rows[i * width + j] = v == basis.pinned ? 0. : columns[j][row];
+  }
+}
+
 // All the harmonic forms, E x 2g.
 inline Eigen::MatrixXd harmonic_forms(const Holomorphic_basis& basis, const Topology_data& topology)
 {
@@ -135,15 +160,33 @@ inline void gram_and_wedge(const Topology_data& topology, Holomorphic_basis& bas
   // evaluated as an O(1) value: merging the terms of the potentials on the
   // vertices instead would subtract potentials that grow with the size of
   // the mesh and lose digits.
-  struct Term { int edge; double gram, wedge; };
+  struct Term
+  {
+    int edge;
+    double gram, wedge;
+    std::size_t first_entry, last_entry; // the nonzero cocycle values on `edge`, in `entries`
+    std::size_t row_a, row_b;            // the rows of the edge's vertices in `rows`
+  };
+  // The nonzero cocycle values zeta_l(e), sorted by edge, then by form.
+  struct Entry { int edge, form; double value; };
+  std::vector<Entry> entries;
+  for(Eigen::Index l = 0; l < rank; ++l)
+    for(int e : supports[std::size_t(l)])
+      if(cocycles[std::size_t(l)][std::size_t(e)] != 0)
+        entries.push_back(Entry{e, int(l), double(cocycles[std::size_t(l)][std::size_t(e)])});
+  std::sort(entries.begin(), entries.end(),
+            [](const Entry& x, const Entry& y) { return x.edge != y.edge ? x.edge < y.edge : x.form < y.form; });
+
   std::vector<Term> terms;
+  std::vector<std::size_t> row_begin(1, 0); // the terms of row k are terms[row_begin[k] .. row_begin[k + 1])
+  std::vector<Term> row;
   for(Eigen::Index k = 0; k < rank; ++k)
   {
     const std::vector<signed char>& zeta = cocycles[std::size_t(k)];
-    terms.clear();
+    row.clear();
     for(int e : supports[std::size_t(k)])
       if(zeta[std::size_t(e)] != 0)
-        terms.push_back(Term{e, basis.star[std::size_t(e)] * zeta[std::size_t(e)], 0.});
+        row.push_back(Term{e, basis.star[std::size_t(e)] * zeta[std::size_t(e)], 0., 0, 0, 0, 0});
     for(int f : faces_of_edges(m, supports[std::size_t(k)]))
     {
       const std::size_t h = 3 * std::size_t(f);
@@ -153,32 +196,83 @@ inline void gram_and_wedge(const Topology_data& topology, Holomorphic_basis& bas
       const std::array<int, 3> c = wedge_coefficients(a);
       for(std::size_t i = 0; i < 3; ++i)
         if(c[i] != 0)
-          terms.push_back(Term{m.halfedge_edge[h + i], 0., m.halfedge_sign[h + i] * c[i] / 6.});
+          row.push_back(Term{m.halfedge_edge[h + i], 0., m.halfedge_sign[h + i] * c[i] / 6., 0, 0, 0, 0});
     }
-    std::stable_sort(terms.begin(), terms.end(), [](const Term& x, const Term& y) { return x.edge < y.edge; });
-    std::size_t merged = 0;
-    for(const Term& t : terms)
+    std::stable_sort(row.begin(), row.end(), [](const Term& x, const Term& y) { return x.edge < y.edge; });
+    std::size_t entry = 0;
+    for(const Term& t : row)
     {
-      if(merged > 0 && terms[merged - 1].edge == t.edge)
+      if(terms.size() > row_begin.back() && terms.back().edge == t.edge)
       {
-        terms[merged - 1].gram += t.gram;
-        terms[merged - 1].wedge += t.wedge;
+        terms.back().gram += t.gram;
+        terms.back().wedge += t.wedge;
+        continue;
       }
-      else
-        terms[merged++] = t;
+      while(entry < entries.size() && entries[entry].edge < t.edge)
+        ++entry;
+      terms.push_back(t);
+      terms.back().first_entry = entry;
+      while(entry < entries.size() && entries[entry].edge == t.edge)
+        ++entry;
+      terms.back().last_entry = entry;
     }
-    terms.resize(merged);
-    for(Eigen::Index l = 0; l < rank; ++l)
+    row_begin.push_back(terms.size());
+  }
+
+  // The potentials are copied as rows for the vertices of the terms only
+  // (few on a large mesh of low genus).
+  std::vector<int> vertices, row_of(m.number_of_vertices, -1);
+  auto row_of_vertex = [&](int v) {
+    if(row_of[std::size_t(v)] < 0)
     {
-      double g_kl = 0., w_kl = 0.;
-      for(const Term& t : terms)
+      row_of[std::size_t(v)] = int(vertices.size());
+      vertices.push_back(v);
+    }
+    return std::size_t(row_of[std::size_t(v)]);
+  };
+  for(Term& t : terms)
+  {
+    t.row_a = row_of_vertex(m.edge_vertices[std::size_t(t.edge)][0]);
+    t.row_b = row_of_vertex(m.edge_vertices[std::size_t(t.edge)][1]);
+  }
+
+  // omega_l(e) = zeta_l(e) - (f_l(b) - f_l(a)) for the forms l of a block,
+  // summed over the terms in their order: the same values and sums as form
+  // by form.
+  const Eigen::Index block_width = Eigen::Index(form_block);
+  std::vector<double> rows = large_vector<double>(vertices.size() * std::size_t(std::min(block_width, rank)));
+  for(Eigen::Index first = 0; first < rank; first += block_width)
+  {
+    const Eigen::Index width = std::min(block_width, rank - first);
+    const std::size_t w = std::size_t(width);
+    potential_rows(basis, first, w, vertices, rows.data());
+    for(Eigen::Index k = 0; k < rank; ++k)
+    {
+      std::array<double, form_block> g{}, wedge{}, omega;
+      for(std::size_t i = row_begin[std::size_t(k)]; i < row_begin[std::size_t(k) + 1]; ++i)
       {
-        const double omega = harmonic_value(basis, topology, l, std::size_t(t.edge));
-        g_kl += t.gram * omega;
-        w_kl += t.wedge * omega;
+        const Term& t = terms[i];
+        const double* fa = rows.data() + w * t.row_a;
+        const double* fb = rows.data() + w * t.row_b;
+        for(std::size_t j = 0; j < w; ++j)
+          omega[j] = 0. - (fb[j] - fa[j]);
+        for(std::size_t n = t.first_entry; n < t.last_entry; ++n)
+        {
+          const std::size_t j = std::size_t(entries[n].form - first);
+          if(j < w)
+            omega[j] = entries[n].value - (fb[j] - fa[j]);
+        }
+        for(std::size_t j = 0; j < w; ++j)
+        {
+          g[j] += t.gram * omega[j];
+          wedge[j] += t.wedge * omega[j];
+        }
       }
-      basis.gram(k, l) = g_kl;
-      basis.wedge(k, l) = w_kl;
+      for(std::size_t j = 0; j < w; ++j)
+      {
+        basis.gram(k, first + Eigen::Index(j)) = g[j];
+        basis.wedge(k, first + Eigen::Index(j)) = wedge[j];
+      }
     }
   }
 }
