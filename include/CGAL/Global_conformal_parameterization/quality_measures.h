@@ -16,7 +16,9 @@ struct Form_residuals
 {
   /// Largest \f$|d\omega|\f$ on a face, relative to the largest edge value of the face.
   double closedness = 0.;
-  /// Largest \f$|d_0^T \star_1 \omega|\f$ at a vertex, relative to the sum of the absolute values of its terms.
+  /// Largest \f$|d_0^T \star_1 \omega|\f$ at a vertex, relative to the sum of the absolute values of its
+  /// terms, or to the mean of these sums over the vertices where that is larger (at a zero of a form the
+  /// terms are small, and the ratio to their sum would be round-off over round-off).
   double coclosedness = 0.;
   /// \f$\max |W - K|\f$, W the wedge matrix of the harmonic forms, K the exact intersection form
   /// (W depends on the cohomology classes only: this measures round-off).

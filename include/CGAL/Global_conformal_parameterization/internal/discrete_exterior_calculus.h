@@ -234,9 +234,14 @@ inline double closedness_residual(const Indexed_mesh& m, const double* form)
 }
 
 // Largest |d0^T *1 omega| over vertices, relative to the sum of the absolute
-// values of its terms (so 1e-16 means round-off). `form(e)` gives the value
-// on edge e, called once per edge in increasing order; `divergence` and
-// `total` are per-vertex buffers, reused from one form to the next.
+// values of its terms, or to the mean of these sums over the vertices where
+// it is smaller (so 1e-16 means round-off). The floor keeps a vertex where
+// the form is small from turning round-off into a large ratio: at a zero of
+// the form, or at the pinned vertex, whose divergence is minus the sum of
+// the others' (make_pretzel(5, 16, 8): 1e-3 without it, 3e-12 with it).
+// `form(e)` gives the value on edge e, called once per edge in increasing
+// order; `divergence` and `total` are per-vertex buffers, reused from one
+// form to the next.
 template <class EdgeValue>
 double coclosedness_residual(const Indexed_mesh& m, const std::vector<double>& star, EdgeValue form,
                              std::vector<double>& divergence, std::vector<double>& total)
@@ -252,10 +257,14 @@ double coclosedness_residual(const Indexed_mesh& m, const std::vector<double>& s
     total[a] += std::abs(flux);
     total[b] += std::abs(flux);
   }
+  double mean = 0.;
+  for(double t : total)
+    mean += t;
+  mean /= double(m.number_of_vertices);
   double worst = 0.;
-  for(std::size_t v = 0; v < m.number_of_vertices; ++v)
-    if(total[v] > 0.)
-      worst = larger(worst, std::abs(divergence[v]) / total[v]);
+  if(mean > 0.)
+    for(std::size_t v = 0; v < m.number_of_vertices; ++v)
+      worst = larger(worst, std::abs(divergence[v]) / larger(total[v], mean));
   return worst;
 }
 
