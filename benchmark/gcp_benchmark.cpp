@@ -139,6 +139,7 @@ struct Case_result
   double validation_ms = 0., topology_ms = 0., homology_ms = 0., assembly_ms = 0., factorization_ms = 0., solves_ms = 0.,
          periods_ms = 0., integration_ms = 0., total_ms = 0.;  // best run (by total)
   double homology_wait_ms = 0.;  // the best run's wait for its concurrent homology
+  double dense_ms = 0.;          // the best run's dense 2g x 2g part of the periods stage
   double total_ms_runs[8] = {0};
   int runs = 0;
   int concurrent_homology = 0;  // 1 when the homology ran beside the factorization
@@ -587,6 +588,7 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
   r.homology_wait_ms = best.stages.homology_wait_ms;
   r.solves_ms = best.stages.solves_ms;
   r.periods_ms = best.stages.periods_ms;
+  r.dense_ms = best.stages.dense_ms;
   r.integration_ms = best.integration_ms;
   r.total_ms = best.total_ms;
   r.child_maxrss_kb = self_maxrss_kb();
@@ -1071,9 +1073,9 @@ int main(int argc, char** argv)
        << "| mesh | V | E | disk faces | floor factor ms | floor solves ms (one by one / blocked) | floor:";
     for(int v = 0; v < number_of_floor_variants; ++v)
       md << (v ? " / " : " ") << floor_variant_names[v];
-    md << " ms | fastest | untimed overhead ms | mesh RSS MB "
+    md << " ms | fastest | periods: dense 2g x 2g ms | untimed overhead ms | mesh RSS MB "
           "| child peak RSS MB (incl. preparation) | Omega_11 | period symmetry |\n"
-       << "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---|---:|\n";
+       << "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|\n";
     for(std::size_t i = 0; i < cases.size(); ++i)
     {
       const Case_result& r = results[i];
@@ -1094,7 +1096,7 @@ int main(int argc, char** argv)
       for(int v = 0; v < number_of_floor_variants; ++v)
         md << (v ? " / " : "") << fixed(r.floor_variant_ms[v], 0);
       md << " | " << (r.floor_variant >= 0 ? floor_variant_names[r.floor_variant] : "n/a") << " | "
-         << fixed(r.total_ms - stages, 1) << " | " << fixed(double(r.mesh_rss_kb) / 1024., 0) << " | "
+         << fixed(r.dense_ms, 1) << " | " << fixed(r.total_ms - stages, 1) << " | " << fixed(double(r.mesh_rss_kb) / 1024., 0) << " | "
          << fixed(double(r.child_maxrss_kb) / 1024., 0) << " | " << omega.str() << " | " << sym.str() << " |\n";
     }
     md << "\n";

@@ -358,6 +358,8 @@ TEST_CASE("The homology beside the factorization changes no digit", "[forms]")
       CHECK(a.timings().symbolic_factorization_ms <= a.timings().factorization_ms);
       CHECK(a.timings().homology_wait_ms >= 0.);
       CHECK(b.timings().homology_wait_ms == 0.);
+      CHECK(a.timings().dense_ms > 0.); // the dense 2g x 2g part of the periods stage
+      CHECK(a.timings().dense_ms <= a.timings().periods_ms);
       CHECK(a.period_matrix() == b.period_matrix());
       CHECK(a.harmonic_gram() == b.harmonic_gram());
       CHECK(a.topology().intersection_form() == b.topology().intersection_form());

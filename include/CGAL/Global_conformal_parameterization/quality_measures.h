@@ -81,6 +81,10 @@ struct Stage_timings
   double homology_wait_ms = 0.; ///< Time the back-solves waited for the concurrent homology after the factorization.
   double solves_ms = 0.;        ///< The 2g back-solves and the harmonic forms.
   double periods_ms = 0.;       ///< Gram and wedge matrices, conjugates, period matrix, residuals.
+  /// The part of `periods_ms` spent on the dense \f$2g \times 2g\f$ matrices: conjugates
+  /// (with the exact complex structure), change to the symplectic basis, period matrix,
+  /// normalization, and their residuals.
+  double dense_ms = 0.;
   /// True when the homology (`homology_ms`) ran on a second thread
   /// beside assembly and factorization (see
   /// `Holomorphic_options::concurrent_topology`): the stages then overlap,

@@ -426,6 +426,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
 
   basis.residuals = Form_residuals();
   gram_and_wedge(topology, basis);
+  auto dense_clock = std::chrono::steady_clock::now();
   const double gram_norm = basis.gram.norm();
   basis.residuals.gram_symmetry = gram_norm > 0. ? (basis.gram - basis.gram.transpose()).norm() / gram_norm : 0.;
   basis.gram = (0.5 * (basis.gram + basis.gram.transpose())).eval();
@@ -452,6 +453,8 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   basis.normalization = (P.leftCols(g).cast<std::complex<double> >() +
                          I * (P * L.leftCols(g)).cast<std::complex<double> >()) * A_inv;
 
+  basis.timings.dense_ms = elapsed_ms(dense_clock);
+
   // Residuals, the forms split between two threads on large enough problems
   // (each form is independent, and the largest of the values is the same
   // whatever the split).
@@ -469,6 +472,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
     r.closedness = larger(r.closedness, second_half.closedness);
     r.coclosedness = larger(r.coclosedness, second_half.coclosedness);
   }
+  dense_clock = std::chrono::steady_clock::now();
   r.intersection_form = (basis.wedge - K).cwiseAbs().maxCoeff();
   // Relative to |I|_F = sqrt(2g), so that the figure does not grow with the genus.
   r.conjugate = (basis.conjugate * basis.conjugate + Eigen::MatrixXd::Identity(rank, rank)).norm() /
@@ -478,6 +482,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   const Eigen::MatrixXd im = omega.imag();
   r.im_period_min_eigenvalue =
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (im + im.transpose())).eigenvalues().minCoeff();
+  basis.timings.dense_ms += elapsed_ms(dense_clock);
   basis.timings.periods_ms = elapsed_ms(clock);
   return OK;
 }
