@@ -935,8 +935,14 @@ int main(int argc, char** argv)
     from_file("double-torus L" + std::to_string(k), settings.data_dir, "double-torus.obj", 6144, k, 2);
   for(int k = 1; k <= 2; ++k)
     from_file("boot L" + std::to_string(k), settings.data_dir, "boot.obj", 39906, k, 12);
+  // The two largest meshes of ../shared, as read and Loop-subdivided: the
+  // genus-5 botijo at 82k, 329k and 1.3M faces (the sizes of the targets), the
+  // genus-31 soccer ball at 58k and 230k.
   from_file("soccerball", settings.shared_dir, "soccerball.obj", 57600, 0, 31);
-  from_file("botijo", settings.shared_dir, "botijo.obj", 82332, 0, 5);
+  from_file("soccerball L1", settings.shared_dir, "soccerball.obj", 57600, 1, 31);
+  for(int k = 0; k <= 2; ++k)
+    from_file(k == 0 ? std::string("botijo") : "botijo L" + std::to_string(k), settings.shared_dir, "botijo.obj", 82332,
+              k, 5);
 
   std::vector<Case> cases;
   for(const Case& c : all)
@@ -1126,11 +1132,12 @@ int main(int argc, char** argv)
          << " B per added face.\n\n";
     }
     // Scaling on the other families.
-    for(const std::string family : {"eight", "double-torus", "boot"})
+    for(const std::string family : {"eight", "double-torus", "boot", "soccerball", "botijo"})
     {
       std::vector<double> ff, tt;
       for(std::size_t i = 0; i < cases.size(); ++i)
-        if(results[i].ok && cases[i].name.compare(0, family.size() + 1, family + " ") == 0)
+        if(results[i].ok &&
+           (cases[i].name == family || cases[i].name.compare(0, family.size() + 1, family + " ") == 0))
         {
           ff.push_back(double(results[i].faces));
           tt.push_back(results[i].total_ms);

@@ -32,12 +32,19 @@ namespace internal {
 // that it is never reallocated), receives the faces in the order they are
 // placed; `placed`, if given, their number so far, stored with release order
 // once each face's corners are written, for a reader that follows the walk.
+// (A face the walk does not reach, which a cut graph leaves none of, would
+// keep the steps along its halfedges.)
 inline void walk_fundamental_domain(const Indexed_mesh& m, const std::vector<char>& cut, const Eigen::VectorXcd& form,
                                     std::vector<std::complex<double> >& uv, std::vector<int>& walk,
                                     std::atomic<std::size_t>* placed = nullptr)
 {
+  // First the step along each halfedge, in halfedge order (where the edges of
+  // neighbouring halfedges are mostly close): a face's corners hold its steps
+  // until the walk places it and reads them, from the cache lines it writes
+  // anyway, instead of fetching the form's value on a far edge for each face.
+  for(std::size_t h = 0; h < uv.size(); ++h)
+    uv[h] = double(m.halfedge_sign[h]) * form[m.halfedge_edge[h]];
   std::vector<char> reached = large_vector<char>(m.number_of_faces, 0);
-  auto along = [&](int h) { return double(m.halfedge_sign[h]) * form[m.halfedge_edge[h]]; };
   // Published every `batch` faces, not each: the reader's loads of the
   // counter would pull its cache line away from the walk at every face.
   const std::size_t batch = 1024;
@@ -45,9 +52,10 @@ inline void walk_fundamental_domain(const Indexed_mesh& m, const std::vector<cha
     if(placed != nullptr && walk.size() % batch == 0)
       placed->store(walk.size(), std::memory_order_release);
   };
+  const std::complex<double> first_step = uv[0];
+  uv[2] = first_step + uv[1];
+  uv[1] = first_step;
   uv[0] = 0.;
-  uv[1] = along(0);
-  uv[2] = uv[1] + along(1);
   reached[0] = 1;
   walk.push_back(0);
   publish();
@@ -60,9 +68,10 @@ inline void walk_fundamental_domain(const Indexed_mesh& m, const std::vector<cha
       if(t == no_index || cut[m.halfedge_edge[h]] || reached[Indexed_mesh::face_of(t)])
         continue;
       // t runs target(h) -> source(h): its two ends are already placed.
+      const std::complex<double> step = uv[Indexed_mesh::next(t)];
       uv[t] = uv[Indexed_mesh::next(h)];
       uv[Indexed_mesh::next(t)] = uv[h];
-      uv[Indexed_mesh::prev(t)] = uv[Indexed_mesh::next(t)] + along(Indexed_mesh::next(t));
+      uv[Indexed_mesh::prev(t)] = uv[h] + step;
       reached[Indexed_mesh::face_of(t)] = 1;
       walk.push_back(Indexed_mesh::face_of(t));
       publish();
