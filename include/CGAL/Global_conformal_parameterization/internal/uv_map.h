@@ -24,26 +24,35 @@ namespace CGAL {
 namespace Global_conformal_parameterization {
 namespace internal {
 
+// The step of a complex 1-form along each face halfedge, in halfedge order
+// (where the edges of neighbouring halfedges are mostly close): the input of
+// walk_fundamental_domain(), which turns it into corner coordinates in place.
+inline std::vector<std::complex<double> > halfedge_steps(const Indexed_mesh& m, const Eigen::VectorXcd& form)
+{
+  std::vector<std::complex<double> > steps;
+  reserve_large(steps, 3 * m.number_of_faces); // filled once, not zeroed first
+  for(std::size_t h = 0; h < 3 * m.number_of_faces; ++h)
+    steps.push_back(double(m.halfedge_sign[h]) * form[m.halfedge_edge[h]]);
+  return steps;
+}
+
 // Integrates a closed complex 1-form over the fundamental domain (the faces
 // glued along every edge not in `cut`), by a breadth-first walk from face 0
-// whose corner 0 is placed at the origin, into `uv`, sized 3F beforehand: one
-// complex coordinate per corner, indexed like halfedges (corner h is the
-// source of halfedge h). `walk`, empty with room for F faces beforehand (so
-// that it is never reallocated), receives the faces in the order they are
-// placed; `placed`, if given, their number so far, stored with release order
-// once each face's corners are written, for a reader that follows the walk.
-// (A face the walk does not reach, which a cut graph leaves none of, would
-// keep the steps along its halfedges.)
-inline void walk_fundamental_domain(const Indexed_mesh& m, const std::vector<char>& cut, const Eigen::VectorXcd& form,
+// whose corner 0 is placed at the origin. `uv` holds the form's
+// halfedge_steps() and receives one complex coordinate per corner, indexed
+// like halfedges (corner h is the source of halfedge h): a face's corners
+// hold its steps until the walk places it and reads them, from the cache
+// lines it writes anyway, instead of fetching the form's value on a far edge
+// for each face. `walk`, empty with room for F faces beforehand (so that it
+// is never reallocated), receives the faces in the order they are placed;
+// `placed`, if given, their number so far, stored with release order once
+// each face's corners are written, for a reader that follows the walk. (A
+// face the walk does not reach, which a cut graph leaves none of, would keep
+// its steps.)
+inline void walk_fundamental_domain(const Indexed_mesh& m, const std::vector<char>& cut,
                                     std::vector<std::complex<double> >& uv, std::vector<int>& walk,
                                     std::atomic<std::size_t>* placed = nullptr)
 {
-  // First the step along each halfedge, in halfedge order (where the edges of
-  // neighbouring halfedges are mostly close): a face's corners hold its steps
-  // until the walk places it and reads them, from the cache lines it writes
-  // anyway, instead of fetching the form's value on a far edge for each face.
-  for(std::size_t h = 0; h < uv.size(); ++h)
-    uv[h] = double(m.halfedge_sign[h]) * form[m.halfedge_edge[h]];
   std::vector<char> reached = large_vector<char>(m.number_of_faces, 0);
   // Published every `batch` faces, not each: the reader's loads of the
   // counter would pull its cache line away from the walk at every face.
@@ -85,10 +94,10 @@ inline void walk_fundamental_domain(const Indexed_mesh& m, const std::vector<cha
 inline std::vector<std::complex<double> > integrate_over_fundamental_domain(
   const Indexed_mesh& m, const std::vector<char>& cut, const Eigen::VectorXcd& form)
 {
-  std::vector<std::complex<double> > uv = large_vector<std::complex<double> >(3 * m.number_of_faces);
+  std::vector<std::complex<double> > uv = halfedge_steps(m, form);
   std::vector<int> walk;
   reserve_large(walk, m.number_of_faces);
-  walk_fundamental_domain(m, cut, form, uv, walk);
+  walk_fundamental_domain(m, cut, uv, walk);
   return uv;
 }
 
@@ -316,17 +325,18 @@ inline Map_distortion measure_distortion(const Indexed_mesh& m, const std::vecto
   return parts.result();
 }
 
-// walk_fundamental_domain(), then `use(uv)` of its corner coordinates, and
-// the distortion of the map, measured in parts of the walk's order. On large
-// meshes a second thread takes the parts in turn as the walk places them
-// (measuring a face costs more than placing it, so it seldom waits); once the
-// walk is done, and `use` has run, the calling thread takes parts too.
+// walk_fundamental_domain() of `form`, then `use(uv)` of its corner
+// coordinates, and the distortion of the map, measured in parts of the walk's
+// order. On large meshes a second thread takes the parts in turn as the walk
+// places them (measuring a face costs more than placing it, so it seldom
+// waits); once the walk is done, and `use` has run, the calling thread takes
+// parts too.
 template <class Use>
 Map_distortion integrate_and_measure(const Indexed_mesh& m, const std::vector<char>& cut, const Eigen::VectorXcd& form,
                                      Use use)
 {
   const std::size_t nf = m.number_of_faces;
-  std::vector<std::complex<double> > uv = large_vector<std::complex<double> >(3 * nf);
+  std::vector<std::complex<double> > uv = halfedge_steps(m, form);
   std::vector<int> walk;
   reserve_large(walk, nf);
   Distortion_in_parts parts(nf);
@@ -345,7 +355,7 @@ Map_distortion integrate_and_measure(const Indexed_mesh& m, const std::vector<ch
     std::atomic<bool>& walked;
     ~Walk_end() { walked.store(true, std::memory_order_release); }
   } walk_end{walked};
-  walk_fundamental_domain(m, cut, form, uv, walk, &placed);
+  walk_fundamental_domain(m, cut, uv, walk, &placed);
   walked.store(true, std::memory_order_release);
   use(std::as_const(uv));
   measure();
