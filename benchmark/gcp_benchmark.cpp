@@ -226,11 +226,14 @@ bool prepare_mesh(const Case& c, Mesh& mesh, std::string& error)
 // have, plus the 2g back-solves, done both one at a time and blocked like the
 // library does; the faster counts. Only the factorization (symbolic + numeric) and
 // the back-solves are timed. With CHOLMOD, four variants are tried (CHOLMOD's
-// default ordering choice, AMD only, METIS only, all three with CHOLMOD's
-// OpenMP loops run serially; AMD with CHOLMOD's own OpenMP teams) and the
-// fastest is the floor; the factorization is the library's
+// default ordering choice and AMD only, as the library runs them; AMD with
+// OpenBLAS's threads at every size; AMD with CHOLMOD's own OpenMP teams) and
+// the fastest is the floor; the factorization is the library's
 // Cholmod_supernodal_llt (huge-page advice for CHOLMOD's allocations, serial
-// OpenMP loops by default, blocked solves in place), the fastest way we know.
+// OpenMP loops and one BLAS thread below 200,000 rows by default, blocked
+// solves in place), the fastest way we know. METIS alone, a variant of
+// earlier tables, was never the fastest (twice AMD's time on every mesh);
+// CHOLMOD's default still tries it on large matrices.
 
 struct Floor_problem
 {
@@ -254,14 +257,17 @@ Floor_problem floor_problem(const GCP::internal::Topology_data& topology)
 typedef GCP::Cholmod_supernodal_llt Floor_factorization;
 constexpr bool floor_is_cholmod = true;
 constexpr int number_of_floor_variants = 4;
-const char* const floor_variant_names[number_of_floor_variants] = {"CHOLMOD default", "AMD", "METIS",
+const char* const floor_variant_names[number_of_floor_variants] = {"CHOLMOD default", "AMD",
+                                                                   "AMD, OpenBLAS's threads",
                                                                    "AMD, CHOLMOD's OpenMP teams"};
 void configure_floor(Floor_factorization& solver, int variant)
 {
   if(variant == 0)
-    solver.cholmod().nmethods = 0; // CHOLMOD's own choice
+    solver.cholmod().nmethods = 0; // CHOLMOD's own choice (AMD, and METIS on large matrices)
   else
-    solver.cholmod().method[0].ordering = variant == 2 ? CHOLMOD_METIS : CHOLMOD_AMD;
+    solver.cholmod().method[0].ordering = CHOLMOD_AMD;
+  if(variant == 2)
+    solver.set_single_blas_thread_below(0);
   solver.set_serial_openmp_loops(variant != 3);
 }
 static_assert(number_of_floor_variants <= int(sizeof(Case_result::floor_variant_ms) / sizeof(double)),
@@ -965,9 +971,9 @@ int main(int argc, char** argv)
      << "Machine: " << machine << ". Solver of the pipeline: `" << GCP::default_solver_name() << "`. "
      << "Floor: " << (floor_is_cholmod ? "the fastest of four CHOLMOD supernodal LLT factorizations "
                                          "(the library's `Cholmod_supernodal_llt`, whose CHOLMOD allocations are advised for huge pages: "
-                                         "CHOLMOD's default ordering choice, AMD only, METIS only, these three with CHOLMOD's OpenMP "
-                                         "loops run serially as in the library, and AMD with CHOLMOD's own OpenMP teams; "
-                                         "symbolic + numeric)"
+                                         "CHOLMOD's default ordering choice and AMD only, both as in the library (OpenBLAS on one "
+                                         "thread below 200,000 rows, CHOLMOD's OpenMP loops run serially), AMD with OpenBLAS's "
+                                         "threads at every size, and AMD with CHOLMOD's own OpenMP teams; symbolic + numeric)"
                                        : "Eigen SimplicialLDLT (CHOLMOD absent)")
      << " of the same pinned cotangent Laplacian, + 2g back-solves (the faster of one at a time and "
         "blocks of 16 solved in place). "

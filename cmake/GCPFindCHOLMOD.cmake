@@ -156,6 +156,9 @@ int main()
   unset(_gcp_openmp_key)
 endif()
 
+# Cholmod_supernodal_llt looks up OpenBLAS's thread functions with dlsym().
+list(APPEND _gcp_cholmod_libs ${CMAKE_DL_LIBS})
+
 add_library(Global_conformal_parameterization::CHOLMOD INTERFACE IMPORTED)
 set_target_properties(Global_conformal_parameterization::CHOLMOD PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${_gcp_cholmod_includes}"

@@ -543,11 +543,10 @@ TEST_CASE("CHOLMOD solves in place, in blocks of any width", "[forms]")
   STATIC_REQUIRE(!GCP::internal::Has_in_place_solve<GCP::LDLT_solver_traits>::value);
 }
 
-TEST_CASE("CHOLMOD's OpenMP loops run serially and give the same factor", "[forms]")
+// A 5-point Laplacian on a side x side grid, shifted to be definite.
+Eigen::SparseMatrix<double> shifted_grid_laplacian(int side)
 {
-  // A 5-point Laplacian on a 70 x 70 grid, shifted: its top supernodes are
-  // large enough for CHOLMOD's OpenMP loops.
-  const int side = 70, n = side * side;
+  const int n = side * side;
   std::vector<Eigen::Triplet<double> > entries;
   for(int v = 0; v < n; ++v)
   {
@@ -557,9 +556,22 @@ TEST_CASE("CHOLMOD's OpenMP loops run serially and give the same factor", "[form
   }
   Eigen::SparseMatrix<double> A(n, n);
   A.setFromTriplets(entries.begin(), entries.end());
-  const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(n, 3, [](Eigen::Index i, Eigen::Index j) {
+  return A;
+}
+
+// n x columns right-hand sides of no particular structure.
+Eigen::MatrixXd wavy_right_hand_sides(Eigen::Index n, Eigen::Index columns)
+{
+  return Eigen::MatrixXd::NullaryExpr(n, columns, [](Eigen::Index i, Eigen::Index j) {
     return std::sin(double(i + 7 * j));
   });
+}
+
+TEST_CASE("CHOLMOD's OpenMP loops run serially and give the same factor", "[forms]")
+{
+  // On a 70 x 70 grid the top supernodes are large enough for CHOLMOD's OpenMP loops.
+  const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(70);
+  const Eigen::MatrixXd B = wavy_right_hand_sides(A.rows(), 3);
 #if defined(GCP_HAS_OPENMP_RUNTIME)
   const int levels = omp_get_max_active_levels();
   {
@@ -592,6 +604,46 @@ TEST_CASE("CHOLMOD's OpenMP loops run serially and give the same factor", "[form
   serial.factorize(A);
   REQUIRE(serial.info() == Eigen::Success);
   CHECK(Eigen::MatrixXd(serial.solve(B)) == x_teams);
+}
+
+TEST_CASE("CHOLMOD's BLAS runs on one thread below the bound and gives the same solution", "[forms]")
+{
+  typedef GCP::internal::Openblas_threads Threads;
+  // A 160 x 160 grid (25,600 rows, below the default bound): its top
+  // separators give dense blocks large enough for OpenBLAS to thread.
+  const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(160);
+  const Eigen::MatrixXd B = wavy_right_hand_sides(A.rows(), 5);
+  const int threads = Threads::available() ? Threads::get() : 0;
+  if(Threads::available())
+  {
+    GCP::internal::Single_blas_thread_scope outer;
+    CHECK(Threads::get() == 1);
+    {
+      GCP::internal::Single_blas_thread_scope inner;
+      CHECK(Threads::get() == 1);
+    }
+    CHECK(Threads::get() == 1); // the outer scope still holds
+  }
+  if(Threads::available())
+    CHECK(Threads::get() == threads);
+  GCP::Cholmod_supernodal_llt single, threaded;
+  CHECK(single.single_blas_thread_below() == 200000);
+  threaded.set_single_blas_thread_below(0);
+  single.compute(A);
+  threaded.compute(A);
+  REQUIRE(single.info() == Eigen::Success);
+  REQUIRE(threaded.info() == Eigen::Success);
+  if(Threads::available())
+    CHECK(Threads::get() == threads); // restored after the factorization
+  Eigen::MatrixXd x_single(B.rows(), B.cols()), x_threaded(B.rows(), B.cols());
+  REQUIRE(single.solve_in_place(B, x_single));
+  REQUIRE(threaded.solve_in_place(B, x_threaded));
+  if(Threads::available())
+    CHECK(Threads::get() == threads); // and after the solve
+  CHECK((A * x_single - B).norm() < 1e-12 * B.norm());
+  // OpenBLAS's threaded kernels sum in another order: the same solution to
+  // round-off, not bitwise.
+  CHECK((x_single - x_threaded).norm() < 1e-14 * x_threaded.norm());
 }
 #endif
 

@@ -17,6 +17,9 @@
 #if defined(GCP_HAS_OPENMP_RUNTIME)
 #include <omp.h>
 #endif
+#if defined(__unix__) || defined(__APPLE__)
+#include <dlfcn.h>
+#endif
 
 #include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
 
@@ -117,6 +120,73 @@ inline void advise_suitesparse_allocations()
   });
 }
 
+// Holds a process-wide integer setting at one value while at least one scope
+// lives: the first scope in saves the current value and sets its own, the
+// last one out restores the saved value (concurrent scopes are counted under
+// a mutex). `Setting` gives `static bool available()`, `static int get()` and
+// `static void set(int)`; where it is not available a scope does nothing.
+template <class Setting>
+class Process_setting_scope
+{
+public:
+  explicit Process_setting_scope(int value)
+  {
+    if(!Setting::available())
+      return;
+    std::lock_guard<std::mutex> lock(state().mutex);
+    if(state().depth++ == 0)
+    {
+      state().saved = Setting::get();
+      Setting::set(value);
+    }
+    active_ = true;
+  }
+  ~Process_setting_scope()
+  {
+    if(!active_)
+      return;
+    std::lock_guard<std::mutex> lock(state().mutex);
+    if(--state().depth == 0)
+      Setting::set(state().saved);
+  }
+  Process_setting_scope(const Process_setting_scope&) = delete;
+  Process_setting_scope& operator=(const Process_setting_scope&) = delete;
+
+private:
+  struct State
+  {
+    std::mutex mutex;
+    int depth = 0;
+    int saved = 0;
+  };
+  static State& state()
+  {
+    static State shared;
+    return shared;
+  }
+  bool active_ = false;
+};
+
+// The OpenMP runtime's max-active-levels (GCP_HAS_OPENMP_RUNTIME: its API links).
+struct Openmp_max_active_levels
+{
+  static bool available()
+  {
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+    return true;
+#else
+    return false;
+#endif
+  }
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+  static int get() { return omp_get_max_active_levels(); }
+  static void set(int levels) { omp_set_max_active_levels(levels); }
+#else
+  static int get() { return 1; }
+  static void set(int) {}
+#endif
+};
+
 // CHOLMOD 3 (SuiteSparse 5, Debian 12) clears, fills and assembles every large
 // supernode of the numeric factorization in OpenMP loops with a team size
 // fixed at compile time (4), whatever the number of cores, while its BLAS runs
@@ -124,50 +194,49 @@ inline void advise_suitesparse_allocations()
 // oversubscribe the cores: with the loops run serially (BLAS keeping its
 // threads) the numeric factorization took 20-40% less time (torus 1M
 // 2052 -> 1587 ms, soccer ball 119 -> 95 ms, best of 6 alternating runs).
-// While a scope lives, the OpenMP runtime's max-active-levels is 0, so that
-// every parallel region runs on its calling thread. The setting is
-// process-wide (libgomp), so concurrent scopes are counted and the last one
-// out restores the value the first one found. Without the OpenMP runtime's
-// API (GCP_HAS_OPENMP_RUNTIME undefined) a scope does nothing.
-class Serial_openmp_scope
+// While a scope lives, max-active-levels is 0, so that every parallel region
+// runs on its calling thread (libgomp: process-wide).
+class Serial_openmp_scope : public Process_setting_scope<Openmp_max_active_levels>
 {
 public:
-  Serial_openmp_scope()
-  {
-#if defined(GCP_HAS_OPENMP_RUNTIME)
-    std::lock_guard<std::mutex> lock(state().mutex);
-    if(state().depth++ == 0)
-    {
-      state().saved_levels = omp_get_max_active_levels();
-      omp_set_max_active_levels(0);
-    }
-#endif
-  }
-  ~Serial_openmp_scope()
-  {
-#if defined(GCP_HAS_OPENMP_RUNTIME)
-    std::lock_guard<std::mutex> lock(state().mutex);
-    if(--state().depth == 0)
-      omp_set_max_active_levels(state().saved_levels);
-#endif
-  }
-  Serial_openmp_scope(const Serial_openmp_scope&) = delete;
-  Serial_openmp_scope& operator=(const Serial_openmp_scope&) = delete;
+  Serial_openmp_scope() : Process_setting_scope<Openmp_max_active_levels>(0) {}
+};
 
-private:
-#if defined(GCP_HAS_OPENMP_RUNTIME)
-  struct State
+// OpenBLAS's number of threads, found at run time among the loaded libraries
+// (the BLAS behind CHOLMOD is chosen by the system, e.g. Debian's
+// alternatives for libblas.so.3); not available with any other BLAS.
+struct Openblas_threads
+{
+  struct Functions
   {
-    std::mutex mutex;
-    int depth = 0;
-    int saved_levels = 1;
+    void (*set)(int) = nullptr;
+    int (*get)() = nullptr;
   };
-  static State& state()
+  static const Functions& functions()
   {
-    static State shared;
-    return shared;
-  }
+    static const Functions f = [] {
+      Functions found;
+#if defined(__unix__) || defined(__APPLE__)
+      found.set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+      found.get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
 #endif
+      return found;
+    }();
+    return f;
+  }
+  static bool available() { return functions().set != nullptr && functions().get != nullptr; }
+  static int get() { return functions().get(); }
+  static void set(int threads) { functions().set(threads); }
+};
+
+// While a scope lives, OpenBLAS runs every call on the calling thread. After
+// a threaded call its idle workers spin (sched_yield) for about 0.1 s
+// (OPENBLAS_THREAD_TIMEOUT, read from the environment only), taking a core
+// from the stages that follow the solves.
+class Single_blas_thread_scope : public Process_setting_scope<Openblas_threads>
+{
+public:
+  Single_blas_thread_scope() : Process_setting_scope<Openblas_threads>(1) {}
 };
 
 // A column-major dense block seen by CHOLMOD, without a copy.
@@ -220,6 +289,21 @@ inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index 
 /// the same either way. Without the OpenMP runtime's API at build time
 /// (macro `GCP_HAS_OPENMP_RUNTIME`, set by the CMake package when it links)
 /// the setting has no effect.
+///
+/// On matrices of fewer than `single_blas_thread_below()` rows (default
+/// 200,000: Laplacians of meshes up to about 400k faces), `factorize()`,
+/// `compute()` and `solve_in_place()` run OpenBLAS on the calling thread
+/// (`openblas_set_num_threads(1)` for the duration of the call, then the
+/// previous count; process-wide, like the OpenMP setting). After a threaded
+/// call OpenBLAS's idle workers spin for about 0.1 s, which on a small
+/// problem is as long as the stages that follow the solves, and keeps a core
+/// from them; the factorization itself was no faster with the threads (the
+/// measurements are in the manual's Performance section; at 1M faces the
+/// threads won by a few percent, hence the bound).
+/// `set_single_blas_thread_below(0)` leaves BLAS alone. Only OpenBLAS is
+/// recognized (its functions are looked up among the loaded libraries); any
+/// other BLAS keeps its threads. The results agree to round-off, not
+/// bitwise (OpenBLAS's threaded kernels sum in another order).
 class Cholmod_supernodal_llt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> >
 {
   typedef Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > Base;
@@ -248,6 +332,12 @@ public:
   /// Sets whether `factorize()` and `compute()` run CHOLMOD's OpenMP loops serially.
   void set_serial_openmp_loops(bool serial) { serial_openmp_loops_ = serial; }
 
+  /// The number of rows below which `factorize()`, `compute()` and
+  /// `solve_in_place()` run OpenBLAS on one thread (default 200,000).
+  std::size_t single_blas_thread_below() const { return single_blas_thread_below_; }
+  /// Sets the number of rows below which BLAS runs on one thread (0: never).
+  void set_single_blas_thread_below(std::size_t rows) { single_blas_thread_below_ = rows; }
+
   /// The numeric factorization of `matrix`, after `analyzePattern()` of a
   /// matrix with its pattern.
   void factorize(const MatrixType& matrix)
@@ -255,6 +345,9 @@ public:
     std::optional<internal::Serial_openmp_scope> serial;
     if(serial_openmp_loops_)
       serial.emplace();
+    std::optional<internal::Single_blas_thread_scope> single_blas;
+    if(std::size_t(matrix.rows()) < single_blas_thread_below_)
+      single_blas.emplace();
     Base::factorize(matrix);
   }
 
@@ -274,6 +367,9 @@ public:
     CGAL_precondition(X.rows() == B.rows() && X.cols() == B.cols());
     if(m_cholmodFactor == nullptr || !m_factorizationIsOk || Eigen::Index(m_cholmodFactor->n) != B.rows())
       return false;
+    std::optional<internal::Single_blas_thread_scope> single_blas;
+    if(std::size_t(B.rows()) < single_blas_thread_below_)
+      single_blas.emplace();
     if(B.outerStride() != B.rows() || X.outerStride() != X.rows()) // not contiguous column-major blocks
     {
       X = solve(B);
@@ -314,6 +410,7 @@ private:
   }
 
   bool serial_openmp_loops_ = true;
+  std::size_t single_blas_thread_below_ = 200000;
   cholmod_dense* solve_workspace_ = nullptr;     // Y of cholmod_solve2, n x (number of columns)
   cholmod_dense* supernode_workspace_ = nullptr; // E of cholmod_solve2
 };
