@@ -302,8 +302,10 @@ inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index 
 /// threads won by a few percent, hence the bound).
 /// `set_single_blas_thread_below(0)` leaves BLAS alone. Only OpenBLAS is
 /// recognized (its functions are looked up among the loaded libraries); any
-/// other BLAS keeps its threads. The results agree to round-off, not
-/// bitwise (OpenBLAS's threaded kernels sum in another order).
+/// other BLAS keeps its threads. OpenBLAS built on OpenMP also passes the
+/// count to `omp_set_num_threads()` (so does the restore, with OpenBLAS's
+/// previous count). The results agree to round-off, not bitwise
+/// (OpenBLAS's threaded kernels sum in another order).
 class Cholmod_supernodal_llt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> >
 {
   typedef Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > Base;
