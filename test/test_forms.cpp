@@ -625,7 +625,11 @@ TEST_CASE("CHOLMOD's BLAS runs on one thread below the bound and gives the same 
     CHECK(Threads::get() == 1); // the outer scope still holds
   }
   if(Threads::available())
+  {
+    CHECK(Threads::get() == threads); // restored
+    GCP::internal::Single_blas_thread_scope disengaged(false);
     CHECK(Threads::get() == threads);
+  }
   GCP::Cholmod_supernodal_llt single, threaded;
   CHECK(single.single_blas_thread_below() == 200000);
   threaded.set_single_blas_thread_below(0);

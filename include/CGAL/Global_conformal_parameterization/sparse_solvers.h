@@ -26,7 +26,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
-#include <optional>
 #include <type_traits>
 #include <utility>
 
@@ -124,14 +123,15 @@ inline void advise_suitesparse_allocations()
 // lives: the first scope in saves the current value and sets its own, the
 // last one out restores the saved value (concurrent scopes are counted under
 // a mutex). `Setting` gives `static bool available()`, `static int get()` and
-// `static void set(int)`; where it is not available a scope does nothing.
+// `static void set(int)`; where it is not available, or when constructed not
+// `engaged`, a scope does nothing.
 template <class Setting>
 class Process_setting_scope
 {
 public:
-  explicit Process_setting_scope(int value)
+  Process_setting_scope(int value, bool engaged)
   {
-    if(!Setting::available())
+    if(!engaged || !Setting::available())
       return;
     std::lock_guard<std::mutex> lock(state().mutex);
     if(state().depth++ == 0)
@@ -199,7 +199,7 @@ struct Openmp_max_active_levels
 class Serial_openmp_scope : public Process_setting_scope<Openmp_max_active_levels>
 {
 public:
-  Serial_openmp_scope() : Process_setting_scope<Openmp_max_active_levels>(0) {}
+  explicit Serial_openmp_scope(bool engaged = true) : Process_setting_scope<Openmp_max_active_levels>(0, engaged) {}
 };
 
 // OpenBLAS's number of threads, found at run time among the loaded libraries
@@ -236,7 +236,7 @@ struct Openblas_threads
 class Single_blas_thread_scope : public Process_setting_scope<Openblas_threads>
 {
 public:
-  Single_blas_thread_scope() : Process_setting_scope<Openblas_threads>(1) {}
+  explicit Single_blas_thread_scope(bool engaged = true) : Process_setting_scope<Openblas_threads>(1, engaged) {}
 };
 
 // A column-major dense block seen by CHOLMOD, without a copy.
@@ -344,12 +344,8 @@ public:
   /// matrix with its pattern.
   void factorize(const MatrixType& matrix)
   {
-    std::optional<internal::Serial_openmp_scope> serial;
-    if(serial_openmp_loops_)
-      serial.emplace();
-    std::optional<internal::Single_blas_thread_scope> single_blas;
-    if(std::size_t(matrix.rows()) < single_blas_thread_below_)
-      single_blas.emplace();
+    const internal::Serial_openmp_scope serial(serial_openmp_loops_);
+    const internal::Single_blas_thread_scope single_blas(std::size_t(matrix.rows()) < single_blas_thread_below_);
     Base::factorize(matrix);
   }
 
@@ -369,9 +365,7 @@ public:
     CGAL_precondition(X.rows() == B.rows() && X.cols() == B.cols());
     if(m_cholmodFactor == nullptr || !m_factorizationIsOk || Eigen::Index(m_cholmodFactor->n) != B.rows())
       return false;
-    std::optional<internal::Single_blas_thread_scope> single_blas;
-    if(std::size_t(B.rows()) < single_blas_thread_below_)
-      single_blas.emplace();
+    const internal::Single_blas_thread_scope single_blas(std::size_t(B.rows()) < single_blas_thread_below_);
     if(B.outerStride() != B.rows() || X.outerStride() != X.rows()) // not contiguous column-major blocks
     {
       X = solve(B);
