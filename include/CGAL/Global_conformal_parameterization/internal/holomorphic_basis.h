@@ -320,11 +320,19 @@ inline void add_form_residuals(const Topology_data& topology, const Holomorphic_
                                Eigen::Index last, Form_residuals& r)
 {
   const Indexed_mesh& m = topology.mesh;
-  std::vector<double> form = large_vector<double>(m.number_of_edges), divergence, total;
+  std::vector<double> form = large_vector<double>(m.number_of_edges);
+  std::vector<double> f = large_vector<double>(m.number_of_vertices);
+  std::vector<Vertex_flux> fluxes = large_vector<Vertex_flux>(m.number_of_vertices);
+  const std::size_t pinned = std::size_t(basis.pinned);
   for(Eigen::Index k = first; k < last; ++k)
   {
-    auto evaluate = [&](std::size_t e) { return form[e] = harmonic_value(basis, topology, k, e); };
-    r.coclosedness = larger(r.coclosedness, coclosedness_residual(m, basis.star, evaluate, divergence, total));
+    // f_k at every vertex, 0 at the pinned one.
+    const double* column = basis.potentials.col(k).data();
+    std::copy(column, column + pinned, f.begin());
+    f[pinned] = 0.;
+    std::copy(column + pinned, column + basis.potentials.rows(), f.begin() + std::ptrdiff_t(pinned) + 1);
+    r.coclosedness = larger(r.coclosedness, coclosedness_residual(m, basis.star, topology.cocycles[std::size_t(k)].data(),
+                                                                  f.data(), form.data(), fluxes));
     r.closedness = larger(r.closedness, closedness_residual(m, form.data()));
   }
 }
