@@ -976,7 +976,7 @@ int main(int argc, char** argv)
                                          "threads at every size, and AMD with CHOLMOD's own OpenMP teams; symbolic + numeric)"
                                        : "Eigen SimplicialLDLT (CHOLMOD absent)")
      << " of the same pinned cotangent Laplacian, + 2g back-solves (the faster of one at a time and "
-        "blocks of 16 solved in place). "
+        "blocks of 32 solved in place, on two threads from 16 columns). "
      << "Pipeline and floor: best of " << settings.repeat << " runs (at least 5 below 400k faces) of each floor "
         "variant and as many pipeline runs in all, in the same child process, alternating "
         "(pipeline, floor, pipeline, ...) so that both run with the allocator equally warm, each after a pause of "

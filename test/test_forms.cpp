@@ -649,6 +649,44 @@ TEST_CASE("CHOLMOD's BLAS runs on one thread below the bound and gives the same 
   // round-off, not bitwise.
   CHECK((x_single - x_threaded).norm() < 1e-14 * x_threaded.norm());
 }
+
+TEST_CASE("CHOLMOD solves the two halves of many right-hand sides on two threads", "[forms]")
+{
+  const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(70);
+  const Eigen::MatrixXd B = wavy_right_hand_sides(A.rows(), 21); // halves of 10 and 11 columns
+  GCP::Cholmod_supernodal_llt two, one;
+  CHECK(two.two_thread_solve_columns() == 16);
+  one.set_two_thread_solve_columns(0);
+  two.compute(A);
+  one.compute(A);
+  REQUIRE(two.info() == Eigen::Success);
+  REQUIRE(one.info() == Eigen::Success);
+  Eigen::MatrixXd x_two(B.rows(), B.cols()), x_one(B.rows(), B.cols());
+  // Twice each: the second call reuses the workspaces of both halves.
+  for(int call = 0; call < 2; ++call)
+  {
+    x_two.setZero();
+    REQUIRE(two.solve_in_place(B, x_two));
+    REQUIRE(one.solve_in_place(B, x_one));
+    CHECK((A * x_two - B).norm() < 1e-12 * B.norm());
+    CHECK((x_two - x_one).norm() < 1e-14 * x_one.norm());
+  }
+  // Narrower blocks than the workspaces were made for: 16 columns (halves of
+  // 8), then 15 (below the bound, on one thread).
+  for(Eigen::Index columns : {16, 15})
+  {
+    Eigen::MatrixXd x(B.rows(), columns);
+    REQUIRE(two.solve_in_place(B.leftCols(columns), x));
+    CHECK((x - x_one.leftCols(columns)).norm() < 1e-14 * x_one.norm());
+  }
+  // A block of a wider matrix (the pipeline writes its solutions in place into
+  // middle columns of all the potentials).
+  Eigen::MatrixXd wide = Eigen::MatrixXd::Zero(B.rows(), 25);
+  REQUIRE(two.solve_in_place(B, wide.middleCols(2, 21)));
+  CHECK((wide.middleCols(2, 21) - x_one).norm() < 1e-14 * x_one.norm());
+  CHECK(wide.leftCols(2).isZero(0.));
+  CHECK(wide.rightCols(2).isZero(0.));
+}
 #endif
 
 TEST_CASE("Per-face wedge and star-wedge match the smooth formulas", "[forms]")

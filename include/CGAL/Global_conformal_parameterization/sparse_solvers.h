@@ -22,6 +22,7 @@
 #endif
 
 #include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
+#include <CGAL/Global_conformal_parameterization/internal/second_thread.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -306,6 +307,22 @@ inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index 
 /// count to `omp_set_num_threads()` (so does the restore, with OpenBLAS's
 /// previous count). The results agree to round-off, not bitwise
 /// (OpenBLAS's threaded kernels sum in another order).
+///
+/// `solve_in_place()` of at least `two_thread_solve_columns()` columns
+/// (default 16) solves the first half of them on the calling thread and the
+/// second half on a second thread at the same time, each with its own
+/// CHOLMOD workspace and `cholmod_common`, and OpenBLAS on one thread
+/// whatever the size of the matrix. The factor is read once per half, but
+/// both cores work through the whole solve, where OpenBLAS's threads only
+/// share the kernels of the larger supernodes. The solutions agree with
+/// those of one solve of all the columns to round-off (OpenBLAS's kernels
+/// block narrower right-hand sides differently). Measured on the benchmark machine (the
+/// 2g right-hand sides of the pipeline's meshes, blocks of 32 columns,
+/// median of alternating runs): soccer ball, 62 columns, 99 -> 64 ms;
+/// boot at 160k faces, 24 columns, 138 -> 108 ms, at 638k faces 558 -> 449
+/// ms (OpenBLAS threaded in the one-thread solve); with 10 columns or fewer
+/// two halves were not faster, hence the default.
+/// `set_two_thread_solve_columns(0)` keeps every solve on the calling thread.
 class Cholmod_supernodal_llt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> >
 {
   typedef Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > Base;
@@ -317,6 +334,7 @@ public:
     internal::advise_suitesparse_allocations();
     cholmod().nmethods = 1;
     cholmod().method[0].ordering = CHOLMOD_AMD;
+    cholmod_start(&second_common_);
   }
   /// Not copyable: CHOLMOD's factor and workspace are owned once.
   Cholmod_supernodal_llt(const Cholmod_supernodal_llt&) = delete;
@@ -325,8 +343,9 @@ public:
   /// Frees the solve workspace (the base class frees the factor).
   ~Cholmod_supernodal_llt()
   {
-    cholmod_free_dense(&solve_workspace_, &cholmod());
-    cholmod_free_dense(&supernode_workspace_, &cholmod());
+    first_half_.free_workspaces();
+    second_half_.free_workspaces();
+    cholmod_finish(&second_common_);
   }
 
   /// Whether `factorize()` and `compute()` run CHOLMOD's OpenMP loops serially (default `true`).
@@ -339,6 +358,12 @@ public:
   std::size_t single_blas_thread_below() const { return single_blas_thread_below_; }
   /// Sets the number of rows below which BLAS runs on one thread (0: never).
   void set_single_blas_thread_below(std::size_t rows) { single_blas_thread_below_ = rows; }
+
+  /// The number of columns from which `solve_in_place()` solves the two
+  /// halves of its right-hand sides on two threads (default 16).
+  std::size_t two_thread_solve_columns() const { return two_thread_solve_columns_; }
+  /// Sets the number of columns from which solves run on two threads (0: never).
+  void set_two_thread_solve_columns(std::size_t columns) { two_thread_solve_columns_ = columns; }
 
   /// The numeric factorization of `matrix`, after `analyzePattern()` of a
   /// matrix with its pattern.
@@ -365,14 +390,48 @@ public:
     CGAL_precondition(X.rows() == B.rows() && X.cols() == B.cols());
     if(m_cholmodFactor == nullptr || !m_factorizationIsOk || Eigen::Index(m_cholmodFactor->n) != B.rows())
       return false;
-    const internal::Single_blas_thread_scope single_blas(std::size_t(B.rows()) < single_blas_thread_below_);
+    const Eigen::Index columns = B.cols();
+    const bool two_halves = two_thread_solve_columns_ > 0 && std::size_t(columns) >= two_thread_solve_columns_ &&
+                            B.outerStride() == B.rows() && X.outerStride() == X.rows();
+    const internal::Single_blas_thread_scope single_blas(two_halves ||
+                                                         std::size_t(B.rows()) < single_blas_thread_below_);
     if(B.outerStride() != B.rows() || X.outerStride() != X.rows()) // not contiguous column-major blocks
     {
       X = solve(B);
       return info() == Eigen::Success;
     }
-    cholmod_dense b = internal::cholmod_view(const_cast<double*>(B.data()), B.rows(), B.cols());
-    cholmod_dense x = internal::cholmod_view(X.data(), X.rows(), X.cols());
+    if(!two_halves)
+      return solve_block(B.data(), X.data(), B.rows(), columns, first_half_);
+    const Eigen::Index half = columns / 2;
+    std::future<bool> second = internal::start_beside([&]() {
+      return solve_block(B.col(half).data(), X.col(half).data(), B.rows(), columns - half, second_half_);
+    });
+    const bool first_ok = solve_block(B.data(), X.data(), B.rows(), half, first_half_);
+    const bool second_ok = second.get();
+    return first_ok && second_ok;
+  }
+
+private:
+  // What one thread's cholmod_solve2 needs besides the factor: a
+  // cholmod_common (CHOLMOD writes its status and allocation counts there)
+  // and the workspaces kept from one call to the next.
+  struct Solve_context
+  {
+    cholmod_common* common = nullptr;
+    cholmod_dense* solve_workspace = nullptr;     // Y of cholmod_solve2, n x (number of columns)
+    cholmod_dense* supernode_workspace = nullptr; // E of cholmod_solve2
+    void free_workspaces()
+    {
+      cholmod_free_dense(&solve_workspace, common);
+      cholmod_free_dense(&supernode_workspace, common);
+    }
+  };
+
+  // Solves the n x `columns` column-major block at `b` into the one at `x`.
+  bool solve_block(const double* b_data, double* x_data, Eigen::Index n, Eigen::Index columns, Solve_context& context)
+  {
+    cholmod_dense b = internal::cholmod_view(const_cast<double*>(b_data), n, columns);
+    cholmod_dense x = internal::cholmod_view(x_data, n, columns);
     // CHOLMOD reuses a solution of the right size; should it ever allocate
     // its own instead, the result is copied and that block freed.
     cholmod_dense* solution = &x;
@@ -380,20 +439,19 @@ public:
     // it needs (a narrower last block, say): reshaping it in place when it is
     // large enough saves the fresh pages (900 faults for the soccer ball's
     // 16-column blocks).
-    reshape_workspace(solve_workspace_, std::size_t(B.rows()), std::size_t(B.cols()));
-    reshape_workspace(supernode_workspace_, std::size_t(B.cols()), m_cholmodFactor->maxesize);
+    reshape_workspace(context.solve_workspace, std::size_t(n), std::size_t(columns));
+    reshape_workspace(context.supernode_workspace, std::size_t(columns), m_cholmodFactor->maxesize);
     const int ok = cholmod_solve2(CHOLMOD_A, m_cholmodFactor, &b, nullptr, &solution, nullptr,
-                                  &solve_workspace_, &supernode_workspace_, &cholmod());
+                                  &context.solve_workspace, &context.supernode_workspace, context.common);
     if(solution != &x)
     {
       if(ok && solution != nullptr)
-        X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(solution->x), X.rows(), X.cols());
-      cholmod_free_dense(&solution, &cholmod());
+        std::copy_n(static_cast<const double*>(solution->x), std::size_t(n) * std::size_t(columns), x_data);
+      cholmod_free_dense(&solution, context.common);
     }
-    return ok && cholmod().status == CHOLMOD_OK;
+    return ok && context.common->status == CHOLMOD_OK;
   }
 
-private:
   // A column-major workspace of `rows x cols` on the storage it already has.
   static void reshape_workspace(cholmod_dense* workspace, std::size_t rows, std::size_t cols)
   {
@@ -407,8 +465,10 @@ private:
 
   bool serial_openmp_loops_ = true;
   std::size_t single_blas_thread_below_ = 200000;
-  cholmod_dense* solve_workspace_ = nullptr;     // Y of cholmod_solve2, n x (number of columns)
-  cholmod_dense* supernode_workspace_ = nullptr; // E of cholmod_solve2
+  std::size_t two_thread_solve_columns_ = 16;
+  cholmod_common second_common_;
+  Solve_context first_half_{&cholmod()};
+  Solve_context second_half_{&second_common_};
 };
 
 /// \ingroup PkgGlobalConformalParameterizationForms
@@ -423,9 +483,10 @@ typedef CGAL::Eigen_solver_traits<Cholmod_supernodal_llt> Cholmod_solver_traits;
 /// Laplacian is factored once by `factor(A, D)`; when the traits class has a
 /// member `solver()` returning an Eigen sparse solver (every
 /// `CGAL::Eigen_solver_traits`, so all the traits of this file), the 2g
-/// right-hand sides are then solved together in blocks of 16 columns (CHOLMOD's
+/// right-hand sides are then solved together in blocks of 32 columns (CHOLMOD's
 /// supernodal solve reads its factor once per block), in place when the solver
-/// has `solve_in_place(B, X)` like `Cholmod_supernodal_llt`; any other model
+/// has `solve_in_place(B, X)` like `Cholmod_supernodal_llt` (which solves the
+/// two halves of a block of 16 columns or more on two threads); any other model
 /// gets one `linear_solver(B, X)` call per right-hand side.
 typedef Cholmod_solver_traits Default_solver_traits;
 /// \ingroup PkgGlobalConformalParameterizationForms

@@ -337,11 +337,14 @@ inline void add_form_residuals(const Topology_data& topology, const Holomorphic_
   }
 }
 
-// Right-hand sides per blocked solve: the factor is read once per chunk, and
-// the n x chunk buffers (ours and the solver's) are small enough to be reused
-// from one chunk to the next instead of being fresh pages, which on the
-// machines we measured cost more than the solve itself.
-constexpr std::size_t solve_chunk = 16;
+// Right-hand sides per blocked solve: the factor is read once per chunk (by
+// each of the two threads of Cholmod_supernodal_llt's solve of 16 columns or
+// more), and the n x chunk buffers (ours and the solver's) are reused from one
+// chunk to the next instead of being fresh pages, which on the machines we
+// measured cost more than the solve itself. 32 rather than 16: the soccer
+// ball's 62 solves took 64 instead of 89 ms on two threads (median of
+// alternating runs), as halves of 16 columns read the factor half as often.
+constexpr std::size_t solve_chunk = 32;
 
 // Solves for the harmonic basis with one factorization of the Laplacian and
 // blocked solves of its 2g right-hand sides, then the conjugates, the
