@@ -567,6 +567,16 @@ Eigen::MatrixXd wavy_right_hand_sides(Eigen::Index n, Eigen::Index columns)
   });
 }
 
+// Factors `A` with two solvers that differ in one setting.
+void factor_both(const Eigen::SparseMatrix<double>& A, GCP::Cholmod_supernodal_llt& first,
+                 GCP::Cholmod_supernodal_llt& second)
+{
+  first.compute(A);
+  second.compute(A);
+  REQUIRE(first.info() == Eigen::Success);
+  REQUIRE(second.info() == Eigen::Success);
+}
+
 TEST_CASE("CHOLMOD's OpenMP loops run serially and give the same factor", "[forms]")
 {
   // On a 70 x 70 grid the top supernodes are large enough for CHOLMOD's OpenMP loops.
@@ -588,10 +598,7 @@ TEST_CASE("CHOLMOD's OpenMP loops run serially and give the same factor", "[form
   GCP::Cholmod_supernodal_llt serial, teams;
   CHECK(serial.serial_openmp_loops());
   teams.set_serial_openmp_loops(false);
-  serial.compute(A);
-  teams.compute(A);
-  REQUIRE(serial.info() == Eigen::Success);
-  REQUIRE(teams.info() == Eigen::Success);
+  factor_both(A, serial, teams);
 #if defined(GCP_HAS_OPENMP_RUNTIME)
   CHECK(omp_get_max_active_levels() == levels); // restored after the factorization
 #endif
@@ -633,10 +640,7 @@ TEST_CASE("CHOLMOD's BLAS runs on one thread below the bound and gives the same 
   GCP::Cholmod_supernodal_llt single, threaded;
   CHECK(single.single_blas_thread_below() == 200000);
   threaded.set_single_blas_thread_below(0);
-  single.compute(A);
-  threaded.compute(A);
-  REQUIRE(single.info() == Eigen::Success);
-  REQUIRE(threaded.info() == Eigen::Success);
+  factor_both(A, single, threaded);
   if(Threads::available())
     CHECK(Threads::get() == threads); // restored after the factorization
   Eigen::MatrixXd x_single(B.rows(), B.cols()), x_threaded(B.rows(), B.cols());
@@ -657,10 +661,7 @@ TEST_CASE("CHOLMOD solves the two halves of many right-hand sides on two threads
   GCP::Cholmod_supernodal_llt two, one;
   CHECK(two.two_thread_solve_columns() == 16);
   one.set_two_thread_solve_columns(0);
-  two.compute(A);
-  one.compute(A);
-  REQUIRE(two.info() == Eigen::Success);
-  REQUIRE(one.info() == Eigen::Success);
+  factor_both(A, two, one);
   Eigen::MatrixXd x_two(B.rows(), B.cols()), x_one(B.rows(), B.cols());
   // Twice each: the second call reuses the workspaces of both halves.
   for(int call = 0; call < 2; ++call)

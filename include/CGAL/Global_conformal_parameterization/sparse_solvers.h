@@ -24,6 +24,7 @@
 #include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
 #include <CGAL/Global_conformal_parameterization/internal/second_thread.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
@@ -316,9 +317,9 @@ inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index 
 /// both cores work through the whole solve, where OpenBLAS's threads only
 /// share the kernels of the larger supernodes. The solutions agree with
 /// those of one solve of all the columns to round-off (OpenBLAS's kernels
-/// block narrower right-hand sides differently). Measured on the benchmark machine (the
-/// 2g right-hand sides of the pipeline's meshes, blocks of 32 columns,
-/// median of alternating runs): soccer ball, 62 columns, 99 -> 64 ms;
+/// block narrower right-hand sides differently). Measured on the benchmark
+/// machine (the 2g right-hand sides of the pipeline's meshes, blocks of 32
+/// columns, median of alternating runs): soccer ball, 62 columns, 99 -> 64 ms;
 /// boot at 160k faces, 24 columns, 138 -> 108 ms, at 638k faces 558 -> 449
 /// ms (OpenBLAS threaded in the one-thread solve); with 10 columns or fewer
 /// two halves were not faster, hence the default.
@@ -340,7 +341,8 @@ public:
   Cholmod_supernodal_llt(const Cholmod_supernodal_llt&) = delete;
   /// Not copyable.
   Cholmod_supernodal_llt& operator=(const Cholmod_supernodal_llt&) = delete;
-  /// Frees the solve workspace (the base class frees the factor).
+  /// Frees the solve workspaces and the second thread's `cholmod_common`
+  /// (the base class frees the factor).
   ~Cholmod_supernodal_llt()
   {
     first_half_.free_workspaces();
@@ -382,8 +384,10 @@ public:
     return *this;
   }
 
-  /// Solves \f$A X = B\f$ with the factored matrix, writing into `X`.
-  /// Returns `false` if the solve failed (or nothing is factored).
+  /// Solves \f$A X = B\f$ with the factored matrix, writing into `X`; the
+  /// two halves of the columns on two threads from
+  /// `two_thread_solve_columns()` columns on. Returns `false` if the solve
+  /// failed (or nothing is factored).
   /// \pre `X` has the size of `B`.
   bool solve_in_place(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X)
   {
