@@ -478,21 +478,46 @@ TEST_CASE("LDLT, conjugate gradients and CHOLMOD agree", "[forms]")
 }
 
 #if defined(GCP_HAS_CHOLMOD)
+// A 5-point Laplacian on a grid of `rows` x `columns` vertices (vertex
+// i * columns + j at row i, column j), shifted by `diagonal` - 4 to be definite.
+Eigen::SparseMatrix<double> shifted_grid_laplacian(int rows, int columns, double diagonal = 4.01)
+{
+  const int n = rows * columns;
+  std::vector<Eigen::Triplet<double> > entries;
+  for(int v = 0; v < n; ++v)
+  {
+    entries.emplace_back(v, v, diagonal);
+    if(v % columns + 1 < columns) { entries.emplace_back(v, v + 1, -1.); entries.emplace_back(v + 1, v, -1.); }
+    if(v + columns < n) { entries.emplace_back(v, v + columns, -1.); entries.emplace_back(v + columns, v, -1.); }
+  }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+
+// n x columns right-hand sides of no particular structure.
+Eigen::MatrixXd wavy_right_hand_sides(Eigen::Index n, Eigen::Index columns)
+{
+  return Eigen::MatrixXd::NullaryExpr(n, columns, [](Eigen::Index i, Eigen::Index j) {
+    return std::sin(double(i + 7 * j));
+  });
+}
+
+// Factors `A` with two solvers that differ in one setting.
+void factor_both(const Eigen::SparseMatrix<double>& A, GCP::Cholmod_supernodal_llt& first,
+                 GCP::Cholmod_supernodal_llt& second)
+{
+  first.compute(A);
+  second.compute(A);
+  REQUIRE(first.info() == Eigen::Success);
+  REQUIRE(second.info() == Eigen::Success);
+}
+
 TEST_CASE("CHOLMOD solves in place, in blocks of any width", "[forms]")
 {
   // A shifted 5-point Laplacian on a 20 x 25 grid: symmetric positive definite.
-  const int nx = 20, ny = 25, n = nx * ny;
-  std::vector<Eigen::Triplet<double> > entries;
-  for(int i = 0; i < nx; ++i)
-    for(int j = 0; j < ny; ++j)
-    {
-      const int v = i * ny + j;
-      entries.emplace_back(v, v, 4.5);
-      if(i + 1 < nx) { entries.emplace_back(v, v + ny, -1.); entries.emplace_back(v + ny, v, -1.); }
-      if(j + 1 < ny) { entries.emplace_back(v, v + 1, -1.); entries.emplace_back(v + 1, v, -1.); }
-    }
-  Eigen::SparseMatrix<double> A(n, n);
-  A.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(20, 25, 4.5);
+  const int n = int(A.rows());
   std::mt19937 random(3);
   std::uniform_real_distribution<double> uniform(-1., 1.);
   const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(n, 40, [&]() { return uniform(random); });
@@ -543,44 +568,10 @@ TEST_CASE("CHOLMOD solves in place, in blocks of any width", "[forms]")
   STATIC_REQUIRE(!GCP::internal::Has_in_place_solve<GCP::LDLT_solver_traits>::value);
 }
 
-// A 5-point Laplacian on a side x side grid, shifted to be definite.
-Eigen::SparseMatrix<double> shifted_grid_laplacian(int side)
-{
-  const int n = side * side;
-  std::vector<Eigen::Triplet<double> > entries;
-  for(int v = 0; v < n; ++v)
-  {
-    entries.emplace_back(v, v, 4.01);
-    if(v % side + 1 < side) { entries.emplace_back(v, v + 1, -1.); entries.emplace_back(v + 1, v, -1.); }
-    if(v + side < n) { entries.emplace_back(v, v + side, -1.); entries.emplace_back(v + side, v, -1.); }
-  }
-  Eigen::SparseMatrix<double> A(n, n);
-  A.setFromTriplets(entries.begin(), entries.end());
-  return A;
-}
-
-// n x columns right-hand sides of no particular structure.
-Eigen::MatrixXd wavy_right_hand_sides(Eigen::Index n, Eigen::Index columns)
-{
-  return Eigen::MatrixXd::NullaryExpr(n, columns, [](Eigen::Index i, Eigen::Index j) {
-    return std::sin(double(i + 7 * j));
-  });
-}
-
-// Factors `A` with two solvers that differ in one setting.
-void factor_both(const Eigen::SparseMatrix<double>& A, GCP::Cholmod_supernodal_llt& first,
-                 GCP::Cholmod_supernodal_llt& second)
-{
-  first.compute(A);
-  second.compute(A);
-  REQUIRE(first.info() == Eigen::Success);
-  REQUIRE(second.info() == Eigen::Success);
-}
-
 TEST_CASE("CHOLMOD's OpenMP loops run serially and give the same factor", "[forms]")
 {
   // On a 70 x 70 grid the top supernodes are large enough for CHOLMOD's OpenMP loops.
-  const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(70);
+  const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(70, 70);
   const Eigen::MatrixXd B = wavy_right_hand_sides(A.rows(), 3);
 #if defined(GCP_HAS_OPENMP_RUNTIME)
   const int levels = omp_get_max_active_levels();
@@ -618,7 +609,7 @@ TEST_CASE("CHOLMOD's BLAS runs on one thread below the bound and gives the same 
   typedef GCP::internal::Openblas_threads Threads;
   // A 160 x 160 grid (25,600 rows, below the default bound): its top
   // separators give dense blocks large enough for OpenBLAS to thread.
-  const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(160);
+  const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(160, 160);
   const Eigen::MatrixXd B = wavy_right_hand_sides(A.rows(), 5);
   const int threads = Threads::available() ? Threads::get() : 0;
   if(Threads::available())
@@ -656,7 +647,7 @@ TEST_CASE("CHOLMOD's BLAS runs on one thread below the bound and gives the same 
 
 TEST_CASE("CHOLMOD solves the two halves of many right-hand sides on two threads", "[forms]")
 {
-  const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(70);
+  const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(70, 70);
   const Eigen::MatrixXd B = wavy_right_hand_sides(A.rows(), 21); // halves of 10 and 11 columns
   GCP::Cholmod_supernodal_llt two, one;
   CHECK(two.two_thread_solve_columns() == 16);

@@ -395,11 +395,12 @@ public:
     if(m_cholmodFactor == nullptr || !m_factorizationIsOk || Eigen::Index(m_cholmodFactor->n) != B.rows())
       return false;
     const Eigen::Index columns = B.cols();
-    const bool two_halves = two_thread_solve_columns_ > 0 && std::size_t(columns) >= two_thread_solve_columns_ &&
-                            B.outerStride() == B.rows() && X.outerStride() == X.rows();
+    const bool contiguous = B.outerStride() == B.rows() && X.outerStride() == X.rows(); // column-major blocks
+    const bool two_halves =
+      contiguous && two_thread_solve_columns_ > 0 && std::size_t(columns) >= two_thread_solve_columns_;
     const internal::Single_blas_thread_scope single_blas(two_halves ||
                                                          std::size_t(B.rows()) < single_blas_thread_below_);
-    if(B.outerStride() != B.rows() || X.outerStride() != X.rows()) // not contiguous column-major blocks
+    if(!contiguous)
     {
       X = solve(B);
       return info() == Eigen::Success;
