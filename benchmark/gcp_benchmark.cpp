@@ -143,6 +143,7 @@ struct Case_result
   double total_ms_runs[8] = {0};
   int runs = 0;
   int concurrent_homology = 0;  // 1 when the homology ran beside the factorization
+  int concurrent_assembly = 0;  // 1 when the assembly ran beside the symbolic analysis too
   double floor_factor_ms = 0., floor_solves_ms = 0., floor_ms = 0.;  // the fastest variant
   double floor_single_solves_ms = 0., floor_blocked_solves_ms = 0.;    // its 2g solves, both ways
   double floor_variant_ms[4] = {0., 0., 0., 0.};  // factorization + solves of each variant (best of the runs)
@@ -590,6 +591,7 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
   r.homology_ms = best.stages.homology_ms;
   r.concurrent_homology = best.stages.concurrent_topology ? 1 : 0;
   r.assembly_ms = best.stages.assembly_ms;
+  r.concurrent_assembly = best.stages.concurrent_assembly ? 1 : 0;
   r.factorization_ms = best.stages.factorization_ms;
   r.homology_wait_ms = best.stages.homology_wait_ms;
   r.solves_ms = best.stages.solves_ms;
@@ -985,7 +987,9 @@ int main(int argc, char** argv)
      << "CGAL DCM / LSCM: each in its own child process, best of 3 runs below 400k faces (else one), on a disk "
         "of about the same face count lifted to z = 0.1 (x^2 - y^2). "
      << "Total = Holomorphic_one_forms constructor (validation, topology, assembly, factorization, solves, periods; "
-        "the homology runs on a second thread beside assembly and factorization, marked (beside), and the solves wait for it if it is not done) "
+        "the homology runs on a second thread beside assembly and factorization, marked (beside), and the solves wait for it if it is not done; "
+        "with CHOLMOD the assembly runs on that thread first, beside the symbolic analysis of the Laplacian's pattern, marked (beside) too, "
+        "and the factorization includes any wait for it) "
      << "+ integrate() of Phi_1 into a UV map created once per case, wall clock; mesh reading / generation / "
         "subdivision not included. "
      << "Peak RSS: VmHWM of the case's own child process, reset after the mesh was built (the mesh is included).\n\n";
@@ -1070,7 +1074,7 @@ int main(int argc, char** argv)
       md << "| " << cases[i].name << " | " << grouped(r.faces) << " | " << r.genus << " | "
          << fixed(r.validation_ms + r.topology_ms - r.homology_ms, 0) << " | " << fixed(r.homology_ms, 0)
          << (r.concurrent_homology ? " (beside, waited " + fixed(r.homology_wait_ms, 0) + ")" : std::string())
-         << " | " << fixed(r.assembly_ms, 0) << " | "
+         << " | " << fixed(r.assembly_ms, 0) << (r.concurrent_assembly ? " (beside)" : "") << " | "
          << fixed(r.factorization_ms, 0) << " | " << fixed(r.solves_ms, 0) << " | " << fixed(r.periods_ms, 0)
          << " | " << fixed(r.integration_ms, 0) << " | " << fixed(r.total_ms, 0) << " | "
          << (settings.floor ? fixed(r.floor_ms, 0) : "n/a") << " | "
@@ -1095,9 +1099,10 @@ int main(int argc, char** argv)
         continue;
       const auto it = disks.find(case_rings[i]);
       // The stages on the critical path: a concurrent homology overlaps
-      // assembly and factorization, and what it outlasts them by is the wait.
+      // assembly and factorization, and what it outlasts them by is the
+      // wait; a concurrent assembly is waited for inside the factorization.
       const double stages = r.validation_ms + r.topology_ms - (r.concurrent_homology ? r.homology_ms : 0.) +
-                            r.assembly_ms + r.factorization_ms + r.homology_wait_ms + r.solves_ms + r.periods_ms + r.integration_ms;
+                            (r.concurrent_assembly ? 0. : r.assembly_ms) + r.factorization_ms + r.homology_wait_ms + r.solves_ms + r.periods_ms + r.integration_ms;
       std::ostringstream omega, sym;
       omega << std::setprecision(6) << r.omega_re << (r.omega_im < 0 ? " - " : " + ") << std::abs(r.omega_im) << "i";
       sym << std::scientific << std::setprecision(1) << r.period_symmetry;

@@ -551,7 +551,8 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   const GCP::Stage_timings t = forms.timings();
   report["timings_ms"] = {{"validation", t.validation_ms}, {"topology", t.topology_ms},
                           {"homology", t.homology_ms}, {"homology_concurrent", t.concurrent_topology},
-                          {"assembly", t.assembly_ms}, {"factorization", t.factorization_ms},
+                          {"assembly", t.assembly_ms}, {"assembly_concurrent", t.concurrent_assembly},
+                          {"factorization", t.factorization_ms},
                           {"symbolic_factorization", t.symbolic_factorization_ms},
                           {"homology_wait", t.homology_wait_ms}, {"solves", t.solves_ms}, {"periods", t.periods_ms},
                           {"integration", integration_ms}};
@@ -574,7 +575,7 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   if(options.verbose)
     std::cout << "timings (ms): validation " << t.validation_ms << ", topology " << t.topology_ms << " (homology "
               << t.homology_ms << (t.concurrent_topology ? ", beside the factorization" : "") << "), assembly "
-              << t.assembly_ms << ", factorization " << t.factorization_ms << " (symbolic "
+              << t.assembly_ms << (t.concurrent_assembly ? " (beside the symbolic factorization)" : "") << ", factorization " << t.factorization_ms << " (symbolic "
               << t.symbolic_factorization_ms << "), wait for the homology " << t.homology_wait_ms << ", solves " << t.solves_ms
               << ", periods " << t.periods_ms << ", integration " << integration_ms << "\n";
 

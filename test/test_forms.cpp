@@ -353,6 +353,10 @@ TEST_CASE("The homology beside the factorization changes no digit", "[forms]")
       REQUIRE(b.is_valid());
       CHECK(a.timings().concurrent_topology);
       CHECK(!b.timings().concurrent_topology);
+      // With CHOLMOD the assembly runs beside the symbolic analysis of the pattern.
+      CHECK(a.timings().concurrent_assembly == GCP::internal::Has_lower_pattern_analysis<GCP::Default_solver_traits>::value);
+      CHECK(!b.timings().concurrent_assembly);
+      CHECK(a.timings().assembly_ms > 0.);
       CHECK(a.timings().homology_ms > 0.);
       CHECK(a.timings().symbolic_factorization_ms > 0.); // the default solvers analyse apart
       CHECK(a.timings().symbolic_factorization_ms <= a.timings().factorization_ms);
@@ -467,6 +471,7 @@ TEST_CASE("LDLT, conjugate gradients and CHOLMOD agree", "[forms]")
   STATIC_REQUIRE(GCP::internal::Has_pattern_analysis<GCP::LDLT_solver_traits>::value);
   STATIC_REQUIRE(GCP::internal::Has_pattern_analysis<GCP::CG_solver_traits>::value);
   STATIC_REQUIRE(!GCP::internal::Has_pattern_analysis<Column_by_column_LDLT>::value);
+  STATIC_REQUIRE(!GCP::internal::Has_lower_pattern_analysis<GCP::LDLT_solver_traits>::value);
   GCP::Holomorphic_one_forms<Surface_mesh, Column_by_column_LDLT> by_column(sm);
   REQUIRE(by_column.is_valid());
   CHECK((ldlt.period_matrix() - by_column.period_matrix()).cwiseAbs().maxCoeff() < 1e-12);
@@ -566,6 +571,51 @@ TEST_CASE("CHOLMOD solves in place, in blocks of any width", "[forms]")
   STATIC_REQUIRE(GCP::internal::Has_in_place_solve<GCP::Cholmod_solver_traits>::value);
   STATIC_REQUIRE(GCP::internal::Has_pattern_analysis<GCP::Cholmod_solver_traits>::value);
   STATIC_REQUIRE(!GCP::internal::Has_in_place_solve<GCP::LDLT_solver_traits>::value);
+}
+
+TEST_CASE("The lower pattern of the pinned Laplacian alone gives CHOLMOD's analysis", "[forms]")
+{
+  // Edges (smaller, larger) of 6 vertices, 1-3 twice as two edges of a valid
+  // mesh may be; the pattern needs nothing else of the mesh.
+  GCP::internal::Indexed_mesh m;
+  m.number_of_vertices = 6;
+  m.edge_vertices = {{{0, 1}}, {{1, 3}}, {{0, 2}}, {{2, 5}}, {{1, 3}}, {{2, 4}}, {{3, 4}}, {{1, 2}}, {{4, 5}}, {{0, 5}}};
+  m.number_of_edges = m.edge_vertices.size();
+  std::vector<double> star(m.number_of_edges);
+  for(std::size_t e = 0; e < star.size(); ++e)
+    star[e] = 0.5 + 0.1 * double(e);
+  for(const int pinned : {0, 3, 5})
+  {
+    Eigen::SparseMatrix<double> laplacian;
+    GCP::internal::build_pinned_laplacian(m, star, pinned, laplacian);
+    const Eigen::SparseMatrix<double> lower = laplacian.triangularView<Eigen::Lower>();
+    const GCP::internal::Lower_pattern pattern = GCP::internal::pinned_laplacian_lower_pattern(m, pinned);
+    REQUIRE(pattern.column_starts.size() == std::size_t(lower.cols()) + 1);
+    CHECK(std::equal(pattern.column_starts.begin(), pattern.column_starts.end(), lower.outerIndexPtr()));
+    REQUIRE(pattern.rows.size() == std::size_t(lower.nonZeros()));
+    CHECK(std::equal(pattern.rows.begin(), pattern.rows.end(), lower.innerIndexPtr()));
+  }
+
+  // The analysis of the pattern alone is the analysis of the matrix: the same
+  // factor to the last bit.
+  const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(30, 40);
+  const Eigen::SparseMatrix<double> lower = A.triangularView<Eigen::Lower>();
+  const std::vector<int> column_starts(lower.outerIndexPtr(), lower.outerIndexPtr() + lower.cols() + 1);
+  const std::vector<int> rows(lower.innerIndexPtr(), lower.innerIndexPtr() + lower.nonZeros());
+  GCP::Cholmod_supernodal_llt from_matrix, from_pattern;
+  from_matrix.compute(A);
+  REQUIRE(from_matrix.info() == Eigen::Success);
+  from_pattern.analyze_lower_pattern(A.rows(), column_starts.data(), rows.data());
+  REQUIRE(from_pattern.info() == Eigen::Success);
+  from_pattern.factorize(A);
+  REQUIRE(from_pattern.info() == Eigen::Success);
+  const Eigen::MatrixXd B = wavy_right_hand_sides(A.rows(), 3);
+  CHECK(from_pattern.solve(B) == from_matrix.solve(B));
+  // A second analysis replaces the first factor.
+  from_pattern.analyze_lower_pattern(A.rows(), column_starts.data(), rows.data());
+  from_pattern.factorize(A);
+  CHECK(from_pattern.solve(B) == from_matrix.solve(B));
+  STATIC_REQUIRE(GCP::internal::Has_lower_pattern_analysis<GCP::Cholmod_solver_traits>::value);
 }
 
 TEST_CASE("CHOLMOD's OpenMP loops run serially and give the same factor", "[forms]")

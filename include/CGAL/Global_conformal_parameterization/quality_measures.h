@@ -77,7 +77,7 @@ struct Stage_timings
   double homology_ms = 0.;      ///< The part of `topology_ms` after indexing: tree-cotree to cut graph.
   double assembly_ms = 0.;      ///< Hodge star and Laplacian assembly.
   double factorization_ms = 0.; ///< Factorization of the Laplacian, symbolic and numeric.
-  double symbolic_factorization_ms = 0.; ///< The symbolic part of `factorization_ms` (0 when the solver has none apart).
+  double symbolic_factorization_ms = 0.; ///< The symbolic part of `factorization_ms` (0 when the solver has none apart), with the pattern built for it under `concurrent_assembly`.
   double homology_wait_ms = 0.; ///< Time the back-solves waited for the concurrent homology after the factorization.
   double solves_ms = 0.;        ///< The 2g back-solves and the harmonic forms.
   double periods_ms = 0.;       ///< Gram and wedge matrices, conjugates, period matrix, residuals.
@@ -90,6 +90,12 @@ struct Stage_timings
   /// `Holomorphic_options::concurrent_topology`): the stages then overlap,
   /// and their sum exceeds the wall-clock time.
   bool concurrent_topology = false;
+  /// True when the assembly (`assembly_ms`) also ran on that second thread,
+  /// before the homology, while the calling thread ran the symbolic
+  /// factorization on the Laplacian's pattern alone (with a solver that can,
+  /// as `Cholmod_supernodal_llt`): `factorization_ms` then includes any wait
+  /// for the assembly, and the assembly is not on the critical path.
+  bool concurrent_assembly = false;
 };
 
 } // namespace Global_conformal_parameterization

@@ -376,6 +376,36 @@ public:
     Base::factorize(matrix);
   }
 
+  /// The symbolic analysis from the pattern of a lower triangle alone: the
+  /// n x n matrix in compressed columns `column_starts` (n + 1 offsets) and
+  /// `rows` (sorted in each column), no values, which CHOLMOD's analysis
+  /// never reads. `factorize()` then takes a symmetric matrix whose lower
+  /// triangle has this pattern; `info()` tells whether the analysis succeeded.
+  /// The factor is the one `analyzePattern()` of that matrix would give.
+  void analyze_lower_pattern(Eigen::Index n, const int* column_starts, const int* rows)
+  {
+    if(m_cholmodFactor != nullptr)
+      cholmod_free_factor(&m_cholmodFactor, &cholmod());
+    cholmod_sparse pattern;
+    pattern.nrow = pattern.ncol = std::size_t(n);
+    pattern.nzmax = std::size_t(column_starts[n]);
+    pattern.p = const_cast<int*>(column_starts);
+    pattern.i = const_cast<int*>(rows);
+    pattern.nz = nullptr;
+    pattern.x = pattern.z = nullptr;
+    pattern.stype = -1; // the lower triangle, as Eigen's view of a full matrix
+    pattern.itype = CHOLMOD_INT;
+    pattern.xtype = CHOLMOD_PATTERN;
+    pattern.dtype = CHOLMOD_DOUBLE;
+    pattern.sorted = 1;
+    pattern.packed = 1;
+    m_cholmodFactor = cholmod_analyze(&pattern, &cholmod());
+    m_isInitialized = true;
+    m_analysisIsOk = m_cholmodFactor != nullptr;
+    m_factorizationIsOk = false;
+    m_info = m_analysisIsOk ? Eigen::Success : Eigen::NumericalIssue;
+  }
+
   /// The symbolic analysis and the numeric factorization of `matrix`.
   Cholmod_supernodal_llt& compute(const MatrixType& matrix)
   {
@@ -533,6 +563,16 @@ struct Has_pattern_analysis<SolverTraits, std::void_t<
     decltype(std::declval<SolverTraits&>().solver().analyzePattern(std::declval<typename SolverTraits::Matrix&>().eigen_object())),
     decltype(std::declval<SolverTraits&>().solver().factorize(std::declval<typename SolverTraits::Matrix&>().eigen_object())),
     decltype(std::declval<SolverTraits&>().solver().info())> > : std::true_type {};
+
+// True when `solver.solver()` also analyses the pattern of a lower triangle
+// given alone (`Cholmod_supernodal_llt::analyze_lower_pattern()`).
+template <class SolverTraits, class = void>
+struct Has_lower_pattern_analysis : std::false_type {};
+template <class SolverTraits>
+struct Has_lower_pattern_analysis<SolverTraits, std::void_t<
+    decltype(std::declval<SolverTraits&>().solver().analyze_lower_pattern(
+      Eigen::Index(), std::declval<const int*>(), std::declval<const int*>()))> >
+  : Has_pattern_analysis<SolverTraits> {};
 
 // True when `solver.solver()` solves in place (`Cholmod_supernodal_llt`).
 template <class SolverTraits, class = void>

@@ -165,6 +165,86 @@ inline void build_pinned_laplacian(const Indexed_mesh& m, const std::vector<doub
   laplacian.resizeNonZeros(kept);
 }
 
+// The pattern of the lower triangle of the pinned Laplacian, in compressed
+// columns: column c holds its diagonal, then the rows of its larger
+// neighbours in increasing order, two edges joining the same vertices giving
+// one entry; the same pattern as the lower triangle of
+// build_pinned_laplacian(), without the Hodge star. The symbolic analysis
+// needs nothing more, so it can start while the star is computed elsewhere.
+// Edges run from their smaller to their larger vertex, and pinned_row() keeps
+// that order, so edge (a, b) is row b in column a. The edges are bucketed by
+// their larger end, then the buckets taken in increasing order append each
+// larger end to its smaller end's column: the rows come sorted, and the two
+// copies of a doubled edge come one after the other.
+struct Lower_pattern
+{
+  std::vector<int> column_starts; // n + 1
+  std::vector<int> rows;
+};
+
+inline Lower_pattern pinned_laplacian_lower_pattern(const Indexed_mesh& m, int pinned)
+{
+  const int n = int(m.number_of_vertices) - 1;
+  auto reduced = [pinned](int v) { return pinned_row(v, pinned); };
+  Lower_pattern pattern;
+  std::vector<int>& start = pattern.column_starts;
+  std::vector<int> bucket_start = large_vector<int>(std::size_t(n) + 1, 0);
+  assign_large(start, std::size_t(n) + 1, 0);
+  std::size_t kept_edges = 0;
+  for(std::size_t e = 0; e < m.number_of_edges; ++e)
+  {
+    const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
+    if(a == pinned || b == pinned)
+      continue;
+    ++start[std::size_t(reduced(a)) + 1];
+    ++bucket_start[std::size_t(reduced(b)) + 1];
+    ++kept_edges;
+  }
+  for(int c = 0; c < n; ++c)
+  {
+    start[std::size_t(c) + 1] += start[std::size_t(c)] + 1; // + 1: the diagonal
+    bucket_start[std::size_t(c) + 1] += bucket_start[std::size_t(c)];
+  }
+  // The smaller end of each edge, bucketed by the larger end.
+  std::vector<int> smaller_ends = large_vector<int>(kept_edges);
+  std::vector<int> fill(bucket_start.begin(), bucket_start.end() - 1);
+  for(std::size_t e = 0; e < m.number_of_edges; ++e)
+  {
+    const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
+    if(a != pinned && b != pinned)
+      smaller_ends[std::size_t(fill[std::size_t(reduced(b))]++)] = reduced(a);
+  }
+  std::vector<int>& rows = pattern.rows;
+  assign_large(rows, std::size_t(start[std::size_t(n)]));
+  fill.assign(start.begin(), start.end() - 1);
+  for(int c = 0; c < n; ++c)
+    rows[std::size_t(fill[std::size_t(c)]++)] = c;
+  bool doubled = false;
+  for(int larger = 0; larger < n; ++larger)
+    for(int i = bucket_start[std::size_t(larger)]; i < bucket_start[std::size_t(larger) + 1]; ++i)
+    {
+      int& next = fill[std::size_t(smaller_ends[std::size_t(i)])];
+      if(rows[std::size_t(next) - 1] == larger)
+        doubled = true; // the second edge joining these vertices
+      else
+        rows[std::size_t(next++)] = larger;
+    }
+  if(doubled) // close the gaps left by doubled edges
+  {
+    int kept = 0;
+    for(int c = 0; c < n; ++c)
+    {
+      const int first = start[std::size_t(c)];
+      start[std::size_t(c)] = kept;
+      for(int i = first; i < fill[std::size_t(c)]; ++i)
+        rows[std::size_t(kept++)] = rows[std::size_t(i)];
+    }
+    start[std::size_t(n)] = kept;
+    rows.resize(std::size_t(kept));
+  }
+  return pattern;
+}
+
 // True for the solver matrices that wrap an Eigen::SparseMatrix<double> we can
 // write into (CGAL::Eigen_sparse_matrix), which get build_pinned_laplacian()
 // instead of one add_coef() per entry.
@@ -187,6 +267,16 @@ Matrix empty_laplacian(int n)
     return Matrix(n, n);
 }
 
+// The pinned Laplacian written into `laplacian`, an empty_laplacian() of the solver's type.
+template <class Matrix>
+void fill_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>& star, int pinned, Matrix& laplacian)
+{
+  if constexpr(Wraps_eigen_matrix<Matrix>::value)
+    build_pinned_laplacian(m, star, pinned, laplacian.eigen_object());
+  else
+    assemble_pinned_laplacian(m, star, pinned, laplacian);
+}
+
 // The pinned Laplacian in the solver's matrix type. One named result, so that
 // it is returned without a copy: CGAL's Eigen_sparse_matrix declares a
 // destructor, hence has no move constructor.
@@ -194,10 +284,7 @@ template <class Matrix>
 Matrix make_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>& star, int pinned)
 {
   Matrix laplacian = empty_laplacian<Matrix>(int(m.number_of_vertices) - 1);
-  if constexpr(Wraps_eigen_matrix<Matrix>::value)
-    build_pinned_laplacian(m, star, pinned, laplacian.eigen_object());
-  else
-    assemble_pinned_laplacian(m, star, pinned, laplacian);
+  fill_pinned_laplacian(m, star, pinned, laplacian);
   return laplacian;
 }
 

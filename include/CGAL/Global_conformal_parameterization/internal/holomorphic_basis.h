@@ -18,6 +18,8 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <exception>
+#include <future>
 #include <utility>
 #include <string>
 #include <vector>
@@ -356,8 +358,13 @@ constexpr std::size_t solve_chunk = 32;
 // it runs on a second thread (if the system grants one; else after the
 // factorization, and the timings say so) while the Laplacian, which needs only
 // `topology.mesh`, is assembled and factored, and is waited for before the
-// right-hand sides, which need its cocycles. Waiting for it before the
-// numeric factorization instead (so that it never shares a core with
+// right-hand sides, which need its cocycles. With a solver that analyses the
+// Laplacian's pattern alone (CHOLMOD), the second thread also takes the
+// assembly, before the homology, and this one builds the pattern (no Hodge
+// star needed) and starts the symbolic analysis at once: botijo at 1.3M faces,
+// assembly 145 ms, pattern 16-35 ms, the analysis itself about 1 s.
+// Waiting for the homology before the numeric factorization instead (so
+// that it never shares a core with
 // CHOLMOD's BLAS) was slower: at 1M faces the homology outlasts assembly and
 // symbolic analysis by about 200 ms, while the BLAS leaves the second core
 // idle through most of the numeric factorization (torus 1M: 2619 vs 2573 ms
@@ -372,25 +379,73 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   typedef typename SolverTraits::NT NT;
 
   const Indexed_mesh& m = topology.mesh;
+  const int n = int(m.number_of_vertices) - 1;
 
+  // Declared before the second thread's future, whose destructor waits for
+  // the thread: they outlive every use the thread makes of them.
+  Matrix laplacian = empty_laplacian<Matrix>(n);
+  auto assemble = [&]() {
+    const auto assembly_clock = std::chrono::steady_clock::now();
+    basis.star = hodge_star_1(m);
+    fill_pinned_laplacian(m, basis.star, pinned, laplacian);
+    basis.timings.assembly_ms = elapsed_ms(assembly_clock);
+  };
+  // With a solver that analyses a pattern given alone, the second thread
+  // assembles before the homology, while this one builds the pattern and
+  // runs the symbolic analysis, which needs no Hodge star; the numeric
+  // factorization waits for the assembly.
+  constexpr bool pattern_first = Has_lower_pattern_analysis<SolverTraits>::value && Wraps_eigen_matrix<Matrix>::value;
+  std::promise<void> assembled;
+  std::future<void> assembly_done = assembled.get_future();
   std::future<bool> homology_done;
   if(concurrent)
   {
-    homology_done = start_beside(homology);
-    concurrent = !is_deferred(homology_done); // else it runs after the factorization
+    std::future<bool> beside;
+    if constexpr(pattern_first)
+      beside = start_beside([&]() {
+        try
+        {
+          assemble();
+        }
+        catch(...)
+        {
+          assembled.set_exception(std::current_exception());
+          throw;
+        }
+        assembled.set_value();
+        return homology();
+      });
+    else
+      beside = start_beside(homology);
+    // A task the system gave no thread is dropped unrun: all then runs here,
+    // the homology after the factorization.
+    concurrent = !is_deferred(beside);
+    if(concurrent)
+      homology_done = std::move(beside);
   }
   basis.timings.concurrent_topology = concurrent;
+  basis.timings.concurrent_assembly = concurrent && pattern_first;
+  if(!basis.timings.concurrent_assembly)
+    assemble();
+
   auto clock = std::chrono::steady_clock::now();
-  basis.star = hodge_star_1(m);
-  const Matrix laplacian = make_pinned_laplacian<Matrix>(m, basis.star, pinned);
-  basis.timings.assembly_ms = elapsed_ms(clock);
-  clock = std::chrono::steady_clock::now();
   NT denominator = 1;
   bool factored = false;
   if constexpr(Has_pattern_analysis<SolverTraits>::value)
   {
-    solver.solver().analyzePattern(laplacian.eigen_object());
+    if constexpr(pattern_first)
+    {
+      if(basis.timings.concurrent_assembly)
+      {
+        const Lower_pattern pattern = pinned_laplacian_lower_pattern(m, pinned);
+        solver.solver().analyze_lower_pattern(n, pattern.column_starts.data(), pattern.rows.data());
+      }
+    }
+    if(!basis.timings.concurrent_assembly)
+      solver.solver().analyzePattern(laplacian.eigen_object());
     basis.timings.symbolic_factorization_ms = elapsed_ms(clock);
+    if(basis.timings.concurrent_assembly)
+      assembly_done.get();
     if(solver.solver().info() == Eigen::Success)
     {
       solver.solver().factorize(laplacian.eigen_object());
