@@ -42,8 +42,11 @@ struct Holomorphic_options
   /// On a closed mesh, compute the homology (tree-cotree, cocycles,
   /// intersection form, cut graph) on a second thread while the Laplacian is
   /// assembled and factored; the back-solves, whose right-hand sides are the
-  /// cocycles, wait for it. The results are the same either way. Where the
-  /// system refuses a thread, the homology runs after the factorization
+  /// cocycles, wait for it. With a solver that analyses the Laplacian's
+  /// pattern alone (`Cholmod_supernodal_llt`), the second thread first
+  /// assembles the Laplacian while the calling thread runs the symbolic
+  /// analysis (`Stage_timings::concurrent_assembly`). The results are the
+  /// same either way. Where the system refuses a thread, the homology runs after the factorization
   /// instead (and `Stage_timings::concurrent_topology` is false); the
   /// library's other second threads (residuals, distortion) fall back the same way.
   bool concurrent_topology = true;
