@@ -231,7 +231,7 @@ bool prepare_mesh(const Case& c, Mesh& mesh, std::string& error)
 // OpenBLAS's threads at every size; AMD with CHOLMOD's own OpenMP teams) and
 // the fastest is the floor; the factorization is the library's
 // Cholmod_supernodal_llt (huge-page advice for CHOLMOD's allocations, serial
-// OpenMP loops and one BLAS thread below 200,000 rows by default, blocked
+// OpenMP loops and one BLAS thread below 5e9 flops by default, blocked
 // solves in place), the fastest way we know. METIS alone, a variant of
 // earlier tables, was never the fastest (twice AMD's time on every mesh);
 // CHOLMOD's default still tries it on large matrices.
@@ -268,7 +268,7 @@ void configure_floor(Floor_factorization& solver, int variant)
   else
     solver.cholmod().method[0].ordering = CHOLMOD_AMD;
   if(variant == 2)
-    solver.set_single_blas_thread_below(0);
+    solver.set_single_blas_thread_below_flops(0.);
   solver.set_serial_openmp_loops(variant != 3);
 }
 static_assert(number_of_floor_variants <= int(sizeof(Case_result::floor_variant_ms) / sizeof(double)),
@@ -974,7 +974,7 @@ int main(int argc, char** argv)
      << "Floor: " << (floor_is_cholmod ? "the fastest of four CHOLMOD supernodal LLT factorizations "
                                          "(the library's `Cholmod_supernodal_llt`, whose CHOLMOD allocations are advised for huge pages: "
                                          "CHOLMOD's default ordering choice and AMD only, both as in the library (OpenBLAS on one "
-                                         "thread below 200,000 rows, CHOLMOD's OpenMP loops run serially), AMD with OpenBLAS's "
+                                         "thread below 5e9 flops of factorization, CHOLMOD's OpenMP loops run serially), AMD with OpenBLAS's "
                                          "threads at every size, and AMD with CHOLMOD's own OpenMP teams; symbolic + numeric)"
                                        : "Eigen SimplicialLDLT (CHOLMOD absent)")
      << " of the same pinned cotangent Laplacian, + 2g back-solves (the faster of one at a time and "

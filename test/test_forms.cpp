@@ -611,6 +611,7 @@ TEST_CASE("The lower pattern of the pinned Laplacian alone gives CHOLMOD's analy
   REQUIRE(from_pattern.info() == Eigen::Success);
   const Eigen::MatrixXd B = wavy_right_hand_sides(A.rows(), 3);
   CHECK(from_pattern.solve(B) == from_matrix.solve(B));
+  CHECK(from_pattern.analysis_flops() == from_matrix.analysis_flops());
   // A second analysis replaces the first factor.
   from_pattern.analyze_lower_pattern(A.rows(), column_starts.data(), rows.data());
   from_pattern.factorize(A);
@@ -657,7 +658,7 @@ TEST_CASE("CHOLMOD's OpenMP loops run serially and give the same factor", "[form
 TEST_CASE("CHOLMOD's BLAS runs on one thread below the bound and gives the same solution", "[forms]")
 {
   typedef GCP::internal::Openblas_threads Threads;
-  // A 160 x 160 grid (25,600 rows, below the default bound): its top
+  // A 160 x 160 grid (25,600 rows, far below the default bound): its top
   // separators give dense blocks large enough for OpenBLAS to thread.
   const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(160, 160);
   const Eigen::MatrixXd B = wavy_right_hand_sides(A.rows(), 5);
@@ -679,9 +680,13 @@ TEST_CASE("CHOLMOD's BLAS runs on one thread below the bound and gives the same 
     CHECK(Threads::get() == threads);
   }
   GCP::Cholmod_supernodal_llt single, threaded;
-  CHECK(single.single_blas_thread_below() == 200000);
-  threaded.set_single_blas_thread_below(0);
+  CHECK(single.single_blas_thread_below_flops() == 5e9);
+  CHECK(single.analysis_flops() == 0.);
+  threaded.set_single_blas_thread_below_flops(0.);
   factor_both(A, single, threaded);
+  CHECK(single.analysis_flops() > 0.);
+  CHECK(single.analysis_flops() < single.single_blas_thread_below_flops()); // below the bound
+  CHECK(threaded.analysis_flops() == single.analysis_flops());
   if(Threads::available())
     CHECK(Threads::get() == threads); // restored after the factorization
   Eigen::MatrixXd x_single(B.rows(), B.cols()), x_threaded(B.rows(), B.cols());

@@ -292,17 +292,19 @@ inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index 
 /// (macro `GCP_HAS_OPENMP_RUNTIME`, set by the CMake package when it links)
 /// the setting has no effect.
 ///
-/// On matrices of fewer than `single_blas_thread_below()` rows (default
-/// 200,000: Laplacians of meshes up to about 400k faces), `factorize()`,
-/// `compute()` and `solve_in_place()` run OpenBLAS on the calling thread
+/// When the symbolic analysis counts fewer than
+/// `single_blas_thread_below_flops()` floating-point operations for the
+/// factorization (default \f$5 \cdot 10^9\f$: on the benchmark's meshes,
+/// between the 4.0 of botijo at 329k faces and the 8.0 of the eight at 393k),
+/// `factorize()`, `compute()` and `solve_in_place()` run OpenBLAS on the calling thread
 /// (`openblas_set_num_threads(1)` for the duration of the call, then the
 /// previous count; process-wide, like the OpenMP setting). After a threaded
 /// call OpenBLAS's idle workers spin for about 0.1 s, which on a small
 /// problem is as long as the stages that follow the solves, and keeps a core
-/// from them; the factorization itself was no faster with the threads (the
-/// measurements are in the manual's Performance section; at 1M faces the
-/// threads won by a few percent, hence the bound).
-/// `set_single_blas_thread_below(0)` leaves BLAS alone. Only OpenBLAS is
+/// from them, while the factorization gains little or nothing from the
+/// threads: the count of operations, known once the analysis is done, tells
+/// the two apart better than the size of the matrix (the measurements are in
+/// the manual's Performance section). `set_single_blas_thread_below_flops(0)` leaves BLAS alone. Only OpenBLAS is
 /// recognized (its functions are looked up among the loaded libraries); any
 /// other BLAS keeps its threads. OpenBLAS built on OpenMP also passes the
 /// count to `omp_set_num_threads()` (so does the restore, with OpenBLAS's
@@ -355,11 +357,21 @@ public:
   /// Sets whether `factorize()` and `compute()` run CHOLMOD's OpenMP loops serially.
   void set_serial_openmp_loops(bool serial) { serial_openmp_loops_ = serial; }
 
-  /// The number of rows below which `factorize()`, `compute()` and
-  /// `solve_in_place()` run OpenBLAS on one thread (default 200,000).
-  std::size_t single_blas_thread_below() const { return single_blas_thread_below_; }
-  /// Sets the number of rows below which BLAS runs on one thread (0: never).
-  void set_single_blas_thread_below(std::size_t rows) { single_blas_thread_below_ = rows; }
+  /// The operation count of the factorization (CHOLMOD's estimate after the
+  /// symbolic analysis) below which `factorize()`, `compute()` and
+  /// `solve_in_place()` run OpenBLAS on one thread (default \f$5 \cdot 10^9\f$).
+  double single_blas_thread_below_flops() const { return single_blas_thread_below_flops_; }
+  /// Sets the operation count below which BLAS runs on one thread (0: never).
+  void set_single_blas_thread_below_flops(double flops) { single_blas_thread_below_flops_ = flops; }
+  /// CHOLMOD's operation count for the factorization, from the last symbolic analysis (0 before).
+  double analysis_flops() const { return analysis_flops_; }
+
+  /// The symbolic analysis of `matrix`, whose operation count it records.
+  void analyzePattern(const MatrixType& matrix)
+  {
+    Base::analyzePattern(matrix);
+    analysis_flops_ = cholmod().fl;
+  }
 
   /// The number of columns from which `solve_in_place()` solves the two
   /// halves of its right-hand sides on two threads (default 16).
@@ -372,7 +384,7 @@ public:
   void factorize(const MatrixType& matrix)
   {
     const internal::Serial_openmp_scope serial(serial_openmp_loops_);
-    const internal::Single_blas_thread_scope single_blas(std::size_t(matrix.rows()) < single_blas_thread_below_);
+    const internal::Single_blas_thread_scope single_blas(analysis_flops_ < single_blas_thread_below_flops_);
     Base::factorize(matrix);
   }
 
@@ -400,6 +412,7 @@ public:
     pattern.sorted = 1;
     pattern.packed = 1;
     m_cholmodFactor = cholmod_analyze(&pattern, &cholmod());
+    analysis_flops_ = cholmod().fl;
     m_isInitialized = true;
     m_analysisIsOk = m_cholmodFactor != nullptr;
     m_factorizationIsOk = false;
@@ -429,7 +442,7 @@ public:
     const bool two_halves =
       contiguous && two_thread_solve_columns_ > 0 && std::size_t(columns) >= two_thread_solve_columns_;
     const internal::Single_blas_thread_scope single_blas(two_halves ||
-                                                         std::size_t(B.rows()) < single_blas_thread_below_);
+                                                         analysis_flops_ < single_blas_thread_below_flops_);
     if(!contiguous)
     {
       X = solve(B);
@@ -499,7 +512,8 @@ private:
   }
 
   bool serial_openmp_loops_ = true;
-  std::size_t single_blas_thread_below_ = 200000;
+  double single_blas_thread_below_flops_ = 5e9;
+  double analysis_flops_ = 0.;
   std::size_t two_thread_solve_columns_ = 16;
   cholmod_common second_common_;
   Solve_context first_half_{&cholmod()};
