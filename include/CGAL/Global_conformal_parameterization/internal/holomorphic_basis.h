@@ -364,9 +364,9 @@ constexpr std::size_t solve_chunk = 32;
 // star needed) and starts the symbolic analysis at once: botijo at 1.3M faces,
 // assembly 145 ms, pattern 16-35 ms, the analysis itself about 1 s.
 // Waiting for the homology before the numeric factorization instead (so
-// that it never shares a core with
-// CHOLMOD's BLAS) was slower: at 1M faces the homology outlasts assembly and
-// symbolic analysis by about 200 ms, while the BLAS leaves the second core
+// that it never shares a core with CHOLMOD's BLAS) was slower: at 1M faces
+// the homology outlasts assembly and symbolic analysis by about 200 ms,
+// while the BLAS leaves the second core
 // idle through most of the numeric factorization (torus 1M: 2619 vs 2573 ms
 // best, 3029 vs 2858 ms mean of 9 alternating runs; 300k and 100k faces
 // 2-3% faster too).
@@ -390,10 +390,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
     fill_pinned_laplacian(m, basis.star, pinned, laplacian);
     basis.timings.assembly_ms = elapsed_ms(assembly_clock);
   };
-  // With a solver that analyses a pattern given alone, the second thread
-  // assembles before the homology, while this one builds the pattern and
-  // runs the symbolic analysis, which needs no Hodge star; the numeric
-  // factorization waits for the assembly.
+  // The assembly beside the pattern's analysis, as described above.
   constexpr bool pattern_first = Has_lower_pattern_analysis<SolverTraits>::value && Wraps_eigen_matrix<Matrix>::value;
   std::promise<void> assembled;
   std::future<void> assembly_done = assembled.get_future();
