@@ -13,7 +13,7 @@
 // own. Prints a Markdown table (and writes it to --output FILE).
 //
 // Usage: gcp_benchmark [--quick] [--max-faces N] [--only SUBSTRING] [--repeat N]
-//                      [--settle-ms N] [--no-cgal] [--no-floor] [--no-fork] [--solvers]
+//                      [--settle-ms N] [--no-cgal] [--no-floor] [--no-atlas] [--no-fork] [--solvers]
 //                      [--data DIR] [--shared-data DIR] [--output FILE.md]
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -155,6 +155,15 @@ struct Case_result
   int peak_is_reset = 0;      // 1 when peak_rss_kb comes from a reset VmHWM
   double omega_re = 0., omega_im = 0.;  // Omega_11, for a sanity check
   double period_symmetry = 0.;
+  int bordered = 0;           // 1 when the forms come from the double cover (and so does the floor)
+  int period_genus = 0;       // genus of the surface whose forms are computed (the double cover's when bordered)
+  // The conformal atlas of the most uniform form, in a pipeline run of its
+  // own after the timed ones: atlas_ms covers most_uniform_form() and
+  // conformal_atlas(); atlas_code is its Error_code (-1: not run, as on a
+  // bordered mesh, for which the atlas is not defined).
+  double atlas_ms = 0.;
+  int atlas_code = -1;
+  int atlas_charts = 0;
 };
 
 struct Disk_result
@@ -348,6 +357,8 @@ struct Pipeline_run
 {
   GCP::Stage_timings stages;
   double constructor_ms = 0., integration_ms = 0., total_ms = 0.;
+  bool bordered = false;  // the forms come from the double cover
+  int period_genus = 0;
 };
 
 // The UV map of one corner per halfedge, the output of integrate().
@@ -377,6 +388,8 @@ bool run_pipeline(const Mesh& mesh, const Solver& solver, Corner_uv_map uv, Pipe
   run.integration_ms = ms_since(integration_start);
   run.total_ms = ms_since(start);
   run.stages = forms.timings();
+  run.bordered = forms.is_bordered();
+  run.period_genus = forms.period_genus();
   (void)distortion;
   if(omega != nullptr)
     *omega = forms.period_matrix();
@@ -472,6 +485,7 @@ struct Settings
   bool fork = true;
   bool solvers = false;
   bool solvers_only = false;
+  bool atlas = true;
   std::string data_dir;
   std::string shared_dir;
   std::string output;
@@ -534,7 +548,17 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
   if(settings.floor)
   {
     topology.reset(new GCP::Surface_topology<Mesh>(mesh));
-    problem = floor_problem(topology->data());
+    if(topology->is_closed())
+      problem = floor_problem(topology->data());
+    else
+    {
+      // A bordered mesh's forms come from its double cover: the floor is the
+      // factorization of that Laplacian, with its 2g' right-hand sides.
+      GCP::internal::Topology_data cover;
+      cover.mesh = GCP::internal::build_double_cover(topology->data().mesh).mesh;
+      GCP::internal::compute_topology(cover, 0, true);
+      problem = floor_problem(cover);
+    }
     r.floor_is_cholmod = floor_is_cholmod ? 1 : 0;
     r.floor_ms = std::numeric_limits<double>::infinity();
     for(int variant = 0; variant < number_of_floor_variants; ++variant)
@@ -599,6 +623,27 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
   r.dense_ms = best.stages.dense_ms;
   r.integration_ms = best.integration_ms;
   r.total_ms = best.total_ms;
+  r.bordered = best.bordered ? 1 : 0;
+  r.period_genus = best.period_genus;
+  if(settings.atlas && !best.bordered)
+  {
+    const auto chart_map = get(CGAL::dynamic_face_property_t<int>(), std::as_const(mesh));
+    const auto atlas = [&](const GCP::Holomorphic_one_forms<Mesh, GCP::Default_solver_traits>& forms) {
+      const auto start = Clock::now();
+      const GCP::Conformal_atlas<vertex_descriptor> result = forms.conformal_atlas(forms.most_uniform_form(), chart_map, uv);
+      r.atlas_ms = ms_since(start);
+      r.atlas_code = int(result.code);
+      r.atlas_charts = int(result.charts.size());
+    };
+    Pipeline_run untimed;
+    settle();
+    if(!run_pipeline<GCP::Default_solver_traits>(mesh, GCP::Default_solver_traits(), uv, untimed, nullptr, error,
+                                                 nullptr, nullptr, atlas))
+    {
+      set_message(r.message, error);
+      return;
+    }
+  }
   r.child_maxrss_kb = self_maxrss_kb();
   r.ok = 1;
 }
@@ -839,6 +884,7 @@ void usage()
     "                     have stopped spinning (default 200)\n"
     "  --no-cgal          skip CGAL DCM / LSCM\n"
     "  --no-floor         skip the floor\n"
+    "  --no-atlas         skip the conformal atlas of the most uniform form (timed in a run of its own)\n"
     "  --no-fork          run the cases in this process (for perf; RSS is then cumulative)\n"
     "  --solvers          also compare LDLT, CG and CHOLMOD on three meshes (--solver: the same)\n"
     "  --solvers-only     only the solver comparison\n"
@@ -889,6 +935,7 @@ int main(int argc, char** argv)
     else if(a == "--settle-ms") settings.settle_ms = std::max(0, std::stoi(value()));
     else if(a == "--no-cgal") settings.cgal = false;
     else if(a == "--no-floor") settings.floor = false;
+    else if(a == "--no-atlas") settings.atlas = false;
     else if(a == "--no-fork") settings.fork = false;
     else if(a == "--solvers" || a == "--solver") settings.solvers = true;
     else if(a == "--solvers-only") settings.solvers = settings.solvers_only = true;
@@ -951,6 +998,12 @@ int main(int argc, char** argv)
   for(int k = 0; k <= 2; ++k)
     from_file(k == 0 ? std::string("botijo") : "botijo L" + std::to_string(k), settings.shared_dir, "botijo.obj", 82332,
               k, 5);
+  // Bordered meshes, whose forms come from the double cover (twice the
+  // faces): the half torus, an annulus (cover of genus 1), and the chipped
+  // torus, a torus with a hole (cover of genus 2).
+  from_file("half-torus L4", settings.data_dir, "half-torus.obj", 576, 4, 0);
+  for(int k = 4; k <= 5; ++k)
+    from_file("chipped-torus L" + std::to_string(k), settings.data_dir, "chipped-torus.obj", 1102, k, 1);
 
   std::vector<Case> cases;
   for(const Case& c : all)
@@ -1071,7 +1124,8 @@ int main(int argc, char** argv)
       const double dcm = has_disk ? it->second.dcm_ms : std::numeric_limits<double>::quiet_NaN();
       const double lscm = has_disk ? it->second.lscm_ms : std::numeric_limits<double>::quiet_NaN();
       const double peak_bytes = double(r.peak_rss_kb) * 1024.;
-      md << "| " << cases[i].name << " | " << grouped(r.faces) << " | " << r.genus << " | "
+      md << "| " << cases[i].name << " | " << grouped(r.faces) << " | " << r.genus
+         << (r.bordered ? " (bordered; cover " + std::to_string(r.period_genus) + ")" : std::string()) << " | "
          << fixed(r.validation_ms + r.topology_ms - r.homology_ms, 0) << " | " << fixed(r.homology_ms, 0)
          << (r.concurrent_homology ? " (beside, waited " + fixed(r.homology_wait_ms, 0) + ")" : std::string())
          << " | " << fixed(r.assembly_ms, 0) << (r.concurrent_assembly ? " (beside)" : "") << " | "
@@ -1085,13 +1139,16 @@ int main(int argc, char** argv)
     md << "\n";
 
     // Details.
-    md << "Details: disk face counts of the CGAL runs, the floor's split, memory, and a sanity value.\n\n"
+    md << "Details: disk face counts of the CGAL runs, the floor's split, memory, a sanity value, and the conformal "
+          "atlas of the most uniform form (most_uniform_form() + conformal_atlas(), timed once in a pipeline run of its "
+          "own, not in the total; closed meshes only). On a bordered mesh the forms and the floor are those of the "
+          "double cover (twice the faces; V and E are the mesh's).\n\n"
        << "| mesh | V | E | disk faces | floor factor ms | floor solves ms (one by one / blocked) | floor:";
     for(int v = 0; v < number_of_floor_variants; ++v)
       md << (v ? " / " : " ") << floor_variant_names[v];
     md << " ms | fastest | periods: dense 2g x 2g ms | untimed overhead ms | mesh RSS MB "
-          "| child peak RSS MB (incl. preparation) | Omega_11 | period symmetry |\n"
-       << "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|\n";
+          "| child peak RSS MB (incl. preparation) | Omega_11 | period symmetry | atlas ms (charts) |\n"
+       << "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|---:|\n";
     for(std::size_t i = 0; i < cases.size(); ++i)
     {
       const Case_result& r = results[i];
@@ -1114,7 +1171,11 @@ int main(int argc, char** argv)
         md << (v ? " / " : "") << fixed(r.floor_variant_ms[v], 0);
       md << " | " << (r.floor_variant >= 0 ? floor_variant_names[r.floor_variant] : "n/a") << " | "
          << fixed(r.dense_ms, 1) << " | " << fixed(r.total_ms - stages, 1) << " | " << fixed(double(r.mesh_rss_kb) / 1024., 0) << " | "
-         << fixed(double(r.child_maxrss_kb) / 1024., 0) << " | " << omega.str() << " | " << sym.str() << " |\n";
+         << fixed(double(r.child_maxrss_kb) / 1024., 0) << " | " << omega.str() << " | " << sym.str() << " | "
+         << (r.atlas_code == -1  ? std::string(r.bordered ? "n/a (bordered)" : "not run")
+             : r.atlas_code == 0 ? fixed(r.atlas_ms, 0) + " (" + std::to_string(r.atlas_charts) + ")"
+                                 : "failed, code " + std::to_string(r.atlas_code) + " (" + fixed(r.atlas_ms, 0) + ")")
+         << " |\n";
     }
     md << "\n";
 
