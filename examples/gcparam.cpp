@@ -3,12 +3,18 @@
 //   gcparam INPUT [--report FILE.json] [--uv FILE.obj] [--form K | --form 're,im,...' | --form optimal]
 //           [--atlas] [--geometry-image N PREFIX] [--auto-holes MAX]
 //           [--render FILE.png] [--render-uv FILE.png] [--picture-size PIXELS]
+//           [--repair] [--merge-points TOL] [--needle-ratio R] [--components largest|all]
 //           [--solver ldlt|cg|cholmod] [--exact-complex-structure] [--verbose]
 //
-// Reads any format CGAL::IO::read_polygon_soup reads, validates it, computes
-// its exact topology, the holomorphic one-forms (of the mesh when closed, the
-// mirror-symmetric ones of its double cover when bordered), the period matrix
-// and a conformal map.
+// Reads an OFF, OBJ, PLY, STL or GOCAD file (GCP::read_polygon_soup_file),
+// triangulates its polygons and leaves out the points no face uses
+// (GCP::prepare_polygon_soup), validates it, computes its exact topology, the
+// holomorphic one-forms (of the mesh when closed, the mirror-symmetric ones
+// of its double cover when bordered), the period matrix and a conformal map.
+// --repair orients the faces, splits non-manifold edges and vertices,
+// removes degenerate and needle faces and keeps the largest component;
+// --merge-points merges points closer than TOL first; --components all maps
+// every component on its own (output files and report entries per component).
 // A closed genus-0 mesh is mapped to the unit sphere and a topological disk to
 // the unit disk instead (the report's "method" says which).
 // --atlas cuts a closed mesh into one parallelogram chart per handle (the UVs
@@ -20,7 +26,10 @@
 // (Gu & Yau, section 6.2), and maps the punched mesh. --render draws the mesh
 // with a checkerboard from its UVs (a sphere map from longitude and latitude),
 // zeros in red; --render-uv draws the UV layout, charts coloured.
-// Exit status: 0 on success, 1 on invalid input or failure.
+// The output files begin with comment lines that say how their mesh was
+// made from the input (what was triangulated, left out or repaired).
+// Exit status: 0 on success, 1 on invalid input or no result, 2 on a
+// malformed command line, 3 when a file cannot be read or written.
 
 #include <CGAL/global_conformal_parameterization.h>
 #include <CGAL/Global_conformal_parameterization/IO/write_png.h>
@@ -33,12 +42,19 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "gcparam_input.h"
+
 #include <algorithm>
+#include <cerrno>
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <complex>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,9 +67,13 @@ typedef boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
 
 namespace {
 
+namespace Exit = gcparam::Exit;
+
 struct Options
 {
-  std::string input, report, uv, form = "1", solver = GCP::default_solver_name();
+  gcparam::Input_options input;
+  std::string mesh_comment; // the comment lines the output files begin with
+  std::string report, uv, form = "1", solver = GCP::default_solver_name();
   bool exact_complex_structure = false, verbose = false, atlas = false;
   int auto_holes = 0;
   std::string render, render_uv;
@@ -76,16 +96,71 @@ nlohmann::json to_json(const Matrix& a)
   return rows;
 }
 
-// The complex coefficients of the chosen form on the basis of `count` forms:
-// "K" picks form K (1-based), "re,im,re,im,..." gives them all.
+// A whole string read as a finite number, or as an integer, in C syntax.
+bool parse_finite(const std::string& text, double& value)
+{
+  const char* first = text.data();
+  const char* last = first + text.size();
+  const std::from_chars_result r = std::from_chars(first, last, value);
+  return !text.empty() && r.ec == std::errc() && r.ptr == last && std::isfinite(value);
+}
+
+bool parse_integer(const std::string& text, long long& value)
+{
+  const char* first = text.data();
+  const char* last = first + text.size();
+  const std::from_chars_result r = std::from_chars(first, last, value);
+  return !text.empty() && r.ec == std::errc() && r.ptr == last;
+}
+
+// The text of --form: "optimal", "K" (form K, 1-based), or "re,im,re,im,..."
+// (finite, not all zero). Returns the coefficients' values, empty for the first
+// two; false with `error` set if the text is none of these.
+bool parse_form_text(const std::string& text, std::vector<double>& values, std::string& error)
+{
+  values.clear();
+  long long k = 0;
+  if(text == "optimal" || (parse_integer(text, k) && k >= 1))
+    return true;
+  std::stringstream in(text);
+  bool nonzero = false;
+  for(std::string item; std::getline(in, item, ',');)
+  {
+    double v = 0.;
+    if(!parse_finite(item, v))
+    {
+      error = "--form: '" + item + "' is not a finite number; --form takes K (a positive integer), "
+              "'re,im,...' (finite numbers) or optimal";
+      return false;
+    }
+    nonzero = nonzero || v != 0.;
+    values.push_back(v);
+  }
+  if(values.empty() || values.size() % 2 != 0 || text.back() == ',')
+  {
+    error = "--form needs K (a positive integer), optimal, or an even count of comma-separated numbers (re,im per basis form)";
+    return false;
+  }
+  if(!nonzero)
+  {
+    error = "--form: the coefficients are all zero, which is no form";
+    return false;
+  }
+  return true;
+}
+
+// The complex coefficients of the chosen form on the basis of `count` forms,
+// from a --form text that parse_form_text() accepted.
 bool parse_form(const std::string& text, int count, Eigen::VectorXcd& coefficients, std::string& error)
 {
   coefficients = Eigen::VectorXcd::Zero(count);
-  if(text.find(',') == std::string::npos)
+  std::vector<double> values;
+  parse_form_text(text, values, error);
+  if(values.empty())
   {
-    int k = 0;
-    std::istringstream in(text);
-    if(!(in >> k) || k < 1 || k > count)
+    long long k = 0;
+    parse_integer(text, k);
+    if(k > count)
     {
       error = "--form K needs 1 <= K <= " + std::to_string(count) + " (the number of basis forms)";
       return false;
@@ -93,11 +168,7 @@ bool parse_form(const std::string& text, int count, Eigen::VectorXcd& coefficien
     coefficients[k - 1] = 1.;
     return true;
   }
-  std::vector<double> values;
-  std::stringstream in(text);
-  for(std::string item; std::getline(in, item, ',');)
-    values.push_back(std::stod(item));
-  if(int(values.size()) != 2 * count)
+  if(values.size() != 2 * std::size_t(count))
   {
     error = "--form needs " + std::to_string(2 * count) + " comma-separated numbers (re,im per basis form)";
     return false;
@@ -107,16 +178,48 @@ bool parse_form(const std::string& text, int count, Eigen::VectorXcd& coefficien
   return true;
 }
 
-typedef Mesh::Property_map<halfedge_descriptor, Point_2> UV_map;
-typedef Mesh::Property_map<Mesh::Face_index, int> Chart_map;
+// A file that cannot be written: main() reports it and exits with Exit::io.
+struct Output_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
 
-// An OBJ file with one `vt` per corner, and a group per chart if `charts` is given.
-bool write_uv_obj(const std::string& path, const Mesh& mesh, const UV_map& uv, const Chart_map* charts = nullptr)
+std::ofstream open_output(const std::string& path)
 {
   std::ofstream out(path);
   if(!out)
-    return false;
+    throw Output_error("cannot write " + path + ": " + std::strerror(errno));
   out.precision(17);
+  return out;
+}
+
+// Closing flushes the buffer: a full disk is only seen here.
+void close_output(std::ofstream& out, const std::string& path)
+{
+  out.close();
+  if(out.fail())
+    throw Output_error("cannot write " + path + ": " + std::strerror(errno));
+}
+
+typedef Mesh::Property_map<halfedge_descriptor, Point_2> UV_map;
+typedef Mesh::Property_map<Mesh::Face_index, int> Chart_map;
+
+// The comment lines that say how the mesh was made from the input, unless
+// --auto-holes has replaced it by a punched copy.
+void write_mesh_comment(std::ostream& out, const Options& options)
+{
+  out << options.mesh_comment;
+  if(options.auto_holes > 0)
+    out << "# --auto-holes punched holes into this mesh (see the report's topology_modification):"
+           " the input points and faces above are those of the mesh before\n";
+}
+
+// The OBJ file of --uv: one `vt` per corner, and a group per chart if
+// `charts` is given. Throws Output_error if it cannot be written.
+void write_uv_obj(const Options& options, const Mesh& mesh, const UV_map& uv, const Chart_map* charts = nullptr)
+{
+  std::ofstream out = open_output(options.uv);
+  write_mesh_comment(out, options);
   for(auto v : vertices(mesh))
     out << "v " << mesh.point(v) << "\n";
   for(auto f : faces(mesh))
@@ -136,12 +239,37 @@ bool write_uv_obj(const std::string& path, const Mesh& mesh, const UV_map& uv, c
       out << " " << (std::size_t(target(h, mesh)) + 1) << "/" << corner++;
     out << "\n";
   }
-  return bool(out);
+  close_output(out, options.uv);
+}
+
+// The mesh of a sphere map, for --uv: OFF if the name ends in .off, OBJ
+// otherwise. Throws Output_error if it cannot be written.
+void write_mapped_mesh(const Options& options, const Mesh& mesh)
+{
+  const std::string& path = options.uv;
+  const bool off = path.size() >= 4 && path.compare(path.size() - 4, 4, ".off") == 0;
+  std::ofstream out = open_output(path);
+  if(off)
+    out << "OFF\n";
+  write_mesh_comment(out, options);
+  if(off)
+    out << mesh.number_of_vertices() << " " << mesh.number_of_faces() << " 0\n";
+  for(auto v : vertices(mesh))
+    out << (off ? "" : "v ") << mesh.point(v) << "\n";
+  for(auto f : faces(mesh))
+  {
+    out << (off ? "3" : "f");
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh))
+      out << " " << (std::size_t(target(h, mesh)) + (off ? 0 : 1));
+    out << "\n";
+  }
+  close_output(out, path);
 }
 
 // The pictures of --render and --render-uv: the mesh textured by `uv` with
 // `zeros` marked, and the layout of `uv`, coloured by `charts` if given, with
-// the chart parallelograms `domains` outlined.
+// the chart parallelograms `domains` outlined. Returns false if a picture
+// cannot be drawn; throws Output_error if it cannot be written.
 bool draw(const Mesh& mesh, const UV_map& uv, const Chart_map* charts, const std::vector<GCP::Chart_domain>& domains,
           const std::vector<Mesh::Vertex_index>& zeros, const Options& options)
 {
@@ -152,11 +280,13 @@ bool draw(const Mesh& mesh, const UV_map& uv, const Chart_map* charts, const std
   if(!options.render.empty())
   {
     const GCP::Render_result r = GCP::render_textured_mesh(mesh, uv, zeros, render_options, image);
-    if(r.code != GCP::OK || !GCP::write_png(options.render, image, error))
+    if(r.code != GCP::OK)
     {
-      std::cerr << "gcparam: --render: " << (r.code != GCP::OK ? r.message : error) << "\n";
+      std::cerr << "gcparam: --render: " << r.message << "\n";
       return false;
     }
+    if(!GCP::write_png(options.render, image, error))
+      throw Output_error(error);
     std::cout << "picture written to " << options.render << "\n";
   }
   if(!options.render_uv.empty())
@@ -172,11 +302,13 @@ bool draw(const Mesh& mesh, const UV_map& uv, const Chart_map* charts, const std
       charts ? GCP::render_uv_layout(mesh, uv, *charts, overlay, render_options, image)
              : GCP::render_uv_layout(mesh, uv, CGAL::Constant_property_map<Mesh::Face_index, int>(0), overlay,
                                      render_options, image);
-    if(r.code != GCP::OK || !GCP::write_png(options.render_uv, image, error))
+    if(r.code != GCP::OK)
     {
-      std::cerr << "gcparam: --render-uv: " << (r.code != GCP::OK ? r.message : error) << "\n";
+      std::cerr << "gcparam: --render-uv: " << r.message << "\n";
       return false;
     }
+    if(!GCP::write_png(options.render_uv, image, error))
+      throw Output_error(error);
     std::cout << "UV layout written to " << options.render_uv << "\n";
   }
   return true;
@@ -264,8 +396,7 @@ int run_genus_zero(Mesh& mesh, const Options& options, const Solver& solver, boo
       Mesh mapped = mesh;
       for(auto v : vertices(mapped))
         mapped.point(v) = sphere[v];
-      if(!CGAL::IO::write_polygon_mesh(options.uv, mapped, CGAL::parameters::stream_precision(17)))
-        return 1;
+      write_mapped_mesh(options, mapped);
       std::cout << "sphere map written to " << options.uv << "\n";
     }
     if(result.code == GCP::OK && !draw(mesh, longitude_latitude(mesh, sphere), nullptr, {}, {}, options))
@@ -287,8 +418,7 @@ int run_genus_zero(Mesh& mesh, const Options& options, const Solver& solver, boo
     report["centre_vertex"] = std::size_t(centre);
     if(result.code == GCP::OK && !options.uv.empty())
     {
-      if(!write_uv_obj(options.uv, mesh, uv))
-        return 1;
+      write_uv_obj(options, mesh, uv);
       std::cout << "UV map written to " << options.uv << "\n";
     }
     if(result.code == GCP::OK && !draw(mesh, uv, nullptr, {}, {}, options))
@@ -351,11 +481,7 @@ int run_atlas(Mesh& mesh, const Forms& forms, const Eigen::VectorXcd& coefficien
 
   if(!options.uv.empty())
   {
-    if(!write_uv_obj(options.uv, mesh, uv, &charts))
-    {
-      std::cerr << "gcparam: cannot write " << options.uv << "\n";
-      return 1;
-    }
+    write_uv_obj(options, mesh, uv, &charts);
     std::cout << "atlas UVs written to " << options.uv << "\n";
   }
   std::vector<GCP::Chart_domain> domains;
@@ -590,14 +716,131 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   }
   if(!options.uv.empty())
   {
-    if(!write_uv_obj(options.uv, mesh, uv))
-    {
-      std::cerr << "gcparam: cannot write " << options.uv << "\n";
-      return 1;
-    }
+    write_uv_obj(options, mesh, uv);
     std::cout << "UV map written to " << options.uv << "\n";
   }
   return draw(mesh, uv, nullptr, {}, zero_vertices, options) ? 0 : 1;
+}
+
+// Maps one mesh, with the solver of --solver.
+int run_mesh(Mesh& mesh, const Options& options, nlohmann::json& report)
+{
+  if(options.solver == "ldlt")
+    return run_forms(mesh, options, GCP::LDLT_solver_traits(), report);
+  if(options.solver == "cg")
+  {
+    GCP::CG_solver_traits cg;
+    cg.solver().setTolerance(1e-12);
+    return run_forms(mesh, options, cg, report);
+  }
+#if defined(GCP_HAS_CHOLMOD)
+  return run_forms(mesh, options, GCP::Cholmod_solver_traits(), report);
+#else
+  return Exit::usage; // refused by check_options()
+#endif
+}
+
+// An output file of component k when several are mapped: out.obj -> out_component2.obj.
+std::string component_path(const std::string& path, std::size_t k)
+{
+  if(path.empty())
+    return path;
+  const std::size_t slash = path.find_last_of('/');
+  std::size_t dot = path.find_last_of('.');
+  if(dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    dot = path.size();
+  return path.substr(0, dot) + "_component" + std::to_string(k) + path.substr(dot);
+}
+
+// Maps every mesh; with several (--components all), each writes its own
+// output files and report entry under "components".
+int run_meshes(std::vector<gcparam::Input_mesh<Mesh> >& meshes, const Options& options, nlohmann::json& report)
+{
+  if(meshes.size() == 1)
+  {
+    Options one = options;
+    one.mesh_comment = meshes[0].comment;
+    const int status = run_mesh(meshes[0].mesh, one, report);
+    if(status == Exit::success)
+      report["status"] = "Success";
+    return status;
+  }
+  int status = Exit::success;
+  std::size_t failed = 0;
+  nlohmann::json& list = report["components"] = nlohmann::json::array();
+  for(std::size_t k = 0; k < meshes.size(); ++k)
+  {
+    std::cout << "component " << k << " of " << meshes.size() << ":\n";
+    Options one = options;
+    one.mesh_comment = meshes[k].comment;
+    for(std::string* path : {&one.uv, &one.render, &one.render_uv, &one.geometry_image_prefix})
+      *path = component_path(*path, k);
+    nlohmann::json entry = {{"component", k}};
+    const int s = run_mesh(meshes[k].mesh, one, entry);
+    if(s == Exit::success)
+      entry["status"] = "Success";
+    else
+    {
+      ++failed;
+      status = s;
+    }
+    list.push_back(entry);
+  }
+  report["status"] = failed == 0 ? std::string("Success")
+                                 : std::to_string(failed) + " of " + std::to_string(meshes.size()) + " components failed";
+  return status;
+}
+
+// The checks CLI11 does not make; false with `error` set on a malformed option.
+bool check_options(Options& options, const CLI::App& app, const std::vector<std::string>& geometry_image,
+                   std::string& error)
+{
+  std::vector<double> coefficients;
+  if(!parse_form_text(options.form, coefficients, error))
+    return false;
+  if(!geometry_image.empty())
+  {
+    long long size = 0;
+    if(!parse_integer(geometry_image[0], size) || size < 2 || size > static_cast<long long>(GCP::Geometry_image::max_size) ||
+       geometry_image[1].empty())
+    {
+      error = "--geometry-image needs a size N (an integer from 2 to " + std::to_string(GCP::Geometry_image::max_size) +
+              ") and a file name prefix, not '" + geometry_image[0] + "' '" + geometry_image[1] + "'";
+      return false;
+    }
+    options.geometry_image_size = std::size_t(size);
+    options.geometry_image_prefix = geometry_image[1];
+    options.atlas = true;
+  }
+  if(app.count("--merge-points") != 0 && !std::isfinite(options.input.merge_tolerance))
+  {
+    error = "--merge-points needs a finite distance";
+    return false;
+  }
+  const double ratio = options.input.needle_ratio;
+  if(!std::isfinite(ratio) || (ratio != 0. && ratio < 1.))
+  {
+    error = "--needle-ratio needs 0 (no needle removed) or a finite ratio of at least 1";
+    return false;
+  }
+#if !defined(GCP_HAS_CHOLMOD)
+  if(options.solver == "cholmod")
+  {
+    error = "this build has no CHOLMOD (install libsuitesparse-dev and reconfigure), use --solver ldlt or cg";
+    return false;
+  }
+#endif
+  return true;
+}
+
+// The JSON report, written whole or not at all; bytes of a file name that
+// are not UTF-8 are replaced (U+FFFD) instead of failing the dump.
+void write_report_file(const std::string& path, const nlohmann::json& report)
+{
+  const std::string text = report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::ofstream out = open_output(path);
+  out << text << "\n";
+  close_output(out, path);
 }
 
 } // namespace
@@ -605,10 +848,11 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
 int main(int argc, char** argv)
 {
   Options options;
-  CLI::App app{"Global conformal parameterization of a closed triangle mesh (Gu & Yau 2003)"};
-  app.add_option("input", options.input, "Input mesh (OFF, OBJ, PLY, STL, ...)")->required();
+  CLI::App app{"Global conformal parameterization of a triangle or polygon mesh (Gu & Yau 2003)"};
+  app.add_option("input", options.input.file, "Input mesh (OFF, OBJ, PLY, STL or GOCAD .ts)")->required();
   app.add_option("--report", options.report, "Write a JSON report to this file");
-  app.add_option("--uv", options.uv, "Write an OBJ with one vt per corner to this file");
+  app.add_option("--uv", options.uv,
+                 "Write an OBJ with one vt per corner to this file (a sphere map: the mapped mesh, OFF if FILE ends in .off)");
   app.add_option("--form", options.form,
                  "Form to integrate: K (the K-th basis form), re,im,... (coefficients), or optimal (most uniform)");
   app.add_option("--solver", options.solver, "Sparse solver")->check(CLI::IsMember({"ldlt", "cg", "cholmod"}));
@@ -626,21 +870,32 @@ int main(int argc, char** argv)
   app.add_option("--render-uv", options.render_uv, "Draw the UV layout, charts coloured, into this PNG file");
   app.add_option("--picture-size", options.picture_size, "Width and height of the pictures, in pixels")
     ->check(CLI::Range(16, 8192));
+  app.add_flag("--repair", options.input.repair,
+               "Repair the mesh with CGAL: orient it, split non-manifold edges and vertices, remove degenerate and "
+               "needle faces, keep the largest component (see --components)");
+  app.add_option("--merge-points", options.input.merge_tolerance,
+                 "TOL: first merge points closer than TOL (0: equal points)")
+    ->check(CLI::NonNegativeNumber);
+  app.add_option("--needle-ratio", options.input.needle_ratio,
+                 "With --repair, remove faces whose longest edge is more than R times the shortest (0: none)")
+    ->capture_default_str();
+  app.add_option("--components", options.input.components,
+                 "largest: map the largest connected component; all: map each one on its own")
+    ->check(CLI::IsMember({"largest", "all"}));
   app.add_flag("--verbose", options.verbose, "Print the stage timings");
-  CLI11_PARSE(app, argc, argv);
-  if(!geometry_image.empty())
+  try
   {
-    try
-    {
-      options.geometry_image_size = std::stoul(geometry_image[0]);
-    }
-    catch(const std::exception&)
-    {
-      std::cerr << "gcparam: --geometry-image needs a size N and a prefix\n";
-      return 1;
-    }
-    options.geometry_image_prefix = geometry_image[1];
-    options.atlas = true;
+    app.parse(argc, argv);
+  }
+  catch(const CLI::ParseError& e)
+  {
+    return app.exit(e) == 0 ? Exit::success : Exit::usage; // --help prints and succeeds
+  }
+  std::string error;
+  if(!check_options(options, app, geometry_image, error))
+  {
+    std::cerr << "gcparam: " << error << "\n";
+    return Exit::usage;
   }
   // The atlas needs a form with simple, well-spread zeros, and the punched
   // mesh was judged by its most uniform form: use that one.
@@ -648,60 +903,47 @@ int main(int argc, char** argv)
     options.form = "optimal";
 
   nlohmann::json report;
-  report["input"]["file"] = options.input;
-  auto write_report = [&](int status) {
-    if(!options.report.empty())
-    {
-      std::ofstream out(options.report);
-      out << report.dump(2) << "\n";
-      if(!out)
-      {
-        std::cerr << "gcparam: cannot write " << options.report << "\n";
-        return 1;
-      }
-    }
-    return status;
-  };
-
-  std::vector<Point_3> points;
-  std::vector<std::vector<std::size_t> > polygons;
-  if(!CGAL::IO::read_polygon_soup(options.input, points, polygons))
+  report["input"]["file"] = options.input.file;
+  int status = Exit::invalid_input;
+  try
   {
-    std::cerr << "gcparam: cannot read " << options.input << "\n";
-    return 1;
+    std::vector<gcparam::Input_mesh<Mesh> > meshes;
+    status = gcparam::read_input(options.input, meshes, report);
+    if(status == Exit::success)
+      status = run_meshes(meshes, options, report);
   }
-  const GCP::Validation_report validation = GCP::validate_polygon_soup(points, polygons);
-  if(!validation.is_valid())
+  catch(const Output_error& e)
   {
-    std::cerr << "gcparam: " << GCP::get_error_message(validation.code) << ": " << validation.message << "\n";
-    report["status"] = GCP::get_error_message(validation.code);
-    report["message"] = validation.message;
-    return write_report(1);
+    std::cerr << "gcparam: " << e.what() << "\n";
+    report["status"] = "I/O error";
+    report["message"] = e.what();
+    status = Exit::io;
   }
-  Mesh mesh;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-
-  int status = 1;
-  if(options.solver == "ldlt")
-    status = run_forms(mesh, options, GCP::LDLT_solver_traits(), report);
-  else if(options.solver == "cg")
+  catch(const std::bad_alloc&)
   {
-    GCP::CG_solver_traits cg;
-    cg.solver().setTolerance(1e-12);
-    status = run_forms(mesh, options, cg, report);
+    std::cerr << "gcparam: out of memory\n";
+    report["status"] = "Out of memory";
+    status = Exit::invalid_input;
   }
-  else
+  catch(const std::exception& e)
   {
-#if defined(GCP_HAS_CHOLMOD)
-    status = run_forms(mesh, options, GCP::Cholmod_solver_traits(), report);
-#else
-    std::cerr << "gcparam: this build has no CHOLMOD (install libsuitesparse-dev and reconfigure)\n";
-    return 1;
-#endif
+    std::cerr << "gcparam: internal error: " << e.what() << "\n";
+    report["status"] = "Internal error";
+    report["message"] = e.what();
+    status = Exit::invalid_input;
   }
-  if(status == 0)
-    report["status"] = "Success";
   if(!options.report.empty())
-    std::cout << "report written to " << options.report << "\n";
-  return write_report(status);
+  {
+    try
+    {
+      write_report_file(options.report, report);
+      std::cout << "report written to " << options.report << "\n";
+    }
+    catch(const Output_error& e)
+    {
+      std::cerr << "gcparam: " << e.what() << "\n";
+      return Exit::io;
+    }
+  }
+  return status;
 }

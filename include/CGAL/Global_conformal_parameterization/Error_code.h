@@ -29,7 +29,13 @@ enum Error_code
   ERROR_CANNOT_SOLVE_LINEAR_SYSTEM,///< The sparse solver failed to factor or solve.
   ERROR_TOPOLOGY_CHECK_FAILED,     ///< An exact topological identity failed on a validated mesh (a bug: please report the mesh).
   ERROR_WRONG_PARAMETER,           ///< A function received an argument outside its documented range.
-  ERROR_ATLAS_FAILED               ///< No conformal atlas for this form: a zero is not simple, or no handle separator was found.
+  ERROR_ATLAS_FAILED,              ///< No conformal atlas for this form: a zero is not simple, or no handle separator was found.
+  ERROR_FILE_NOT_FOUND,            ///< The file to read does not exist.
+  ERROR_FILE_NOT_READABLE,         ///< The file exists but cannot be read (permissions, a directory, a read error).
+  ERROR_UNKNOWN_FILE_FORMAT,       ///< The file's extension names no format that is read.
+  ERROR_EMPTY_FILE,                ///< The file holds nothing but white space.
+  ERROR_UNSUPPORTED_FILE_FEATURE,  ///< A valid file uses a feature of its format that is not read.
+  ERROR_MALFORMED_FILE             ///< A syntax error, a truncated file, or a header declaring more than the file holds.
 };
 
 /// \ingroup PkgGlobalConformalParameterizationEnums
@@ -56,6 +62,12 @@ inline const char* get_error_message(int error_code)
     case ERROR_TOPOLOGY_CHECK_FAILED: return "An exact topological check failed";
     case ERROR_WRONG_PARAMETER: return "A parameter is out of range";
     case ERROR_ATLAS_FAILED: return "No conformal atlas was found for this form";
+    case ERROR_FILE_NOT_FOUND: return "The file does not exist";
+    case ERROR_FILE_NOT_READABLE: return "The file cannot be read";
+    case ERROR_UNKNOWN_FILE_FORMAT: return "The file's format is not known";
+    case ERROR_EMPTY_FILE: return "The file is empty";
+    case ERROR_UNSUPPORTED_FILE_FEATURE: return "The file uses a feature that is not read";
+    case ERROR_MALFORMED_FILE: return "The file is malformed";
     default: return "Unknown error";
   }
 }

@@ -170,7 +170,8 @@ inline std::string disconnected_message(std::vector<std::size_t> face_component_
                                         std::size_t isolated,
                                         std::size_t first_isolated,
                                         const char* vertex_word,
-                                        const char* vertices_word)
+                                        const char* vertices_word,
+                                        const char* counted = " faces")
 {
   std::sort(face_component_sizes.begin(), face_component_sizes.end(), std::greater<std::size_t>());
   const std::size_t total = face_component_sizes.size() + isolated;
@@ -180,7 +181,7 @@ inline std::string disconnected_message(std::vector<std::size_t> face_component_
   {
     out << face_component_sizes.size()
         << (face_component_sizes.size() == 1 ? " component" : " components")
-        << " made of faces (sizes in faces, largest first: ";
+        << " made of faces (sizes in" << counted << ", largest first: ";
     write_list(out, face_component_sizes);
     out << ")";
   }
@@ -193,6 +194,19 @@ inline std::string disconnected_message(std::vector<std::size_t> face_component_
   return out.str();
 }
 
+// How check_triangle_soup() names faces and counts points used by no face.
+struct Soup_check_options
+{
+  // If given, messages name triangle f "face (*face_labels)[f]" (the
+  // polygon it was cut from), instead of "face f".
+  const std::vector<std::size_t>* face_labels = nullptr;
+  // If false, points used by no triangle are not components (and not counted).
+  bool unused_points_are_components = true;
+  // If true, the labels are of polygons cut into several triangles: counts
+  // say "triangles".
+  bool labels_are_polygons = false;
+};
+
 // Checks 5 to 9 of validate_polygon_soup(), on a soup of `nf` triangles whose
 // indices are known to be valid. `Index` is the integer type used to store
 // vertex indices, records (3 per face) and faces; `none` (its maximum) is
@@ -200,10 +214,14 @@ inline std::string disconnected_message(std::vector<std::size_t> face_component_
 template <class Index, class PointIterator, class PolygonRange, class Traits>
 void check_triangle_soup(const PointIterator points, const std::size_t nv,
                          const PolygonRange& polygons, const std::size_t nf,
-                         const Traits& gt, Validation_report& report)
+                         const Traits& gt, Validation_report& report,
+                         const Soup_check_options& options = Soup_check_options())
 {
   const Index no_index = (std::numeric_limits<Index>::max)();
   typedef std::array<Index, 3> Triangle;
+  auto label = [&options](std::size_t f) { return options.face_labels ? (*options.face_labels)[f] : f; };
+  // Counts are of triangles, which are not the faces named when faces are labelled.
+  const char* const counted = options.labels_are_polygons ? " triangles" : " faces";
 
   std::vector<Triangle> triangles;
   triangles.reserve(nf);
@@ -220,7 +238,7 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
   {
     const Triangle& t = triangles[f];
     const std::array<std::size_t, 3> ids = {{ t[0], t[1], t[2] }};
-    std::string message = degeneracy_message(f, ids, points[t[0]], points[t[1]], points[t[2]], gt);
+    std::string message = degeneracy_message(label(f), ids, points[t[0]], points[t[1]], points[t[2]], gt);
     if(!message.empty())
     {
       report.code = ERROR_DEGENERATE_FACE;
@@ -270,10 +288,10 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
       {
         report.code = ERROR_NON_MANIFOLD_EDGE;
         std::vector<std::size_t> faces;
-        for(std::size_t k = i; k < j; ++k) faces.push_back(records[k].second / 3);
+        for(std::size_t k = i; k < j; ++k) faces.push_back(label(records[k].second / 3));
         std::ostringstream out;
         out << "edge (" << v << ", " << records[i].first << ") is non-manifold: it is shared by "
-            << (j - i) << " faces (faces ";
+            << (j - i) << counted << (options.labels_are_polygons ? " (of faces " : " (faces ");
         write_list(out, faces);
         out << "), but an edge can belong to at most two faces";
         report.message = out.str();
@@ -343,7 +361,7 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
   std::vector<char>().swap(flipped);
 
   std::size_t isolated = 0, first_isolated = none;
-  for(std::size_t v = 0; v < nv; ++v)
+  for(std::size_t v = 0; v < nv && options.unused_points_are_components; ++v)
     if(!used[v])
     {
       if(isolated == 0) first_isolated = v;
@@ -359,9 +377,9 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
     report.code = ERROR_NON_ORIENTABLE;
     std::ostringstream out;
     out << "the surface is not orientable: the " << component_sizes[component[f]]
-        << " faces of the component of face " << f
+        << counted << " of the component of face " << label(f)
         << " admit no consistent orientation (as on a Moebius strip); propagating an orientation"
-        << " from face to face across shared edges, faces " << f << " and " << g
+        << " from face to face across shared edges, faces " << label(f) << " and " << label(g)
         << " always traverse their common edge (" << (std::min)(s, t) << ", " << (std::max)(s, t)
         << ") in the same direction";
     report.message = out.str();
@@ -372,12 +390,12 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
     const std::size_t r = first_same_direction, p = partner[r];
     report.code = ERROR_INCONSISTENT_ORIENTATION;
     std::ostringstream out;
-    out << "the faces are not consistently oriented: faces " << (std::min)(r / 3, p / 3) << " and "
-        << (std::max)(r / 3, p / 3) << " traverse their common edge (" << source(r) << ", "
+    out << "the faces are not consistently oriented: faces " << label((std::min)(r / 3, p / 3)) << " and "
+        << label((std::max)(r / 3, p / 3)) << " traverse their common edge (" << source(r) << ", "
         << target(r) << ") in the same direction (" << same_direction_edges
         << (same_direction_edges == 1 ? " edge is" : " edges are")
         << " traversed twice the same way); the surface is orientable: flipping " << faces_to_flip
-        << " of the " << nf << " faces orients all faces consistently";
+        << " of the " << nf << counted << " orients all faces consistently";
     report.message = out.str();
     return;
   }
@@ -441,9 +459,9 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
       }
       report.code = ERROR_NON_MANIFOLD_VERTEX;
       std::ostringstream out;
-      out << "vertex " << pinched << " is non-manifold: its " << corners << " faces form "
-          << fan_count << " separate fans (faces " << pinched_first_face << " and "
-          << pinched_second_face << " are in different fans), so the surface is pinched there";
+      out << "vertex " << pinched << " is non-manifold: its " << corners << counted << " form "
+          << fan_count << " separate fans (faces " << label(pinched_first_face) << " and "
+          << label(pinched_second_face) << " are in different fans), so the surface is pinched there";
       report.message = out.str();
       return;
     }
@@ -453,8 +471,78 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
   if(report.number_of_components > 1)
   {
     report.code = ERROR_DISCONNECTED;
-    report.message = disconnected_message(component_sizes, isolated, first_isolated, "point", "points");
+    report.message = disconnected_message(component_sizes, isolated, first_isolated, "point", "points", counted);
   }
+}
+
+// Checks 1 to 3 of validate_polygon_soup(), the third one on every point
+// or only on those that polygons use: returns the number of polygons.
+template <class PointIterator, class PolygonRange, class Traits>
+std::size_t check_soup_elements(const PointIterator points_begin, const std::size_t nv,
+                                const PolygonRange& polygons, const Traits& gt, Validation_report& report,
+                                bool check_unused_points = true)
+{
+  // 1. Empty.
+  if(std::begin(polygons) == std::end(polygons))
+  {
+    report.code = ERROR_EMPTY_MESH;
+    std::ostringstream out;
+    out << "the polygon soup has no polygon (it has " << nv << " points)";
+    report.message = out.str();
+    return 0;
+  }
+
+  // 2. Indices out of range.
+  std::size_t nf = 0;
+  for(const auto& polygon : polygons)
+  {
+    for(const auto& index : polygon)
+    {
+      std::size_t i = 0;
+      if(!to_size_t(index, i) || i >= nv)
+      {
+        report.code = ERROR_INVALID_VERTEX_INDEX;
+        std::ostringstream out;
+        out << "face " << nf << " refers to point " << index << ", but the valid point indices are 0 to "
+            << (nv == 0 ? std::string("none (there is no point)") : std::to_string(nv - 1));
+        report.message = out.str();
+        return 0;
+      }
+    }
+    ++nf;
+  }
+
+  // 3. Non-finite coordinates.
+  std::vector<char> used(check_unused_points ? 0 : nv, 0);
+  if(!check_unused_points)
+    for(const auto& polygon : polygons)
+      for(const auto& index : polygon) used[static_cast<std::size_t>(index)] = 1;
+  for(std::size_t i = 0; i < nv; ++i)
+  {
+    std::array<double, 3> xyz;
+    if((check_unused_points || used[i]) && has_non_finite_coordinate(points_begin[i], gt, xyz))
+    {
+      report.code = ERROR_NON_FINITE_COORDINATE;
+      report.message = non_finite_message("point", i, xyz);
+      return 0;
+    }
+  }
+
+  return nf;
+}
+
+// Checks 5 to 9 of validate_polygon_soup() on `nf` triangles with valid
+// indices, with 32-bit indices when they fit (half the memory traffic).
+template <class PointIterator, class PolygonRange, class Traits>
+void check_triangles(const PointIterator points_begin, const std::size_t nv, const PolygonRange& triangles,
+                     const std::size_t nf, const Traits& gt, Validation_report& report,
+                     const Soup_check_options& options = Soup_check_options())
+{
+  if(3 * nf < (std::numeric_limits<std::uint32_t>::max)() &&
+     nv < (std::numeric_limits<std::uint32_t>::max)())
+    check_triangle_soup<std::uint32_t>(points_begin, nv, triangles, nf, gt, report, options);
+  else
+    check_triangle_soup<std::size_t>(points_begin, nv, triangles, nf, gt, report, options);
 }
 
 } // namespace validation
@@ -538,47 +626,10 @@ Validation_report validate_polygon_soup(const PointRange& points,
   const auto points_begin = std::begin(points);
   const std::size_t nv = static_cast<std::size_t>(std::distance(points_begin, std::end(points)));
 
-  // 1. Empty.
-  if(std::begin(polygons) == std::end(polygons))
-  {
-    report.code = ERROR_EMPTY_MESH;
-    std::ostringstream out;
-    out << "the polygon soup has no polygon (it has " << nv << " points)";
-    report.message = out.str();
+  // 1. to 3.
+  const std::size_t nf = V::check_soup_elements(points_begin, nv, polygons, gt, report);
+  if(!report.is_valid())
     return report;
-  }
-
-  // 2. Indices out of range.
-  std::size_t nf = 0;
-  for(const auto& polygon : polygons)
-  {
-    for(const auto& index : polygon)
-    {
-      std::size_t i = 0;
-      if(!V::to_size_t(index, i) || i >= nv)
-      {
-        report.code = ERROR_INVALID_VERTEX_INDEX;
-        std::ostringstream out;
-        out << "face " << nf << " refers to point " << index << ", but the valid point indices are 0 to "
-            << (nv == 0 ? std::string("none (there is no point)") : std::to_string(nv - 1));
-        report.message = out.str();
-        return report;
-      }
-    }
-    ++nf;
-  }
-
-  // 3. Non-finite coordinates.
-  for(std::size_t i = 0; i < nv; ++i)
-  {
-    std::array<double, 3> xyz;
-    if(V::has_non_finite_coordinate(points_begin[i], gt, xyz))
-    {
-      report.code = ERROR_NON_FINITE_COORDINATE;
-      report.message = V::non_finite_message("point", i, xyz);
-      return report;
-    }
-  }
 
   // 4. Non-triangle polygons.
   {
@@ -600,7 +651,12 @@ Validation_report validate_polygon_soup(const PointRange& points,
           V::write_list(out, ids);
           out << ")";
         }
-        out << "; only triangles are supported";
+        if(size > 3)
+          out << "; only triangles are supported: triangulate the polygons first, with"
+                 " prepare_polygon_soup() (which uses CGAL::Polygon_mesh_processing::triangulate_faces()),"
+                 " see the user manual, section \"Reading Meshes\"";
+        else
+          out << "; a face needs three vertices";
         report.message = out.str();
         return report;
       }
@@ -608,13 +664,8 @@ Validation_report validate_polygon_soup(const PointRange& points,
     }
   }
 
-  // 5. to 9.: on a copy of the triangles, with 32-bit indices when they fit
-  // (half the memory traffic).
-  if(3 * nf < (std::numeric_limits<std::uint32_t>::max)() &&
-     nv < (std::numeric_limits<std::uint32_t>::max)())
-    V::check_triangle_soup<std::uint32_t>(points_begin, nv, polygons, nf, gt, report);
-  else
-    V::check_triangle_soup<std::size_t>(points_begin, nv, polygons, nf, gt, report);
+  // 5. to 9.
+  V::check_triangles(points_begin, nv, polygons, nf, gt, report);
   return report;
 }
 
