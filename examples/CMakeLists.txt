@@ -31,4 +31,108 @@ add_test(NAME example_gcparam_auto_holes
 # Invalid input: a clear message and a non-zero exit.
 add_test(NAME example_gcparam_rejects_non_manifold COMMAND gcparam "${GCP_DATA_DIR}/fan3.obj")
 set_tests_properties(example_gcparam_rejects_non_manifold PROPERTIES WILL_FAIL TRUE)
+
+# gcparam_case(NAME [RC n|any] [INPUT file] [OUTPUT file] [ARGS ...] [CHECKS ...] [UTF8])
+# runs gcparam INPUT --report NAME.json ARGS through cmake/GCPRunGcparam.cmake,
+# which checks the exit status, that INPUT is unchanged, the report's values
+# (CHECKS, "key.path=value" or "key.path~text") and OUTPUT's comment.
+function(gcparam_case name)
+  cmake_parse_arguments(C "UTF8" "RC;INPUT;OUTPUT" "ARGS;CHECKS" ${ARGN})
+  if(NOT DEFINED C_RC)
+    set(C_RC 0)
+  endif()
+  set(report "${CMAKE_CURRENT_BINARY_DIR}/${name}.json")
+  set(input "${C_INPUT}")
+  if(C_UTF8)
+    set(input INPUT)
+  endif()
+  string(REPLACE ";" "|" args "${input};--report;${report};${C_ARGS}")
+  string(REPLACE ";" "|" checks "${C_CHECKS}")
+  add_test(NAME gcparam_${name}
+           COMMAND "${CMAKE_COMMAND}" "-DGCPARAM=$<TARGET_FILE:gcparam>" "-DARGS=${args}" "-DEXPECT_RC=${C_RC}"
+                   "-DINPUT=${C_INPUT}" "-DREPORT=${report}" "-DCHECKS=${checks}" "-DOUTPUT=${C_OUTPUT}"
+                   "-DRENAME_INPUT_INVALID_UTF8=${C_UTF8}" -P "${PROJECT_SOURCE_DIR}/cmake/GCPRunGcparam.cmake")
+endfunction()
+set(out "${CMAKE_CURRENT_BINARY_DIR}")
+
+# Polygons are triangulated, and the outputs say so.
+gcparam_case(polygons_l_prism INPUT "${GCP_DATA_DIR}/l_prism.obj" ARGS --uv "${out}/l_prism.obj" OUTPUT "${out}/l_prism.obj"
+             CHECKS status=Success input.file_faces=8 input.triangulated_faces=8 input.triangles_from_polygons=20
+                    input.faces=20 input.vertices=12)
+gcparam_case(quads_torus INPUT "${GCP_DATA_DIR}/quad_torus.off" ARGS --uv "${out}/quad_torus.obj" OUTPUT "${out}/quad_torus.obj"
+             CHECKS status=Success input.triangulated_faces=288 input.faces=576 input.genus=1 distortion.flipped_faces=0)
+
+# Each defect of the data folder: its code without --repair, a truthful
+# repair report with it. (Some repaired meshes are disks without an
+# interior vertex, which the disk map refuses today: RC any.)
+gcparam_case(fan3 RC 1 INPUT "${GCP_DATA_DIR}/fan3.obj" CHECKS "status=An edge is shared by more than two faces")
+gcparam_case(fan3_repair RC any INPUT "${GCP_DATA_DIR}/fan3.obj" ARGS --repair
+             CHECKS repair.enabled=ON repair.steps.2.step=split_non_manifold repair.steps.2.non_manifold_edges=1
+                    repair.steps.2.duplicated_points=4 repair.steps.5.component_sizes.2=1 input.faces=1)
+gcparam_case(hourglass RC 1 INPUT "${GCP_DATA_DIR}/hourglass_ico.obj" CHECKS "message~vertex 22 is non-manifold")
+gcparam_case(hourglass_repair_all INPUT "${GCP_DATA_DIR}/hourglass_ico.obj"
+             ARGS --repair --components all --uv "${out}/hourglass.obj" OUTPUT "${out}/hourglass_component1.obj"
+             CHECKS status=Success repair.steps.2.non_manifold_vertices=1 repair.steps.2.duplicated_points=1
+                    repair.steps.5.component_sizes.0=20 repair.steps.5.component_sizes.1=20
+                    components.0.input.faces=20 components.1.input.faces=20 components.1.status=Success)
+gcparam_case(moebius RC 1 INPUT "${GCP_DATA_DIR}/moebius.obj"
+             CHECKS "status=The surface is not orientable" input.triangulated_faces=224)
+gcparam_case(moebius_repair RC 1 INPUT "${GCP_DATA_DIR}/moebius.obj" ARGS --repair
+             CHECKS "status=The surface is not orientable" "message~no repair makes it orientable")
+gcparam_case(degenerate RC 1 INPUT "${GCP_DATA_DIR}/degtri_four.off"
+             CHECKS "message~face 0 (vertices 0, 1, 2) is degenerate")
+gcparam_case(degenerate_repair RC any INPUT "${GCP_DATA_DIR}/degtri_four.off" ARGS --repair
+             CHECKS repair.steps.3.step=remove_degenerate_faces repair.steps.3.degenerate_faces=1 repair.steps.3.left=0
+                    repair.steps.3.faces_removed=1 input.faces=3)
+gcparam_case(teapot RC 1 INPUT "${GCP_DATA_DIR}/teapot.obj" CHECKS "message~5 connected components")
+gcparam_case(teapot_repair INPUT "${GCP_DATA_DIR}/teapot.obj" ARGS --repair
+             CHECKS status=Success input.faces=1128 repair.steps.5.component_sizes.4=216)
+gcparam_case(teapot_components_all INPUT "${GCP_DATA_DIR}/teapot.obj" ARGS --components all --uv "${out}/teapot.obj"
+             OUTPUT "${out}/teapot_component4.obj"
+             CHECKS status=Success components.0.input.faces=1128 components.4.input.faces=216 components.4.status=Success)
+gcparam_case(inverted RC 1 INPUT "${GCP_DATA_DIR}/inverted_triangles.obj"
+             CHECKS "message~flipping 10408 of the 24685 faces")
+gcparam_case(inverted_repair INPUT "${GCP_DATA_DIR}/inverted_triangles.obj" ARGS --repair
+             CHECKS status=Success repair.steps.1.step=orient repair.steps.1.flipped_faces=10408 input.faces=24685)
+
+# Reading: each problem its own message, and the I/O errors their status.
+file(WRITE "${out}/empty.off" "")
+file(WRITE "${out}/mesh.txt" "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+file(WRITE "${out}/huge.off" "OFF\n999999999 999999999 0\n0 0 0\n")
+gcparam_case(read_missing RC 3 INPUT "" ARGS "${out}/does-not-exist.off"
+             CHECKS "status=The file does not exist" "message~does-not-exist.off: no such file")
+gcparam_case(read_empty RC 1 INPUT "${out}/empty.off" CHECKS "status=The file is empty")
+gcparam_case(read_unknown_extension RC 1 INPUT "${out}/mesh.txt" CHECKS "message~look like OFF (.off)")
+gcparam_case(read_huge_header RC 1 INPUT "${out}/huge.off"
+             CHECKS "status=The file is malformed" "message~declares 999999999 vertices")
+gcparam_case(read_invalid_utf8_name UTF8 INPUT "${GCP_DATA_DIR}/torus.obj" CHECKS status=Success)
+if(EXISTS /dev/full)
+  gcparam_case(write_uv_full RC 3 INPUT "${GCP_DATA_DIR}/torus.obj" ARGS --uv /dev/full
+               CHECKS "status=I/O error" "message~cannot write /dev/full")
+  add_test(NAME gcparam_write_report_full COMMAND gcparam "${GCP_DATA_DIR}/torus.obj" --report /dev/full)
+  set_tests_properties(gcparam_write_report_full PROPERTIES PASS_REGULAR_EXPRESSION "cannot write /dev/full")
+endif()
+
+# A malformed command line is a usage error (2), whatever it is.
+foreach(bad "--form;a,b" "--form;," "--form;1e999,0" "--form;1 2" "--form;0,0" "--geometry-image;16x;prefix"
+            "--needle-ratio;0.5" "--merge-points;-1" "--no-such-option")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  gcparam_case(usage${id} RC 2 INPUT "${GCP_DATA_DIR}/torus.obj" ARGS ${bad})
+endforeach()
+
+# The shared real meshes, when present.
+set(real "${GCP_SHARED_DATA_DIR}/real")
+if(EXISTS "${real}/igl_horse_quad.obj")
+  gcparam_case(real_horse_quad RC any INPUT "${real}/igl_horse_quad.obj"
+               CHECKS input.triangulated_faces=2398 input.faces=4796)
+  gcparam_case(real_bunny_unused_points INPUT "${real}/c3d_stanford-bunny.obj"
+               CHECKS status=Success input.unused_points=1113 input.vertices=34834 input.boundary_loops=5)
+  gcparam_case(real_igea_strips RC any INPUT "${real}/c3d_igea.ply"
+               CHECKS "input.notes.0~decoded 35048 triangle strips" input.faces=268686)
+  gcparam_case(real_multi_line_off RC any INPUT "${real}/igl_inspired_mesh_quads_Conjugate.off"
+               CHECKS "input.notes.0~1633 face records span several lines" input.triangulated_faces=1633)
+  gcparam_case(real_camel_merge_repair RC any INPUT "${real}/igl_camel_b.obj" ARGS --merge-points 0 --repair
+               CHECKS repair.steps.0.step=merge_points repair.steps.0.merged_points=243
+                      repair.steps.3.non_manifold_vertices=1)
+endif()
 add_test(NAME example_period_matrix COMMAND period_matrix)

@@ -95,6 +95,12 @@ inline nlohmann::json repair_json(const Input_options& options, const GCP::Soup_
   return {{"enabled", options.repair}, {"steps", steps}};
 }
 
+// "1 face", "2 faces".
+inline std::string count(std::size_t n, const std::string& one, const std::string& many)
+{
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 // One sentence per step that changed something, for the terminal and the comment.
 inline std::vector<std::string> repair_sentences(const Input_options& options, const GCP::Soup_preparation_report& r)
 {
@@ -106,21 +112,22 @@ inline std::vector<std::string> repair_sentences(const Input_options& options, c
   {
     std::ostringstream tolerance;
     tolerance << options.merge_tolerance;
-    out.push_back("--merge-points " + tolerance.str() + ": merged " + std::to_string(r.merged_points) +
-                  " points, removed " + std::to_string(r.faces_collapsed_by_merge) + " faces they collapsed");
+    out.push_back("--merge-points " + tolerance.str() + ": merged " + count(r.merged_points, "point", "points") +
+                  ", removed " + count(r.faces_collapsed_by_merge, "face", "faces") + " they collapsed");
   }
-  say(r.faces_repeating_a_vertex, "--repair: removed " + std::to_string(r.faces_repeating_a_vertex) +
-                                  " faces with a repeated vertex or fewer than three");
-  say(r.flipped_faces, "--repair: flipped " + std::to_string(r.flipped_faces) + " faces to orient the surface consistently");
-  say(r.duplicated_points, "--repair: split " + std::to_string(r.non_manifold_edges) + " non-manifold edges and " +
-                           std::to_string(r.non_manifold_vertices) + " non-manifold vertices, adding " +
-                           std::to_string(r.duplicated_points) + " copies of their points");
+  say(r.faces_repeating_a_vertex, "--repair: removed " + count(r.faces_repeating_a_vertex, "face", "faces") +
+                                  " with a repeated vertex or fewer than three");
+  say(r.flipped_faces, "--repair: flipped " + count(r.flipped_faces, "face", "faces") +
+                       " to orient the surface consistently");
+  say(r.duplicated_points, "--repair: split " + count(r.non_manifold_edges, "non-manifold edge", "non-manifold edges") +
+                           " and " + count(r.non_manifold_vertices, "non-manifold vertex", "non-manifold vertices") +
+                           ", adding " + count(r.duplicated_points, "copy", "copies") + " of their points");
   say(r.degenerate_faces, "--repair: removed " + std::to_string(r.degenerate_faces - r.degenerate_faces_left) + " of " +
-                          std::to_string(r.degenerate_faces) + " degenerate faces (" +
-                          std::to_string(r.faces_removed_with_degenerate_faces) + " faces fewer)");
+                          count(r.degenerate_faces, "degenerate face", "degenerate faces") + " (" +
+                          std::to_string(r.faces_removed_with_degenerate_faces) + " fewer faces)");
   say(r.needle_faces, "--repair: removed " + std::to_string(r.needle_faces - r.needle_faces_left) + " of " +
-                      std::to_string(r.needle_faces) + " needle faces (" + std::to_string(r.faces_removed_with_needles) +
-                      " faces fewer)");
+                      count(r.needle_faces, "needle face", "needle faces") + " (" +
+                      std::to_string(r.faces_removed_with_needles) + " fewer faces)");
   return out;
 }
 
@@ -185,7 +192,7 @@ int read_input(const Input_options& options, std::vector<Input_mesh<Mesh> >& mes
   const GCP::Soup_preparation_report r = GCP::prepare_polygon_soup(points, polygons, soups, prepare);
   input["triangulated_faces"] = r.triangulated_faces;
   input["triangles_from_polygons"] = r.triangles_from_polygons;
-  input["faces_triangulated_by_hole_filling"] = r.faces_triangulated_by_hole_filling;
+  input["non_simple_faces"] = r.non_simple_faces;
   input["unused_points"] = r.unused_points;
   if(!r.steps.empty())
     report["repair"] = repair_json(options, r);
@@ -196,13 +203,13 @@ int read_input(const Input_options& options, std::vector<Input_mesh<Mesh> >& mes
          << points.size() << " points, " << polygons.size() << " faces)\n";
   std::vector<std::string> sentences;
   if(r.triangulated_faces != 0)
-    sentences.push_back("triangulated " + std::to_string(r.triangulated_faces) + " faces of more than three vertices into " +
-                        std::to_string(r.triangles_from_polygons) + " triangles" +
-                        (r.faces_triangulated_by_hole_filling == 0 ? std::string()
-                           : " (" + std::to_string(r.faces_triangulated_by_hole_filling) +
-                             " of them by hole filling: their projection on their plane is not a simple polygon)"));
+    sentences.push_back("triangulated " + count(r.triangulated_faces, "face", "faces") +
+                        " of more than three vertices into " + std::to_string(r.triangles_from_polygons) + " triangles" +
+                        (r.non_simple_faces == 0 ? std::string()
+                           : " (" + std::to_string(r.non_simple_faces) +
+                             " of them not simple in projection on their plane: their shape is not kept)"));
   if(r.unused_points != 0)
-    sentences.push_back("ignored " + std::to_string(r.unused_points) + " points used by no face");
+    sentences.push_back("ignored " + count(r.unused_points, "point", "points") + " used by no face");
   for(const std::string& s : repair_sentences(options, r))
     sentences.push_back(s);
   for(const std::string& s : sentences)

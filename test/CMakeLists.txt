@@ -5,13 +5,14 @@ find_package(PNG REQUIRED)
 add_executable(gcp_tests
   test_main.cpp
   test_validation.cpp
+  test_input.cpp
   test_generators.cpp
   test_topology.cpp
   test_forms.cpp
   test_atlas.cpp
   test_pictures.cpp)
 target_link_libraries(gcp_tests PRIVATE Global_conformal_parameterization Catch2::Catch2 PNG::PNG)
-target_compile_definitions(gcp_tests PRIVATE GCP_DATA_DIR="${GCP_DATA_DIR}")
+target_compile_definitions(gcp_tests PRIVATE GCP_DATA_DIR="${GCP_DATA_DIR}" GCP_SHARED_DATA_DIR="${GCP_SHARED_DATA_DIR}")
 
 add_test(NAME unit_tests COMMAND gcp_tests)
 

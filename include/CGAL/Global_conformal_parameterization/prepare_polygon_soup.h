@@ -17,12 +17,16 @@
 #include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Projection_traits_3.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Surface_mesh.h>
@@ -121,10 +125,10 @@ struct Soup_preparation_report
   std::size_t input_faces = 0;           ///< Polygons of the input.
   std::size_t triangulated_faces = 0;    ///< Input polygons of more than three vertices, triangulated.
   std::size_t triangles_from_polygons = 0; ///< Triangles these polygons gave.
-  /// Polygons whose triangulation could not keep their shape (their
-  /// projection on their plane is not a simple polygon), triangulated by
-  /// CGAL's hole filling instead.
-  std::size_t faces_triangulated_by_hole_filling = 0;
+  /// Polygons whose projection on their plane is not a simple polygon, so
+  /// that no triangulation keeps their shape: triangulated by CGAL's hole
+  /// filling (`triangulate_hole_polyline()`), or as a fan where that fails.
+  std::size_t non_simple_faces = 0;
   std::size_t unused_points = 0;         ///< Input points used by no polygon, left out.
 
   /// The steps that ran beyond the triangulation, in order, by name:
@@ -177,7 +181,10 @@ inline bool repeats_a_vertex(const Triangle& t) { return t[0] == t[1] || t[1] ==
 // on a mesh of that polygon alone (the quad split that keeps the two normals
 // closest, or a constrained Delaunay triangulation of the polygon projected
 // on its plane, which keeps a non-convex polygon's shape), and falls back on
-// triangulate_hole_polyline() when the projection is not simple.
+// triangulate_hole_polyline() when the projection is not simple. The
+// projection is tested first: CGAL 5.5's triangulation of a polygon whose
+// projected boundary touches itself without crossing builds faces from
+// missing halfedges (an assertion in a debug build, a corrupt mesh otherwise).
 template <class Kernel>
 class Polygon_triangulator
 {
@@ -185,7 +192,7 @@ class Polygon_triangulator
   typedef CGAL::Surface_mesh<Point_3> Mesh;
 
 public:
-  enum Result { KEPT_SHAPE, HOLE_FILLING, FAILED };
+  enum Result { KEPT_SHAPE, NOT_SIMPLE };
 
   template <class PointIterator, class Polygon>
   Result operator()(const PointIterator points, const Polygon& polygon, std::vector<Triangle>& triangles)
@@ -194,9 +201,21 @@ public:
     for(const auto& i : polygon) ids.push_back(static_cast<std::size_t>(i));
     mesh_.clear();
     std::vector<typename Mesh::Vertex_index> vertices;
-    for(std::size_t i : ids) vertices.push_back(mesh_.add_vertex(Point_3(points[i])));
-    if(CGAL::Euler::add_face(vertices, mesh_) != Mesh::null_face() &&
-       CGAL::Polygon_mesh_processing::triangulate_faces(mesh_))
+    std::vector<Point_3> polyline;
+    for(std::size_t i : ids)
+    {
+      polyline.push_back(Point_3(points[i]));
+      vertices.push_back(mesh_.add_vertex(polyline.back()));
+    }
+    const typename Mesh::Face_index f = CGAL::Euler::add_face(vertices, mesh_);
+    bool simple = f != Mesh::null_face();
+    if(simple && ids.size() > 4)
+    {
+      const typename Kernel::Vector_3 normal = CGAL::Polygon_mesh_processing::compute_face_normal(f, mesh_);
+      simple = normal != CGAL::NULL_VECTOR &&
+               CGAL::is_simple_2(polyline.begin(), polyline.end(), CGAL::Projection_traits_3<Kernel>(normal));
+    }
+    if(simple && CGAL::Polygon_mesh_processing::triangulate_faces(mesh_))
     {
       // Vertex k of the small mesh is corner k of the polygon.
       for(auto f : faces(mesh_))
@@ -209,13 +228,14 @@ public:
       }
       return KEPT_SHAPE;
     }
-    std::vector<Point_3> polyline;
-    for(std::size_t i : ids) polyline.push_back(Point_3(points[i]));
     std::vector<CGAL::Triple<int, int, int> > patch;
     CGAL::Polygon_mesh_processing::triangulate_hole_polyline(polyline, std::back_inserter(patch));
     for(const auto& p : patch)
       triangles.push_back({{ids[std::size_t(p.first)], ids[std::size_t(p.second)], ids[std::size_t(p.third)]}});
-    return patch.empty() ? FAILED : HOLE_FILLING;
+    // A fan, whose degenerate triangles the validation names (or the repair removes).
+    for(std::size_t k = 1; patch.empty() && k + 1 < ids.size(); ++k)
+      triangles.push_back({{ids[0], ids[k], ids[k + 1]}});
+    return NOT_SIMPLE;
   }
 
 private:
@@ -374,7 +394,7 @@ private:
 ///     constrained Delaunay triangulation of its projection on its plane,
 ///     which keeps the shape of a non-convex polygon. Where that projection
 ///     is not a simple polygon, `CGAL::Polygon_mesh_processing::triangulate_hole_polyline()`
-///     triangulates it instead (counted in `faces_triangulated_by_hole_filling`).
+///     triangulates it instead, or a fan where that fails (counted in `non_simple_faces`).
 ///     A polygon of fewer than three vertices is `ERROR_NON_TRIANGLE_FACE`
 ///     (removed with `repair`).
 ///  3. Points used by no polygon are left out: they are neither an error nor
@@ -482,16 +502,10 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
       else
       {
         const auto result = triangulate(soup.points.begin(), polygon, soup.triangles);
-        if(result == P::Polygon_triangulator<Kernel>::FAILED)
-        {
-          std::ostringstream out;
-          out << "face " << f << " (" << size << " vertices) cannot be triangulated: its points are collinear";
-          return fail(ERROR_DEGENERATE_FACE, out.str());
-        }
         ++report.triangulated_faces;
         report.triangles_from_polygons += soup.triangles.size() - before;
-        if(result == P::Polygon_triangulator<Kernel>::HOLE_FILLING)
-          ++report.faces_triangulated_by_hole_filling;
+        if(result == P::Polygon_triangulator<Kernel>::NOT_SIMPLE)
+          ++report.non_simple_faces;
       }
       soup.labels.resize(soup.triangles.size(), f);
       ++f;
@@ -625,7 +639,30 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
                   "CGAL's orient_polygon_soup() did not make the soup a manifold (please report the input)");
 
     // Degenerate triangles and needles, on a halfedge mesh whose vertex i
-    // is point i and face f is triangle f.
+    // is point i of the soup without its unused points (CGAL's repair
+    // functions require a valid mesh, which has no isolated vertex), and
+    // whose face f is triangle f.
+    {
+      const std::size_t none = (std::numeric_limits<std::size_t>::max)();
+      std::vector<std::size_t> index(soup.points.size(), none);
+      for(const Triangle& t : soup.triangles)
+        for(std::size_t i : t) index[i] = 0;
+      P::Working_soup<Point> used;
+      for(std::size_t i = 0; i < soup.points.size(); ++i)
+        if(index[i] == 0)
+        {
+          index[i] = used.points.size();
+          used.points.push_back(soup.points[i]);
+          used.origin.push_back(soup.origin[i]);
+        }
+      for(Triangle t : soup.triangles)
+      {
+        for(std::size_t& i : t) i = index[i];
+        used.triangles.push_back(t);
+      }
+      used.labels = std::move(soup.labels);
+      soup = std::move(used);
+    }
     typedef CGAL::Surface_mesh<typename Kernel::Point_3> Mesh;
     Mesh mesh;
     PMP::polygon_soup_to_polygon_mesh(soup.points, soup.triangles, mesh);
@@ -650,7 +687,13 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
     std::size_t faces_before = mesh.number_of_faces();
     report.degenerate_faces = count_degenerate();
     if(report.degenerate_faces != 0)
+    {
       PMP::remove_degenerate_faces(mesh);
+      PMP::remove_isolated_vertices(mesh);
+      if(!CGAL::is_valid_polygon_mesh(mesh))
+        return fail(ERROR_TOPOLOGY_CHECK_FAILED,
+                    "CGAL's remove_degenerate_faces() left an invalid mesh (please report the input)");
+    }
     report.degenerate_faces_left = count_degenerate();
     report.faces_removed_with_degenerate_faces = faces_before - mesh.number_of_faces();
     if(options.needle_ratio >= 1.)

@@ -23,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 #include <limits>
 #include <sstream>
@@ -273,6 +274,7 @@ bool read_off_binary(const char* begin, const char* end, const Off_header& h, Re
 {
   typedef typename PointRange::value_type Point;
   typedef typename PolygonRange::value_type Polygon;
+  const std::size_t first_point = points.size();
   const char* p = begin;
   auto offset = [&]() { return std::to_string(std::size_t(p - begin)); };
   auto read_u32 = [&](std::uint32_t& v) {
@@ -334,7 +336,7 @@ bool read_off_binary(const char* begin, const char* end, const Off_header& h, Re
         return state.fail(ERROR_INVALID_VERTEX_INDEX,
                           "face " + std::to_string(f) + " refers to vertex " + std::to_string(std::int32_t(index)) +
                           ", but the file has " + std::to_string(nv) + " vertices");
-      push_index(polygon, index);
+      push_index(polygon, first_point + index);
     }
     std::uint32_t colours;
     if(!read_u32(colours) || std::size_t(colours) > std::size_t(end - p) / 4)
@@ -352,6 +354,7 @@ bool read_off(const char* begin, const char* end, Reader_state& state, PointRang
   typedef typename PointRange::value_type Point;
   typedef typename PolygonRange::value_type Polygon;
   Text_cursor in(begin, end);
+  const std::size_t first_point = points.size();
   Off_header h;
   std::string_view word = in.token();
   long long counts[3] = {0, 0, 0};
@@ -391,7 +394,6 @@ bool read_off(const char* begin, const char* end, Reader_state& state, PointRang
     return state.fail_at_line(in.line(), "the file does not start with an OFF keyword (OFF, COFF, NOFF, STOFF, 4OFF, "
                                          "nOFF...) but with " + quoted(word));
   // The counts: vertices, faces and (ignored) edges; the edge count may be missing.
-  const std::size_t counts_line = in.line();
   for(; known_counts < 2; ++known_counts)
   {
     const std::string_view t = in.token();
@@ -399,6 +401,7 @@ bool read_off(const char* begin, const char* end, Reader_state& state, PointRang
       return state.fail_at_line(in.line(), "expected the " + std::string(known_counts == 0 ? "vertex" : "face") +
                                            " count, found " + (t.empty() ? std::string("the end of the file") : quoted(t)));
   }
+  const std::size_t counts_line = in.line();
   if(!in.at_line_end()) in.token(false);
   in.skip_line();
   if(counts[0] < 0 || counts[1] < 0)
@@ -463,7 +466,7 @@ bool read_off(const char* begin, const char* end, Reader_state& state, PointRang
                           "line " + std::to_string(in.line()) + ": face " + std::to_string(f) + " refers to vertex " +
                           std::to_string(index) + ", but the valid vertex indices are 0 to " +
                           (nv == 0 ? std::string("none (there is no vertex)") : std::to_string(nv - 1)));
-      push_index(polygon, std::size_t(index));
+      push_index(polygon, first_point + std::size_t(index));
     }
     if(in.line() != first_line) ++multi_line_faces;
     in.skip_line();
@@ -487,7 +490,7 @@ bool read_obj(const char* begin, const char* end, Reader_state& state, PointRang
   typedef typename PointRange::value_type Point;
   typedef typename PolygonRange::value_type Polygon;
   Text_cursor in(begin, end);
-  const std::size_t first_point = points.size();
+  const std::size_t first_point = points.size(), first_polygon = polygons.size();
   std::size_t polylines = 0, point_elements = 0, free_form = 0, unknown = 0;
   std::string first_unknown;
   std::size_t first_unknown_line = 0;
@@ -552,15 +555,15 @@ bool read_obj(const char* begin, const char* end, Reader_state& state, PointRang
     in.skip_line();
   }
   const std::size_t read_points = points.size() - first_point;
-  if(read_points == 0 && polygons.empty())
+  if(read_points == 0 && polygons.size() == first_polygon)
     return state.fail(ERROR_MALFORMED_FILE, unknown != 0 ? "no OBJ vertex (v) or face (f); line " +
                                                              std::to_string(first_unknown_line) + " starts with " +
                                                              first_unknown
                                                          : "no OBJ vertex (v) or face (f)");
-  for(const Polygon& polygon : polygons)
-    for(auto index : polygon)
+  for(std::size_t f = first_polygon; f < polygons.size(); ++f)
+    for(auto index : polygons[f])
       if(std::size_t(index) >= points.size())
-        return state.fail(ERROR_INVALID_VERTEX_INDEX, "a face refers to vertex " + std::to_string(std::size_t(index) + 1) +
+        return state.fail(ERROR_INVALID_VERTEX_INDEX, "a face refers to vertex " + std::to_string(std::size_t(index) - first_point + 1) +
                                                       " (numbered from 1), but the file has " +
                                                       std::to_string(read_points) + " vertices");
   if(polylines != 0)
@@ -693,10 +696,10 @@ private:
   std::size_t line_offset_ = 0;
 };
 
-// Triangles of the strips in `indices` (-1 restarts a strip); the triangles
-// that repeat a vertex join strips and are dropped.
+// Triangles of the strips in `indices` (-1 restarts a strip), offset by
+// `first_point`; the triangles that repeat a vertex join strips and are dropped.
 template <class PolygonRange>
-void decode_triangle_strips(const std::vector<long long>& indices, PolygonRange& polygons,
+void decode_triangle_strips(const std::vector<long long>& indices, std::size_t first_point, PolygonRange& polygons,
                             std::size_t& strips, std::size_t& triangles, std::size_t& joins)
 {
   typedef typename PolygonRange::value_type Polygon;
@@ -712,9 +715,9 @@ void decode_triangle_strips(const std::vector<long long>& indices, PolygonRange&
       // Every other triangle of a strip is traversed backwards.
       const bool even = (j - start) % 2 == 0;
       Polygon t;
-      push_index(t, std::size_t(even ? a : b));
-      push_index(t, std::size_t(even ? b : a));
-      push_index(t, std::size_t(c));
+      push_index(t, first_point + std::size_t(even ? a : b));
+      push_index(t, first_point + std::size_t(even ? b : a));
+      push_index(t, first_point + std::size_t(c));
       polygons.push_back(t);
       ++triangles;
     }
@@ -728,6 +731,7 @@ bool read_ply(const char* begin, const char* end, Reader_state& state, PointRang
   typedef typename PointRange::value_type Point;
   typedef typename PolygonRange::value_type Polygon;
   Text_cursor in(begin, end);
+  const std::size_t first_point = points.size(), first_polygon = polygons.size();
   if(in.token() != "ply")
     return state.fail_at_line(1, "a PLY file starts with the line 'ply'");
   in.skip_line();
@@ -857,9 +861,12 @@ bool read_ply(const char* begin, const char* end, Reader_state& state, PointRang
           continue;
         }
         if(!(value >= 0 && value <= double(max_records(values.min_size(p.type), values.bytes_left()))))
-          return state.fail(ERROR_MALFORMED_FILE, values.where() + ": '" + e.name + "' " + std::to_string(r) +
-                                                  " declares a list of " + std::to_string(value) +
-                                                  " items, more than the rest of the file holds");
+        {
+          std::ostringstream out;
+          out << values.where() << ": '" << e.name << "' " << r << " declares a list of " << std::setprecision(15)
+              << value << " items, more than the rest of the file holds";
+          return state.fail(ERROR_MALFORMED_FILE, out.str());
+        }
         const std::size_t n = std::size_t(value);
         const bool keep = int(k) == index_list;
         if(keep) list.clear();
@@ -885,26 +892,29 @@ bool read_ply(const char* begin, const char* end, Reader_state& state, PointRang
           if(index < 0)
             return state.fail(ERROR_INVALID_VERTEX_INDEX, "face " + std::to_string(r) + " refers to vertex " +
                                                           std::to_string(index));
-          push_index(polygon, std::size_t(index));
+          push_index(polygon, first_point + std::size_t(index));
         }
         polygons.push_back(polygon);
       }
       else if(is_strip)
-        decode_triangle_strips(list, polygons, strips, strip_triangles, strip_joins);
+        decode_triangle_strips(list, first_point, polygons, strips, strip_triangles, strip_joins);
     }
   }
   if(!has_vertices)
     return state.fail(ERROR_MALFORMED_FILE, "the PLY file has no vertex element");
-  for(const Polygon& polygon : polygons)
-    for(auto index : polygon)
+  for(std::size_t f = first_polygon; f < polygons.size(); ++f)
+    for(auto index : polygons[f])
       if(std::size_t(index) >= points.size())
-        return state.fail(ERROR_INVALID_VERTEX_INDEX, "a face refers to vertex " + std::to_string(std::size_t(index)) +
-                                                      ", but the file has " + std::to_string(points.size()) + " vertices");
+        return state.fail(ERROR_INVALID_VERTEX_INDEX, "a face refers to vertex " +
+                                                      std::to_string(std::size_t(index) - first_point) + ", but the file has " +
+                                                      std::to_string(points.size() - first_point) + " vertices");
   if(strips != 0)
     state.report.notes.push_back("decoded " + std::to_string(strips) + " triangle strip" + (strips == 1 ? "" : "s") +
                                  " (PLY element tristrips, which CGAL 5.5's PLY reader skips) into " +
-                                 std::to_string(strip_triangles) + " triangles, leaving out the " +
-                                 std::to_string(strip_joins) + " zero-area triangles that join strips");
+                                 std::to_string(strip_triangles) + " triangles" +
+                                 (strip_joins == 0 ? std::string()
+                                                   : ", leaving out the " + std::to_string(strip_joins) +
+                                                     " zero-area triangles that join strips"));
   if(skipped_elements != 0)
     state.report.notes.push_back("read past " + std::to_string(skipped_elements) + " PLY element" +
                                  (skipped_elements == 1 ? "" : "s") + " other than vertex, face and tristrips");
