@@ -28,19 +28,23 @@ def run(gcparam, mesh, out, tag, extra):
     if os.path.exists(report):
         os.remove(report)
     try:
-        rc = subprocess.run([gcparam, mesh, "--report", report] + extra, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL, timeout=600).returncode
+        p = subprocess.run([gcparam, mesh, "--report", report] + extra, stdout=subprocess.PIPE,
+                           stderr=subprocess.DEVNULL, timeout=600)
     except subprocess.TimeoutExpired:
         return "timeout", {}
     try:
         with open(report) as f:
-            return rc, json.load(f)
+            return p.returncode, json.load(f)
     except (OSError, ValueError):
-        return rc, {}
+        # No report (a crash): what the terminal said before it.
+        lines = p.stdout.decode("utf-8", "replace").splitlines()
+        return p.returncode, {"stdout": lines}
 
 
 def read_cell(r):
     i = r.get("input", {})
+    if "stdout" in r:
+        return "(no report)"
     if "file_points" not in i:
         return i.get("format", "") or "-"
     text = "%s, %s points, %s faces" % (i.get("format"), i["file_points"], i["file_faces"])
@@ -67,8 +71,14 @@ def preparation_cell(r):
 
 
 def verdict(r):
-    # The pipeline writes the topology once the input is valid.
+    # The pipeline writes (and prints) the topology once the input is valid.
+    if "stdout" in r:
+        return "valid" if any(line.startswith("vertices ") for line in r["stdout"]) else "-"
     return "valid" if "vertices" in r.get("input", {}) else r.get("status", "-")
+
+
+def count(n, one, many=None):
+    return "%d %s" % (n, one if n == 1 else (many or one + "s"))
 
 
 def repair_cell(r):
@@ -81,12 +91,16 @@ def repair_cell(r):
         elif name == "remove_faces_repeating_a_vertex" and s["removed_faces"]:
             parts.append("%d faces repeating a vertex removed" % s["removed_faces"])
         elif name == "orient" and s["flipped_faces"]:
-            parts.append("%d faces flipped" % s["flipped_faces"])
+            parts.append("%s flipped" % count(s["flipped_faces"], "face"))
         elif name == "split_non_manifold" and s["duplicated_points"]:
-            parts.append("%d non-manifold edges, %d vertices split (%d copies)" %
-                         (s["non_manifold_edges"], s["non_manifold_vertices"], s["duplicated_points"]))
+            split = []
+            if s["non_manifold_edges"]:
+                split.append(count(s["non_manifold_edges"], "non-manifold edge"))
+            if s["non_manifold_vertices"]:
+                split.append(count(s["non_manifold_vertices"], "non-manifold vertex", "non-manifold vertices"))
+            parts.append("%s split (%s)" % (" and ".join(split), count(s["duplicated_points"], "copy", "copies")))
         elif name == "remove_degenerate_faces" and s["degenerate_faces"]:
-            parts.append("%d of %d degenerate faces removed" % (s["degenerate_faces"] - s["left"], s["degenerate_faces"]))
+            parts.append("%d of %s removed" % (s["degenerate_faces"] - s["left"], count(s["degenerate_faces"], "degenerate face")))
         elif name == "remove_needles" and s["needle_faces"]:
             parts.append("%d of %d needles removed" % (s["needle_faces"] - s["left"], s["needle_faces"]))
         elif name == "select_components" and len(s["component_sizes"]) > 1:
@@ -98,6 +112,9 @@ def repair_cell(r):
 def result_cell(rc, r):
     if rc == "timeout":
         return "timeout"
+    if rc < 0:
+        last = r.get("stdout", ["-"])[-1] if r.get("stdout") else "-"
+        return "crashed (signal %d) after '%s'" % (-rc, last.strip())
     status = r.get("status", "-")
     method = r.get("method", "")
     short = {"sphere map": "sphere", "disk map": "disk", "symmetric holomorphic forms": "forms (bordered)",

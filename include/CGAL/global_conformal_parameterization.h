@@ -10,6 +10,8 @@
 
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
 #include <CGAL/Global_conformal_parameterization/validate.h>
+#include <CGAL/Global_conformal_parameterization/IO/read_polygon_soup_file.h>
+#include <CGAL/Global_conformal_parameterization/prepare_polygon_soup.h>
 #include <CGAL/Global_conformal_parameterization/Surface_topology.h>
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>

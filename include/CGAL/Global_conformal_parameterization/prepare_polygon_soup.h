@@ -456,6 +456,7 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
   const auto points_begin = std::begin(points);
   const std::size_t nv = static_cast<std::size_t>(std::distance(points_begin, std::end(points)));
   report.input_points = nv;
+  report.input_faces = static_cast<std::size_t>(std::distance(std::begin(polygons), std::end(polygons)));
   auto fail = [&report](Error_code code, const std::string& message) {
     report.code = code;
     report.message = message;
@@ -465,7 +466,7 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
   // 1. Indices and coordinates.
   {
     Validation_report elements;
-    report.input_faces = V::check_soup_elements(points_begin, nv, polygons, gt, elements, false);
+    V::check_soup_elements(points_begin, nv, polygons, gt, elements, false);
     if(!elements.is_valid())
       return fail(elements.code, elements.message);
   }
