@@ -51,7 +51,9 @@ namespace Global_conformal_parameterization {
 
 /// \ingroup PkgGlobalConformalParameterizationValidation
 ///
-/// Which connected components `prepare_polygon_soup()` returns.
+/// Which connected components `prepare_polygon_soup()` returns. Components
+/// are connected through edges: a point that two components share (a pinched
+/// vertex) is a point of each.
 enum class Component_selection
 {
   ONLY_ONE, ///< A soup of more than one component is an error (`ERROR_DISCONNECTED`), as in `validate_polygon_soup()`.

@@ -7,8 +7,8 @@
 #include <CGAL/Global_conformal_parameterization/internal/Indexed_mesh.h>
 #include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
 
-#include <boost/property_map/property_map.hpp> // before disjoint_sets: get() on raw pointers
 #include <boost/pending/disjoint_sets.hpp>
+#include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
 #include <array>
@@ -269,7 +269,13 @@ inline void dual_spanning_forest(const Indexed_mesh& m, const std::vector<int>& 
   const std::size_t nodes = m.number_of_faces + 1;
   std::vector<int> rank = large_vector<int>(nodes, 0), parent = large_vector<int>(nodes);
   std::iota(parent.begin(), parent.end(), 0);
-  boost::disjoint_sets<int*, int*> sets(rank.data(), parent.data());
+  // Property maps of namespace boost, whose get() and put() argument-dependent
+  // lookup finds: with raw pointers, disjoint_sets' unqualified get() finds
+  // only what is declared before it, and Boost.Graph headers included earlier
+  // (CGAL's Polygon Mesh Processing includes them) declare other get()s in
+  // boost::detail that hide boost's get() on pointers.
+  typedef boost::iterator_property_map<int*, boost::typed_identity_property_map<int> > Int_map;
+  boost::disjoint_sets<Int_map, Int_map> sets(Int_map(rank.data()), Int_map(parent.data()));
   for(int e : order)
   {
     const int h = m.edge_halfedge[e];
