@@ -166,6 +166,19 @@ GCP::Soup_preparation_options repair(GCP::Component_selection components = GCP::
   return o;
 }
 
+// Reads a data file that prepare_polygon_soup() refuses with `code` as it
+// is, and returns what it does with `options`, which must succeed.
+GCP::Soup_preparation_report refused_then_prepared(const std::string& name, GCP::Error_code code, Points& points,
+                                                   Polygons& polygons, std::vector<Soup>& soups,
+                                                   const GCP::Soup_preparation_options& options)
+{
+  read_ok(data_file(name), points, polygons);
+  CHECK(prepare(points, polygons, soups).code == code);
+  const GCP::Soup_preparation_report r = prepare(points, polygons, soups, options);
+  REQUIRE(r.is_valid());
+  return r;
+}
+
 std::size_t euler_characteristic(const Soup& soup)
 {
   std::set<std::pair<std::size_t, std::size_t> > edges;
@@ -542,10 +555,8 @@ TEST_CASE("prepare_polygon_soup: the defective data files, without and with repa
   std::vector<Soup> soups;
   SECTION("fan3.obj: three triangles on one edge")
   {
-    read_ok(data_file("fan3.obj"), points, polygons);
-    CHECK(prepare(points, polygons, soups).code == GCP::ERROR_NON_MANIFOLD_EDGE);
-    const GCP::Soup_preparation_report r = prepare(points, polygons, soups, repair());
-    REQUIRE(r.is_valid());
+    const GCP::Soup_preparation_report r =
+      refused_then_prepared("fan3.obj", GCP::ERROR_NON_MANIFOLD_EDGE, points, polygons, soups, repair());
     CHECK(r.non_manifold_edges == 1);
     CHECK(r.duplicated_points == 4); // the edge's two points, twice
     CHECK(r.component_sizes == std::vector<std::size_t>({1, 1, 1}));
@@ -555,10 +566,8 @@ TEST_CASE("prepare_polygon_soup: the defective data files, without and with repa
   }
   SECTION("hourglass_ico.obj: two closed surfaces pinched at a vertex")
   {
-    read_ok(data_file("hourglass_ico.obj"), points, polygons);
-    CHECK(prepare(points, polygons, soups).code == GCP::ERROR_NON_MANIFOLD_VERTEX);
-    const GCP::Soup_preparation_report r = prepare(points, polygons, soups, repair(GCP::Component_selection::ALL));
-    REQUIRE(r.is_valid());
+    const GCP::Soup_preparation_report r = refused_then_prepared(
+      "hourglass_ico.obj", GCP::ERROR_NON_MANIFOLD_VERTEX, points, polygons, soups, repair(GCP::Component_selection::ALL));
     CHECK(r.non_manifold_vertices == 1);
     CHECK(r.duplicated_points == 1);
     CHECK(r.flipped_faces == 0);
@@ -584,10 +593,8 @@ TEST_CASE("prepare_polygon_soup: the defective data files, without and with repa
   }
   SECTION("degtri_four.off: a collinear triangle")
   {
-    read_ok(data_file("degtri_four.off"), points, polygons);
-    CHECK(prepare(points, polygons, soups).code == GCP::ERROR_DEGENERATE_FACE);
-    const GCP::Soup_preparation_report r = prepare(points, polygons, soups, repair());
-    REQUIRE(r.is_valid());
+    const GCP::Soup_preparation_report r =
+      refused_then_prepared("degtri_four.off", GCP::ERROR_DEGENERATE_FACE, points, polygons, soups, repair());
     CHECK(r.degenerate_faces == 1);
     CHECK(r.degenerate_faces_left == 0);
     CHECK(r.faces_removed_with_degenerate_faces == 1);
@@ -621,12 +628,9 @@ TEST_CASE("prepare_polygon_soup: the defective data files, without and with repa
   }
   SECTION("inverted_triangles.obj: 10408 faces flipped against their neighbours")
   {
-    read_ok(data_file("inverted_triangles.obj"), points, polygons);
-    const GCP::Soup_preparation_report plain = prepare(points, polygons, soups);
-    CHECK(plain.code == GCP::ERROR_INCONSISTENT_ORIENTATION);
-    CHECK_THAT(plain.message, Contains("flipping 10408 of the 24685 faces"));
-    const GCP::Soup_preparation_report r = prepare(points, polygons, soups, repair());
-    REQUIRE(r.is_valid());
+    const GCP::Soup_preparation_report r = refused_then_prepared(
+      "inverted_triangles.obj", GCP::ERROR_INCONSISTENT_ORIENTATION, points, polygons, soups, repair());
+    CHECK_THAT(GCP::validate_polygon_soup(points, polygons).message, Contains("flipping 10408 of the 24685 faces"));
     CHECK(r.flipped_faces == 10408);
     REQUIRE(soups.size() == 1);
     // Exactly the reported faces run backwards compared to the input.

@@ -244,20 +244,30 @@ private:
   Mesh mesh_;
 };
 
+// The records (undirected edge, 3 f + k) of the edges of the triangles, the
+// edge from corner k of triangle f to the next, sorted: the records of an
+// edge are adjacent.
+typedef std::pair<std::pair<std::size_t, std::size_t>, std::size_t> Edge_record;
+inline std::vector<Edge_record> sorted_edge_records(const std::vector<Triangle>& triangles)
+{
+  std::vector<Edge_record> records;
+  records.reserve(3 * triangles.size());
+  for(std::size_t f = 0; f < triangles.size(); ++f)
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      const std::size_t a = triangles[f][k], b = triangles[f][(k + 1) % 3];
+      records.push_back({{(std::min)(a, b), (std::max)(a, b)}, 3 * f + k});
+    }
+  std::sort(records.begin(), records.end());
+  return records;
+}
+
 // Union-find of triangles through shared undirected edges (of any number of
 // triangles); returns the component of each triangle, numbered in order of
 // their first triangle.
 inline std::vector<std::size_t> triangle_components(const std::vector<Triangle>& triangles, std::size_t& count)
 {
-  std::vector<std::pair<std::pair<std::size_t, std::size_t>, std::size_t> > edges;
-  edges.reserve(3 * triangles.size());
-  for(std::size_t f = 0; f < triangles.size(); ++f)
-    for(int k = 0; k < 3; ++k)
-    {
-      const std::size_t a = triangles[f][k], b = triangles[f][(k + 1) % 3];
-      edges.push_back({{(std::min)(a, b), (std::max)(a, b)}, f});
-    }
-  std::sort(edges.begin(), edges.end());
+  const std::vector<Edge_record> edges = sorted_edge_records(triangles);
   std::vector<std::size_t> parent(triangles.size());
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   auto find = [&parent](std::size_t a) {
@@ -267,7 +277,7 @@ inline std::vector<std::size_t> triangle_components(const std::vector<Triangle>&
   for(std::size_t i = 1; i < edges.size(); ++i)
     if(edges[i].first == edges[i - 1].first)
     {
-      const std::size_t a = find(edges[i].second), b = find(edges[i - 1].second);
+      const std::size_t a = find(edges[i].second / 3), b = find(edges[i - 1].second / 3);
       if(a != b) parent[(std::max)(a, b)] = (std::min)(a, b);
     }
   std::vector<std::size_t> component(triangles.size());
@@ -287,16 +297,7 @@ template <class Point>
 bool find_non_orientable_part(const Working_soup<Point>& soup, std::string& message)
 {
   const std::vector<Triangle>& t = soup.triangles;
-  // Records (undirected edge, 3 f + k), sorted so that the records of an edge are adjacent.
-  std::vector<std::pair<std::pair<std::size_t, std::size_t>, std::size_t> > records;
-  records.reserve(3 * t.size());
-  for(std::size_t f = 0; f < t.size(); ++f)
-    for(std::size_t k = 0; k < 3; ++k)
-    {
-      const std::size_t a = t[f][k], b = t[f][(k + 1) % 3];
-      records.push_back({{(std::min)(a, b), (std::max)(a, b)}, 3 * f + k});
-    }
-  std::sort(records.begin(), records.end());
+  const std::vector<Edge_record> records = sorted_edge_records(t);
   const std::size_t none = (std::numeric_limits<std::size_t>::max)();
   std::vector<std::size_t> partner(3 * t.size(), none);
   for(std::size_t i = 0; i < records.size();)
@@ -310,43 +311,21 @@ bool find_non_orientable_part(const Working_soup<Point>& soup, std::string& mess
     }
     i = j;
   }
-  std::vector<signed char> flip(t.size(), -1);
-  std::vector<std::size_t> queue;
-  for(std::size_t seed = 0; seed < t.size(); ++seed)
-  {
-    if(flip[seed] >= 0) continue;
-    flip[seed] = 0;
-    queue.assign(1, seed);
-    for(std::size_t q = 0; q < queue.size(); ++q)
-    {
-      const std::size_t f = queue[q];
-      for(std::size_t k = 0; k < 3; ++k)
-      {
-        const std::size_t r = 3 * f + k, p = partner[r];
-        if(p == none) continue;
-        const std::size_t g = p / 3;
-        const bool same_direction = t[f][k] == t[g][p % 3];
-        const signed char wanted = static_cast<signed char>(flip[f] ^ (same_direction ? 1 : 0));
-        if(flip[g] < 0)
-        {
-          flip[g] = wanted;
-          queue.push_back(g);
-        }
-        else if(flip[g] != wanted)
-        {
-          const std::size_t a = t[f][k], b = t[f][(k + 1) % 3];
-          std::ostringstream out;
-          out << "the surface is not orientable (as a Moebius strip): propagating an orientation from face "
-              << soup.labels[seed] << " across edges of two faces, faces " << soup.labels[f] << " and "
-              << soup.labels[g] << " always traverse their common edge (" << soup.origin[(std::min)(a, b)]
-              << ", " << soup.origin[(std::max)(a, b)] << ") in the same direction; no repair makes it orientable";
-          message = out.str();
-          return true;
-        }
-      }
-    }
-  }
-  return false;
+  auto source = [&t](std::size_t r) { return t[r / 3][r % 3]; };
+  std::vector<std::size_t> component, sizes;
+  std::size_t flips = 0;
+  const std::size_t r = internal::validation::propagate_orientation(partner, t.size(), source, component, sizes, flips);
+  if(r == none)
+    return false;
+  const std::size_t f = r / 3, g = partner[r] / 3, a = source(r), b = t[f][(r % 3 + 1) % 3];
+  std::ostringstream out;
+  out << "the surface is not orientable: the " << sizes[component[f]] << " triangles of the component of face "
+      << soup.labels[f] << " admit no consistent orientation (as on a Moebius strip); propagating an orientation"
+      << " across edges of two triangles, faces " << soup.labels[f] << " and " << soup.labels[g]
+      << " always traverse their common edge (" << soup.origin[(std::min)(a, b)] << ", "
+      << soup.origin[(std::max)(a, b)] << ") in the same direction; no repair makes it orientable";
+  message = out.str();
+  return true;
 }
 
 // Counts what CGAL's orient_polygon_soup() reports (it copies its visitor).
@@ -563,7 +542,7 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
         if(representative[i] != none) continue;
         representative[i] = i;
         near.clear();
-        // The sphere is widened a little; the exact distance decides.
+        // The sphere is widened a little; the distance decides.
         tree.search(std::back_inserter(near), Sphere(i, options.merge_tolerance * (1. + 1e-9), 0., Traits(point_map)));
         for(std::size_t j : near)
           if(representative[j] == none &&

@@ -194,6 +194,62 @@ inline std::string disconnected_message(std::vector<std::size_t> face_component_
   return out.str();
 }
 
+// Check 7 of validate_polygon_soup(), shared with prepare_polygon_soup(): a
+// breadth-first traversal over the face adjacency given by `partner` (record
+// 3f+k, the edge from corner k of face f to the next, paired with the record
+// of the other face of that edge; the maximum of Index where there is none)
+// that decides, for each face, whether it must be flipped to agree with the
+// first face of its component. Fills `component` (per face) and
+// `component_sizes`, adds to `faces_to_flip` the flips of the smaller side of
+// each component, and returns a record whose partner cannot be made
+// consistent, or `none` if every component is orientable. `source(r)` is the
+// vertex record r starts from.
+template <class Index, class Source>
+std::size_t propagate_orientation(const std::vector<Index>& partner, const std::size_t nf, const Source& source,
+                                  std::vector<Index>& component, std::vector<std::size_t>& component_sizes,
+                                  std::size_t& faces_to_flip)
+{
+  const Index no_index = (std::numeric_limits<Index>::max)();
+  component.assign(nf, no_index);
+  std::vector<char> flipped(nf, 0);
+  std::size_t conflict = none;
+  std::vector<Index> queue;
+  queue.reserve(nf);
+  for(std::size_t seed = 0; seed < nf; ++seed)
+  {
+    if(component[seed] != no_index) continue;
+    const Index c = static_cast<Index>(component_sizes.size());
+    queue.clear();
+    queue.push_back(static_cast<Index>(seed));
+    component[seed] = c;
+    std::size_t flipped_in_component = 0;
+    for(std::size_t q = 0; q < queue.size(); ++q)
+    {
+      const std::size_t f = queue[q];
+      for(std::size_t k = 0; k < 3; ++k)
+      {
+        const std::size_t r = 3 * f + k, p = partner[r];
+        if(p == no_index) continue;
+        const std::size_t g = p / 3;
+        const char same = (source(r) == source(p)) ? 1 : 0;
+        const char wanted = static_cast<char>(flipped[f] ^ same);
+        if(component[g] == no_index)
+        {
+          component[g] = c;
+          flipped[g] = wanted;
+          if(wanted) ++flipped_in_component;
+          queue.push_back(static_cast<Index>(g));
+        }
+        else if(flipped[g] != wanted && conflict == none)
+          conflict = r;
+      }
+    }
+    component_sizes.push_back(queue.size());
+    faces_to_flip += (std::min)(flipped_in_component, queue.size() - flipped_in_component);
+  }
+  return conflict;
+}
+
 // How check_triangle_soup() names faces and counts points used by no face.
 struct Soup_check_options
 {
@@ -314,51 +370,11 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
   std::vector<std::pair<Index, Index> >().swap(records);
   std::vector<Index>().swap(bucket);
 
-  // 7. Orientation, and the connected components over faces: a breadth-first
-  // traversal over the face adjacency that decides, for each face, whether it
-  // must be flipped to agree with the first face of its component.
-  std::vector<Index> component(nf, no_index);
-  std::vector<char> flipped(nf, 0);
+  // 7. Orientation, and the connected components over faces.
+  std::vector<Index> component;
   std::vector<std::size_t> component_sizes;
   std::size_t faces_to_flip = 0;
-  std::size_t conflict = none; // a record whose partner cannot be made consistent
-  {
-    std::vector<Index> queue;
-    queue.reserve(nf);
-    for(std::size_t seed = 0; seed < nf; ++seed)
-    {
-      if(component[seed] != no_index) continue;
-      const Index c = static_cast<Index>(component_sizes.size());
-      queue.clear();
-      queue.push_back(static_cast<Index>(seed));
-      component[seed] = c;
-      std::size_t flipped_in_component = 0;
-      for(std::size_t q = 0; q < queue.size(); ++q)
-      {
-        const std::size_t f = queue[q];
-        for(std::size_t k = 0; k < 3; ++k)
-        {
-          const std::size_t r = 3 * f + k, p = partner[r];
-          if(p == no_index) continue;
-          const std::size_t g = p / 3;
-          const char same = (source(r) == source(p)) ? 1 : 0;
-          const char wanted = static_cast<char>(flipped[f] ^ same);
-          if(component[g] == no_index)
-          {
-            component[g] = c;
-            flipped[g] = wanted;
-            if(wanted) ++flipped_in_component;
-            queue.push_back(static_cast<Index>(g));
-          }
-          else if(flipped[g] != wanted && conflict == none)
-            conflict = r;
-        }
-      }
-      component_sizes.push_back(queue.size());
-      faces_to_flip += (std::min)(flipped_in_component, queue.size() - flipped_in_component);
-    }
-  }
-  std::vector<char>().swap(flipped);
+  const std::size_t conflict = propagate_orientation(partner, nf, source, component, component_sizes, faces_to_flip);
 
   std::size_t isolated = 0, first_isolated = none;
   for(std::size_t v = 0; v < nv && options.unused_points_are_components; ++v)
