@@ -84,6 +84,10 @@ install(FILES
 
 # The data folder, for tests and examples.
 set(GCP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The public meshes shared by the project's sessions; tests that read them
+# skip cleanly when the folder is absent.
+set(GCP_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of public test meshes (real/, meshes/), read by some tests when present")
 
 if(GCP_BUILD_TESTS OR GCP_BUILD_EXAMPLES)
   enable_testing()

@@ -60,6 +60,9 @@ struct Options
   int picture_size = 1024;
   std::size_t geometry_image_size = 0;
   std::string geometry_image_prefix;
+  GCP::Angle_optimization angle_optimization = GCP::Angle_optimization::WHEN_NEEDED;
+  // The options given that apply only to surfaces with holomorphic forms, and only to genus 0.
+  std::vector<std::string> holomorphic_form_options, genus_zero_options;
 };
 
 template <class Matrix>
@@ -243,68 +246,96 @@ nlohmann::json distortion_json(const GCP::Map_distortion& d)
           {"log_area_scale_std", d.log_area_scale_std}, {"flipped_faces", d.flipped_faces}};
 }
 
+// Options given on the command line that do not apply to the surface at
+// hand: named in one line and in the report.
+void note_ignored_options(const std::vector<std::string>& given, const std::string& surface, nlohmann::json& report)
+{
+  if(given.empty())
+    return;
+  std::string list;
+  for(const std::string& option : given)
+    list += (list.empty() ? "" : ", ") + option;
+  std::cout << "ignored: " << list << " (not for " << surface << ")\n";
+  report["ignored_options"] = given;
+}
+
 // A sphere goes to the unit sphere (the OBJ of --uv then holds the mapped
-// vertices), a disk to the unit disk centred at the vertex nearest to the
-// centroid of the vertices (one vt per corner).
+// vertices), a disk to the unit disk centred at the interior vertex farthest
+// from the boundary (one vt per corner). Both maps are one-to-one, or the
+// run fails.
 template <class Solver>
 int run_genus_zero(Mesh& mesh, const Options& options, const Solver& solver, bool closed, nlohmann::json& report)
 {
   std::cout << (closed ? "closed genus 0: conformal map to the unit sphere\n"
                        : "topological disk: conformal map to the unit disk\n");
-  report["method"] = closed ? "sphere map (dipole, stereographic projection, Moebius centring)"
-                            : "disk map (double cover, dipole, disk automorphism)";
+  report["method"] = closed ? "sphere map" : "disk map";
+  report.erase("status");
   report.erase("message");
+  GCP::Genus_zero_map_options map_options;
+  map_options.angle_optimization = options.angle_optimization;
   GCP::Genus_zero_map_result result;
+  bool written = true;
   if(closed)
   {
     auto sphere = mesh.add_property_map<Mesh::Vertex_index, Point_3>("v:sphere").first;
-    result = GCP::conformal_map_to_sphere(mesh, sphere, CGAL::parameters::sparse_linear_solver(solver));
+    result = GCP::conformal_map_to_sphere(mesh, sphere, map_options, CGAL::parameters::sparse_linear_solver(solver));
     if(result.code == GCP::OK && !options.uv.empty())
     {
       Mesh mapped = mesh;
       for(auto v : vertices(mapped))
         mapped.point(v) = sphere[v];
-      if(!CGAL::IO::write_polygon_mesh(options.uv, mapped, CGAL::parameters::stream_precision(17)))
-        return 1;
-      std::cout << "sphere map written to " << options.uv << "\n";
+      written = CGAL::IO::write_polygon_mesh(options.uv, mapped, CGAL::parameters::stream_precision(17));
+      if(written)
+        std::cout << "sphere map written to " << options.uv << "\n";
     }
-    if(result.code == GCP::OK && !draw(mesh, longitude_latitude(mesh, sphere), nullptr, {}, {}, options))
+    if(result.code == GCP::OK && written && !draw(mesh, longitude_latitude(mesh, sphere), nullptr, {}, {}, options))
       return 1;
   }
   else
   {
-    Kernel::Vector_3 centroid(0., 0., 0.);
-    for(auto v : vertices(mesh))
-      centroid = centroid + (mesh.point(v) - CGAL::ORIGIN) / double(vertices(mesh).size());
-    auto centre = *vertices(mesh).begin();
-    for(auto v : vertices(mesh))
-      if(!is_border(v, mesh) && (is_border(centre, mesh) ||
-         CGAL::squared_distance(mesh.point(v), CGAL::ORIGIN + centroid) <
-         CGAL::squared_distance(mesh.point(centre), CGAL::ORIGIN + centroid)))
-        centre = v;
     auto uv = mesh.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
-    result = GCP::conformal_map_to_disk(mesh, centre, uv, CGAL::parameters::sparse_linear_solver(solver));
-    report["centre_vertex"] = std::size_t(centre);
+    result = GCP::conformal_map_to_disk(mesh, boost::graph_traits<Mesh>::null_vertex(), uv, map_options,
+                                        CGAL::parameters::sparse_linear_solver(solver));
     if(result.code == GCP::OK && !options.uv.empty())
     {
-      if(!write_uv_obj(options.uv, mesh, uv))
-        return 1;
-      std::cout << "UV map written to " << options.uv << "\n";
+      written = write_uv_obj(options.uv, mesh, uv);
+      if(written)
+        std::cout << "UV map written to " << options.uv << "\n";
     }
-    if(result.code == GCP::OK && !draw(mesh, uv, nullptr, {}, {}, options))
+    if(result.code == GCP::OK && written && !draw(mesh, uv, nullptr, {}, {}, options))
       return 1;
   }
+  if(!written)
+  {
+    std::cerr << "gcparam: cannot write " << options.uv << "\n";
+    return 1;
+  }
+  report["genus_zero"] = {{"construction", GCP::genus_zero_method_name(result.method)},
+                          {"angle_optimized", result.angle_optimized},
+                          {"optimization_steps", result.optimization_steps},
+                          {"conformal_energy_before", result.conformal_energy_before},
+                          {"conformal_energy", result.conformal_energy},
+                          {"collapsed_faces", result.collapsed_faces}};
+  if(!closed)
+    report["genus_zero"]["centre_image"] = {result.centre_image.real(), result.centre_image.imag()};
+  report["distortion"] = distortion_json(result.distortion);
+  report["normalization_residual"] = result.normalization_residual;
   if(result.code != GCP::OK)
   {
     std::cerr << "gcparam: " << GCP::get_error_message(result.code) << ": " << result.message << "\n";
     report["status"] = GCP::get_error_message(result.code);
+    report["message"] = result.message;
     return 1;
   }
-  report["distortion"] = distortion_json(result.distortion);
-  report["normalization_residual"] = result.normalization_residual;
+  if(!result.message.empty())
+  {
+    std::cerr << "gcparam: " << result.message << "\n";
+    report["warning"] = result.message;
+  }
   report["status"] = "Success";
   std::cout.precision(3);
-  std::cout << "mean angle error " << result.distortion.angle_mean_deg << " deg, max "
+  std::cout << GCP::genus_zero_method_name(result.method) << (result.angle_optimized ? ", angles optimized" : "")
+            << ": mean angle error " << result.distortion.angle_mean_deg << " deg, max "
             << result.distortion.angle_max_deg << " deg, flipped faces " << result.distortion.flipped_faces
             << (closed ? ", centring residual " : ", boundary off the unit circle by ")
             << result.normalization_residual << "\n";
@@ -457,14 +488,19 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   report["double_cover"] = {{"used", forms.is_bordered()}, {"genus", forms.period_genus()}};
   if(!forms.is_valid())
   {
+    if(forms.error_code() == GCP::ERROR_NO_HOLOMORPHIC_FORMS)
+    {
+      note_ignored_options(options.holomorphic_form_options, forms.topology().is_closed() ? "a sphere" : "a disk",
+                           report);
+      return run_genus_zero(mesh, options, solver, forms.topology().is_closed(), report);
+    }
     std::cerr << "gcparam: " << GCP::get_error_message(forms.error_code()) << ": " << forms.error_message() << "\n";
     report["status"] = GCP::get_error_message(forms.error_code());
     report["message"] = forms.error_message();
-    if(forms.error_code() == GCP::ERROR_NO_HOLOMORPHIC_FORMS)
-      return run_genus_zero(mesh, options, solver, forms.topology().is_closed(), report);
     return 1;
   }
 
+  note_ignored_options(options.genus_zero_options, "a surface with holomorphic one-forms", report);
   const int g = forms.period_genus();
   const Eigen::MatrixXcd& omega = forms.period_matrix();
   report["harmonic_gram"] = to_json(forms.harmonic_gram());
@@ -627,6 +663,10 @@ int main(int argc, char** argv)
   app.add_option("--picture-size", options.picture_size, "Width and height of the pictures, in pixels")
     ->check(CLI::Range(16, 8192));
   app.add_flag("--verbose", options.verbose, "Print the stage timings");
+  std::string angle_optimization = "when-needed";
+  app.add_option("--angle-optimization", angle_optimization,
+                 "Sphere and disk maps: minimize their angle distortion when-needed (the linear map folds) or always")
+    ->check(CLI::IsMember({"when-needed", "always"}));
   CLI11_PARSE(app, argc, argv);
   if(!geometry_image.empty())
   {
@@ -642,6 +682,13 @@ int main(int argc, char** argv)
     options.geometry_image_prefix = geometry_image[1];
     options.atlas = true;
   }
+  options.angle_optimization =
+    angle_optimization == "always" ? GCP::Angle_optimization::ALWAYS : GCP::Angle_optimization::WHEN_NEEDED;
+  for(const char* name : {"--form", "--atlas", "--geometry-image", "--exact-complex-structure"})
+    if(app.count(name) > 0)
+      options.holomorphic_form_options.push_back(name);
+  if(app.count("--angle-optimization") > 0)
+    options.genus_zero_options.push_back("--angle-optimization");
   // The atlas needs a form with simple, well-spread zeros, and the punched
   // mesh was judged by its most uniform form: use that one.
   if((options.atlas || options.auto_holes > 0) && app.count("--form") == 0)

@@ -8,10 +8,11 @@ add_executable(gcp_tests
   test_generators.cpp
   test_topology.cpp
   test_forms.cpp
+  test_genus_zero.cpp
   test_atlas.cpp
   test_pictures.cpp)
 target_link_libraries(gcp_tests PRIVATE Global_conformal_parameterization Catch2::Catch2 PNG::PNG)
-target_compile_definitions(gcp_tests PRIVATE GCP_DATA_DIR="${GCP_DATA_DIR}")
+target_compile_definitions(gcp_tests PRIVATE GCP_DATA_DIR="${GCP_DATA_DIR}" GCP_SHARED_DATA_DIR="${GCP_SHARED_DATA_DIR}")
 
 add_test(NAME unit_tests COMMAND gcp_tests)
 

@@ -2,7 +2,6 @@
 // invariants, solver and data-structure agreement, and the UV map.
 
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
-#include <CGAL/Global_conformal_parameterization/genus_zero_maps.h>
 #include <CGAL/Global_conformal_parameterization/global_conformal_map.h>
 #include <CGAL/Global_conformal_parameterization/punch_holes.h>
 #include <CGAL/Global_conformal_parameterization/make_surfaces.h>
@@ -1064,112 +1063,6 @@ TEST_CASE("One-shot functions match the stateful class", "[forms]")
 
   const GCP::Global_conformal_map_result refused = GCP::compute_period_matrix(read_data("sphere.obj"));
   CHECK(refused.code == GCP::ERROR_NO_HOLOMORPHIC_FORMS);
-}
-
-TEST_CASE("Closed genus 0: conformal map to the unit sphere", "[genus0]")
-{
-  // An icosphere with its vertices on the unit sphere: the exact map is a rotation.
-  std::vector<double> errors;
-  for(int level : {0, 1})
-  {
-    Surface_mesh sm = read_data("sphere.obj");
-    if(level > 0)
-      CGAL::Subdivision_method_3::Loop_subdivision(sm, CGAL::parameters::number_of_iterations(level));
-    for(auto v : vertices(sm))
-    {
-      const Kernel::Vector_3 p = sm.point(v) - CGAL::ORIGIN;
-      sm.point(v) = CGAL::ORIGIN + p / std::sqrt(p.squared_length());
-    }
-    auto sphere = sm.add_property_map<Surface_mesh::Vertex_index, Point_3>("v:sphere").first;
-    const GCP::Genus_zero_map_result r = GCP::conformal_map_to_sphere(sm, sphere);
-    REQUIRE(r.code == GCP::OK);
-    CHECK(r.distortion.flipped_faces == 0);
-    CHECK(r.normalization_residual < 1e-10);
-    bool on_sphere = true;
-    for(auto v : vertices(sm))
-      on_sphere = on_sphere && std::abs(std::sqrt((sphere[v] - CGAL::ORIGIN).squared_length()) - 1.) < 1e-12;
-    CHECK(on_sphere);
-    errors.push_back(r.distortion.angle_mean_deg);
-  }
-  INFO("mean angle errors " << errors[0] << " (5120 faces), " << errors[1] << " (20480 faces)");
-  CHECK(errors[1] < 0.5);
-  CHECK(std::log2(errors[0] / errors[1]) > 0.8); // first order in the edge length
-
-  // A real genus-0 mesh: a bijective map.
-  const Surface_mesh spot = read_data("spot.obj");
-  Surface_mesh copy = spot;
-  auto sphere = copy.add_property_map<Surface_mesh::Vertex_index, Point_3>("v:sphere").first;
-  const GCP::Genus_zero_map_result r = GCP::conformal_map_to_sphere(copy, sphere);
-  REQUIRE(r.code == GCP::OK);
-  CHECK(r.distortion.flipped_faces == 0);
-
-  // Wrong topology is refused.
-  Surface_mesh torus;
-  REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 8, torus));
-  auto unused = torus.add_property_map<Surface_mesh::Vertex_index, Point_3>("v:sphere").first;
-  CHECK(GCP::conformal_map_to_sphere(torus, unused).code == GCP::ERROR_WRONG_PARAMETER);
-}
-
-TEST_CASE("Disk: conformal map onto the unit disk with a chosen centre", "[genus0]")
-{
-  // A round planar disk maps to itself up to a rotation; the error falls under refinement.
-  std::vector<double> deviation;
-  for(std::size_t rings : {10, 20, 40})
-  {
-    Surface_mesh sm;
-    REQUIRE(GCP::make_planar_disk(1., rings, sm));
-    auto uv = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
-    const GCP::Genus_zero_map_result r = GCP::conformal_map_to_disk(sm, *vertices(sm).begin(), uv);
-    REQUIRE(r.code == GCP::OK);
-    CHECK(r.distortion.flipped_faces == 0);
-    Complex rotation = 0.;
-    for(auto h : halfedges(sm))
-      if(!is_border(h, sm))
-        rotation += Complex(uv[h].x(), uv[h].y()) * std::conj(Complex(sm.point(target(h, sm)).x(), sm.point(target(h, sm)).y()));
-    rotation /= std::abs(rotation);
-    double worst = 0.;
-    for(auto h : halfedges(sm))
-      if(!is_border(h, sm))
-      {
-        const Point_3& p = sm.point(target(h, sm));
-        worst = std::max(worst, std::abs(Complex(uv[h].x(), uv[h].y()) - rotation * Complex(p.x(), p.y())));
-      }
-    // The centre vertex goes to 0 exactly.
-    const auto centre_halfedge = halfedge(*vertices(sm).begin(), sm);
-    CHECK(std::abs(Complex(uv[centre_halfedge].x(), uv[centre_halfedge].y())) < 1e-12);
-    deviation.push_back(worst);
-  }
-  INFO("deviation from a rotation: " << deviation[0] << ", " << deviation[1] << ", " << deviation[2]);
-  CHECK(deviation[1] < deviation[0]);
-  CHECK(deviation[2] < deviation[1]);
-  CHECK(deviation[2] < 0.02);
-
-  // A real disk-like mesh: no flipped triangle.
-  Surface_mesh face = read_data("face.obj");
-  auto uv = face.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
-  // Centre: the vertex closest to the centroid.
-  Kernel::Vector_3 centroid(0., 0., 0.);
-  for(auto v : vertices(face)) centroid = centroid + (face.point(v) - CGAL::ORIGIN);
-  centroid = centroid / double(vertices(face).size());
-  auto centre = *vertices(face).begin();
-  for(auto v : vertices(face))
-    if(CGAL::squared_distance(face.point(v), CGAL::ORIGIN + centroid) <
-       CGAL::squared_distance(face.point(centre), CGAL::ORIGIN + centroid))
-      centre = v;
-  const GCP::Genus_zero_map_result r = GCP::conformal_map_to_disk(face, centre, uv);
-  REQUIRE(r.code == GCP::OK);
-  CHECK(r.distortion.flipped_faces == 0);
-  CHECK(r.normalization_residual < 0.05);
-
-  // A boundary vertex cannot be the centre.
-  Surface_mesh disk;
-  REQUIRE(GCP::make_planar_disk(1., 4, disk));
-  auto disk_uv = disk.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
-  auto boundary_vertex = *vertices(disk).begin();
-  for(auto v : vertices(disk))
-    if(is_border(v, disk))
-      boundary_vertex = v;
-  CHECK(GCP::conformal_map_to_disk(disk, boundary_vertex, disk_uv).code == GCP::ERROR_WRONG_PARAMETER);
 }
 
 TEST_CASE("The most uniform form is no worse than every basis form", "[forms][uniformity]")

@@ -1,0 +1,633 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_INJECTIVE_CONFORMAL_OPTIMIZATION_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_INJECTIVE_CONFORMAL_OPTIMIZATION_H
+
+#include <CGAL/Global_conformal_parameterization/internal/Indexed_mesh.h>
+#include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
+#include <CGAL/Global_conformal_parameterization/internal/image_orientation.h>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Global_conformal_parameterization {
+namespace internal {
+
+// Minimization of the conformal distortion of a map of a triangle mesh to
+// the plane or to the unit sphere.
+//
+// The distortion of a face is sigma1 / sigma2 + sigma2 / sigma1, the
+// singular values being those of the linear map from the surface triangle
+// to its image (in the plane, or the chord triangle on the sphere): 2 for a
+// similarity, and without bound as the image flattens. In terms of the Gram
+// matrix (a, b; b, d) of two edges of the surface triangle, of area A, and
+// the image edges e1, e2, it is c L / A' with c = 1 / (2 A),
+// L = d |e1|^2 - 2 b e1.e2 + a |e2|^2 and A' = |e1 x e2| (twice the image
+// area). The energy is its mean weighted by the surface areas.
+//
+// Two uses:
+// - keeping a map one-to-one (`barrier`): from a map whose faces all turn
+//   the right way, the steps never go past the first time, along the segment
+//   from the current points, at which an image triangle flattens (on the
+//   sphere: at which its chord plane reaches the centre). The orientation
+//   along the segment is a polynomial of degree 3 in the step length, whose
+//   first positive root is found by bisection between its critical points;
+//   the points after a step are also checked with exact predicates, and a
+//   step that fails the check is halved. The map thus passes through maps
+//   that all are one-to-one: on a closed surface the degree cannot change,
+//   and with a convex boundary held fixed no fold can appear. On the sphere
+//   a share of 1/64 of the energy measures the image area signed, as
+//   det(x0, e1, e2) (twice the chord triangle's area times the distance of
+//   its plane to the centre), a barrier against a chord plane reaching the
+//   centre, which turns a large chord triangle over without flattening it.
+// - untangling (`untangle`): from a map with some faces turned over, the
+//   area A'' = det(p0, e1, e2) (p0 = x0 on the sphere, (0, 0, 1) in the
+//   plane) is used signed, and 1 / q with q = A'' / (c L) is replaced by
+//   1 / chi(q) with chi(q) = (q + sqrt(eps^2 + q^2)) / 2, finite for every
+//   q (Garanzha, Kaporin, Kudryavtseva, Protais, Ray, Sokolov, "Foldover-free
+//   maps in 50 lines of code", ACM TOG 2021); eps shrinks from step to step
+//   until every face turns the right way. Nothing is guaranteed: the caller
+//   checks the result.
+//
+// The steps are projected Newton steps (each face's Hessian made positive
+// semi-definite, and a relative damping for the directions the energy does
+// not see: translations, rotations, Moebius transformations), taken in the
+// tangent planes of the vertices; on the sphere each point is then put back
+// on it, which does not change the sign of any orientation.
+
+// The surface triangle of a face: Gram matrix of its edges from corner 0,
+// and its share of the total area.
+struct Conformal_energy_face
+{
+  double a = 0., b = 0., d = 0.;      // |e1|^2, e1.e2, |e2|^2
+  double inverse_twice_area = 0.;     // 1 / (2 A)
+  double weight = 0.;                 // A / total area
+};
+
+inline std::vector<Conformal_energy_face> conformal_energy_faces(const Indexed_mesh& m)
+{
+  std::vector<Conformal_energy_face> faces(m.number_of_faces);
+  double total = 0.;
+  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+  {
+    const std::array<double, 3>& p0 = m.points[std::size_t(m.face_vertex[3 * f])];
+    const std::array<double, 3> e1 = difference(m.points[std::size_t(m.face_vertex[3 * f + 1])], p0);
+    const std::array<double, 3> e2 = difference(m.points[std::size_t(m.face_vertex[3 * f + 2])], p0);
+    const std::array<double, 3> n = cross(e1, e2);
+    const double twice_area = std::sqrt(dot(n, n));
+    faces[f].a = dot(e1, e1);
+    faces[f].b = dot(e1, e2);
+    faces[f].d = dot(e2, e2);
+    faces[f].inverse_twice_area = 1. / twice_area;
+    faces[f].weight = twice_area;
+    total += twice_area;
+  }
+  for(Conformal_energy_face& face : faces)
+    face.weight /= total;
+  return faces;
+}
+
+typedef Eigen::Matrix<double, 6, 1> Vector6;
+typedef Eigen::Matrix<double, 6, 6> Matrix6;
+typedef Eigen::Matrix<double, 9, 1> Vector9;
+typedef Eigen::Matrix<double, 9, 9> Matrix9;
+
+// A function of the variables (x0, e1, e2) of a face (9 numbers), with its
+// gradient and Hessian when they are asked for.
+struct Face_function
+{
+  double value = 0.;
+  Vector9 gradient = Vector9::Zero();
+  Matrix9 hessian = Matrix9::Zero();
+};
+
+// The cross-product matrix [a]x, with [a]x b = a x b.
+inline Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a)
+{
+  Eigen::Matrix3d m;
+  m << 0., -a[2], a[1], a[2], 0., -a[0], -a[1], a[0], 0.;
+  return m;
+}
+
+// The distortion term weight psi(q), q = area / (c L), psi(q) = 1 / q
+// (epsilon = 0, where q > 0 is required) or 1 / chi(q) (see above), added
+// to `value` and, if given, to the derivatives.
+inline bool add_distortion(double weight, double c, const Face_function& l, const Face_function& area,
+                           double epsilon, bool derivatives, Face_function& f)
+{
+  const double cl = c * l.value;
+  const double q = area.value / cl;
+  double chi = q, chi1 = 1., chi2 = 0.;
+  if(epsilon > 0.)
+  {
+    const double root = std::sqrt(epsilon * epsilon + q * q);
+    chi = 0.5 * (q + root);
+    chi1 = 0.5 * (1. + q / root);
+    chi2 = 0.5 * epsilon * epsilon / (root * root * root);
+  }
+  if(!(chi > 0.) || !std::isfinite(chi))
+    return false;
+  f.value += weight / chi;
+  if(!derivatives)
+    return true;
+  const double psi1 = -chi1 / (chi * chi), psi2 = 2. * chi1 * chi1 / (chi * chi * chi) - chi2 / (chi * chi);
+  // q = A / M with M = c L.
+  const Vector9 gm = c * l.gradient;
+  const Vector9 gq = area.gradient / cl - area.value * gm / (cl * cl);
+  const Matrix9 hq = area.hessian / cl - (area.gradient * gm.transpose() + gm * area.gradient.transpose()) / (cl * cl) -
+                     area.value * c * l.hessian / (cl * cl) + 2. * area.value * gm * gm.transpose() / (cl * cl * cl);
+  f.gradient += weight * psi1 * gq;
+  f.hessian += weight * (psi2 * gq * gq.transpose() + psi1 * hq);
+  return true;
+}
+
+// How the distortion of a face is measured (see the comment at the top).
+struct Distortion_measure
+{
+  Image_surface surface = Image_surface::PLANE;
+  double untangling_epsilon = 0.; // 0: the barrier
+  double radial_share = 1. / 64.; // sphere, barrier: the share measured with det(x0, e1, e2)
+};
+
+// The weighted distortion of one face whose image has corners x0, x1, x2,
+// with its derivatives with respect to (x0, e1, e2) if asked. False (and an
+// infinite value) for a face that the barrier forbids.
+inline bool face_distortion(const Conformal_energy_face& r, const Distortion_measure& measure, const Point_array& x0,
+                            const Point_array& x1, const Point_array& x2, bool derivatives, Face_function& f)
+{
+  const bool sphere = measure.surface == Image_surface::UNIT_SPHERE;
+  const Eigen::Vector3d P0 = sphere ? Eigen::Vector3d(x0[0], x0[1], x0[2]) : Eigen::Vector3d(0., 0., 1.);
+  const Eigen::Vector3d E1(x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]);
+  const Eigen::Vector3d E2(x2[0] - x0[0], x2[1] - x0[1], x2[2] - x0[2]);
+  const Eigen::Vector3d N = E1.cross(E2);
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  f = Face_function();
+
+  Face_function l;
+  l.value = r.d * E1.squaredNorm() - 2. * r.b * E1.dot(E2) + r.a * E2.squaredNorm();
+  Face_function det; // det(p0, e1, e2)
+  det.value = P0.dot(N);
+  if(derivatives)
+  {
+    l.gradient.segment<3>(3) = 2. * r.d * E1 - 2. * r.b * E2;
+    l.gradient.segment<3>(6) = 2. * r.a * E2 - 2. * r.b * E1;
+    l.hessian.block<3, 3>(3, 3) = 2. * r.d * I;
+    l.hessian.block<3, 3>(6, 6) = 2. * r.a * I;
+    l.hessian.block<3, 3>(3, 6) = l.hessian.block<3, 3>(6, 3) = -2. * r.b * I;
+    if(sphere)
+      det.gradient.segment<3>(0) = N;
+    det.gradient.segment<3>(3) = E2.cross(P0);
+    det.gradient.segment<3>(6) = P0.cross(E1);
+    det.hessian.block<3, 3>(3, 6) = -cross_matrix(P0);
+    det.hessian.block<3, 3>(6, 3) = cross_matrix(P0);
+    if(sphere)
+    {
+      det.hessian.block<3, 3>(0, 3) = -cross_matrix(E2);
+      det.hessian.block<3, 3>(3, 0) = cross_matrix(E2);
+      det.hessian.block<3, 3>(0, 6) = cross_matrix(E1);
+      det.hessian.block<3, 3>(6, 0) = -cross_matrix(E1);
+    }
+  }
+  const double c = r.inverse_twice_area;
+  bool ok = true;
+  if(!sphere || measure.untangling_epsilon > 0.)
+    ok = add_distortion(r.weight, c, l, det, measure.untangling_epsilon, derivatives, f);
+  else
+  {
+    // |e1 x e2|, and its derivatives with J = d n / d(e1, e2) = [-[e2]x, [e1]x].
+    Face_function area;
+    area.value = N.norm();
+    if(derivatives && area.value > 0.)
+    {
+      const Eigen::Vector3d unit = N / area.value;
+      Eigen::Matrix<double, 3, 9> jacobian = Eigen::Matrix<double, 3, 9>::Zero();
+      jacobian.block<3, 3>(0, 3) = -cross_matrix(E2);
+      jacobian.block<3, 3>(0, 6) = cross_matrix(E1);
+      area.gradient = jacobian.transpose() * unit;
+      area.hessian = (jacobian.transpose() * jacobian - area.gradient * area.gradient.transpose()) / area.value;
+      area.hessian.block<3, 3>(3, 6) -= cross_matrix(unit);
+      area.hessian.block<3, 3>(6, 3) += cross_matrix(unit);
+    }
+    const double share = measure.radial_share;
+    ok = area.value > 0. && add_distortion((1. - share) * r.weight, c, l, area, 0., derivatives, f) &&
+         (share == 0. || add_distortion(share * r.weight, c, l, det, 0., derivatives, f));
+  }
+  if(!ok)
+    f.value = std::numeric_limits<double>::infinity();
+  return ok;
+}
+
+inline double conformal_energy(const Indexed_mesh& m, const std::vector<Conformal_energy_face>& faces,
+                               const Distortion_measure& measure, const std::vector<Point_array>& x)
+{
+  double total = 0.;
+  Face_function f;
+  for(std::size_t fi = 0; fi < m.number_of_faces; ++fi)
+  {
+    face_distortion(faces[fi], measure, x[std::size_t(m.face_vertex[3 * fi])], x[std::size_t(m.face_vertex[3 * fi + 1])],
+                    x[std::size_t(m.face_vertex[3 * fi + 2])], false, f);
+    total += f.value;
+  }
+  return total;
+}
+
+// The least q = det(p0, e1, e2) / (c L) over the faces (see the comment at
+// the top): 1/2 for a similarity, negative for a face turned over.
+inline double smallest_normalized_area(const Indexed_mesh& m, const std::vector<Conformal_energy_face>& faces,
+                                       Image_surface surface, const std::vector<Point_array>& x)
+{
+  double least = std::numeric_limits<double>::infinity();
+  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+  {
+    const Point_array& x0 = x[std::size_t(m.face_vertex[3 * f])];
+    const std::array<double, 3> e1 = difference(x[std::size_t(m.face_vertex[3 * f + 1])], x0);
+    const std::array<double, 3> e2 = difference(x[std::size_t(m.face_vertex[3 * f + 2])], x0);
+    const std::array<double, 3> p0 = surface == Image_surface::UNIT_SPHERE ? x0 : Point_array{{0., 0., 1.}};
+    const Conformal_energy_face& r = faces[f];
+    const double l = r.d * dot(e1, e1) - 2. * r.b * dot(e1, e2) + r.a * dot(e2, e2);
+    least = std::min(least, dot(p0, cross(e1, e2)) / (r.inverse_twice_area * l));
+  }
+  return least;
+}
+
+// The mean distortion sigma1/sigma2 + sigma2/sigma1 of a map whose faces all
+// turn the right way (2 for a conformal map), infinite otherwise: the figure
+// reported to users.
+inline double mean_conformal_distortion(const Indexed_mesh& m, Image_surface surface, const std::vector<Point_array>& x)
+{
+  Distortion_measure measure;
+  measure.surface = surface;
+  measure.radial_share = 0.;
+  return conformal_energy(m, conformal_energy_faces(m), measure, x);
+}
+
+// The first t in (0, 1] at which c0 + c1 t + c2 t^2 + c3 t^3 vanishes, given
+// c0 > 0, or infinity if it stays positive there: bisection on the first
+// interval between critical points where it changes sign.
+inline double first_positive_root(double c0, double c1, double c2, double c3)
+{
+  auto value = [&](double t) { return c0 + t * (c1 + t * (c2 + t * c3)); };
+  double ends[4];
+  int count = 0;
+  // Critical points: roots of c1 + 2 c2 t + 3 c3 t^2 in (0, 1).
+  const double qa = 3. * c3, qb = 2. * c2, qc = c1;
+  auto keep = [&](double t) {
+    if(t > 0. && t < 1.)
+      ends[count++] = t;
+  };
+  if(qa != 0.)
+  {
+    const double disc = qb * qb - 4. * qa * qc;
+    if(disc >= 0.)
+    {
+      // The root of larger magnitude first, the other from the product.
+      const double q = -0.5 * (qb + (qb >= 0. ? std::sqrt(disc) : -std::sqrt(disc)));
+      if(q != 0.)
+      {
+        keep(q / qa);
+        keep(qc / q);
+      }
+    }
+  }
+  else if(qb != 0.)
+    keep(-qc / qb);
+  std::sort(ends, ends + count);
+  ends[count++] = 1.;
+  double left = 0.;
+  for(int i = 0; i < count; ++i)
+  {
+    const double right = ends[i];
+    if(value(right) <= 0.)
+    {
+      double low = left, high = right;
+      for(int k = 0; k < 60 && high - low > 1e-15 * high; ++k)
+      {
+        const double mid = 0.5 * (low + high);
+        (value(mid) > 0. ? low : high) = mid;
+      }
+      return low;
+    }
+    left = right;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+inline double determinant(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c)
+{
+  return dot(a, cross(b, c));
+}
+
+// The largest step length in (0, 1] along which no image triangle of a face
+// touched by `step` becomes flat (infinity if none does in [0, 1]), 0 if one
+// is flat already. `step[v]` is the displacement of vertex v for a step of
+// length 1.
+inline double largest_safe_step(const Indexed_mesh& m, Image_surface surface, const std::vector<Point_array>& x,
+                                const std::vector<Point_array>& step)
+{
+  const std::array<double, 3> zero{{0., 0., 0.}};
+  double t = std::numeric_limits<double>::infinity();
+  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+  {
+    const std::size_t v0 = std::size_t(m.face_vertex[3 * f]), v1 = std::size_t(m.face_vertex[3 * f + 1]),
+                      v2 = std::size_t(m.face_vertex[3 * f + 2]);
+    // det(p0 + t q0, u + t du, w + t dw) with u, w the edges from corner 0:
+    // on the sphere p0 = x0; in the plane p0 = (0, 0, 1), which makes it the
+    // planar orientation of the edges.
+    const std::array<double, 3> u = difference(x[v1], x[v0]), w = difference(x[v2], x[v0]);
+    const std::array<double, 3> du = difference(step[v1], step[v0]), dw = difference(step[v2], step[v0]);
+    const bool sphere = surface == Image_surface::UNIT_SPHERE;
+    if(du == zero && dw == zero && (!sphere || step[v0] == zero))
+      continue;
+    const std::array<double, 3> p0 = sphere ? x[v0] : std::array<double, 3>{{0., 0., 1.}};
+    const std::array<double, 3> q0 = sphere ? step[v0] : zero;
+    const double c0 = determinant(p0, u, w);
+    const double c1 = determinant(q0, u, w) + determinant(p0, du, w) + determinant(p0, u, dw);
+    const double c2 = determinant(q0, du, w) + determinant(q0, u, dw) + determinant(p0, du, dw);
+    const double c3 = determinant(q0, du, dw);
+    if(!(c0 > 0.))
+      return 0.;
+    t = std::min(t, first_positive_root(c0, c1, c2, c3));
+  }
+  return t;
+}
+
+// An orthonormal basis of the plane in which a vertex at x moves.
+inline std::array<Point_array, 2> tangent_basis(Image_surface surface, const Point_array& x)
+{
+  if(surface == Image_surface::PLANE)
+    return {{Point_array{{1., 0., 0.}}, Point_array{{0., 1., 0.}}}};
+  // The coordinate axis least aligned with x, made orthogonal to it.
+  int axis = 0;
+  for(int k = 1; k < 3; ++k)
+    if(std::abs(x[std::size_t(k)]) < std::abs(x[std::size_t(axis)]))
+      axis = k;
+  Point_array e{{0., 0., 0.}};
+  e[std::size_t(axis)] = 1.;
+  Point_array t1 = cross(x, e);
+  const double length = std::sqrt(dot(t1, t1));
+  for(double& c : t1)
+    c /= length;
+  return {{t1, cross(x, t1)}};
+}
+
+// The solver's matrix type holding `s` (both triangles given).
+template <class Matrix>
+Matrix matrix_from_eigen(const Eigen::SparseMatrix<double>& s)
+{
+  if constexpr(Wraps_eigen_matrix<Matrix>::value)
+    return Matrix(s);
+  else
+  {
+    Matrix a(int(s.rows()), int(s.cols()));
+    for(int c = 0; c < s.outerSize(); ++c)
+      for(Eigen::SparseMatrix<double>::InnerIterator it(s, c); it; ++it)
+        a.add_coef(int(it.row()), int(it.col()), it.value());
+    return a;
+  }
+}
+
+// What minimize_conformal_energy() did.
+struct Conformal_energy_descent
+{
+  int iterations = 0;
+  bool converged = false; // the relative decrease fell below the tolerance (barrier), or all faces turn the right way (untangling)
+};
+
+// How minimize_conformal_energy() runs.
+struct Conformal_energy_settings
+{
+  Image_surface surface = Image_surface::PLANE;
+  bool untangle = false;      // else the barrier, which needs a start whose faces all turn the right way
+  int max_iterations = 100;
+  double tolerance = 1e-7;    // barrier: stop when a step lowers the energy by less than this fraction
+};
+
+// Lowers the conformal energy of the map `x` (unit vectors on the sphere,
+// or points with a third coordinate 0 in the plane); vertices with
+// `fixed[v]` do not move. With the barrier, `x` stays a map with every face
+// positively oriented (exactly); untangling stops as soon as it is one.
+template <class SolverTraits>
+Conformal_energy_descent minimize_conformal_energy(const Indexed_mesh& m, const std::vector<char>& fixed,
+                                                   SolverTraits& solver, const Conformal_energy_settings& settings,
+                                                   std::vector<Point_array>& x)
+{
+  typedef typename SolverTraits::Matrix Matrix;
+  typedef typename SolverTraits::Vector Vector;
+  typedef typename SolverTraits::NT NT;
+  const Image_surface surface = settings.surface;
+  const std::size_t nv = m.number_of_vertices;
+  const std::vector<Conformal_energy_face> faces = conformal_energy_faces(m);
+  std::vector<int> unknown(nv, no_index);
+  int n = 0;
+  for(std::size_t v = 0; v < nv; ++v)
+    if(!fixed[v])
+    {
+      unknown[v] = n;
+      n += 2;
+    }
+  Conformal_energy_descent report;
+  if(settings.untangle && count_image_orientations(m, surface, x).all_positive())
+  {
+    report.converged = true;
+    return report;
+  }
+  Distortion_measure measure;
+  measure.surface = surface;
+  measure.untangling_epsilon = settings.untangle ? 0.1 : 0.;
+  double energy = conformal_energy(m, faces, measure, x);
+  if(n == 0 || !std::isfinite(energy))
+    return report;
+
+  double damping = 1e-9; // relative to the mean diagonal of the Hessian
+  std::vector<std::array<Point_array, 2> > basis(nv);
+  std::vector<Eigen::Triplet<double> > triplets;
+  Eigen::VectorXd gradient(n);
+  std::vector<Point_array> step(nv), trial(nv);
+  double stalled_worst = -std::numeric_limits<double>::infinity();
+  int stalled_since = 0;
+  Face_function f;
+  for(report.iterations = 0; report.iterations < settings.max_iterations;)
+  {
+    for(std::size_t v = 0; v < nv; ++v)
+      basis[v] = tangent_basis(surface, x[v]);
+    triplets.clear();
+    gradient.setZero();
+    for(std::size_t fi = 0; fi < m.number_of_faces; ++fi)
+    {
+      const int* corner = &m.face_vertex[3 * fi];
+      face_distortion(faces[fi], measure, x[std::size_t(corner[0])], x[std::size_t(corner[1])],
+                      x[std::size_t(corner[2])], true, f);
+      // d(x0, e1, e2) / d(tangent coordinates of the three corners).
+      Eigen::Matrix<double, 9, 6> chain = Eigen::Matrix<double, 9, 6>::Zero();
+      for(int i = 0; i < 3; ++i)
+      {
+        const std::size_t v = std::size_t(corner[i]);
+        if(fixed[v])
+          continue;
+        for(int j = 0; j < 2; ++j)
+          for(int k = 0; k < 3; ++k)
+          {
+            const double t = basis[v][std::size_t(j)][std::size_t(k)];
+            if(i == 0)
+            {
+              chain(k, 2 * i + j) = t;
+              chain(3 + k, 2 * i + j) = -t;
+              chain(6 + k, 2 * i + j) = -t;
+            }
+            else
+              chain(3 * i + k, 2 * i + j) = t;
+          }
+      }
+      const Vector6 g = chain.transpose() * f.gradient;
+      const Matrix6 h = chain.transpose() * f.hessian * chain;
+      Eigen::SelfAdjointEigenSolver<Matrix6> eigen(h);
+      const Matrix6 projected = eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.).asDiagonal() *
+                                eigen.eigenvectors().transpose();
+      for(int i = 0; i < 3; ++i)
+      {
+        const int ri = unknown[std::size_t(corner[i])];
+        if(ri == no_index)
+          continue;
+        gradient[ri] += g[2 * i];
+        gradient[ri + 1] += g[2 * i + 1];
+        for(int j = 0; j < 3; ++j)
+        {
+          const int rj = unknown[std::size_t(corner[j])];
+          if(rj == no_index)
+            continue;
+          for(int a = 0; a < 2; ++a)
+            for(int b = 0; b < 2; ++b)
+              triplets.emplace_back(ri + a, rj + b, projected(2 * i + a, 2 * j + b));
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> hessian(n, n);
+    hessian.setFromTriplets(triplets.begin(), triplets.end());
+    double mean_diagonal = 0.;
+    for(int i = 0; i < n; ++i)
+      mean_diagonal += hessian.coeff(i, i);
+    mean_diagonal = mean_diagonal > 0. ? mean_diagonal / n : 1.;
+
+    // Solve (H + damping) d = -g; more damping when the factorization or the
+    // step fails.
+    bool stepped = false;
+    double decrease = 0.;
+    while(!stepped && damping < 1e6)
+    {
+      Eigen::SparseMatrix<double> damped = hessian;
+      for(int i = 0; i < n; ++i)
+        damped.coeffRef(i, i) += damping * mean_diagonal;
+      Matrix a = matrix_from_eigen<Matrix>(damped);
+      NT denominator = 1;
+      Vector b(n), d(n);
+      for(int i = 0; i < n; ++i)
+        b[i] = -gradient[i];
+      if(!solver.factor(a, denominator) || !solver.linear_solver(b, d))
+      {
+        damping *= 100.;
+        continue;
+      }
+      double slope = 0.;
+      for(int i = 0; i < n; ++i)
+        slope -= double(d[i] / denominator) * b[i];
+      if(!(slope < 0.))
+      {
+        damping *= 100.;
+        continue;
+      }
+      for(std::size_t v = 0; v < nv; ++v)
+      {
+        step[v] = Point_array{{0., 0., 0.}};
+        const int r = unknown[v];
+        if(r == no_index)
+          continue;
+        for(int k = 0; k < 3; ++k)
+          step[v][std::size_t(k)] = double(d[r] / denominator) * basis[v][0][std::size_t(k)] +
+                                    double(d[r + 1] / denominator) * basis[v][1][std::size_t(k)];
+      }
+      double t = 1.;
+      if(!settings.untangle)
+      {
+        const double safe = largest_safe_step(m, surface, x, step);
+        t = safe > 1. ? 1. : 0.9 * safe;
+      }
+      for(; t > 1e-12; t *= 0.5)
+      {
+        for(std::size_t v = 0; v < nv; ++v)
+        {
+          for(int k = 0; k < 3; ++k)
+            trial[v][std::size_t(k)] = x[v][std::size_t(k)] + t * step[v][std::size_t(k)];
+          if(surface == Image_surface::UNIT_SPHERE)
+          {
+            const double norm = std::sqrt(dot(trial[v], trial[v]));
+            for(double& c : trial[v])
+              c /= norm;
+          }
+        }
+        const double trial_energy = conformal_energy(m, faces, measure, trial);
+        if(!(trial_energy <= energy + 1e-4 * t * slope))
+          continue;
+        if(!settings.untangle && !count_image_orientations(m, surface, trial).all_positive())
+          continue;
+        decrease = energy - trial_energy;
+        x.swap(trial);
+        energy = trial_energy;
+        stepped = true;
+        break;
+      }
+      if(stepped)
+        damping = std::max(damping * 0.1, 1e-12);
+      else
+        damping *= 100.;
+    }
+    if(!stepped)
+      break;
+    ++report.iterations;
+    if(settings.untangle)
+    {
+      if(count_image_orientations(m, surface, x).all_positive())
+      {
+        report.converged = true;
+        break;
+      }
+      // Garanzha et al.'s rule: eps such that the worst face's chi shrinks by
+      // the factor (1 - sigma), sigma the relative decrease of the step.
+      const double sigma = std::max(decrease / (energy + decrease), 0.1);
+      const double worst = smallest_normalized_area(m, faces, surface, x);
+      const double e = measure.untangling_epsilon;
+      const double mu = (1. - sigma) * 0.5 * (worst + std::sqrt(e * e + worst * worst));
+      measure.untangling_epsilon = worst < mu ? 2. * std::sqrt(mu * (mu - worst)) : 1e-12;
+      // Give up when the worst face has not come a tenth nearer to turning
+      // the right way in 10 steps.
+      if(worst > 0.9 * stalled_worst)
+      {
+        stalled_worst = worst;
+        stalled_since = report.iterations;
+      }
+      else if(report.iterations - stalled_since >= 10)
+        break;
+      energy = conformal_energy(m, faces, measure, x);
+    }
+    else if(decrease < settings.tolerance * energy)
+    {
+      report.converged = true;
+      break;
+    }
+  }
+  return report;
+}
+
+} // namespace internal
+} // namespace Global_conformal_parameterization
+} // namespace CGAL
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_INJECTIVE_CONFORMAL_OPTIMIZATION_H
