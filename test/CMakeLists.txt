@@ -9,6 +9,7 @@ add_executable(gcp_tests
   test_generators.cpp
   test_topology.cpp
   test_forms.cpp
+  test_genus_zero.cpp
   test_atlas.cpp
   test_pictures.cpp)
 target_link_libraries(gcp_tests PRIVATE Global_conformal_parameterization Catch2::Catch2 PNG::PNG)
