@@ -4,7 +4,8 @@
 //           [--atlas] [--geometry-image N PREFIX] [--auto-holes MAX]
 //           [--render FILE.png] [--render-uv FILE.png] [--picture-size PIXELS]
 //           [--repair] [--merge-points TOL] [--needle-ratio R] [--components largest|all]
-//           [--solver ldlt|cg|cholmod] [--exact-complex-structure] [--verbose]
+//           [--solver ldlt|cg|cholmod] [--exact-complex-structure] [--angle-optimization when-needed|always]
+//           [--verbose]
 //
 // Reads an OFF, OBJ, PLY, STL or GOCAD file (GCP::read_polygon_soup_file),
 // triangulates its polygons and leaves out the points no face uses
@@ -16,7 +17,10 @@
 // --merge-points merges points closer than TOL first; --components all maps
 // every component on its own (output files and report entries per component).
 // A closed genus-0 mesh is mapped to the unit sphere and a topological disk to
-// the unit disk instead (the report's "method" says which).
+// the unit disk instead (the report's "method" says which), one-to-one or not
+// at all (exit 1); --angle-optimization always also minimizes the angle
+// distortion of a linear map that does not fold. Options that do not apply
+// to the topology are named in one line and under "ignored_options".
 // --atlas cuts a closed mesh into one parallelogram chart per handle (the UVs
 // of --uv are then the charts', one OBJ group per chart); --geometry-image
 // resamples every chart on an N x N grid and writes PREFIX_chartK_positions.pfm,
@@ -933,7 +937,7 @@ int main(int argc, char** argv)
   }
   options.angle_optimization =
     angle_optimization == "always" ? GCP::Angle_optimization::ALWAYS : GCP::Angle_optimization::WHEN_NEEDED;
-  for(const char* name : {"--form", "--atlas", "--geometry-image", "--exact-complex-structure", "--auto-holes"})
+  for(const char* name : {"--form", "--atlas", "--geometry-image", "--exact-complex-structure"})
     if(app.count(name) > 0)
       options.holomorphic_form_options.push_back(name);
   if(app.count("--angle-optimization") > 0)

@@ -318,7 +318,6 @@ void map_to_sphere(const Indexed_mesh& m, SolverTraits& solver, const Genus_zero
     optimize_map(m, Image_surface::UNIT_SPHERE, spread_vertices(points), false, solver, options, result, points);
     Genus_zero_map_options free_steps = options;
     free_steps.max_optimization_steps = std::min(options.max_optimization_steps, 10);
-    free_steps.optimization_tolerance = std::max(options.optimization_tolerance, 1e-5);
     optimize_map(m, Image_surface::UNIT_SPHERE, none_fixed, false, solver, free_steps, result, points);
     centre(points);
   }
