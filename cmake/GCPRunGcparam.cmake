@@ -2,7 +2,7 @@
 #
 #   cmake -DGCPARAM=exe -DARGS="a|b|c" [-DEXPECT_RC=n|any] [-DINPUT=file] [-DREPORT=file.json]
 #         [-DCHECKS="key.path=value|key.path~text|..."] [-DOUTPUT=file] [-DRENAME_INPUT_INVALID_UTF8=ON]
-#         -P GCPRunGcparam.cmake
+#         [-DQUIET=ON] -P GCPRunGcparam.cmake
 #
 # ARGS and CHECKS are separated by '|'. EXPECT_RC "any" accepts 0 and 1 (a
 # result or a clean refusal, for maps that other work is still improving);
@@ -11,7 +11,8 @@
 # with '.' (array elements by index); "=" compares the value, "~" looks for
 # a substring. OUTPUT must begin with gcparam's comment on its mesh.
 # RENAME_INPUT_INVALID_UTF8 runs gcparam on a copy of INPUT whose name holds
-# the byte 0xFF, which is not UTF-8.
+# the byte 0xFF, which is not UTF-8. QUIET requires an empty standard error
+# (a successful run prints nothing error-like).
 
 string(REPLACE "|" ";" args "${ARGS}")
 if(RENAME_INPUT_INVALID_UTF8)
@@ -41,6 +42,10 @@ if(EXPECT_RC STREQUAL "any")
   endif()
 elseif(NOT rc STREQUAL "${EXPECT_RC}")
   message(FATAL_ERROR "gcparam exited with '${rc}', expected ${EXPECT_RC}")
+endif()
+
+if(QUIET AND NOT err STREQUAL "")
+  message(FATAL_ERROR "gcparam wrote to standard error: '${err}'")
 endif()
 
 if(INPUT)

@@ -32,12 +32,13 @@ add_test(NAME example_gcparam_auto_holes
 add_test(NAME example_gcparam_rejects_non_manifold COMMAND gcparam "${GCP_DATA_DIR}/fan3.obj")
 set_tests_properties(example_gcparam_rejects_non_manifold PROPERTIES WILL_FAIL TRUE)
 
-# gcparam_case(NAME [RC n|any] [INPUT file] [OUTPUT file] [ARGS ...] [CHECKS ...] [UTF8])
+# gcparam_case(NAME [RC n|any] [INPUT file] [OUTPUT file] [ARGS ...] [CHECKS ...] [UTF8] [QUIET])
 # runs gcparam INPUT --report NAME.json ARGS through cmake/GCPRunGcparam.cmake,
 # which checks the exit status, that INPUT is unchanged, the report's values
-# (CHECKS, "key.path=value" or "key.path~text") and OUTPUT's comment.
+# (CHECKS, "key.path=value" or "key.path~text"), OUTPUT's comment and, with
+# QUIET, that nothing was written to standard error.
 function(gcparam_case name)
-  cmake_parse_arguments(C "UTF8" "RC;INPUT;OUTPUT" "ARGS;CHECKS" ${ARGN})
+  cmake_parse_arguments(C "UTF8;QUIET" "RC;INPUT;OUTPUT" "ARGS;CHECKS" ${ARGN})
   if(NOT DEFINED C_RC)
     set(C_RC 0)
   endif()
@@ -51,9 +52,21 @@ function(gcparam_case name)
   add_test(NAME gcparam_${name}
            COMMAND "${CMAKE_COMMAND}" "-DGCPARAM=$<TARGET_FILE:gcparam>" "-DARGS=${args}" "-DEXPECT_RC=${C_RC}"
                    "-DINPUT=${C_INPUT}" "-DREPORT=${report}" "-DCHECKS=${checks}" "-DOUTPUT=${C_OUTPUT}"
-                   "-DRENAME_INPUT_INVALID_UTF8=${C_UTF8}" -P "${PROJECT_SOURCE_DIR}/cmake/GCPRunGcparam.cmake")
+                   "-DRENAME_INPUT_INVALID_UTF8=${C_UTF8}" "-DQUIET=${C_QUIET}"
+                   -P "${PROJECT_SOURCE_DIR}/cmake/GCPRunGcparam.cmake")
 endfunction()
 set(out "${CMAKE_CURRENT_BINARY_DIR}")
+
+# Genus-0 maps: one-to-one, nothing error-like printed, options that do not
+# apply named in the report.
+gcparam_case(genus0_sphere_ignored_options QUIET INPUT "${GCP_DATA_DIR}/sphere.obj"
+             ARGS --form optimal --atlas --uv "${out}/sphere_map.obj" OUTPUT "${out}/sphere_map.obj"
+             CHECKS status=Success "method=sphere map" ignored_options.0=--form ignored_options.1=--atlas
+                    "genus_zero.construction=linear conformal map" distortion.flipped_faces=0)
+gcparam_case(genus0_disk_always QUIET INPUT "${GCP_DATA_DIR}/face.obj" ARGS --angle-optimization always
+             CHECKS status=Success "method=disk map" genus_zero.angle_optimized=ON distortion.flipped_faces=0)
+gcparam_case(forms_ignore_angle_optimization QUIET INPUT "${GCP_DATA_DIR}/torus.obj" ARGS --angle-optimization always
+             CHECKS status=Success ignored_options.0=--angle-optimization)
 
 # Polygons are triangulated, and the outputs say so.
 gcparam_case(polygons_l_prism INPUT "${GCP_DATA_DIR}/l_prism.obj" ARGS --uv "${out}/l_prism.obj" OUTPUT "${out}/l_prism.obj"
@@ -63,10 +76,10 @@ gcparam_case(quads_torus INPUT "${GCP_DATA_DIR}/quad_torus.off" ARGS --uv "${out
              CHECKS status=Success input.triangulated_faces=288 input.faces=576 input.genus=1 distortion.flipped_faces=0)
 
 # Each defect of the data folder: its code without --repair, a truthful
-# repair report with it. (Some repaired meshes are disks without an
-# interior vertex, which the disk map refuses today: RC any.)
+# repair report with it, and a map of the repaired mesh (some are disks
+# without an interior vertex).
 gcparam_case(fan3 RC 1 INPUT "${GCP_DATA_DIR}/fan3.obj" CHECKS "status=An edge is shared by more than two faces")
-gcparam_case(fan3_repair RC any INPUT "${GCP_DATA_DIR}/fan3.obj" ARGS --repair
+gcparam_case(fan3_repair INPUT "${GCP_DATA_DIR}/fan3.obj" ARGS --repair
              CHECKS repair.enabled=ON repair.steps.2.step=split_non_manifold repair.steps.2.non_manifold_edges=1
                     repair.steps.2.duplicated_points=4 repair.steps.5.component_sizes.2=1 input.faces=1)
 gcparam_case(hourglass RC 1 INPUT "${GCP_DATA_DIR}/hourglass_ico.obj" CHECKS "message~vertex 22 is non-manifold")
@@ -81,7 +94,7 @@ gcparam_case(moebius_repair RC 1 INPUT "${GCP_DATA_DIR}/moebius.obj" ARGS --repa
              CHECKS "status=The surface is not orientable" "message~no repair makes it orientable")
 gcparam_case(degenerate RC 1 INPUT "${GCP_DATA_DIR}/degtri_four.off"
              CHECKS "message~face 0 (vertices 0, 1, 2) is degenerate")
-gcparam_case(degenerate_repair RC any INPUT "${GCP_DATA_DIR}/degtri_four.off" ARGS --repair
+gcparam_case(degenerate_repair INPUT "${GCP_DATA_DIR}/degtri_four.off" ARGS --repair
              CHECKS repair.steps.3.step=remove_degenerate_faces repair.steps.3.degenerate_faces=1 repair.steps.3.left=0
                     repair.steps.3.faces_removed=1 input.faces=3)
 gcparam_case(teapot RC 1 INPUT "${GCP_DATA_DIR}/teapot.obj" CHECKS "message~5 connected components")
@@ -123,16 +136,24 @@ endforeach()
 # The shared real meshes, when present.
 set(real "${GCP_SHARED_DATA_DIR}/real")
 if(EXISTS "${real}/igl_horse_quad.obj")
-  gcparam_case(real_horse_quad RC any INPUT "${real}/igl_horse_quad.obj"
+  gcparam_case(real_horse_quad INPUT "${real}/igl_horse_quad.obj"
                CHECKS input.triangulated_faces=2398 input.faces=4796)
   gcparam_case(real_bunny_unused_points INPUT "${real}/c3d_stanford-bunny.obj"
                CHECKS status=Success input.unused_points=1113 input.vertices=34834 input.boundary_loops=5)
-  gcparam_case(real_igea_strips RC any INPUT "${real}/c3d_igea.ply"
+  gcparam_case(real_igea_strips INPUT "${real}/c3d_igea.ply"
                CHECKS "input.notes.0~decoded 35048 triangle strips" input.faces=268686)
-  gcparam_case(real_multi_line_off RC any INPUT "${real}/igl_inspired_mesh_quads_Conjugate.off"
+  gcparam_case(real_multi_line_off INPUT "${real}/igl_inspired_mesh_quads_Conjugate.off"
                CHECKS "input.notes.0~1633 face records span several lines" input.triangulated_faces=1633)
-  gcparam_case(real_camel_merge_repair RC any INPUT "${real}/igl_camel_b.obj" ARGS --merge-points 0 --repair
+  gcparam_case(real_camel_merge_repair INPUT "${real}/igl_camel_b.obj" ARGS --merge-points 0 --repair
                CHECKS repair.steps.0.step=merge_points repair.steps.0.merged_points=243
                       repair.steps.3.non_manifold_vertices=1)
+  # The genus-0 meshes that crashed, got NaN or folded before the maps were
+  # made one-to-one: each now maps without a face turned over.
+  foreach(mesh cgal_regular_tetrahedron.off gc_tet.obj igl_cube.obj igl_2triangles.off igl_planexy.off
+               igl_xcylinder.obj igl_decimated-knight.off igl_cow.off igl_camel_b.obj c3d_fandisk.obj c3d_homer.obj)
+    string(MAKE_C_IDENTIFIER "${mesh}" id)
+    gcparam_case(real_genus0_${id} QUIET INPUT "${real}/${mesh}" ARGS --uv "${out}/real_genus0_${id}.obj"
+                 OUTPUT "${out}/real_genus0_${id}.obj" CHECKS status=Success distortion.flipped_faces=0)
+  endforeach()
 endif()
 add_test(NAME example_period_matrix COMMAND period_matrix)
