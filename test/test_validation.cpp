@@ -318,6 +318,7 @@ TEST_CASE("validate_polygon_soup: non-finite coordinates", "[validation][soup]")
   }
 }
 
+
 TEST_CASE("validate_polygon_soup: non-triangle faces", "[validation][soup]")
 {
   Points points;
@@ -872,5 +873,36 @@ TEMPLATE_TEST_CASE("validate_triangle_mesh", "[validation][mesh]", Surface_mesh,
     CHECK(report.code == GCP::ERROR_NON_MANIFOLD_VERTEX);
     CHECK_THAT(report.message, Contains("vertex 0 is non-manifold") && Contains("reaches 3 of the 6"));
     CHECK(report.number_of_components == 0); // stopped before the components
+  }
+}
+
+TEST_CASE("validate_polygon_soup and validate_triangle_mesh: sizes double precision cannot handle",
+          "[validation][soup][mesh]")
+{
+  // A torus scaled by 1e-150 gave NaN periods with "Success", one scaled by
+  // 1e160 a crash: squared lengths and areas underflow or overflow.
+  for(double scale : {1e-150, 1e-62, 1e61, 1e160})
+  {
+    INFO("scale " << scale);
+    Points points;
+    Polygons polygons;
+    octahedron(points, polygons);
+    for(Point& p : points)
+      p = Point(p.x() * scale, p.y() * scale, p.z() * scale);
+    const GCP::Validation_report soup = GCP::validate_polygon_soup(points, polygons);
+    INFO(soup.message);
+    CHECK(soup.code == GCP::ERROR_COORDINATE_OUT_OF_RANGE);
+    CHECK_THAT(soup.message, Contains("scale the mesh"));
+    const Surface_mesh mesh = mesh_from_soup<Surface_mesh>(points, polygons);
+    CHECK(GCP::validate_triangle_mesh(mesh).code == GCP::ERROR_COORDINATE_OUT_OF_RANGE);
+  }
+  for(double scale : {1e-55, 1e55})
+  {
+    Points points;
+    Polygons polygons;
+    octahedron(points, polygons);
+    for(Point& p : points)
+      p = Point(p.x() * scale, p.y() * scale, p.z() * scale);
+    CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::OK);
   }
 }

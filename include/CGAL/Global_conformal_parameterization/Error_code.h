@@ -36,7 +36,8 @@ enum Error_code
   ERROR_EMPTY_FILE,                ///< The file holds nothing but white space.
   ERROR_UNSUPPORTED_FILE_FEATURE,  ///< A valid file uses a feature of its format that is not read.
   ERROR_MALFORMED_FILE,            ///< A syntax error, a truncated file, or a header declaring more than the file holds.
-  ERROR_MAP_NOT_BIJECTIVE          ///< No one-to-one map was found: some face images would turn the wrong way (the map is still written, for inspection).
+  ERROR_MAP_NOT_BIJECTIVE,         ///< No one-to-one map was found: some face images would turn the wrong way (the map is still written, for inspection).
+  ERROR_COORDINATE_OUT_OF_RANGE    ///< The mesh is too small or too large for double precision (below 2^-200 across, or coordinates above 2^200).
 };
 
 /// \ingroup PkgGlobalConformalParameterizationEnums
@@ -70,6 +71,7 @@ inline const char* get_error_message(int error_code)
     case ERROR_UNSUPPORTED_FILE_FEATURE: return "The file uses a feature that is not read";
     case ERROR_MALFORMED_FILE: return "The file is malformed";
     case ERROR_MAP_NOT_BIJECTIVE: return "No one-to-one map was found";
+    case ERROR_COORDINATE_OUT_OF_RANGE: return "The mesh's coordinates are out of range";
     default: return "Unknown error";
   }
 }

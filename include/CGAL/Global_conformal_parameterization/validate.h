@@ -129,6 +129,53 @@ inline std::string non_finite_message(const char* element, std::size_t index,
   return out.str();
 }
 
+// The bounding box of the points, to refuse a mesh whose size double
+// precision cannot handle: lengths are squared and multiplied (areas,
+// cotangents, energies), so a size of 1e-150 underflows and 1e155 overflows.
+// The conformal maps do not depend on the size, so the user can rescale.
+struct Extent
+{
+  std::array<double, 3> low{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::infinity()}};
+  std::array<double, 3> high{{-low[0], -low[1], -low[2]}};
+
+  // 2^-200 and 2^200, about 6e-61 and 1.6e60.
+  static double smallest() { return std::ldexp(1., -200); }
+  static double largest() { return std::ldexp(1., 200); }
+
+  void add(const std::array<double, 3>& xyz)
+  {
+    for(int k = 0; k < 3; ++k)
+    {
+      low[std::size_t(k)] = (std::min)(low[std::size_t(k)], xyz[std::size_t(k)]);
+      high[std::size_t(k)] = (std::max)(high[std::size_t(k)], xyz[std::size_t(k)]);
+    }
+  }
+
+  // The largest side of the box, and the largest coordinate magnitude.
+  double size() const { return (std::max)({high[0] - low[0], high[1] - low[1], high[2] - low[2]}); }
+  double magnitude() const
+  {
+    double m = 0.;
+    for(int k = 0; k < 3; ++k)
+      m = (std::max)({m, std::abs(low[std::size_t(k)]), std::abs(high[std::size_t(k)])});
+    return m;
+  }
+
+  // Empty if the size and the coordinates are in range, else the message.
+  std::string out_of_range_message() const
+  {
+    const double s = size(), m = magnitude();
+    if(!(s > 0.) || (s >= smallest() && m <= largest()))
+      return std::string();
+    std::ostringstream out;
+    out << std::setprecision(3) << "the mesh's bounding box is " << s << " across, its coordinates up to " << m
+        << " in magnitude: outside 6e-61 to 1.6e60, where squared lengths and areas in double precision "
+           "overflow or lose their digits; scale the mesh (a conformal map does not depend on its size)";
+    return out.str();
+  }
+};
+
 // Degeneracy of a triangle with vertex indices `ids` and points `p0, p1, p2`:
 // returns an empty string if the triangle is not degenerate. (The message is
 // only built for a degenerate triangle: this runs once per face.)
@@ -533,15 +580,25 @@ std::size_t check_soup_elements(const PointIterator points_begin, const std::siz
   if(!check_unused_points)
     for(const auto& polygon : polygons)
       for(const auto& index : polygon) used[static_cast<std::size_t>(index)] = 1;
+  Extent extent;
   for(std::size_t i = 0; i < nv; ++i)
   {
+    if(!check_unused_points && !used[i])
+      continue;
     std::array<double, 3> xyz;
-    if((check_unused_points || used[i]) && has_non_finite_coordinate(points_begin[i], gt, xyz))
+    if(has_non_finite_coordinate(points_begin[i], gt, xyz))
     {
       report.code = ERROR_NON_FINITE_COORDINATE;
       report.message = non_finite_message("point", i, xyz);
       return 0;
     }
+    extent.add(xyz);
+  }
+  report.message = extent.out_of_range_message();
+  if(!report.message.empty())
+  {
+    report.code = ERROR_COORDINATE_OUT_OF_RANGE;
+    return 0;
   }
 
   return nf;
@@ -581,7 +638,10 @@ void check_triangles(const PointIterator points_begin, const std::size_t nv, con
 ///  2. `ERROR_INVALID_VERTEX_INDEX`: a polygon refers to a point that does not
 ///     exist (negative index, or not smaller than the number of points).
 ///  3. `ERROR_NON_FINITE_COORDINATE`: a point (used or not) has a NaN or
-///     infinite coordinate.
+///     infinite coordinate; `ERROR_COORDINATE_OUT_OF_RANGE`: the points'
+///     bounding box is less than \f$2^{-200}\f$ across, or a coordinate
+///     exceeds \f$2^{200}\f$ in magnitude (about 6e-61 and 1.6e60), where
+///     squared lengths and areas overflow or underflow.
 ///  4. `ERROR_NON_TRIANGLE_FACE`: a polygon does not have exactly three vertices.
 ///  5. `ERROR_DEGENERATE_FACE`: a triangle repeats an index, or its three points
 ///     are collinear (two equal points included), as decided exactly by the
@@ -698,7 +758,9 @@ Validation_report validate_polygon_soup(const PointRange& points,
 /// reported:
 ///  1. `ERROR_EMPTY_MESH`: the mesh has no face.
 ///  2. `ERROR_NON_TRIANGLE_FACE`: a face does not have exactly three vertices.
-///  3. `ERROR_NON_FINITE_COORDINATE`: a vertex has a NaN or infinite coordinate.
+///  3. `ERROR_NON_FINITE_COORDINATE`: a vertex has a NaN or infinite coordinate;
+///     `ERROR_COORDINATE_OUT_OF_RANGE`: the mesh is less than \f$2^{-200}\f$
+///     across or a coordinate exceeds \f$2^{200}\f$ in magnitude.
 ///  4. `ERROR_DEGENERATE_FACE`: a face repeats a vertex, or its three points are
 ///     collinear (two equal points included), as decided exactly by the traits'
 ///     `Collinear_3`, with no tolerance.
@@ -824,6 +886,7 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
 
   // 3. Non-finite coordinates, then 4. Degenerate faces.
   auto check_points = [&]() {
+    V::Extent extent;
     for(vertex_descriptor v : vertices(tm))
     {
       std::array<double, 3> xyz;
@@ -833,6 +896,13 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
         points.message = V::non_finite_message("vertex", get(vertex_index, v), xyz);
         return;
       }
+      extent.add(xyz);
+    }
+    points.message = extent.out_of_range_message();
+    if(!points.message.empty())
+    {
+      points.code = ERROR_COORDINATE_OUT_OF_RANGE;
+      return;
     }
     for(face_descriptor f : faces(tm))
     {
