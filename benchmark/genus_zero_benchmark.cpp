@@ -33,12 +33,13 @@
 // the same mesh: one CHOLMOD factorization (Cholmod_solver_traits::factor(),
 // symbolic and numeric) of the pinned cotangent Laplacian that the sphere
 // map's dipole maps factor first (make_pinned_laplacian(), the vertex pinned
-// as there: the first one outside pole face 0 and the face farthest from it).
+// as there: the first one outside pole face 0 and the face farthest from it),
+// runs alternating with the maps (3 at 100k faces, else 2; the best of each).
 // The ratio map / factorization is the figure of merit (target: at most 3):
 // it does not depend on the machine as much as the times do.
 //
 // Usage: gcp_genus_zero_benchmark [--repeat N] [--sizes N,N,...] [--no-speed] [--no-cgal]
-//                                 [--output FILE.md] MESH...
+//                                 [--cpu MODEL] [--output FILE.md] MESH...
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -335,11 +336,12 @@ struct Tables
   std::vector<std::string> sphere, disk, skipped, speed;
 };
 
-void benchmark_sphere(const std::string& name, Mesh& mesh, const Topology& topology, int repeat, Tables& tables)
+// The best time of `runs` sphere maps of `mesh`, into one map created before
+// them; `result` and `q` are those of the last run, measured.
+double time_sphere_map(Mesh& mesh, const Topology& topology, int runs, GCP::Genus_zero_map_result& result,
+                       Map_measures& q)
 {
   auto sphere_map = mesh.add_property_map<vertex_descriptor, Point_3>("v:sphere", Point_3(0., 0., 0.)).first;
-  GCP::Genus_zero_map_result result;
-  const int runs = runs_for(num_faces(mesh), repeat);
   const double ms = best_time_ms(runs, [&]() {
     result = GCP::conformal_map_to_sphere(mesh, sphere_map);
     return result.code == GCP::OK;
@@ -347,7 +349,17 @@ void benchmark_sphere(const std::string& name, Mesh& mesh, const Topology& topol
   Vertex_images image(num_vertices(mesh));
   for(vertex_descriptor v : vertices(mesh))
     image[v.idx()] = {{sphere_map[v].x(), sphere_map[v].y(), sphere_map[v].z()}};
-  const Map_measures q = measure_map(mesh, topology, image, false);
+  q = measure_map(mesh, topology, image, false);
+  mesh.remove_property_map(sphere_map);
+  return ms;
+}
+
+void benchmark_sphere(const std::string& name, Mesh& mesh, const Topology& topology, int repeat, Tables& tables)
+{
+  GCP::Genus_zero_map_result result;
+  Map_measures q;
+  const int runs = runs_for(num_faces(mesh), repeat);
+  const double ms = time_sphere_map(mesh, topology, runs, result, q);
   std::ostringstream row;
   row << "| " << name << " | " << num_faces(mesh) << " | " << library_note(result, q) << " | " << flip_column(q)
       << q.covering_degree << " | " << general(q.radius_error) << " | " << distortion_columns(q, ms, runs);
@@ -452,9 +464,8 @@ void benchmark_file(const std::string& file, int repeat, bool cgal, Tables& tabl
 // ---------------------------------------------------------------------------
 // Part B.
 
-// The pinned cotangent Laplacian of the sphere map's dipole maps, factored
-// by Cholmod_solver_traits (symbolic and numeric): the baseline.
-bool time_factorization(const Topology& topology, int runs, double& ms)
+// The pinned cotangent Laplacian of the sphere map's dipole maps.
+GCP::Default_solver_traits::Matrix dipole_laplacian(const Topology& topology)
 {
   const I::Indexed_mesh& m = topology.data().mesh;
   const int pole = 0;
@@ -475,16 +486,19 @@ bool time_factorization(const Topology& topology, int runs, double& ms)
     for(int i = 0; i < 3; ++i)
       in_a_pole[std::size_t(m.face_vertex[3 * std::size_t(f) + std::size_t(i)])] = 1;
   const int pinned = int(std::find(in_a_pole.begin(), in_a_pole.end(), 0) - in_a_pole.begin());
-  typedef GCP::Default_solver_traits Solver;
-  Solver::Matrix laplacian = I::make_pinned_laplacian<Solver::Matrix>(m, I::hodge_star_1(m), pinned);
-  bool ok = true;
-  ms = best_time_ms(runs, [&]() {
-    Solver solver;
-    Solver::NT denominator = 1;
-    ok = solver.factor(laplacian, denominator);
-    return ok;
-  });
-  return ok;
+  return I::make_pinned_laplacian<GCP::Default_solver_traits::Matrix>(m, I::hodge_star_1(m), pinned);
+}
+
+// One factorization of it by Cholmod_solver_traits (symbolic and numeric), the
+// baseline: its time, or infinity on failure.
+double time_factorization(const GCP::Default_solver_traits::Matrix& laplacian)
+{
+  GCP::Default_solver_traits solver;
+  GCP::Default_solver_traits::NT denominator = 1;
+  const auto start = Clock::now();
+  const bool ok = solver.factor(laplacian, denominator);
+  const double ms = ms_since(start);
+  return ok ? ms : std::numeric_limits<double>::infinity();
 }
 
 void benchmark_speed(std::size_t target_faces, int repeat, Tables& tables)
@@ -493,19 +507,19 @@ void benchmark_speed(std::size_t target_faces, int repeat, Tables& tables)
   Mesh mesh;
   make_icosphere(k, mesh);
   const Topology topology(mesh);
-  const int runs = target_faces >= 1000000 ? 1 : (target_faces >= 300000 ? 2 : repeat);
-  double factor_ms = 0.;
-  const bool factored = time_factorization(topology, runs, factor_ms);
-  auto sphere_map = mesh.add_property_map<vertex_descriptor, Point_3>("v:sphere", Point_3(0., 0., 0.)).first;
+  // Alternating, factorization then map, so that both run as often with the
+  // heap as warm; the best of each.
+  const int runs = target_faces >= 300000 ? 2 : repeat;
+  GCP::Default_solver_traits::Matrix laplacian = dipole_laplacian(topology);
+  double factor_ms = std::numeric_limits<double>::infinity(), map_ms = factor_ms;
   GCP::Genus_zero_map_result result;
-  const double map_ms = best_time_ms(runs, [&]() {
-    result = GCP::conformal_map_to_sphere(mesh, sphere_map);
-    return result.code == GCP::OK;
-  });
-  Vertex_images image(num_vertices(mesh));
-  for(vertex_descriptor v : vertices(mesh))
-    image[v.idx()] = {{sphere_map[v].x(), sphere_map[v].y(), sphere_map[v].z()}};
-  const Map_measures q = measure_map(mesh, topology, image, false);
+  Map_measures q;
+  for(int r = 0; r < runs; ++r)
+  {
+    factor_ms = std::min(factor_ms, time_factorization(laplacian));
+    map_ms = std::min(map_ms, time_sphere_map(mesh, topology, 1, result, q));
+  }
+  const bool factored = std::isfinite(factor_ms);
   std::ostringstream row;
   row << "| icosphere k=" << k << " | " << num_faces(mesh) << " | " << library_note(result, q) << " | " << q.negative
       << " | " << fixed(q.distortion.angle_mean_deg, 3) << " | " << fixed(map_ms, 0) << " | "
@@ -515,29 +529,23 @@ void benchmark_speed(std::size_t target_faces, int repeat, Tables& tables)
   std::cout << row.str() << std::endl;
 }
 
-std::string machine()
+// `cpu`: the CPU model, as --cpu gave it (scripts/genus_zero_benchmark.sh reads /proc/cpuinfo).
+std::string machine(const std::string& cpu)
 {
   utsname u;
-  std::string cpu;
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while(std::getline(in, line))
-    if(line.compare(0, 10, "model name") == 0)
-    {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
   std::ostringstream out;
-  out << cpu << ", " << std::thread::hardware_concurrency() << " threads";
+  if(!cpu.empty())
+    out << cpu << ", ";
+  out << std::thread::hardware_concurrency() << " hardware threads";
   if(uname(&u) == 0)
     out << ", " << u.sysname << " " << u.release;
   out << ", solver " << GCP::default_solver_name();
   return out.str();
 }
 
-void print_tables(const Tables& t, std::ostream& out)
+void print_tables(const Tables& t, const std::string& cpu, std::ostream& out)
 {
-  out << "Machine: " << machine() << "\n\n";
+  out << "Machine: " << machine(cpu) << "\n\n";
   if(!t.sphere.empty())
   {
     out << "Closed genus-0 meshes, conformal_map_to_sphere() (flips: exact orientation(O, a, b, c) of the chord "
@@ -580,7 +588,7 @@ void print_tables(const Tables& t, std::ostream& out)
 int usage()
 {
   std::cerr << "usage: gcp_genus_zero_benchmark [--repeat N] [--sizes N,N,...] [--no-speed] [--no-cgal] "
-               "[--output FILE.md] MESH...\n";
+               "[--cpu MODEL] [--output FILE.md] MESH...\n";
   return 2;
 }
 
@@ -591,7 +599,7 @@ int main(int argc, char** argv)
   int repeat = 3;
   bool speed = true, cgal = true;
   std::vector<std::size_t> sizes{100000, 300000, 1000000};
-  std::string output;
+  std::string output, cpu;
   std::vector<std::string> files;
   for(int i = 1; i < argc; ++i)
   {
@@ -613,6 +621,8 @@ int main(int argc, char** argv)
       cgal = false;
     else if(a == "--output" && has_value)
       output = argv[++i];
+    else if(a == "--cpu" && has_value)
+      cpu = argv[++i];
     else if(!a.empty() && a[0] == '-')
       return usage();
     else
@@ -625,11 +635,11 @@ int main(int argc, char** argv)
     for(std::size_t faces : sizes)
       benchmark_speed(faces, repeat, tables);
   std::cout << "\n";
-  print_tables(tables, std::cout);
+  print_tables(tables, cpu, std::cout);
   if(!output.empty())
   {
     std::ofstream out(output);
-    print_tables(tables, out);
+    print_tables(tables, cpu, out);
     if(!out)
     {
       std::cerr << "cannot write " << output << "\n";

@@ -51,4 +51,5 @@ for m in "${meshes[@]}"; do
   fi
 done
 
-./build/benchmark/gcp_genus_zero_benchmark --output build/genus_zero.md "$@" "${present[@]}"
+cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//' || true)"
+./build/benchmark/gcp_genus_zero_benchmark --cpu "$cpu" --output build/genus_zero.md "$@" "${present[@]}"
