@@ -5,7 +5,7 @@
 # target (sphere maps of 100k, 300k and 1M-face icospheres against one CHOLMOD
 # factorization). Writes the Markdown tables to build/genus_zero.md; the
 # arguments are passed to the program:
-#   bash scripts/genus_zero_benchmark.sh                 # everything (about 5 min on 2 cores)
+#   bash scripts/genus_zero_benchmark.sh                 # everything (about 3 min on 2 cores)
 #   bash scripts/genus_zero_benchmark.sh --no-speed      # the table of meshes only
 #   bash scripts/genus_zero_benchmark.sh --sizes 100000  # one icosphere
 # Meshes of the folders that are not listed are not genus-0 spheres or disks,
