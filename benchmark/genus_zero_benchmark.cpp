@@ -34,7 +34,8 @@
 // symbolic and numeric) of the pinned cotangent Laplacian that the sphere
 // map's dipole maps factor first (make_pinned_laplacian(), the vertex pinned
 // as there: the first one outside pole face 0 and the face farthest from it),
-// runs alternating with the maps (3 at 100k faces, else 2; the best of each).
+// runs alternating with the maps (--repeat of each below 300k faces, else 2;
+// the best of each).
 // The ratio map / factorization is the figure of merit (target: at most 3):
 // it does not depend on the machine as much as the times do.
 //
