@@ -7,6 +7,7 @@
 #include <CGAL/Global_conformal_parameterization/Chart_domain.h>
 #include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/internal/Topology_data.h>
+#include <CGAL/Global_conformal_parameterization/internal/refined_map.h>
 #include <CGAL/Global_conformal_parameterization/internal/uv_map.h>
 #include <CGAL/Global_conformal_parameterization/internal/zeros.h>
 
@@ -33,10 +34,6 @@
 namespace CGAL {
 namespace Global_conformal_parameterization {
 namespace internal {
-
-typedef std::complex<double> Complex;
-
-inline double cross2(Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); }
 
 // A rank <= 2 sublattice of Z^n given by generators, kept as an echelon basis
 // (unimodular row operations only, so its rows stay a Z-basis of the span),
