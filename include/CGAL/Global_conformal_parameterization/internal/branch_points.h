@@ -10,10 +10,15 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <fstream>
+#include <iostream>
 #include <cmath>
 #include <complex>
 #include <numeric>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
 #include <vector>
 
 // Zeros of a holomorphic form as branch points of its map.
@@ -22,26 +27,33 @@
 // simple zero the map of a form behaves like z -> z^2, which turns the
 // neighbourhood twice around the zero's image; where the zero falls inside a
 // face (or on an edge) the linear map cannot, and it folds: that face, and
-// sometimes a few around it, are mapped with reversed orientation. Here each
-// fold is cut out with a disk of faces R around it and R is mapped again,
-// with the zero as a new vertex, so that every triangle is positive:
+// sometimes a few around it, are mapped with reversed orientation. Each fold
+// is cut out with a disk of faces R around it, and R is mapped again with the
+// zero as a new vertex, so that every triangle is positive:
 // - the image of the border of R (kept: the map outside R does not change)
 //   is a closed polygon P; a point z from which every edge of P is seen
-//   counterclockwise (the kernel of P, an intersection of half-planes) is
-//   the image of the branch point, and P then winds w times around z
-//   (w = 2 at a simple zero, 1 where the fold holds no zero);
-// - R is mapped one-to-one onto a convex polygon C (its border vertices on
+//   counterclockwise (in the kernel of P, an intersection of half-planes) is
+//   the image of the branch point, and P winds w times around it (w = 2 at
+//   a simple zero, 1 where the fold holds no zero);
+// - R is mapped one-to-one onto a convex polygon C, its border vertices on
 //   the unit circle at angles that advance by 1/w of the angle under which z
-//   sees each edge of P): a Tutte embedding with mean value weights of the
+//   sees each edge of P: a Tutte embedding with mean value weights of the
 //   surface's geometry, one-to-one by Floater's theorem;
 // - the point 0 of C is the zero; R is split there, and along the segments
-//   from 0 to every border vertex of C (edges and faces split where the
-//   segments cross them, so every new triangle lies inside one input face);
+//   from 0 to the border vertices of C (where the segments cross edges,
+//   edges and their faces are split, so every new triangle lies inside one
+//   input face; a vertex close to a segment is moved onto it instead);
 // - each sector (0, c_i, c_i+1) of C is mapped affinely onto the triangle
-//   (z, P_i, P_i+1): positive triangles onto positive triangles, so every
-//   new triangle is positive, and the sectors' images wind w times around z.
-// The kernel may be empty when R is too small: R then grows by a ring of
-// faces and the construction is tried again.
+//   (z, P_i, P_i+1): positive triangles onto positive triangles, and the
+//   sectors' images turn w times around z.
+// When P has no kernel (two zeros in R, or a ragged border), R is cut along
+// a straight chord of C between two of its border vertices whose two sides
+// both have a kernel, the chord is mapped onto the segment between their
+// images, and each side is mapped as above. If that fails too, R grows by a
+// ring of faces.
+//
+// Every decision (a face's orientation, a point's side of a line) is an
+// exact predicate on the doubles at hand.
 
 namespace CGAL {
 namespace Global_conformal_parameterization {
@@ -49,10 +61,10 @@ namespace internal {
 
 struct Fold_repair_result
 {
-  std::size_t folded_faces = 0;    // non-positive faces of the input map
-  std::size_t regions = 0;         // disks mapped again
-  std::vector<int> region_windings; // w of each region
-  std::string failure;             // empty on success
+  std::size_t folded_faces = 0;     // non-positive faces of the input map
+  std::size_t regions = 0;          // disks mapped again
+  std::vector<int> region_windings; // w of each disk (or of each side of a chord)
+  std::string failure;              // empty on success
 };
 
 class Fold_repair
@@ -60,59 +72,57 @@ class Fold_repair
 public:
   static constexpr int max_rings = 6;
   static constexpr std::size_t max_region_faces = 4000;
+  static constexpr int max_chord_depth = 12;
 
   explicit Fold_repair(Refined_map& map) : map_(map) {}
 
   Fold_repair_result run()
   {
     Fold_repair_result result;
-    std::vector<std::vector<int> > clusters = folded_clusters(result.folded_faces);
-    for(std::vector<int>& region : clusters)
+    for(std::vector<int>& region : folded_clusters(result.folded_faces))
     {
-      int winding = 0;
       std::string why;
-      if(!repair(region, winding, why))
+      const std::size_t windings = result.region_windings.size();
+      if(!repair(region, result.region_windings, why))
       {
-        const Face_point at{map_.parent(region.front()), {{1. / 3, 1. / 3, 1. / 3}}};
-        result.failure = "the map folds near input face " + std::to_string(at.face) + " and no disk of up to " +
-                         std::to_string(max_rings) + " rings around it can be mapped again without a fold (" +
-                         why + ")";
+        result.failure = "the map folds near input face " + std::to_string(map_.parent(region.front())) +
+                         ", and no disk of faces around it (up to " + std::to_string(max_rings) +
+                         " rings) can be mapped again without a fold: " + why;
         return result;
       }
-      ++result.regions;
-      result.region_windings.push_back(winding);
+      result.regions += result.region_windings.size() > windings ? 1 : 0;
     }
     return result;
   }
 
 private:
+  // A disk of faces of a patch being mapped again: the faces labelled
+  // `label`, their border loop (vertices counterclockwise around the disk)
+  // and the loop's images.
+  struct Disk
+  {
+    int label = 0;
+    std::vector<int> loop;
+    std::vector<Complex> polygon;
+  };
+
   // The faces that are not positive, grouped: two share a group when their
   // closed stars (the faces around their vertices) overlap. Returns the
   // union of the closed stars of each group, faces sorted.
-  std::vector<std::vector<int> > folded_clusters(std::size_t& folded)
+  std::vector<std::vector<int> > folded_clusters(std::size_t& folded) const
   {
-    const std::size_t nf = map_.number_of_faces();
     std::vector<int> bad;
-    for(std::size_t f = 0; f < nf; ++f)
+    for(std::size_t f = 0; f < map_.number_of_faces(); ++f)
       if(!map_.is_positive(int(f)))
         bad.push_back(int(f));
     folded = bad.size();
     std::vector<std::vector<int> > stars;
-    std::vector<int> corners;
     for(int f : bad)
     {
-      std::vector<int> star;
-      for(int k = 0; k < 3; ++k)
-      {
-        map_.corners_around(map_.source(3 * f + k), corners);
-        for(int h : corners)
-          star.push_back(Indexed_mesh::face_of(h));
-      }
-      std::sort(star.begin(), star.end());
-      star.erase(std::unique(star.begin(), star.end()), star.end());
+      std::vector<int> star(1, f);
+      grow(star);
       stars.push_back(star);
     }
-    // Union-find over the stars, through the faces they hold.
     std::vector<int> group(stars.size());
     std::iota(group.begin(), group.end(), 0);
     auto find = [&](int i) {
@@ -165,40 +175,30 @@ private:
     region.swap(grown);
   }
 
-  // Adds the faces of the small components of the complement that touch
-  // `region` (holes), so that the region has one border loop if it can.
+  // Adds the small components of the complement that touch `region`
+  // (holes), so that the region has one border loop if it can.
   void fill_holes(std::vector<int>& region) const
   {
-    std::vector<char> in(map_.number_of_faces(), 0);
-    for(int f : region)
-      in[std::size_t(f)] = 1;
-    std::vector<char> outside(map_.number_of_faces(), 0);
+    const std::unordered_set<int> in(region.begin(), region.end());
+    std::unordered_set<int> outside;
     const std::size_t limit = 4 * region.size() + 64;
     std::vector<int> added;
     for(int f : region)
       for(int k = 0; k < 3; ++k)
       {
         const int t = map_.twin(3 * f + k);
-        if(t == no_index)
+        if(t == no_index || in.count(Indexed_mesh::face_of(t)) || outside.count(Indexed_mesh::face_of(t)))
           continue;
-        const int start = Indexed_mesh::face_of(t);
-        if(in[std::size_t(start)] || outside[std::size_t(start)])
-          continue;
-        // Breadth first over faces outside the region, up to `limit`.
-        std::vector<int> component(1, start);
-        outside[std::size_t(start)] = 1;
+        std::vector<int> component(1, Indexed_mesh::face_of(t));
+        outside.insert(component.front());
         bool big = false;
         for(std::size_t head = 0; head < component.size() && !big; ++head)
           for(int j = 0; j < 3 && !big; ++j)
           {
             const int u = map_.twin(3 * component[head] + j);
-            if(u == no_index)
+            if(u == no_index || in.count(Indexed_mesh::face_of(u)) || !outside.insert(Indexed_mesh::face_of(u)).second)
               continue;
-            const int g = Indexed_mesh::face_of(u);
-            if(in[std::size_t(g)] || outside[std::size_t(g)])
-              continue;
-            outside[std::size_t(g)] = 1;
-            component.push_back(g);
+            component.push_back(Indexed_mesh::face_of(u));
             big = component.size() > limit;
           }
         if(!big)
@@ -208,157 +208,27 @@ private:
     std::sort(region.begin(), region.end());
   }
 
-  bool repair(std::vector<int>& region, int& winding, std::string& why)
+  bool repair(std::vector<int>& region, std::vector<int>& windings, std::string& why)
   {
     for(int ring = 0; ring <= max_rings && region.size() <= max_region_faces; ++ring)
     {
       if(ring > 0)
         grow(region);
       fill_holes(region);
-      if(remap(region, winding, why))
+      std::vector<int> vertices;
+      patch_ = map_.extract(region, vertices, across_);
+      label_.assign(patch_.number_of_faces(), 0);
+      std::vector<int> found;
+      if(develop(patch_) && remap(0, 0, found, why))
+      {
+        vertices.resize(patch_.number_of_vertices(), no_index);
+        map_.replace(region, patch_, vertices, across_);
+        windings.insert(windings.end(), found.begin(), found.end());
         return true;
-      if(getenv("GCP_DEBUG")) std::cerr << "ring " << ring << ": " << why << "\n";
+      }
+      if(std::getenv("GCP_DEBUG")) std::cerr << "ring " << ring << " (" << region.size() << " faces): " << why << "\n";
     }
     return false;
-  }
-
-  // One attempt on a disk R = `region`.
-  bool remap(const std::vector<int>& region, int& winding, std::string& why)
-  {
-    std::vector<int> vertices, across;
-    Refined_map patch = map_.extract(region, vertices, across);
-    const std::size_t nv = vertices.size();
-    // Develop R into the frame of its first face.
-    if(!develop(patch))
-    {
-      why = "not a disk";
-      return false;
-    }
-    // Its border loop, counterclockwise around R.
-    std::vector<int> loop;
-    if(!border_loop(patch, nv, loop))
-    {
-      why = "not a disk (" + std::to_string(region.size()) + " faces)";
-      return false;
-    }
-    for(int h : loop)
-      if(across[std::size_t(patch.source(h))] == no_index)
-      {
-        why = "the fold touches the border of the mesh";
-        return false;
-      }
-    // (Vertices, not halfedges: the splits below renumber halfedges.)
-    const std::size_t n = loop.size();
-    std::vector<Complex> polygon(n);
-    std::vector<int> loop_vertex(n);
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      polygon[i] = patch.uv(loop[i]);
-      loop_vertex[i] = patch.source(loop[i]);
-    }
-    Complex z;
-    if(getenv("GCP_DEBUG")) { double turn=0; Complex mean(0,0); double len=0, minlen=1e300;
-      for(std::size_t i=0;i<n;++i){ Complex a=polygon[(i+1)%n]-polygon[i], b=polygon[(i+2)%n]-polygon[(i+1)%n]; turn+=std::arg(b/a); mean+=polygon[i]/double(n); len+=std::abs(a); minlen=std::min(minlen,std::abs(a));}
-      double wind=0; for(std::size_t i=0;i<n;++i) wind+=std::arg((polygon[(i+1)%n]-mean)/(polygon[i]-mean));
-      std::cerr<<"P: n "<<n<<" turning "<<turn/(2*M_PI)<<" winding about mean "<<wind/(2*M_PI)<<" perimeter "<<len<<" min edge "<<minlen<<"\n";
-      if(getenv("GCP_DUMP")) for(auto&p:polygon) std::cerr<<p.real()<<" "<<p.imag()<<"\n"; }
-    if(!kernel_point(polygon, z))
-    {
-      why = "no point sees the border of the disk counterclockwise";
-      return false;
-    }
-    // Angles under which z sees the edges, and the winding number.
-    std::vector<double> theta(n);
-    double total = 0.;
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      theta[i] = std::arg((polygon[(i + 1) % n] - z) / (polygon[i] - z));
-      total += theta[i];
-    }
-    const double two_pi = 2. * 3.14159265358979323846;
-    winding = int(std::lround(total / two_pi));
-    if(winding < 1)
-    {
-      why = "the border does not wind around its kernel";
-      return false;
-    }
-    // Border vertices on the unit circle.
-    std::vector<Complex> position(nv, Complex(0., 0.));
-    std::vector<int> loop_index(nv, no_index);
-    std::vector<Complex> circle(n);
-    double alpha = 0.;
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      circle[i] = std::polar(1., alpha);
-      alpha += theta[i] / double(winding);
-      const int v = loop_vertex[i];
-      position[std::size_t(v)] = circle[i];
-      loop_index[std::size_t(v)] = int(i);
-    }
-    if(!tutte_embedding(patch, loop_index, position) || !all_positive(patch, position))
-    {
-      why = "the Tutte embedding folds in round-off";
-      return false;
-    }
-    // The branch point at 0, then the segments from it to every border vertex.
-    const int centre = insert_origin(patch, position);
-    if(centre == no_index)
-    {
-      why = "0 is not inside the embedding";
-      return false;
-    }
-    loop_index.resize(patch.number_of_vertices(), no_index);
-    std::vector<int> ray_of(patch.number_of_vertices(), no_index);
-    for(std::size_t i = 0; i < n; ++i)
-      if(!cut_ray(patch, position, ray_of, loop_index, centre, loop_vertex[i], int(i)))
-      {
-        why = "a segment from the branch point does not reach the border";
-        return false;
-      }
-    loop_index.resize(patch.number_of_vertices(), no_index);
-    ray_of.resize(patch.number_of_vertices(), no_index);
-    if(!all_positive(patch, position))
-    {
-      if(getenv("GCP_DEBUG")) std::cerr << "C not positive after rays\n";
-      why = "the segments fold the embedding";
-      return false;
-    }
-    // The image of every vertex, then of every corner.
-    std::vector<Complex> image(patch.number_of_vertices());
-    for(std::size_t v = 0; v < image.size(); ++v)
-    {
-      const Complex x = position[v];
-      if(int(v) == centre)
-        image[v] = z;
-      else if(loop_index[v] != no_index)
-        image[v] = polygon[std::size_t(loop_index[v])];
-      else if(ray_of[v] != no_index)
-      {
-        const Complex c = circle[std::size_t(ray_of[v])];
-        const double t = std::real(x * std::conj(c)) / std::norm(c);
-        image[v] = z + t * (polygon[std::size_t(ray_of[v])] - z);
-      }
-      else
-      {
-        const std::size_t i = sector_of(circle, x);
-        const Complex a = circle[i], b = circle[(i + 1) % n];
-        const double det = cross2(a, b);
-        const double l1 = cross2(x, b) / det, l2 = cross2(a, x) / det;
-        image[v] = z + l1 * (polygon[i] - z) + l2 * (polygon[(i + 1) % n] - z);
-      }
-    }
-    for(std::size_t h = 0; h < 3 * patch.number_of_faces(); ++h)
-      patch.uv(int(h)) = image[std::size_t(patch.source(int(h)))];
-    for(std::size_t f = 0; f < patch.number_of_faces(); ++f)
-      if(!patch.is_positive(int(f)))
-      {
-        if(getenv("GCP_DEBUG")) { std::cerr << "flat face " << f << " w " << winding << ":"; for(int k=0;k<3;++k){ int v=patch.source(int(3*f)+k); std::cerr << " [v" << v << " C" << position[std::size_t(v)] << " ray " << ray_of[std::size_t(v)] << " loop " << loop_index[std::size_t(v)] << " uv " << image[std::size_t(v)] << "]";} std::cerr << " centre " << centre << "\n"; }
-        why = "a new triangle is flat in round-off";
-        return false;
-      }
-    vertices.resize(patch.number_of_vertices(), no_index);
-    map_.replace(region, patch, vertices, across);
-    return true;
   }
 
   // Translates the faces of a patch into the frame of its face 0 (false if
@@ -391,48 +261,301 @@ private:
     return true;
   }
 
-  // The border halfedges of a disk patch in order (each starting where the
-  // last ended); false unless the patch is a disk with a simple border.
-  static bool border_loop(const Refined_map& patch, std::size_t nv, std::vector<int>& loop)
+  bool in_disk(int f, int label) const { return label_[std::size_t(f)] == label; }
+
+  // Whether halfedge h of a face of the disk is on the disk's border.
+  bool on_border(int h, int label) const
   {
-    std::vector<int> out(nv, no_index);
-    std::size_t count = 0;
-    long long edges2 = 0;
-    for(std::size_t h = 0; h < 3 * patch.number_of_faces(); ++h)
+    const int t = patch_.twin(h);
+    return t == no_index || !in_disk(Indexed_mesh::face_of(t), label);
+  }
+
+  // The border loop of the faces labelled `label`, and its images; false
+  // unless they form a disk with a simple border.
+  bool find_loop(Disk& disk) const
+  {
+    std::unordered_map<int, int> out; // vertex -> border halfedge leaving it
+    std::unordered_set<int> vertices;
+    long long faces = 0, half_edges = 0;
+    int first = no_index;
+    for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
     {
-      if(patch.twin(int(h)) != no_index)
-      {
-        ++edges2;
+      if(!in_disk(int(f), disk.label))
         continue;
+      ++faces;
+      for(int h = int(3 * f); h < int(3 * f + 3); ++h)
+      {
+        vertices.insert(patch_.source(h));
+        half_edges += on_border(h, disk.label) ? 2 : 1;
+        if(!on_border(h, disk.label))
+          continue;
+        if(!out.emplace(patch_.source(h), h).second)
+          return false; // the border passes twice through a vertex
+        if(first == no_index)
+          first = h;
       }
-      edges2 += 2;
-      int& o = out[std::size_t(patch.source(int(h)))];
-      if(o != no_index)
-      { if(getenv("GCP_DEBUG")) std::cerr << "pinched at " << patch.source(int(h)) << "\n";
-        return false; } // the border passes twice through a vertex
-      o = int(h);
-      ++count;
     }
-    if(count < 3)
+    if(first == no_index || (long long)(vertices.size()) - half_edges / 2 + faces != 1)
       return false;
-    loop.clear();
-    int h = 0;
-    while(patch.twin(h) != no_index)
-      ++h;
-    const int start = h;
+    disk.loop.clear();
+    disk.polygon.clear();
+    int h = first;
     do
     {
-      loop.push_back(h);
-      h = out[std::size_t(patch.target(h))];
-    } while(h != no_index && h != start && loop.size() <= count);
-    const long long euler = (long long)(nv) - edges2 / 2 + (long long)(patch.number_of_faces());
-    if(getenv("GCP_DEBUG")) std::cerr << "border loop: count " << count << " loop " << loop.size() << " euler " << euler << " closed " << (h == start) << "\n";
-    return h == start && loop.size() == count && euler == 1;
+      disk.loop.push_back(patch_.source(h));
+      disk.polygon.push_back(patch_.uv(h));
+      const auto next = out.find(patch_.target(h));
+      h = next == out.end() ? no_index : next->second;
+    } while(h != no_index && h != first && disk.loop.size() <= out.size());
+    return h == first && disk.loop.size() == out.size();
+  }
+
+  // Maps the disk of faces labelled `label` again, keeping its border's
+  // images; on success appends the winding of each part to `windings`.
+  bool remap(int label, int depth, std::vector<int>& windings, std::string& why)
+  {
+    Disk disk;
+    disk.label = label;
+    if(!find_loop(disk))
+    {
+      why = "the faces around the fold do not form a disk";
+      return false;
+    }
+    for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
+      for(int h = int(3 * f); h < int(3 * f + 3) && in_disk(int(f), label); ++h)
+        if(patch_.twin(h) == no_index && across_[std::size_t(patch_.source(h))] == no_index)
+        {
+          why = "the fold touches the border of the mesh";
+          return false;
+        }
+    Complex z;
+    if(kernel_point(disk.polygon, z, nullptr))
+      return fan(disk, z, windings, why);
+    if(std::getenv("GCP_DEBUG")) { const auto& P = disk.polygon; double turn = 0; for(std::size_t i = 0; i < P.size(); ++i) { Complex a = P[(i+1)%P.size()]-P[i], b = P[(i+2)%P.size()]-P[(i+1)%P.size()]; turn += std::arg(b/a);} std::cerr << "no kernel: n " << P.size() << " turning " << turn/(2*M_PI) << "\n"; }
+    if(depth < max_chord_depth)
+      return split_along_chord(disk, depth, windings, why);
+    why = "no point sees the border of the disk counterclockwise";
+    if(std::getenv("GCP_DEBUG")) { std::cerr << "depth 1 polygon:"; for(std::size_t i = 0; i < disk.polygon.size(); ++i) std::cerr << " " << disk.loop[i] << ":" << disk.polygon[i]; std::cerr << "\n"; }
+    return false;
+  }
+
+  // The fan construction described at the top of this file.
+  bool fan(const Disk& disk, Complex z, std::vector<int>& windings, std::string& why)
+  {
+    const std::vector<Complex>& polygon = disk.polygon;
+    const std::size_t n = polygon.size();
+    std::vector<double> theta(n);
+    double total = 0.;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      theta[i] = std::arg((polygon[(i + 1) % n] - z) / (polygon[i] - z));
+      total += theta[i];
+    }
+    const int winding = int(std::lround(total / (2. * 3.14159265358979323846)));
+    if(winding < 1)
+    {
+      why = "the border does not wind around its kernel";
+      return false;
+    }
+    std::vector<Complex> circle(n);
+    double alpha = 0.;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      circle[i] = std::polar(1., alpha);
+      alpha += theta[i] / double(winding);
+    }
+    std::vector<Complex> position;
+    if(!embed(disk, circle, position))
+    {
+      why = "the Tutte embedding folds in round-off";
+      return false;
+    }
+    const int centre = insert_origin(disk.label, position);
+    if(centre == no_index)
+    {
+      why = "0 is not inside the embedding";
+      return false;
+    }
+    std::unordered_map<int, int> loop_index;
+    std::vector<std::pair<int, int> > rays;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      loop_index.emplace(disk.loop[i], int(i));
+      rays.emplace_back(centre, disk.loop[i]);
+    }
+    std::vector<int> segment_of;
+    if(!cut_segments(disk, position, rays, segment_of))
+    {
+      why = "the segments from the branch point cannot be cut in round-off";
+      return false;
+    }
+    if(!all_positive(disk.label, position))
+    {
+      why = "the segments fold the embedding in round-off";
+      return false;
+    }
+    // The image of every vertex of the disk, then of every corner.
+    std::unordered_map<int, Complex> image;
+    for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
+      for(int h = int(3 * f); h < int(3 * f + 3) && in_disk(int(f), disk.label); ++h)
+      {
+        const int v = patch_.source(h);
+        if(image.count(v))
+          continue;
+        const Complex x = position[std::size_t(v)];
+        const auto on_loop = loop_index.find(v);
+        if(v == centre)
+          image[v] = z;
+        else if(on_loop != loop_index.end())
+          image[v] = polygon[std::size_t(on_loop->second)];
+        else if(segment_of[std::size_t(v)] != no_index)
+        {
+          const std::size_t i = std::size_t(segment_of[std::size_t(v)]);
+          image[v] = z + (std::real(x * std::conj(circle[i])) / std::norm(circle[i])) * (polygon[i] - z);
+        }
+        else
+        {
+          const std::size_t i = sector_of(circle, x);
+          const Complex a = circle[i], b = circle[(i + 1) % n];
+          const double det = cross2(a, b);
+          image[v] = z + (cross2(x, b) / det) * (polygon[i] - z) + (cross2(a, x) / det) * (polygon[(i + 1) % n] - z);
+        }
+      }
+    for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
+    {
+      if(!in_disk(int(f), disk.label))
+        continue;
+      for(int h = int(3 * f); h < int(3 * f + 3); ++h)
+        patch_.uv(h) = image[patch_.source(h)];
+      if(!patch_.is_positive(int(f)))
+      {
+        why = "a new triangle is flat in round-off";
+        return false;
+      }
+    }
+    windings.push_back(winding);
+    return true;
+  }
+
+  // Cuts the disk along a straight chord of its embedding between two
+  // border vertices whose two sides both have a kernel, maps the chord onto
+  // the segment between the two images, and maps each side with fan().
+  bool split_along_chord(const Disk& disk, int depth, std::vector<int>& windings, std::string& why)
+  {
+    const std::vector<Complex>& polygon = disk.polygon;
+    const std::size_t n = polygon.size();
+    // The chord (i, j) whose worse side has the largest kernel, relative to
+    // the side's size; failing that, the one whose better side has.
+    std::size_t best_i = n, best_j = n, one_i = n, one_j = n;
+    double best = 0., best_one = 0.;
+    std::vector<Complex> side;
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t j = i + 2; j < n && (i > 0 || j + 1 < n); ++j)
+      {
+        std::array<double, 2> quality{{0., 0.}};
+        for(int s = 0; s < 2; ++s)
+        {
+          side.clear();
+          for(std::size_t k = s == 0 ? i : j; ; k = (k + 1) % n)
+          {
+            side.push_back(polygon[k]);
+            if(k == (s == 0 ? j : i))
+              break;
+          }
+          double area = 0.;
+          Complex z;
+          if(kernel_point(side, z, &area))
+            quality[std::size_t(s)] = area / perimeter_squared(side);
+        }
+        const double worse = std::min(quality[0], quality[1]), better = std::max(quality[0], quality[1]);
+        if(worse > best)
+        {
+          best = worse;
+          best_i = i;
+          best_j = j;
+        }
+        if(better > best_one)
+        {
+          best_one = better;
+          one_i = i;
+          one_j = j;
+        }
+      }
+    if(best_i == n && depth + 1 < max_chord_depth)
+    {
+      best_i = one_i;
+      best_j = one_j;
+    }
+    if(best_i == n)
+    {
+      why = "no point, nor any two points on either side of a chord, see the border of the disk counterclockwise";
+      return false;
+    }
+    // Any convex embedding: border vertices on the unit circle by length.
+    std::vector<double> length(n);
+    double total = 0.;
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      const std::array<double, 3> d = difference(patch_.point(disk.loop[(k + 1) % n]), patch_.point(disk.loop[k]));
+      length[k] = std::sqrt(dot(d, d));
+      total += length[k];
+    }
+    std::vector<Complex> circle(n);
+    double alpha = 0.;
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      circle[k] = std::polar(1., alpha);
+      alpha += 2. * 3.14159265358979323846 * length[k] / total;
+    }
+    std::vector<Complex> position;
+    if(!embed(disk, circle, position))
+    {
+      why = "the Tutte embedding folds in round-off";
+      return false;
+    }
+    const int from = disk.loop[best_i], to = disk.loop[best_j];
+    std::vector<int> segment_of;
+    if(!cut_segments(disk, position, {{from, to}}, segment_of))
+    {
+      why = "a chord cannot be cut in round-off";
+      return false;
+    }
+    // Images of the chord's vertices, by their place along it.
+    const Complex a = position[std::size_t(from)], b = position[std::size_t(to)];
+    const Complex pa = polygon[best_i], pb = polygon[best_j];
+    const int other = int(label_.size()) + 1; // a label no face has
+    for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
+    {
+      if(!in_disk(int(f), disk.label))
+        continue;
+      for(int h = int(3 * f); h < int(3 * f + 3); ++h)
+      {
+        const int v = patch_.source(h);
+        if(v != from && v != to && std::size_t(v) < segment_of.size() && segment_of[std::size_t(v)] == 0)
+          patch_.uv(h) = pa + (std::real((position[std::size_t(v)] - a) * std::conj(b - a)) / std::norm(b - a)) * (pb - pa);
+      }
+      // The side of i..j (left of the chord from j to i) keeps the label.
+      const Complex centroid = (position[std::size_t(patch_.source(int(3 * f)))] +
+                                position[std::size_t(patch_.source(int(3 * f + 1)))] +
+                                position[std::size_t(patch_.source(int(3 * f + 2)))]) / 3.;
+      if(orientation_sign(a, b, centroid) > 0)
+        label_[f] = other;
+    }
+    return remap(disk.label, depth + 1, windings, why) && remap(other, depth + 1, windings, why);
+  }
+
+  static double perimeter_squared(const std::vector<Complex>& polygon)
+  {
+    double p = 0.;
+    for(std::size_t k = 0; k < polygon.size(); ++k)
+      p += std::abs(polygon[(k + 1) % polygon.size()] - polygon[k]);
+    return p * p;
   }
 
   // A point strictly left of every edge of the closed polygon (the centroid
-  // of the polygon's kernel), checked with exact predicates.
-  static bool kernel_point(const std::vector<Complex>& polygon, Complex& z)
+  // of the polygon's kernel), checked with exact predicates; `area`, if
+  // given, receives the kernel's area.
+  static bool kernel_point(const std::vector<Complex>& polygon, Complex& z, double* area)
   {
     double x0 = polygon[0].real(), x1 = x0, y0 = polygon[0].imag(), y1 = y0;
     for(const Complex& p : polygon)
@@ -443,10 +566,11 @@ private:
     const double pad = (x1 - x0) + (y1 - y0);
     std::vector<Complex> kernel{{x0 - pad, y0 - pad}, {x1 + pad, y0 - pad}, {x1 + pad, y1 + pad}, {x0 - pad, y1 + pad}};
     const std::size_t n = polygon.size();
-    for(std::size_t i = 0; i < n && !kernel.empty(); ++i)
+    std::vector<Complex> clipped;
+    for(std::size_t i = 0; i < n && kernel.size() >= 3; ++i)
     {
       const Complex a = polygon[i], d = polygon[(i + 1) % n] - a;
-      std::vector<Complex> clipped;
+      clipped.clear();
       for(std::size_t k = 0; k < kernel.size(); ++k)
       {
         const Complex p = kernel[k], q = kernel[(k + 1) % kernel.size()];
@@ -460,99 +584,134 @@ private:
     }
     if(kernel.size() < 3)
       return false;
-    double area = 0.;
+    double doubled_area = 0.;
     Complex centroid(0., 0.);
-    for(std::size_t k = 0; k < kernel.size(); ++k)
+    for(std::size_t k = 1; k + 1 < kernel.size(); ++k)
     {
-      const Complex p = kernel[k] - kernel[0], q = kernel[(k + 1) % kernel.size()] - kernel[0];
+      const Complex p = kernel[k] - kernel[0], q = kernel[k + 1] - kernel[0];
       const double a = cross2(p, q);
-      area += a;
+      doubled_area += a;
       centroid += a * (p + q) / 3.;
     }
-    if(!(area > 0.))
+    if(!(doubled_area > 0.))
       return false;
-    z = kernel[0] + centroid / area;
+    z = kernel[0] + centroid / doubled_area;
     for(std::size_t i = 0; i < n; ++i)
       if(orientation_sign(polygon[i], polygon[(i + 1) % n], z) <= 0)
         return false;
+    if(area)
+      *area = 0.5 * doubled_area;
     return true;
   }
 
-  // Mean value coordinates (Floater 2003) of the interior vertices, from the
-  // surface's geometry; border vertices keep `position`. Solves the dense
-  // system of the interior vertices (a few per fold).
-  static bool tutte_embedding(const Refined_map& patch, const std::vector<int>& loop_index,
-                              std::vector<Complex>& position)
+  // Tutte embedding of the disk with mean value weights (Floater 2003) from
+  // the surface's geometry: the loop's vertices at `circle`, each interior
+  // vertex the weighted mean of its neighbours (a dense solve: a few
+  // vertices per fold). False unless every face comes out positive.
+  bool embed(const Disk& disk, const std::vector<Complex>& circle, std::vector<Complex>& position) const
   {
-    const std::size_t nv = patch.number_of_vertices();
+    const std::size_t nv = patch_.number_of_vertices();
+    position.assign(nv, Complex(0., 0.));
     std::vector<int> row(nv, no_index);
+    for(std::size_t i = 0; i < disk.loop.size(); ++i)
+      row[std::size_t(disk.loop[i])] = -2 - int(i);
     int n = 0;
-    for(std::size_t v = 0; v < nv; ++v)
-      if(loop_index[v] == no_index)
-        row[v] = n++;
-    if(n == 0)
-      return true;
-    std::vector<std::array<double, 3> > point(nv);
-    for(std::size_t v = 0; v < nv; ++v)
-      point[v] = patch.point(int(v));
-    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
-    Eigen::MatrixXcd b = Eigen::MatrixXcd::Zero(n, 1);
-    for(std::size_t f = 0; f < patch.number_of_faces(); ++f)
-      for(int k = 0; k < 3; ++k)
-      {
-        const int h = int(3 * f) + k;
-        const int i = patch.source(h), j = patch.target(h), l = patch.source(Indexed_mesh::prev(h));
-        if(row[std::size_t(i)] == no_index)
-          continue;
-        const std::array<double, 3> a = difference(point[std::size_t(j)], point[std::size_t(i)]);
-        const std::array<double, 3> c = difference(point[std::size_t(l)], point[std::size_t(i)]);
-        const double la = std::sqrt(dot(a, a)), lc = std::sqrt(dot(c, c));
-        const std::array<double, 3> x = cross(a, c);
-        const double half_tangent = std::sqrt(dot(x, x)) / (la * lc + dot(a, c)); // tan(angle / 2)
-        if(!std::isfinite(half_tangent) || !(la > 0.) || !(lc > 0.))
-          return false;
-        for(const auto& [other, length] : {std::make_pair(j, la), std::make_pair(l, lc)})
+    std::vector<int> interior;
+    for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
+      for(int h = int(3 * f); h < int(3 * f + 3) && in_disk(int(f), disk.label); ++h)
+        if(row[std::size_t(patch_.source(h))] == no_index)
         {
-          const double w = half_tangent / length;
-          A(row[std::size_t(i)], row[std::size_t(i)]) += w;
-          if(row[std::size_t(other)] != no_index)
-            A(row[std::size_t(i)], row[std::size_t(other)]) -= w;
-          else
-            b(row[std::size_t(i)], 0) += w * position[std::size_t(other)];
+          row[std::size_t(patch_.source(h))] = n++;
+          interior.push_back(patch_.source(h));
         }
-      }
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
-    const Eigen::MatrixXd re = lu.solve(Eigen::MatrixXd(b.real())), im = lu.solve(Eigen::MatrixXd(b.imag()));
-    for(std::size_t v = 0; v < nv; ++v)
-      if(row[v] != no_index)
+    for(std::size_t i = 0; i < disk.loop.size(); ++i)
+      position[std::size_t(disk.loop[i])] = circle[i];
+    if(n > 0)
+    {
+      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+      Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 2);
+      for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
+        for(int h = int(3 * f); h < int(3 * f + 3) && in_disk(int(f), disk.label); ++h)
+        {
+          const int i = patch_.source(h), j = patch_.target(h), l = patch_.source(Indexed_mesh::prev(h));
+          const int r = row[std::size_t(i)];
+          if(r < 0)
+            continue;
+          const std::array<double, 3> pi = patch_.point(i);
+          const std::array<double, 3> a = difference(patch_.point(j), pi), c = difference(patch_.point(l), pi);
+          const double la = std::sqrt(dot(a, a)), lc = std::sqrt(dot(c, c));
+          const std::array<double, 3> x = cross(a, c);
+          const double half_tangent = std::sqrt(dot(x, x)) / (la * lc + dot(a, c)); // tan(angle / 2)
+          if(!std::isfinite(half_tangent) || !(la > 0.) || !(lc > 0.))
+            return false;
+          for(const auto& [other, l_other] : {std::make_pair(j, la), std::make_pair(l, lc)})
+          {
+            const double w = half_tangent / l_other;
+            A(r, r) += w;
+            const int s = row[std::size_t(other)];
+            if(s >= 0)
+              A(r, s) -= w;
+            else
+            {
+              b(r, 0) += w * circle[std::size_t(-2 - s)].real();
+              b(r, 1) += w * circle[std::size_t(-2 - s)].imag();
+            }
+          }
+        }
+      const Eigen::MatrixXd x = Eigen::PartialPivLU<Eigen::MatrixXd>(A).solve(b);
+      for(int k = 0; k < n; ++k)
       {
-        position[v] = Complex(re(row[v], 0), im(row[v], 0));
-        if(!std::isfinite(position[v].real()) || !std::isfinite(position[v].imag()))
+        if(!std::isfinite(x(k, 0)) || !std::isfinite(x(k, 1)))
           return false;
+        position[std::size_t(interior[std::size_t(k)])] = Complex(x(k, 0), x(k, 1));
       }
-    return true;
+    }
+    return all_positive(disk.label, position);
   }
 
-  static bool all_positive(const Refined_map& patch, const std::vector<Complex>& position)
+  bool all_positive(int label, const std::vector<Complex>& position) const
   {
-    for(std::size_t f = 0; f < patch.number_of_faces(); ++f)
-      if(orientation_sign(position[std::size_t(patch.source(int(3 * f)))], position[std::size_t(patch.source(int(3 * f + 1)))],
-                          position[std::size_t(patch.source(int(3 * f + 2)))]) <= 0)
+    for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
+      if(in_disk(int(f), label) &&
+         orientation_sign(position[std::size_t(patch_.source(int(3 * f)))], position[std::size_t(patch_.source(int(3 * f + 1)))],
+                          position[std::size_t(patch_.source(int(3 * f + 2)))]) <= 0)
         return false;
     return true;
+  }
+
+  // Splits keep the labels: the new faces are in the disk of the face split.
+  int split_edge(int h, double s)
+  {
+    const int t = patch_.twin(h);
+    const int a = label_[std::size_t(Indexed_mesh::face_of(h))];
+    const int b = t == no_index ? a : label_[std::size_t(Indexed_mesh::face_of(t))];
+    const int v = patch_.split_edge(h, s);
+    label_.push_back(a);
+    if(t != no_index)
+      label_.push_back(b);
+    return v;
+  }
+
+  int split_face(int f, const std::array<double, 3>& w)
+  {
+    const int v = patch_.split_face(f, w);
+    label_.resize(patch_.number_of_faces(), label_[std::size_t(f)]);
+    return v;
   }
 
   // Makes the point 0 of the embedding a vertex (splitting the face or the
   // edge it lies in) and returns it.
-  static int insert_origin(Refined_map& patch, std::vector<Complex>& position)
+  int insert_origin(int label, std::vector<Complex>& position)
   {
     const Complex origin(0., 0.);
-    for(std::size_t f = 0; f < patch.number_of_faces(); ++f)
+    for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
     {
+      if(!in_disk(int(f), label))
+        continue;
       std::array<int, 3> s;
       std::array<Complex, 3> p;
       for(int k = 0; k < 3; ++k)
-        p[std::size_t(k)] = position[std::size_t(patch.source(int(3 * f) + k))];
+        p[std::size_t(k)] = position[std::size_t(patch_.source(int(3 * f) + k))];
       for(int k = 0; k < 3; ++k)
         s[std::size_t(k)] = orientation_sign(p[std::size_t(k)], p[std::size_t((k + 1) % 3)], origin);
       if(s[0] < 0 || s[1] < 0 || s[2] < 0)
@@ -562,117 +721,173 @@ private:
       {
         for(int k = 0; k < 3; ++k)
           if(p[std::size_t(k)] == origin)
-            return patch.source(int(3 * f) + k);
+            return patch_.source(int(3 * f) + k);
         return no_index;
       }
       if(zeros == 1)
       {
         const int k = s[0] == 0 ? 0 : s[1] == 0 ? 1 : 2;
         const Complex a = p[std::size_t(k)], b = p[std::size_t((k + 1) % 3)];
-        const double t = std::real((origin - a) * std::conj(b - a)) / std::norm(b - a);
-        const int v = patch.split_edge(int(3 * f) + k, t);
+        const int v = split_edge(int(3 * f) + k, std::real((origin - a) * std::conj(b - a)) / std::norm(b - a));
         position.push_back(origin);
         return v;
       }
       const double total = cross2(p[1] - p[0], p[2] - p[0]);
-      const std::array<double, 3> w{{cross2(p[1] - origin, p[2] - origin) / total,
-                                     cross2(p[2] - origin, p[0] - origin) / total,
-                                     cross2(p[0] - origin, p[1] - origin) / total}};
-      const int v = patch.split_face(int(f), w);
+      const int v = split_face(int(f), {{cross2(p[1] - origin, p[2] - origin) / total,
+                                         cross2(p[2] - origin, p[0] - origin) / total,
+                                         cross2(p[0] - origin, p[1] - origin) / total}});
       position.push_back(origin);
       return v;
     }
     return no_index;
   }
 
-  // Walks the segment from `from` (at 0) to border vertex `to`, splitting
-  // the edges it crosses, so that it becomes a path of edges; marks its
-  // vertices with `ray`. Where the segment passes within a twentieth of an
-  // edge of an interior vertex that can move onto it without turning a
-  // face over, that vertex is moved instead, so that no sliver is made.
-  static bool cut_ray(Refined_map& patch, std::vector<Complex>& position, std::vector<int>& ray_of,
-                      const std::vector<int>& loop_index, int from, int to, int ray)
+  // Cuts the disk along straight segments of the embedding, each from a
+  // vertex to a vertex (two segments meet at most at an end), so that each
+  // becomes a path of edges: every segment is walked over the faces,
+  // noting where it crosses edges, then every face crossed is cut into the
+  // convex pieces between its chords, each triangulated from one corner
+  // (no three corners of a piece are collinear). Every new face lies in a
+  // face of the disk. Where a segment passes within a twentieth of an edge
+  // of an inside vertex that can move onto it without turning a face over,
+  // that vertex is moved instead, so that no sliver is made. `segment_of`
+  // receives the segment of each vertex on one (but their ends).
+  bool cut_segments(const Disk& disk, std::vector<Complex>& position, const std::vector<std::pair<int, int> >& segments,
+                    std::vector<int>& segment_of)
   {
-    const Complex origin(0., 0.), d = position[std::size_t(to)];
+    segment_of.assign(patch_.number_of_vertices(), no_index);
+    std::unordered_set<int> fixed(disk.loop.begin(), disk.loop.end()); // vertices that may not move
+    for(const auto& sg : segments)
+      fixed.insert(sg.first);
+    Segment_cutter cutter(patch_);
+    for(std::size_t k = 0; k < segments.size(); ++k)
+      if(!walk(disk, position, segments[k].first, segments[k].second, int(k), fixed, cutter, segment_of))
+        return false;
+    // Positions of the crossings from their edges' final ends.
+    position.resize(patch_.number_of_vertices());
+    cutter.for_each_crossing([&](int x, int u, int v, double s) {
+      position[std::size_t(x)] = (1. - s) * position[std::size_t(u)] + s * position[std::size_t(v)];
+    });
+    const std::size_t faces = patch_.number_of_faces();
+    if(!cutter.cut([&](int h) { return position[std::size_t(patch_.source(h))]; }))
+      return false;
+    label_.resize(patch_.number_of_faces(), disk.label);
+    (void)faces;
+    segment_of.resize(patch_.number_of_vertices(), no_index);
+    return true;
+  }
+
+  // Walks segment `k` from vertex a to vertex b; see cut_segments().
+  bool walk(const Disk& disk, std::vector<Complex>& position, int a, int b, int k, std::unordered_set<int>& fixed,
+            Segment_cutter& cutter, std::vector<int>& segment_of)
+  {
+    const Complex pa = position[std::size_t(a)], pb = position[std::size_t(b)], d = pb - pa;
+    auto side = [&](int v) { return orientation_sign(pa, pb, position[std::size_t(v)]); };
+    auto ahead = [&](int from, int v) {
+      return std::real((position[std::size_t(v)] - position[std::size_t(from)]) * std::conj(d)) > 0.;
+    };
+    auto mark = [&](int v) {
+      segment_of.resize(std::max(segment_of.size(), std::size_t(v) + 1), no_index);
+      if(v != a && v != b)
+        segment_of[std::size_t(v)] = k;
+      fixed.insert(v);
+    };
     std::vector<int> corners;
-    int u = from;
-    for(std::size_t guard = 0; guard < 4 * patch.number_of_faces() + 8; ++guard)
+    int u = a;
+    for(std::size_t guard = 0; guard < 4 * patch_.number_of_faces() + 8; ++guard)
     {
-      if(u == to)
+      if(u == b)
         return true;
-      patch.corners_around(u, corners);
-      const Complex pu = position[std::size_t(u)];
-      int next_vertex = no_index;
+      // The face around u that the segment enters, and the edge it leaves by
+      // (from the vertex on its right to the vertex on its left).
+      patch_.corners_around(u, corners);
+      int exit = no_index, next_vertex = no_index;
       for(int h : corners)
       {
-        const int x = patch.target(h), y = patch.source(Indexed_mesh::prev(h));
-        const Complex px = position[std::size_t(x)], py = position[std::size_t(y)];
-        const int ox = orientation_sign(origin, d, px), oy = orientation_sign(origin, d, py);
-        if(ox == 0 && std::real((px - pu) * std::conj(d)) > 0.)
+        if(!in_disk(Indexed_mesh::face_of(h), disk.label))
+          continue;
+        const int x = patch_.target(h), y = patch_.source(Indexed_mesh::prev(h));
+        if(side(x) == 0 && ahead(u, x))
         {
-          next_vertex = x;
+          next_vertex = x; // along an edge
           break;
         }
-        if(!(ox < 0 && oy > 0))
-          continue;
-        // The segment crosses edge x -> y (halfedge next(h)), if beyond u.
-        const double sx = cross2(d, px), sy = cross2(d, py);
-        const double s = sx / (sx - sy);
-        const Complex q = px + s * (py - px);
-        if(!(std::real((q - pu) * std::conj(d)) > 0.))
-          continue;
-        const double sliver = 0.05;
-        for(const auto& [w, fraction] : {std::make_pair(x, s), std::make_pair(y, 1. - s)})
-          if(fraction < sliver && (std::size_t(w) >= loop_index.size() || loop_index[std::size_t(w)] == no_index) &&
-             ray_of[std::size_t(w)] == no_index &&
-             w != from && move_onto_line(patch, position, w, d, [&](int a) {
-               return a == from || a == to || ray_of[std::size_t(a)] == ray;
-             }))
-          {
-            next_vertex = w;
-            break;
-          }
-        if(next_vertex == no_index)
+        if(side(x) < 0 && side(y) > 0)
         {
-          next_vertex = patch.split_edge(Indexed_mesh::next(h), s);
-          position.push_back(q);
+          exit = Indexed_mesh::next(h);
+          break;
         }
-        break;
       }
-      if(getenv("GCP_DEBUG")) { for(std::size_t hh=0;hh<3*patch.number_of_faces();++hh){ int t=patch.twin(int(hh)); if(patch.source(int(hh))==patch.target(int(hh))) std::cerr<<"degenerate face "<<hh/3<<"\n"; if(t!=no_index&&(patch.twin(t)!=int(hh)||patch.source(t)!=patch.target(int(hh)))) std::cerr<<"bad twin "<<hh<<"\n";} }
-      if(next_vertex == no_index)
+      if(next_vertex != no_index)
       {
-        if(getenv("GCP_DEBUG")) { std::cerr << "ray stuck at " << u << " pos " << pu << " target " << d << " corners";
-          for(int h : corners) std::cerr << " [" << position[std::size_t(patch.target(h))] << " " << orientation_sign(origin,d,position[std::size_t(patch.target(h))]) << "]";
-          std::cerr << "\n"; }
-        return false;
+        mark(next_vertex);
+        u = next_vertex;
+        continue;
       }
-      u = next_vertex;
-      ray_of.resize(patch.number_of_vertices(), no_index);
-      if(getenv("GCP_DEBUG") && u != to && ray_of[std::size_t(u)] != no_index) std::cerr << "vertex " << u << " on rays " << ray_of[std::size_t(u)] << " and " << ray << "\n";
-      if(u != to)
-        ray_of[std::size_t(u)] = ray;
+      if(exit == no_index)
+        return false;
+      int entry = u; // the point where the segment entered the current face,
+      std::pair<int, int> entry_edge(no_index, no_index); // and the ends of its edge if not a vertex
+      for(;;)
+      {
+        const int f = Indexed_mesh::face_of(exit);
+        const int p = patch_.source(exit), q = patch_.target(exit); // p right, q left
+        const double sp = cross2(d, position[std::size_t(p)] - pa), sq = cross2(d, position[std::size_t(q)] - pa);
+        const double s = sp / (sp - sq);
+        int through = no_index;
+        const double sliver = 0.05;
+        auto movable = [&](int v) { return !fixed.count(v) && v != entry_edge.first && v != entry_edge.second; };
+        if(s < sliver && movable(p) && move_onto_line(position, p, pa, pb, disk.label))
+          through = p;
+        else if(1. - s < sliver && movable(q) && move_onto_line(position, q, pa, pb, disk.label))
+          through = q;
+        if(through != no_index)
+        {
+          if(entry_edge.first != no_index) // else entry and `through` are joined by an edge of f
+            cutter.chord(f, entry, through);
+          mark(through);
+          u = through;
+          break;
+        }
+        const int x = cutter.crossing(exit, s, k);
+        mark(x);
+        cutter.chord(f, entry, x);
+        // Into the face across, entering at x.
+        const int t = patch_.twin(exit);
+        if(t == no_index || !in_disk(Indexed_mesh::face_of(t), disk.label))
+          return false;
+        entry = x;
+        entry_edge = std::make_pair(p, q);
+        const int w = patch_.source(Indexed_mesh::prev(t));
+        const int ow = side(w);
+        if(ow == 0)
+        {
+          cutter.chord(Indexed_mesh::face_of(t), entry, w);
+          mark(w);
+          u = w;
+          break;
+        }
+        exit = ow > 0 ? Indexed_mesh::next(t) : Indexed_mesh::prev(t);
+      }
     }
     return false;
   }
 
-  // Moves interior vertex v onto the line through 0 of direction d, if every
-  // face around it stays positive and none would have three corners on the
-  // segment (`on_segment`: the vertices already on it).
-  template <class On_segment>
-  static bool move_onto_line(const Refined_map& patch, std::vector<Complex>& position, int v, Complex d,
-                             On_segment on_segment)
+  // Moves vertex v onto the line through `start` and `end`, if every face
+  // around it (all in the disk) stays positive.
+  bool move_onto_line(std::vector<Complex>& position, int v, Complex start, Complex end, int label) const
   {
+    const Complex d = end - start;
     std::vector<int> corners;
-    patch.corners_around(v, corners);
+    patch_.corners_around(v, corners);
     for(int h : corners)
-      if(on_segment(patch.target(h)) && on_segment(patch.source(Indexed_mesh::prev(h))))
+      if(!in_disk(Indexed_mesh::face_of(h), label))
         return false;
     const Complex old = position[std::size_t(v)];
-    position[std::size_t(v)] = (std::real(old * std::conj(d)) / std::norm(d)) * d;
+    position[std::size_t(v)] = start + (std::real((old - start) * std::conj(d)) / std::norm(d)) * d;
     for(int h : corners)
-      if(orientation_sign(position[std::size_t(v)], position[std::size_t(patch.target(h))],
-                          position[std::size_t(patch.source(Indexed_mesh::prev(h)))]) <= 0)
+      if(orientation_sign(position[std::size_t(v)], position[std::size_t(patch_.target(h))],
+                          position[std::size_t(patch_.source(Indexed_mesh::prev(h)))]) <= 0)
       {
         position[std::size_t(v)] = old;
         return false;
@@ -680,7 +895,7 @@ private:
     return true;
   }
 
-  // The sector (0, c_i, c_i+1) holding point x strictly (x off the rays).
+  // The sector (0, c_i, c_i+1) holding point x (x off the segments).
   static std::size_t sector_of(const std::vector<Complex>& circle, Complex x)
   {
     const std::size_t n = circle.size();
@@ -692,6 +907,9 @@ private:
   }
 
   Refined_map& map_;
+  Refined_map patch_;            // the disk being mapped again
+  std::vector<int> across_;      // per patch vertex on its border: the map's halfedge across
+  std::vector<int> label_;       // per patch face: the disk it belongs to
 };
 
 } // namespace internal

@@ -11,6 +11,8 @@
 #include <array>
 #include <complex>
 #include <cstddef>
+#include <cstdlib>
+#include <iostream>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -337,6 +339,71 @@ public:
     return patch;
   }
 
+  // A triangle to put in the map: its corners (vertices, images,
+  // barycentric coordinates in `parent`), counterclockwise.
+  struct Triangle
+  {
+    std::array<int, 3> vertex;
+    std::array<Complex, 3> uv;
+    std::array<std::array<double, 3>, 3> barycentric;
+    int parent;
+  };
+
+  int add_vertex() { return new_vertex(); }
+
+  // Replaces faces `old_faces` by `triangles`, which cover the same disk
+  // and keep its border edges; returns the faces of the triangles (the old
+  // slots first).
+  std::vector<int> retriangulate(const std::vector<int>& old_faces, const std::vector<Triangle>& triangles)
+  {
+    std::unordered_map<long long, int> outside; // border edge (u, v) of the disk -> halfedge across
+    const auto key = [](int u, int v) { return (long long)(u) << 32 | (long long)(unsigned(v)); };
+    std::unordered_map<int, int> old_slot;
+    for(int f : old_faces)
+      old_slot.emplace(f, 0);
+    for(int f : old_faces)
+      for(int h = 3 * f; h < 3 * f + 3; ++h)
+      {
+        const int t = twin_[std::size_t(h)];
+        if(t == no_index || !old_slot.count(Indexed_mesh::face_of(t)))
+          outside.emplace(key(source(h), target(h)), t);
+      }
+    std::vector<int> faces(triangles.size());
+    for(std::size_t i = 0; i < triangles.size(); ++i)
+      faces[i] = i < old_faces.size() ? old_faces[i] : new_face(0);
+    std::unordered_map<long long, int> inside;
+    for(std::size_t i = 0; i < triangles.size(); ++i)
+    {
+      const Triangle& t = triangles[i];
+      parent_[std::size_t(faces[i])] = t.parent;
+      for(int k = 0; k < 3; ++k)
+      {
+        const int h = 3 * faces[i] + k;
+        set_corner(h, t.vertex[std::size_t(k)], t.uv[std::size_t(k)], t.barycentric[std::size_t(k)]);
+        inside.emplace(key(t.vertex[std::size_t(k)], t.vertex[std::size_t((k + 1) % 3)]), h);
+      }
+    }
+    for(std::size_t i = 0; i < triangles.size(); ++i)
+      for(int k = 0; k < 3; ++k)
+      {
+        const int h = 3 * faces[i] + k, u = source(h), v = target(h);
+        const auto in = inside.find(key(v, u));
+        int t = no_index;
+        if(in != inside.end())
+          t = in->second;
+        else
+        {
+          const auto out = outside.find(key(u, v));
+          t = out == outside.end() ? no_index : out->second;
+          if(t != no_index)
+            twin_[std::size_t(t)] = h;
+        }
+        twin_[std::size_t(h)] = t;
+        vertex_out_[std::size_t(u)] = h;
+      }
+    return faces;
+  }
+
 private:
   int new_vertex()
   {
@@ -421,6 +488,178 @@ private:
   std::vector<std::array<double, 9> > piece_corners_; // barycentric coordinates of a piece's corners
   std::vector<int> vertex_out_;
   std::size_t input_vertices_ = 0;
+};
+
+// Cuts faces of a refined map along straight segments: the caller notes
+// where each segment crosses edges (crossing()) and the chord it makes in
+// each face (chord()), then cut() replaces each face holding chords by the
+// convex pieces between them, each triangulated from one corner. The
+// chords of a face come from segments that meet at most at their ends, so
+// no three corners of a piece are collinear. Every piece lies in the face
+// it was cut from: the map and the barycentric coordinates are interpolated.
+class Segment_cutter
+{
+public:
+  explicit Segment_cutter(Refined_map& map) : map_(map) {}
+
+  // The vertex where segment k crosses the edge of halfedge h at parameter
+  // s from source(h) (made once per edge and segment), and s there.
+  int crossing(int h, double s, int k)
+  {
+    int u = map_.source(h), v = map_.target(h);
+    if(u > v)
+    {
+      std::swap(u, v);
+      s = 1. - s;
+    }
+    const auto found = points_.emplace(Key{u, v, k}, std::make_pair(no_index, s));
+    if(found.second)
+    {
+      found.first->second.first = map_.add_vertex();
+      on_edge_.emplace(found.first->second.first, Key{u, v, k});
+    }
+    return found.first->second.first;
+  }
+
+  // A chord of face f between two of its points (corners or crossings).
+  void chord(int f, int a, int b) { chords_[f].emplace_back(a, b); }
+
+  // The crossings, each with the ends of its edge (smaller first) and its
+  // parameter from the smaller end.
+  template <class Function>
+  void for_each_crossing(Function f) const
+  {
+    for(const auto& p : points_)
+      f(p.second.first, p.first.u, p.first.v, p.second.second);
+  }
+
+  // Cuts the faces with chords; `coordinates(h)` is the position of corner
+  // h in the plane where the segments are straight. False if some piece is
+  // not positive there (the map is then unchanged).
+  template <class Coordinates>
+  bool cut(Coordinates coordinates)
+  {
+    std::vector<int> old_faces;
+    for(const auto& fc : chords_)
+      old_faces.push_back(fc.first);
+    std::sort(old_faces.begin(), old_faces.end());
+    std::vector<Refined_map::Triangle> triangles;
+    for(int f : old_faces)
+      if(!cut_face(f, chords_[f], coordinates, triangles))
+        return false;
+    map_.retriangulate(old_faces, triangles);
+    return true;
+  }
+
+private:
+  struct Key
+  {
+    int u, v, k;
+    bool operator==(const Key& o) const { return u == o.u && v == o.v && k == o.k; }
+  };
+  struct Key_hash
+  {
+    std::size_t operator()(const Key& key) const
+    {
+      return std::hash<long long>()((long long)(key.u) * 1000003LL + key.v) ^ (std::size_t(key.k) * 0x9e3779b97f4a7c15ULL);
+    }
+  };
+  struct Corner
+  {
+    Complex uv, position;
+    std::array<double, 3> barycentric;
+  };
+
+  template <class Coordinates>
+  bool cut_face(int f, const std::vector<std::pair<int, int> >& face_chords, Coordinates coordinates,
+                std::vector<Refined_map::Triangle>& triangles) const
+  {
+    // The face's border with the crossings on its edges, counterclockwise.
+    std::vector<int> border;
+    std::unordered_map<int, Corner> corner;
+    for(int k = 0; k < 3; ++k)
+    {
+      const int h = 3 * f + k, n = Indexed_mesh::next(h), p = map_.source(h), q = map_.target(h);
+      const Corner cp{map_.uv(h), coordinates(h), map_.barycentric(h)};
+      const Corner cq{map_.uv(n), coordinates(n), map_.barycentric(n)};
+      border.push_back(p);
+      corner[p] = cp;
+      std::vector<std::pair<double, int> > on_edge;
+      for(const auto& chord : face_chords)
+        for(int x : {chord.first, chord.second})
+        {
+          const auto e = on_edge_.find(x);
+          if(e == on_edge_.end() || !((e->second.u == p && e->second.v == q) || (e->second.u == q && e->second.v == p)))
+            continue;
+          const double s = points_.at(e->second).second;
+          on_edge.emplace_back(e->second.u == p ? s : 1. - s, x);
+        }
+      std::sort(on_edge.begin(), on_edge.end());
+      on_edge.erase(std::unique(on_edge.begin(), on_edge.end()), on_edge.end());
+      for(const auto& e : on_edge)
+      {
+        border.push_back(e.second);
+        Corner c;
+        c.uv = (1. - e.first) * cp.uv + e.first * cq.uv;
+        c.position = (1. - e.first) * cp.position + e.first * cq.position;
+        for(int i = 0; i < 3; ++i)
+          c.barycentric[std::size_t(i)] =
+            (1. - e.first) * cp.barycentric[std::size_t(i)] + e.first * cq.barycentric[std::size_t(i)];
+        corner[e.second] = c;
+      }
+    }
+    std::vector<std::vector<int> > pieces(1, border);
+    for(const auto& chord : face_chords)
+    {
+      bool cut = false;
+      for(std::size_t i = 0; i < pieces.size() && !cut; ++i)
+      {
+        std::vector<int>& piece = pieces[i];
+        const auto ia = std::find(piece.begin(), piece.end(), chord.first);
+        const auto ib = std::find(piece.begin(), piece.end(), chord.second);
+        if(ia == piece.end() || ib == piece.end())
+          continue;
+        std::size_t a = std::size_t(ia - piece.begin()), b = std::size_t(ib - piece.begin());
+        if(a > b)
+          std::swap(a, b);
+        if(b == a + 1 || (a == 0 && b + 1 == piece.size()))
+        { if(std::getenv("GCP_DEBUG")) std::cerr << "cut: chord along border " << chord.first << " " << chord.second << "\n";
+          return false; } // the chord runs along the border
+        std::vector<int> other(piece.begin() + std::ptrdiff_t(a), piece.begin() + std::ptrdiff_t(b) + 1);
+        piece.erase(piece.begin() + std::ptrdiff_t(a) + 1, piece.begin() + std::ptrdiff_t(b));
+        pieces.push_back(other);
+        cut = true;
+      }
+      if(!cut)
+      { if(std::getenv("GCP_DEBUG")) { std::cerr << "cut: chord not in a piece " << chord.first << " " << chord.second << " border"; for(int b : border) std::cerr << " " << b; std::cerr << "\n"; }
+        return false; }
+    }
+    for(const std::vector<int>& piece : pieces)
+      for(std::size_t i = 1; i + 1 < piece.size(); ++i)
+      {
+        Refined_map::Triangle t;
+        t.vertex = {{piece[0], piece[i], piece[i + 1]}};
+        t.parent = map_.parent(f);
+        std::array<Complex, 3> x;
+        for(int c = 0; c < 3; ++c)
+        {
+          const Corner& cc = corner[t.vertex[std::size_t(c)]];
+          t.uv[std::size_t(c)] = cc.uv;
+          t.barycentric[std::size_t(c)] = cc.barycentric;
+          x[std::size_t(c)] = cc.position;
+        }
+        if(orientation_sign(x[0], x[1], x[2]) <= 0)
+        { if(std::getenv("GCP_DEBUG")) std::cerr << "cut: piece not positive\n";
+          return false; }
+        triangles.push_back(t);
+      }
+    return true;
+  }
+
+  Refined_map& map_;
+  std::unordered_map<Key, std::pair<int, double>, Key_hash> points_; // -> (vertex, s from u)
+  std::unordered_map<int, Key> on_edge_;                             // crossing vertex -> its edge
+  std::unordered_map<int, std::vector<std::pair<int, int> > > chords_;
 };
 
 } // namespace internal
