@@ -4,8 +4,11 @@
 #ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_CONFORMAL_ATLAS_H
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_CONFORMAL_ATLAS_H
 
+#include <CGAL/Global_conformal_parameterization/Branched_map.h>
 #include <CGAL/Global_conformal_parameterization/Chart_domain.h>
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
+
+#include <Eigen/Core>
 
 #include <complex>
 #include <cstddef>
@@ -16,17 +19,24 @@ namespace CGAL {
 namespace Global_conformal_parameterization {
 
 /// \ingroup PkgGlobalConformalParameterizationAtlas
-/// Parameters of the search for handle separators.
+/// Parameters of the search for handle separators, and its budget. The
+/// search is deterministic: the same mesh and form give the same atlas.
 struct Atlas_options
 {
-  /// Rays shot from each zero to find the straight segments that reach other
-  /// zeros (doubled, with `search_length`, in up to two wider searches when
-  /// the first finds no separators).
-  int rays_per_zero = 720;
-  /// Longest segment considered, in units of the square root of the flat area of the map.
-  double search_length = 2.;
-  /// Candidate segments tried per separator, shortest first.
+  /// Fewest rays shot from each zero, on each of its sheets, to find the
+  /// saddle connections that reach other zeros; more are shot on fine meshes,
+  /// so that a ray passes within about a face of every vertex within reach.
+  int rays_per_zero = 360;
+  /// Longest saddle connection considered, in units of the square root of the
+  /// flat area of the map (doubled in a second search when the first finds no atlas).
+  double search_length = 1.;
+  /// Pairs of saddle connections tried per separator (g - 1 of them) in the
+  /// depth-first search, shortest first.
   std::size_t candidates_per_separator = 400;
+  /// Forms tried, the given one first: when a form has no atlas within the
+  /// budget above (or a zero of higher order), the search goes on with forms
+  /// near it (see the manual), up to this many in all.
+  std::size_t forms_to_try = 13;
 };
 
 /// \ingroup PkgGlobalConformalParameterizationAtlas
@@ -43,8 +53,8 @@ struct Atlas_chart
   /// Sum of the signed areas of the chart's faces in the plane.
   double flat_area = 0.;
   /// `flat_area` over the area of `domain`: 1 when the chart covers its
-  /// parallelogram exactly once. The separators follow mesh edges next to the
-  /// straight segments, so it deviates from 1 by about one face row per slit.
+  /// parallelogram exactly once (the separators are cut exactly, along the
+  /// straight segments, so it is 1 up to round-off).
   double covering = 0.;
   /// Faces mapped with reversed orientation.
   std::size_t flipped_faces = 0;
@@ -56,36 +66,55 @@ struct Atlas_chart
 };
 
 /// \ingroup PkgGlobalConformalParameterizationAtlas
-/// A handle separator: a closed path of mesh edges through two zeros of the
-/// form, made of the two halves that both map onto the same straight segment.
-/// \tparam VertexDescriptor the mesh's vertex descriptor.
-template <class VertexDescriptor>
+/// A handle separator: a closed curve through two zeros of the form, made of
+/// two saddle connections (straight segments of the flat metric between
+/// zeros) with the same image, which leave the first zero on its two sheets.
+/// It is cut exactly: its vertices are vertices of the atlas's map.
 struct Handle_separator
 {
-  VertexDescriptor first_zero;            ///< Where both halves start.
-  VertexDescriptor second_zero;           ///< Where both halves end.
-  std::vector<VertexDescriptor> vertices; ///< The closed path, from `first_zero` through `second_zero` and back.
-  std::complex<double> segment;           ///< The image of each half: from the first zero to the second.
-  /// Largest distance of a path vertex from the straight segment it follows,
-  /// over the segment's length (the edge path is within one face of it).
-  double deviation = 0.;
+  std::size_t first_zero = 0;          ///< Where both halves start (a vertex of `Conformal_atlas::map`).
+  std::size_t second_zero = 0;         ///< Where both halves end.
+  std::vector<std::size_t> vertices;   ///< The closed path, from `first_zero` through `second_zero` and back.
+  std::complex<double> segment;        ///< The image of each half: from the first zero to the second.
+};
+
+/// \ingroup PkgGlobalConformalParameterizationAtlas
+/// What the search for an atlas went through (for the form of the atlas, or
+/// for the last form tried if none has one).
+struct Atlas_search
+{
+  std::size_t forms_tried = 0;        ///< Forms tried, the given one included.
+  std::size_t saddle_connections = 0; ///< Saddle connections found from every zero.
+  std::size_t separator_pairs = 0;    ///< Null-homologous pairs among them: the candidate separators.
+  std::size_t pairs_tried = 0;        ///< Pairs tried in the depth-first search.
+  double search_length = 0.;          ///< The reach of the last search, in units of the square root of the flat area.
 };
 
 /// \ingroup PkgGlobalConformalParameterizationAtlas
 /// The conformal atlas of a closed surface (Gu & Yau, section 5): one chart
-/// per handle, separated by `Handle_separator`s.
-/// \tparam VertexDescriptor the mesh's vertex descriptor.
-template <class VertexDescriptor>
+/// per handle, separated by `Handle_separator`s, on the map of a form
+/// branched at its zeros and cut along the separators.
+/// \tparam TriangleMesh the input mesh type.
+template <class TriangleMesh>
 struct Conformal_atlas
 {
   Error_code code = OK;       ///< `OK`, or why no atlas was built.
-  std::string message;        ///< Details of a failure.
-  std::vector<Atlas_chart> charts;                               ///< One per handle (g charts).
-  std::vector<Handle_separator<VertexDescriptor> > separators;   ///< g - 1 separators.
+  std::string message;        ///< Details of a failure: what was tried.
+  std::vector<Atlas_chart> charts;                ///< One per handle (g charts).
+  std::vector<Handle_separator> separators;       ///< g - 1 separators.
   /// Largest difference, across a separator edge, between the translations
   /// that take one chart's coordinates of the edge's two ends to the other
   /// chart's (0 up to round-off: the charts meet conformally, by a rigid motion).
   double transition_residual = 0.;
+  /// The triangles of the atlas: the input mesh refined at the zeros and
+  /// along the separators; `map.triangle_charts` holds the chart of each
+  /// triangle and `map.corner_uv` its coordinates in the chart.
+  Branched_map<TriangleMesh> map;
+  /// The coefficients of the form of the atlas (the given ones, or those of
+  /// a form tried after them).
+  Eigen::VectorXcd coefficients;
+  /// What the search went through.
+  Atlas_search search;
 };
 
 } // namespace Global_conformal_parameterization

@@ -29,7 +29,8 @@ enum Error_code
   ERROR_CANNOT_SOLVE_LINEAR_SYSTEM,///< The sparse solver failed to factor or solve.
   ERROR_TOPOLOGY_CHECK_FAILED,     ///< An exact topological identity failed on a validated mesh (a bug: please report the mesh).
   ERROR_WRONG_PARAMETER,           ///< A function received an argument outside its documented range.
-  ERROR_ATLAS_FAILED               ///< No conformal atlas for this form: a zero is not simple, or no handle separator was found.
+  ERROR_ATLAS_FAILED,              ///< No conformal atlas for this form: a zero is not simple, or no handle separator was found.
+  ERROR_FOLDED_MAP                 ///< The map of the form folds somewhere and no disk of faces around the fold could be mapped again without a fold.
 };
 
 /// \ingroup PkgGlobalConformalParameterizationEnums
@@ -56,6 +57,7 @@ inline const char* get_error_message(int error_code)
     case ERROR_TOPOLOGY_CHECK_FAILED: return "An exact topological check failed";
     case ERROR_WRONG_PARAMETER: return "A parameter is out of range";
     case ERROR_ATLAS_FAILED: return "No conformal atlas was found for this form";
+    case ERROR_FOLDED_MAP: return "The map of the form folds and could not be mapped again without a fold";
     default: return "Unknown error";
   }
 }

@@ -4,10 +4,12 @@
 #ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_HOLOMORPHIC_ONE_FORMS_H
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_HOLOMORPHIC_ONE_FORMS_H
 
+#include <CGAL/Global_conformal_parameterization/Branched_map.h>
 #include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/Surface_topology.h>
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
+#include <CGAL/Global_conformal_parameterization/internal/branch_points.h>
 #include <CGAL/Global_conformal_parameterization/internal/conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/internal/double_cover.h>
 #include <CGAL/Global_conformal_parameterization/internal/holomorphic_basis.h>
@@ -22,7 +24,9 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -108,7 +112,7 @@ public:
                                  const Holomorphic_options& options = Holomorphic_options(),
                                  const Solver_traits& solver = Solver_traits(),
                                  const NamedParameters& np = CGAL::parameters::default_values())
-    : topology_(tm, options.topology, np, internal::Deferred_homology()), solver_(solver)
+    : tm_(tm), topology_(tm, options.topology, np, internal::Deferred_homology()), solver_(solver)
   {
     if(topology_.is_closed() && topology_.genus() > 0)
     {
@@ -288,80 +292,124 @@ public:
       [&](const std::vector<std::complex<double> >& uv) { write_corners(uv, uv_map); });
   }
 
-  /// The conformal atlas of the map of \f$\sum_j c_j \Phi_j\f$ on a closed mesh
-  /// (Gu & Yau, sections 5.2 and 5.3). Genus 1: one chart, the whole surface in
-  /// the period parallelogram. Genus g >= 2: the form must have 2g - 2 simple
-  /// zeros; g - 1 handle separators are traced, each a closed curve through two
-  /// zeros made of the two lifts from the first zero of one straight segment of
-  /// the flat metric \f$|\phi|^2\f$ that both end at the second zero, snapped to
-  /// the mesh edges next to it. Candidate segments come from rays shot from
-  /// every zero, shortest first; a candidate is kept when its loop is simple,
-  /// away from the earlier separators, and cuts its region into two parts that
-  /// each hold a handle. Each of the g parts is then developed, its period
-  /// lattice read off its loops with exact intersection numbers (rank 2 and
-  /// intersection \f$\pm 1\f$, or the atlas fails), and every face is translated
-  /// by a period of its chart into the chart's parallelogram, centred on a slit.
-  /// A piecewise linear map can branch only at vertices: where a zero falls
-  /// inside a face the map folds instead, so for the tracing each zero is moved
-  /// to the nearest vertex (within a few rings) whose faces can be made to wind
-  /// twice around it; the separators' ends are those vertices.
-  /// Forms with unevenly spread area (often the normalized basis forms) may
-  /// have no short separator: the most uniform form (`most_uniform_form()`) is
-  /// the one to use, as in the paper.
-  /// \tparam FaceChartMap a writable property map from faces to `int`.
-  /// \tparam HalfedgeUVMap a writable property map from halfedges to a 2D point type.
+  /// The map of \f$\sum_j c_j \Phi_j\f$ branched at its zeros (see
+  /// `Branched_map`): the map of `integrate()`, in which every fold (a face
+  /// mapped with reversed or zero orientation: where a zero of the form lies
+  /// inside a face, or where the discrete form is poor) is cut out with a disk
+  /// of faces around it and mapped again, the zero made a vertex, so that
+  /// every triangle is positive and the map turns twice around a simple zero.
+  /// Outside those disks the map is that of `integrate()`. On a bordered mesh
+  /// the folds must be away from the border.
   /// \param coefficients `number_of_forms()` complex coefficients.
-  /// \param chart_map receives the chart of each face (0 to g - 1).
-  /// \param uv_map receives the coordinates, in its chart, of the corner at
-  ///        `target(h)` in `face(h)`, as in `integrate()`.
-  /// \param options search parameters.
-  /// \return the charts, the separators and the consistency checks; on a
-  ///         bordered mesh, or when no separator is found, an error code and
-  ///         message (the maps are then not written).
-  template <class FaceChartMap, class HalfedgeUVMap>
-  Conformal_atlas<vertex_descriptor> conformal_atlas(const Eigen::VectorXcd& coefficients, FaceChartMap chart_map,
-                                                     HalfedgeUVMap uv_map,
-                                                     const Atlas_options& options = Atlas_options()) const
+  /// \return the map, or an error code (`ERROR_FOLDED_MAP` when a fold cannot
+  ///         be mapped again within a few rings of faces) and a message.
+  Branched_map<TriangleMesh> branched_map(const Eigen::VectorXcd& coefficients) const
   {
-    Conformal_atlas<vertex_descriptor> result;
+    Branched_map<TriangleMesh> result;
+    if(!is_valid() || std::size_t(coefficients.size()) != number_of_forms() || !coefficients.allFinite())
+    {
+      result.code = !is_valid() ? code_ : ERROR_WRONG_PARAMETER;
+      result.message = !is_valid() ? message_ : "the coefficients must be number_of_forms() finite numbers";
+      return result;
+    }
+    internal::Refined_map map = unfolded_map(coefficients, result.folded_faces, result.message);
+    if(!result.message.empty())
+    {
+      result.code = ERROR_FOLDED_MAP;
+      return result;
+    }
+    fill_branched_map(map, map.uvs(), nullptr, result);
+    return result;
+  }
+
+  /// The conformal atlas of the map of \f$\sum_j c_j \Phi_j\f$ on a closed mesh
+  /// (Gu & Yau, sections 5.2 and 5.3), on its map branched at its zeros
+  /// (`branched_map()`). Genus 1: one chart, the whole surface in the period
+  /// parallelogram. Genus g >= 2: the zeros must be simple; g - 1 disjoint
+  /// handle separators are found, each a pair of saddle connections (straight
+  /// segments of the flat metric \f$|\phi|^2\f$ between two zeros) with the
+  /// same image whose union is null-homologous, and the map is cut exactly
+  /// along them. Saddle connections come from rays shot from every zero on
+  /// each of its sheets; the null-homologous pairs are tried shortest first in
+  /// a depth-first search with backtracking, a pair being refused where it
+  /// meets an accepted one. Each of the g parts is then developed, its period
+  /// lattice read off its loops with exact intersection numbers (rank 2 and
+  /// intersection \f$\pm 1\f$, or the atlas fails), and every triangle is
+  /// translated by a period of its chart into the chart's parallelogram,
+  /// centred on a slit. When the form has no atlas within the budget of
+  /// `options`, forms near it are tried (up to `Atlas_options::forms_to_try`
+  /// in all, in a fixed order). Every decision is an exact predicate or an
+  /// integer, so the same mesh gives the same atlas, whatever its data
+  /// structure.
+  /// \param coefficients `number_of_forms()` complex coefficients.
+  /// \param options search parameters and budget.
+  /// \return the charts, the separators, the triangles and their chart
+  ///         coordinates, and the consistency checks; on a bordered mesh, or
+  ///         when no atlas is found, an error code and a message saying what
+  ///         was tried.
+  Conformal_atlas<TriangleMesh> conformal_atlas(const Eigen::VectorXcd& coefficients,
+                                                const Atlas_options& options = Atlas_options()) const
+  {
+    Conformal_atlas<TriangleMesh> result;
     const bool good_options = options.rays_per_zero >= 1 && options.rays_per_zero <= (1 << 20) &&
                               options.search_length > 0. && std::isfinite(options.search_length) &&
-                              options.candidates_per_separator >= 1;
+                              options.candidates_per_separator >= 1 && options.forms_to_try >= 1;
     if(!is_valid() || is_bordered() || std::size_t(coefficients.size()) != number_of_forms() || !good_options ||
-       !coefficients.allFinite())
+       !coefficients.allFinite() || coefficients.norm() == 0.)
     {
       result.code = !is_valid() ? code_ : ERROR_WRONG_PARAMETER;
       result.message = !is_valid() ? message_
                        : is_bordered() ? "the conformal atlas is defined for closed meshes"
-                       : !good_options ? "Atlas_options out of range (rays >= 1, search length > 0, candidates >= 1)"
-                                       : "the coefficients must be number_of_forms() finite numbers";
+                       : !good_options ? "Atlas_options out of range (rays >= 1, search length > 0, candidates >= 1, "
+                                         "forms >= 1)"
+                                       : "the coefficients must be number_of_forms() finite numbers, not all 0";
       return result;
     }
-    const Eigen::VectorXcd form = combination(coefficients);
-    const internal::Atlas_data atlas = internal::Atlas_builder(topology_.data(), form, options).run();
-    if(!atlas.failure.empty())
+    const std::size_t forms = genus() == 1 ? 1 : options.forms_to_try;
+    std::string tried;
+    for(std::size_t t = 0; t < forms; ++t)
     {
-      result.code = ERROR_ATLAS_FAILED;
-      result.message = atlas.failure;
+      const Eigen::VectorXcd c = nearby_form(coefficients, t);
+      std::size_t folded = 0;
+      std::string failure;
+      internal::Refined_map map = unfolded_map(c, folded, failure);
+      internal::Atlas_data atlas;
+      if(failure.empty())
+      {
+        atlas = internal::Atlas_builder(topology_.data(), map, options).run();
+        failure = atlas.failure;
+      }
+      result.search.forms_tried = t + 1;
+      result.search.saddle_connections = atlas.report.saddle_connections;
+      result.search.separator_pairs = atlas.report.pairs;
+      result.search.pairs_tried = atlas.report.tried;
+      result.search.search_length = atlas.report.search_length;
+      if(!failure.empty())
+      {
+        tried += (t == 0 ? "the given form: " : "; form " + std::to_string(t + 1) + ": ") + failure;
+        continue;
+      }
+      result.coefficients = c;
+      result.map.folded_faces = folded;
+      fill_branched_map(map, atlas.corner_uv, &atlas.face_chart, result.map);
+      result.charts = atlas.charts;
+      for(const internal::Separator_data& s : atlas.separators)
+      {
+        Handle_separator separator;
+        separator.first_zero = std::size_t(s.halves[0].from);
+        separator.second_zero = std::size_t(s.halves[0].to);
+        for(int v : s.vertices)
+          separator.vertices.push_back(std::size_t(v));
+        separator.segment = s.halves[0].holonomy;
+        result.separators.push_back(separator);
+      }
+      result.transition_residual = atlas.transition_residual;
       return result;
     }
-    const auto& d = topology_.descriptors();
-    for(std::size_t f = 0; f < atlas.face_chart.size(); ++f)
-      put(chart_map, d.faces[f], atlas.face_chart[f]);
-    write_corners(atlas.corner_uv, uv_map);
-    result.charts = atlas.charts;
-    for(const internal::Separator_data& s : atlas.separators)
-    {
-      Handle_separator<vertex_descriptor> separator;
-      separator.first_zero = d.vertices[std::size_t(s.first_zero)];
-      separator.second_zero = d.vertices[std::size_t(s.second_zero)];
-      for(int v : s.vertices)
-        separator.vertices.push_back(d.vertices[std::size_t(v)]);
-      separator.segment = s.segment;
-      separator.deviation = s.deviation;
-      result.separators.push_back(separator);
-    }
-    result.transition_residual = atlas.transition_residual;
+    result.code = ERROR_ATLAS_FAILED;
+    result.message = "no conformal atlas for " +
+                     (forms == 1 ? std::string("this form") : "this form nor the " + std::to_string(forms - 1) +
+                                                                 " forms tried near it") + " (" + tried + ")";
     return result;
   }
 
@@ -438,6 +486,98 @@ public:
   /// @}
 
 private:
+  // The t-th form tried for an atlas: the given one (t = 0), then the given
+  // one plus a perturbation of norm 0.2 t in a direction drawn from a
+  // generator with a fixed seed (std::minstd_rand, whose sequence the
+  // standard specifies), so that the forms tried are the same everywhere.
+  static Eigen::VectorXcd nearby_form(const Eigen::VectorXcd& c, std::size_t t)
+  {
+    const Eigen::VectorXcd unit = c / c.norm();
+    if(t == 0)
+      return c;
+    std::minstd_rand random{std::uint_fast32_t(t)};
+    Eigen::VectorXcd d(c.size());
+    for(Eigen::Index k = 0; k < d.size(); ++k)
+    {
+      const double x = double(random()) / double(std::minstd_rand::max()) - 0.5;
+      const double y = double(random()) / double(std::minstd_rand::max()) - 0.5;
+      d[k] = std::complex<double>(x, y);
+    }
+    const Eigen::VectorXcd perturbed = unit + (0.2 * double(t) / d.norm()) * d;
+    return perturbed / perturbed.norm();
+  }
+
+  // The map of the form with its folds mapped again (see branched_map()).
+  internal::Refined_map unfolded_map(const Eigen::VectorXcd& coefficients, std::size_t& folded, std::string& failure) const
+  {
+    const internal::Indexed_mesh& m = topology_.data().mesh;
+    internal::Refined_map map(m, corner_coordinates(coefficients));
+    const internal::Fold_repair_result repair = internal::Fold_repair(map).run();
+    folded = repair.folded_faces;
+    failure = repair.failure;
+    return map;
+  }
+
+  // Fills `out` from a refined map with corner coordinates `uv` (and charts).
+  void fill_branched_map(const internal::Refined_map& map, const std::vector<std::complex<double> >& uv,
+                         const std::vector<int>* charts, Branched_map<TriangleMesh>& out) const
+  {
+    const auto& d = topology_.descriptors();
+    const std::size_t nv = map.number_of_vertices(), nf = map.number_of_faces(), input = map.number_of_input_vertices();
+    out.input_vertices = d.vertices;
+    out.points.resize(nv);
+    for(std::size_t v = 0; v < nv; ++v)
+    {
+      out.points[v] = map.point(int(v));
+      if(v < input)
+        continue;
+      // Barycentric coordinates from the indexed corner order to CGAL's, which starts at halfedge(f).
+      const internal::Face_point p = map.location(int(v));
+      int first = 0;
+      while(first < 2 && d.halfedges[std::size_t(3 * p.face + first)] != halfedge(d.faces[std::size_t(p.face)], tm_))
+        ++first;
+      std::array<double, 3> w;
+      for(int k = 0; k < 3; ++k)
+        w[std::size_t(k)] = p.weights[std::size_t((first + k) % 3)];
+      out.new_vertices.emplace_back(d.faces[std::size_t(p.face)], w);
+    }
+    out.triangles.resize(nf);
+    out.triangle_faces.resize(nf);
+    out.corner_uv.resize(nf);
+    std::vector<int> pieces(topology_.number_of_faces(), 0);
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      for(int k = 0; k < 3; ++k)
+      {
+        out.triangles[f][std::size_t(k)] = std::size_t(map.source(int(3 * f) + k));
+        out.corner_uv[f][std::size_t(k)] = uv[3 * f + std::size_t(k)];
+      }
+      out.triangle_faces[f] = d.faces[std::size_t(map.parent(int(f)))];
+      ++pieces[std::size_t(map.parent(int(f)))];
+    }
+    out.split_faces = std::size_t(std::count_if(pieces.begin(), pieces.end(), [](int n) { return n > 1; }));
+    if(charts)
+      out.triangle_charts = *charts;
+    // Branch points: the angle turned around each vertex (pi per turn on the border).
+    std::vector<double> angle(nv, 0.);
+    for(std::size_t h = 0; h < 3 * nf; ++h)
+      angle[std::size_t(map.source(int(h)))] += std::arg((map.uv(internal::Indexed_mesh::prev(int(h))) - map.uv(int(h))) /
+                                                         (map.uv(internal::Indexed_mesh::next(int(h))) - map.uv(int(h))));
+    std::vector<char> border(nv, 0);
+    for(std::size_t h = 0; h < 3 * nf; ++h)
+      if(map.twin(int(h)) == internal::no_index)
+        border[std::size_t(map.source(int(h)))] = border[std::size_t(map.target(int(h)))] = 1;
+    const double pi = 3.14159265358979323846;
+    for(std::size_t v = 0; v < nv; ++v)
+    {
+      const long turns = std::lround(angle[v] / ((border[v] ? 1. : 2.) * pi));
+      if(turns > 1)
+        out.branch_points.push_back(typename Branched_map<TriangleMesh>::Branch_point{v, int(turns - 1)});
+    }
+    const internal::Indexed_mesh refined = map.indexed_mesh();
+    out.distortion = internal::measure_distortion(refined, uv);
+  }
+
   const internal::Uniformity_measure& uniformity() const
   {
     if(!uniformity_)
@@ -490,6 +630,7 @@ private:
     return forms;
   }
 
+  const TriangleMesh& tm_;
   Surface_topology<TriangleMesh> topology_;
   Solver_traits solver_;
   Error_code code_ = OK;

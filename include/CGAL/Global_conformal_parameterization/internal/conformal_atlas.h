@@ -7,38 +7,53 @@
 #include <CGAL/Global_conformal_parameterization/Chart_domain.h>
 #include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/internal/Topology_data.h>
+#include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
 #include <CGAL/Global_conformal_parameterization/internal/refined_map.h>
-#include <CGAL/Global_conformal_parameterization/internal/uv_map.h>
-#include <CGAL/Global_conformal_parameterization/internal/zeros.h>
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include <algorithm>
+#include <chrono>
+#include <iostream>
 #include <cmath>
 #include <complex>
+#include <map>
 #include <string>
+#include <tuple>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
-// The conformal atlas of Gu & Yau (SGP 2003, section 5): handle separators
-// through pairs of zeros, traced as straight segments of the flat metric
-// |phi|^2, and one parallelogram chart per handle.
+// The conformal atlas of Gu & Yau (SGP 2003, section 5) on a map whose
+// triangles are all positive (the zeros of the form are vertices, see
+// branch_points.h): such a map is a translation surface, flat but at the
+// zeros, where a simple zero has the angle 4 pi. A handle separator is a
+// pair of saddle connections (straight segments between zeros, through no
+// other zero) with the same holonomy, leaving the first zero in the same
+// direction on its two sheets and both ending at the second zero; their
+// union is a closed curve, and it separates the surface exactly when it is
+// null-homologous. Cutting along g - 1 disjoint separators leaves g tori
+// with slits (each part has positive area, so none is a sphere), each of
+// which maps once onto the parallelogram of its periods.
 //
-// The flat metric is read off the map of the fundamental domain: each face is
-// the triangle of its corner coordinates, and crossing an edge moves to the
-// neighbour's frame by a translation (zero inside the fundamental domain, a
-// period across the cut graph). Straight lines are traced face by face in
-// these frames; at a zero of multiplicity k the faces around the vertex wind
-// k + 1 times, so a direction has k + 1 lifts.
+// The search: rays from every zero on each sheet, in directions spaced so
+// that a ray passes within about a face of any vertex up to the search
+// length, note the zeros they pass; each such candidate is traced exactly
+// (its corridor of crossed edges, then the straight segment to the zero's
+// developed position checked against every crossed edge with exact
+// predicates); its twin on the other sheet is traced the same way; the pair
+// is kept when the integrals of the integer cocycles along the closed curve
+// are all zero (integers, rounded from sums of barycentric differences).
+// Pairs are tried shortest first in a depth-first search that backtracks,
+// a pair being refused if it crosses an accepted one. The separators are
+// then cut exactly (faces split along the segments), so that each chart
+// covers its parallelogram once and meets the others by translations.
 
 namespace CGAL {
 namespace Global_conformal_parameterization {
 namespace internal {
 
-// A rank <= 2 sublattice of Z^n given by generators, kept as an echelon basis
-// (unimodular row operations only, so its rows stay a Z-basis of the span),
-// each row carrying a complex value that the same operations combine: the
-// period of the loop whose intersection numbers the row holds.
 class Integer_span_with_periods
 {
 public:
@@ -120,144 +135,100 @@ private:
   std::vector<Complex> periods_;
 };
 
-// Straight lines of the flat metric of a closed form, on the corner
-// coordinates of the fundamental domain.
-class Flat_tracer
+// A straight segment between two zeros of a translation surface given by a
+// refined map: the corner it leaves its first zero by, the edges it
+// crosses, and its integrals of the integer cocycles.
+struct Saddle_connection
 {
-public:
-  struct Crossing
-  {
-    int halfedge;      // the halfedge of the face being left
-    double parameter;  // where, from its source (0) to its target (1)
-  };
-
-  Flat_tracer(const Indexed_mesh& m, const std::vector<Complex>& uv) : m_(m), uv_(uv)
-  {
-    // Corners around each vertex, in compressed rows.
-    star_begin_.assign(m.number_of_vertices + 1, 0);
-    for(int v : m.face_vertex)
-      ++star_begin_[std::size_t(v) + 1];
-    for(std::size_t v = 0; v < m.number_of_vertices; ++v)
-      star_begin_[v + 1] += star_begin_[v];
-    star_.resize(m.face_vertex.size());
-    std::vector<int> fill(star_begin_.begin(), star_begin_.end() - 1);
-    for(std::size_t h = 0; h < m.face_vertex.size(); ++h)
-      star_[std::size_t(fill[std::size_t(m.face_vertex[h])]++)] = int(h);
-  }
-
-  // Translation from the frame of face(h) to the frame of face(twin(h)).
-  Complex transition(int h) const
-  {
-    const int t = m_.twin[h];
-    return 0.5 * ((uv_[t] - uv_[Indexed_mesh::next(h)]) + (uv_[Indexed_mesh::next(t)] - uv_[h]));
-  }
-
-  // The corners at v (halfedges leaving v) whose angle contains direction d.
-  std::vector<int> lifts(int v, Complex d) const
-  {
-    std::vector<int> corners;
-    for(int i = star_begin_[v]; i < star_begin_[v + 1]; ++i)
-    {
-      const int h = star_[std::size_t(i)];
-      const Complex a = uv_[Indexed_mesh::next(h)] - uv_[h], b = uv_[Indexed_mesh::prev(h)] - uv_[h];
-      if(cross2(a, b) > 0. && cross2(a, d) >= 0. && cross2(d, b) > 0.)
-        corners.push_back(h);
-    }
-    return corners;
-  }
-
-  // The edge joining vertices a and b, or no_index.
-  int edge_between(int a, int b) const
-  {
-    for(int i = star_begin_[a]; i < star_begin_[a + 1]; ++i)
-    {
-      const int h = star_[std::size_t(i)];
-      if(m_.target(h) == b)
-        return m_.halfedge_edge[h];
-    }
-    for(int i = star_begin_[b]; i < star_begin_[b + 1]; ++i)
-    {
-      const int h = star_[std::size_t(i)];
-      if(m_.target(h) == a)
-        return m_.halfedge_edge[h];
-    }
-    return no_index;
-  }
-
-  // Traces the segment of direction d (unit) and length `length` from the
-  // corner `start` through the faces, calling visit(face, origin) in each face
-  // with the segment's origin in that face's frame. Stops early when visit
-  // returns false, at a border or blocked edge, or if it runs round in circles.
-  // Returns the face where the segment ends (no_index if it stopped early).
-  template <class Visitor>
-  int trace(int start, Complex d, double length, const std::vector<char>& blocked, Visitor&& visit,
-            std::vector<Crossing>* crossings) const
-  {
-    int f = Indexed_mesh::face_of(start);
-    Complex origin = uv_[start];
-    int exit = Indexed_mesh::next(start);
-    const std::size_t step_limit = 4 * m_.number_of_faces + 16;
-    for(std::size_t step = 0; step < step_limit; ++step)
-    {
-      if(!visit(f, origin))
-        return no_index;
-      const Complex u = uv_[exit], w = uv_[Indexed_mesh::next(exit)];
-      const double denominator = cross2(d, w - u);
-      if(denominator == 0.)
-        return no_index;
-      const double t = cross2(u - origin, w - u) / denominator;
-      if(t >= length)
-        return f;
-      if(crossings)
-        crossings->push_back(Crossing{exit, std::min(1., std::max(0., cross2(u - origin, d) / denominator))});
-      const int twin = m_.twin[exit];
-      if(twin == no_index || blocked[std::size_t(m_.halfedge_edge[exit])])
-        return no_index;
-      origin += transition(exit);
-      f = Indexed_mesh::face_of(twin);
-      // Entered through twin (source on the left of the line, target on the
-      // right): leave by the edge whose ends lie on both sides.
-      const Complex opposite = uv_[Indexed_mesh::prev(twin)];
-      exit = cross2(d, opposite - origin) > 0. ? Indexed_mesh::next(twin) : Indexed_mesh::prev(twin);
-    }
-    return no_index;
-  }
-
-  // A corner at v (a halfedge leaving v).
-  int corner_of(int v) const { return star_[std::size_t(star_begin_[v])]; }
-
-private:
-  const Indexed_mesh& m_;
-  const std::vector<Complex>& uv_;
-  std::vector<int> star_begin_;
-  std::vector<int> star_;
+  int from = no_index, to = no_index;
+  int start = no_index;             // halfedge leaving `from` in the face the segment starts in
+  Complex holonomy;                 // developed end minus start
+  std::vector<int> crossed;         // halfedges crossed, each of the face being left
+  std::vector<double> parameter;    // where, from their source
+  std::vector<double> homology;     // integrals of the 2g cocycles
+  double length() const { return std::abs(holonomy); }
 };
 
 struct Separator_data
 {
-  int first_zero = no_index, second_zero = no_index;
-  std::vector<int> vertices;       // a closed path: first zero, ..., second zero, ..., back
-  Complex segment;                 // the image of each half, from the first zero to the second
-  double deviation = 0.;           // largest distance of a path vertex to the segment / |segment|
+  Saddle_connection halves[2];      // both from the first zero to the second
+  std::vector<int> vertices;        // the closed path of the cut map: first zero, ..., second zero, ..., back
+};
+
+struct Atlas_search_report
+{
+  std::size_t zeros = 0;
+  std::size_t saddle_connections = 0; // validated, from every zero
+  std::size_t pairs = 0;              // null-homologous pairs (separator candidates)
+  std::size_t tried = 0;              // pairs tried in the depth-first search
+  std::size_t found = 0;              // most separators held at once
+  double search_length = 0.;          // in units of the square root of the flat area
 };
 
 struct Atlas_data
 {
-  std::string failure;             // empty on success
-  std::vector<int> face_chart;     // F
-  std::vector<Complex> corner_uv;  // 3F, corner h = source of halfedge h
+  std::string failure;              // empty on success
+  std::vector<int> face_chart;      // per face of the (cut) map
+  std::vector<Complex> corner_uv;   // per corner of the (cut) map, in its chart
   std::vector<Atlas_chart> charts;
   std::vector<Separator_data> separators;
-  double transition_residual = 0.; // across separator edges: how far from a translation
+  double transition_residual = 0.;  // across separator edges: how far from a translation
+  Atlas_search_report report;
 };
 
-// The atlas builder; one object per computation.
+// Integrals of the integer cocycles of the input mesh along paths of a
+// refined map, from barycentric coordinates in the input faces (each
+// cocycle is exact on a face: the integral is a difference of its linear
+// potential).
+class Cocycle_integrals
+{
+public:
+  explicit Cocycle_integrals(const Topology_data& topology) : topology_(topology) {}
+
+  std::size_t size() const { return topology_.cocycles.size(); }
+
+  // Adds the integrals over the straight path from x to y inside input face f.
+  void add(int f, const std::array<double, 3>& x, const std::array<double, 3>& y, std::vector<double>& out) const
+  {
+    const Indexed_mesh& m = topology_.mesh;
+    const int h0 = 3 * f, h1 = 3 * f + 1;
+    for(std::size_t k = 0; k < size(); ++k)
+    {
+      const std::vector<signed char>& z = topology_.cocycles[k];
+      const double u1 = double(m.halfedge_sign[std::size_t(h0)]) * double(z[std::size_t(m.halfedge_edge[std::size_t(h0)])]);
+      const double u2 = u1 + double(m.halfedge_sign[std::size_t(h1)]) * double(z[std::size_t(m.halfedge_edge[std::size_t(h1)])]);
+      out[k] += (y[1] - x[1]) * u1 + (y[2] - x[2]) * u2;
+    }
+  }
+
+  // Rounds integrals that must be integers; false if one is not within a quarter of one.
+  static bool round(const std::vector<double>& x, std::vector<long long>& n)
+  {
+    n.resize(x.size());
+    for(std::size_t k = 0; k < x.size(); ++k)
+    {
+      n[k] = std::llround(x[k]);
+      if(!(std::abs(x[k] - double(n[k])) < 0.25))
+        return false;
+    }
+    return true;
+  }
+
+private:
+  const Topology_data& topology_;
+};
+
+inline std::array<double, 3> lerp(const std::array<double, 3>& a, const std::array<double, 3>& b, double s)
+{
+  return {{(1. - s) * a[0] + s * b[0], (1. - s) * a[1] + s * b[1], (1. - s) * a[2] + s * b[2]}};
+}
+
+// The atlas builder; one object per form. The map is cut along the separators.
 class Atlas_builder
 {
 public:
-  Atlas_builder(const Topology_data& topology, const Eigen::VectorXcd& form, const Atlas_options& options)
-    : topo_(topology), m_(topology.mesh), form_(form), options_(options),
-      uv_(integrate_over_fundamental_domain(m_, topology.cut, form)), traced_uv_(uv_), tracer_(m_, traced_uv_)
+  Atlas_builder(const Topology_data& topology, Refined_map& map, const Atlas_options& options)
+    : topo_(topology), map_(map), options_(options), integrals_(topology)
   {}
 
   Atlas_data run()
@@ -270,542 +241,695 @@ public:
       return atlas;
     }
     flat_area_ = 0.;
-    for(std::size_t f = 0; f < m_.number_of_faces; ++f)
-      flat_area_ += std::abs(triangle_area(int(f)));
-    region_.assign(m_.number_of_faces, 0);
-    separator_of_edge_.assign(m_.number_of_edges, no_index);
-    blocked_.assign(m_.number_of_edges, 0);
-    on_separator_.assign(m_.number_of_vertices, 0);
-
-    if(g > 1 && !(find_zeros(atlas.failure) && place_zeros(atlas.failure)))
+    for(std::size_t f = 0; f < map_.number_of_faces(); ++f)
+      flat_area_ += 0.5 * map_.doubled_area(int(f));
+    if(g > 1 && !(find_zeros(atlas) && find_separators(atlas) && cut_separators(atlas)))
       return atlas;
-    // Wider searches (twice the rays and the reach, twice again) only when
-    // the first finds no separators.
-    bool found = false;
-    for(int attempt = 0; attempt < 3 && !found; ++attempt)
-    {
-      atlas.failure.clear();
-      std::size_t budget = options_.candidates_per_separator * std::size_t(g);
-      found = add_separators(g - 1, budget, atlas.failure);
-      options_.rays_per_zero *= 2;
-      options_.search_length *= 2.;
-    }
-    if(!found)
-      return atlas;
-    atlas.separators = separators_;
     build_charts(atlas);
     return atlas;
   }
 
 private:
-  struct Candidate
+  // The vertices where the map turns twice or more (every corner is positive).
+  bool find_zeros(Atlas_data& atlas)
   {
-    int from, to;
-    Complex segment;
+    std::vector<double> angle(map_.number_of_vertices(), 0.);
+    for(std::size_t h = 0; h < 3 * map_.number_of_faces(); ++h)
+      angle[std::size_t(map_.source(int(h)))] += corner_angle(int(h));
+    const double two_pi = 2. * 3.14159265358979323846;
+    for(std::size_t v = 0; v < angle.size(); ++v)
+    {
+      const long turns = std::lround(angle[v] / two_pi);
+      if(turns == 1 || map_.vertex_out(int(v)) == no_index)
+        continue;
+      if(turns != 2)
+      {
+        atlas.failure = "the form has a zero of multiplicity " + std::to_string(turns - 1) + " (near input face " +
+                        std::to_string(map_.location(int(v)).face) + "); handle separators need simple zeros";
+        return false;
+      }
+      zeros_.push_back(int(v));
+    }
+    atlas.report.zeros = zeros_.size();
+    if(zeros_.size() != std::size_t(2 * topo_.genus - 2))
+    {
+      atlas.failure = "the zeros do not add up to 2g - 2";
+      return false;
+    }
+    return true;
+  }
+
+  double corner_angle(int h) const
+  {
+    return std::arg((map_.uv(Indexed_mesh::prev(h)) - map_.uv(h)) / (map_.uv(Indexed_mesh::next(h)) - map_.uv(h)));
+  }
+
+  // ---------------------------------------------------------------------
+  // Straight lines.
+
+  struct Step
+  {
+    int halfedge;      // crossed, of the face being left (source right of the line, target left)
+    Complex p, q;      // its ends, developed
   };
 
-  double triangle_area(int f) const
+  enum Walk_end { LENGTH_REACHED, TARGET_REACHED, VERTEX_HIT, STOPPED };
+
+  // Walks the straight line from the vertex of corner `start` (at
+  // a = uv(start)) towards b (in the frame of face(start)), for at most
+  // `length`, calling enter(face, shift) in every face entered (shift takes
+  // the face's frame to the start's). Stops at `target` when it is the
+  // vertex across the edge just crossed (then *end is its developed
+  // position), or at any vertex exactly on the line.
+  template <class Enter>
+  Walk_end walk(int start, Complex b, double length, int target, Enter enter, std::vector<Step>* steps,
+                Complex* end) const
   {
-    return 0.5 * cross2(uv_[3 * f + 1] - uv_[3 * f], uv_[3 * f + 2] - uv_[3 * f]);
+    const Complex a = map_.uv(start);
+    const int x = map_.target(start), y = map_.source(Indexed_mesh::prev(start));
+    const Complex px = map_.uv(Indexed_mesh::next(start)), py = map_.uv(Indexed_mesh::prev(start));
+    const int ox = orientation_sign(a, b, px), oy = orientation_sign(a, b, py);
+    if(ox == 0 || oy == 0)
+    {
+      const int v = ox == 0 ? x : y;
+      if(v == target && std::real(((ox == 0 ? px : py) - a) * std::conj(b - a)) > 0.)
+      {
+        *end = ox == 0 ? px : py;
+        return TARGET_REACHED;
+      }
+      return VERTEX_HIT;
+    }
+    if(!(ox < 0 && oy > 0))
+      return STOPPED;
+    const Complex d = (b - a) / std::abs(b - a);
+    int exit = Indexed_mesh::next(start);
+    Complex shift(0., 0.);
+    for(std::size_t guard = 0; guard < 4 * map_.number_of_faces() + 8; ++guard)
+    {
+      const Complex p = map_.uv(exit) + shift, q = map_.uv(Indexed_mesh::next(exit)) + shift;
+      const double sp = cross2(d, p - a), sq = cross2(d, q - a);
+      const Complex crossing = p + (sp / (sp - sq)) * (q - p);
+      if(std::real((crossing - a) * std::conj(d)) >= length)
+        return LENGTH_REACHED;
+      if(steps)
+        steps->push_back(Step{exit, p, q});
+      const int t = map_.twin(exit);
+      if(t == no_index)
+        return STOPPED;
+      shift -= map_.transition(exit);
+      if(!enter(Indexed_mesh::face_of(t), shift))
+        return STOPPED;
+      const int w = map_.source(Indexed_mesh::prev(t));
+      const Complex pw = map_.uv(Indexed_mesh::prev(t)) + shift;
+      if(w == target)
+      {
+        *end = pw;
+        return TARGET_REACHED;
+      }
+      const int ow = orientation_sign(a, b, pw);
+      if(ow == 0)
+        return VERTEX_HIT;
+      exit = ow > 0 ? Indexed_mesh::next(t) : Indexed_mesh::prev(t);
+    }
+    return STOPPED;
   }
 
-  // The zeros of the form, from the discrete index. A vertex of index +1
-  // next to one of index -1 (within a few rings) is an artefact of a coarse
-  // mesh near a zero, a dipole that the map does not see: both are dropped.
-  bool find_zeros(std::string& failure)
+  // Each face in one cache line for the rays: its corners' images, its
+  // twins, and where its entries in the table of zeros near faces begin
+  // (no_index if it has none).
+  struct alignas(64) Face_record
   {
-    std::vector<int> index = vertex_indices(m_, form_);
-    for(std::size_t v = 0; v < index.size(); ++v)
+    Complex uv[3];
+    int twin[3];
+    int near;
+  };
+
+  // Walks a ray from corner `start` in direction d (unit) for `reach`,
+  // calling enter(face, shift) in every face entered; the same decisions as
+  // walk(), on the face records. Stops at a vertex exactly on the ray.
+  template <class Enter>
+  void ray(const std::vector<Face_record>& faces, int start, Complex d, double reach, Enter enter) const
+  {
+    const Face_record* f = &faces[std::size_t(Indexed_mesh::face_of(start))];
+    const int i = start % 3;
+    const Complex a = f->uv[i], b = a + reach * d;
+    if(!(orientation_sign(a, b, f->uv[(i + 1) % 3]) < 0 && orientation_sign(a, b, f->uv[(i + 2) % 3]) > 0))
+      return;
+    int exit = (i + 1) % 3; // within f: from corner exit (right) to corner exit + 1 (left)
+    Complex shift(0., 0.);
+    for(std::size_t guard = 0; guard < faces.size() * 4 + 8; ++guard)
     {
-      while(index[v] > 0)
-      {
-        const int partner = nearby_vertex(int(v), 3, [&](int w) { return index[std::size_t(w)] < 0; });
-        if(partner == no_index)
-        {
-          failure = "the form has a vertex of positive index (" + std::to_string(v) +
-                    ") with no zero nearby: the mesh is too coarse for handle separation";
-          return false;
-        }
-        --index[v];
-        ++index[std::size_t(partner)];
-      }
+      const Complex p = f->uv[exit] + shift, q = f->uv[(exit + 1) % 3] + shift;
+      const double sp = cross2(d, p - a), sq = cross2(d, q - a);
+      const Complex crossing = p + (sp / (sp - sq)) * (q - p);
+      if(std::real((crossing - a) * std::conj(d)) >= reach)
+        return;
+      const int t = f->twin[exit];
+      if(t == no_index)
+        return;
+      const Face_record* g = &faces[std::size_t(Indexed_mesh::face_of(t))];
+      const int j = t % 3; // t runs from corner j (the left end, q) to j + 1 (the right end, p) of g
+      // shift -= transition(exit): the mean of the two ends' jumps.
+      shift -= 0.5 * ((g->uv[j] - f->uv[(exit + 1) % 3]) + (g->uv[(j + 1) % 3] - f->uv[exit]));
+      enter(Indexed_mesh::face_of(t), shift);
+      ++steps_;
+      const Complex w = g->uv[(j + 2) % 3] + shift;
+      const int ow = orientation_sign(a, b, w);
+      if(ow == 0)
+        return;
+      exit = ow > 0 ? (j + 1) % 3 : (j + 2) % 3;
+      f = g;
     }
-    int total = 0;
-    for(std::size_t v = 0; v < index.size(); ++v)
-    {
-      if(index[v] < -1)
-      {
-        failure = "the form has a zero of multiplicity " + std::to_string(-index[v]) + " at vertex " +
-                  std::to_string(v) + "; handle separation needs simple zeros: choose another form";
-        return false;
-      }
-      if(index[v] < 0)
-      {
-        zeros_.push_back(int(v));
-        total -= index[v];
-      }
-    }
-    if(total != 2 * topo_.genus - 2)
-    {
-      failure = "the zeros do not add up to 2g - 2";
+  }
+
+  // The saddle connection from the vertex of corner `start` to `to`, near
+  // the segment s: the corridor the line towards s crosses until `to` is
+  // across, then the segment to `to`'s developed position, checked exactly
+  // against that corridor. False if there is none.
+  bool trace(int start, int to, Complex s, Saddle_connection& sc) const
+  {
+    ++traced_;
+    std::vector<Step> steps;
+    Complex end;
+    const Complex a = map_.uv(start);
+    if(walk(start, a + s, std::abs(s) * (1. + 1e-6) + 1e-300, to, [](int, Complex) { return true; }, &steps, &end) !=
+       TARGET_REACHED)
       return false;
+    // The exact check, on the segment from a to the end.
+    const Complex b = end;
+    if(steps.empty())
+    {
+      if(orientation_sign(a, b, map_.uv(Indexed_mesh::next(start))) != 0)
+        return false;
     }
-    used_.assign(zeros_.size(), 0);
+    else if(!(orientation_sign(a, b, map_.uv(Indexed_mesh::next(start))) < 0 &&
+              orientation_sign(a, b, map_.uv(Indexed_mesh::prev(start))) > 0))
+      return false;
+    for(const Step& st : steps)
+      if(!(orientation_sign(a, b, st.p) < 0 && orientation_sign(a, b, st.q) > 0))
+        return false;
+    sc.from = map_.source(start);
+    sc.to = to;
+    sc.start = start;
+    sc.holonomy = b - a;
+    sc.crossed.clear();
+    sc.parameter.clear();
+    for(const Step& st : steps)
+    {
+      const double sp = cross2(b - a, st.p - a), sq = cross2(b - a, st.q - a);
+      sc.crossed.push_back(st.halfedge);
+      sc.parameter.push_back(sp / (sp - sq));
+    }
+    sc.homology.assign(integrals_.size(), 0.);
+    for_each_piece(sc, [&](int f, const std::array<double, 3>& x, const std::array<double, 3>& y, Complex, Complex) {
+      integrals_.add(map_.parent(f), x, y, sc.homology);
+    });
     return true;
   }
 
-  // The first vertex, breadth first from v within `rings` rings (v excluded),
-  // that satisfies `accept`, or no_index.
-  template <class Predicate>
-  int nearby_vertex(int v, int rings, Predicate accept) const
+  // The end corner of a saddle connection: the halfedge leaving `to` in its last face.
+  int end_corner(const Saddle_connection& sc) const
   {
-    std::vector<int> layer(1, v), seen(1, v);
-    std::vector<int> corners;
-    std::vector<Complex> shifts;
-    for(int ring = 0; ring < rings; ++ring)
-    {
-      std::vector<int> next_layer;
-      for(int u : layer)
-        if(star_of(u, corners, shifts))
-          for(int c : corners)
-          {
-            const int w = m_.target(c);
-            if(std::find(seen.begin(), seen.end(), w) != seen.end())
-              continue;
-            if(accept(w))
-              return w;
-            seen.push_back(w);
-            next_layer.push_back(w);
-          }
-      layer.swap(next_layer);
-    }
-    return no_index;
+    if(sc.crossed.empty())
+      return Indexed_mesh::next(sc.start);
+    return Indexed_mesh::prev(map_.twin(sc.crossed.back()));
   }
 
-  // Straight segments from zero `from` that reach other unused zeros of its
-  // region, found by shooting rays in every direction and noting the zeros
-  // seen along the way, each with the segment that reaches it in that corridor.
-  void propose(int from, std::vector<Candidate>& out) const
+  // Calls piece(face, x, y, ux, uy) for the part of the segment in each
+  // face it crosses: the barycentric coordinates of its ends in the face's
+  // parent and their images in the face's frame.
+  template <class Piece>
+  void for_each_piece(const Saddle_connection& sc, Piece piece) const
   {
-    std::vector<char> target(m_.number_of_vertices, 0);
-    for(std::size_t i = 0; i < zeros_.size(); ++i)
-      if(!used_[i] && zeros_[i] != from)
-        target[std::size_t(zeros_[i])] = 1;
-    const double pi = 3.14159265358979323846;
-    const double reach = options_.search_length * std::sqrt(flat_area_);
-    const int rays = options_.rays_per_zero;
-    for(int k = 0; k < rays; ++k)
+    int h_in = sc.start;   // a corner of the current face at the entry point
+    double s_in = 0.;      // the entry point: along h_in from its source
+    for(std::size_t k = 0; k <= sc.crossed.size(); ++k)
     {
-      // An irrational offset keeps the rays off the edges through `from`.
-      const double angle = 2. * pi * (k + 0.3819660112501051) / rays;
-      const Complex d(std::cos(angle), std::sin(angle));
-      for(int start : tracer_.lifts(from, d))
+      int h_out;
+      double s_out;
+      if(k < sc.crossed.size())
       {
-        tracer_.trace(start, d, reach, blocked_, [&](int f, Complex origin) {
+        h_out = sc.crossed[k];
+        s_out = sc.parameter[k];
+      }
+      else
+      {
+        h_out = end_corner(sc);
+        s_out = 0.;
+      }
+      const int f = Indexed_mesh::face_of(h_in);
+      piece(f, lerp(map_.barycentric(h_in), map_.barycentric(Indexed_mesh::next(h_in)), s_in),
+            lerp(map_.barycentric(h_out), map_.barycentric(Indexed_mesh::next(h_out)), s_out),
+            (1. - s_in) * map_.uv(h_in) + s_in * map_.uv(Indexed_mesh::next(h_in)),
+            (1. - s_out) * map_.uv(h_out) + s_out * map_.uv(Indexed_mesh::next(h_out)));
+      if(k < sc.crossed.size())
+      {
+        h_in = map_.twin(h_out);
+        s_in = 1. - s_out;
+      }
+    }
+  }
+
+  // ---------------------------------------------------------------------
+  // The search.
+
+  // The corners around zero v, counterclockwise, with the sheet position
+  // (cumulative angle) where each starts.
+  void sheets(int v, std::vector<int>& corners, std::vector<double>& position) const
+  {
+    map_.corners_around(v, corners);
+    position.assign(corners.size() + 1, 0.);
+    for(std::size_t i = 0; i < corners.size(); ++i)
+      position[i + 1] = position[i] + corner_angle(corners[i]);
+  }
+
+  // The zeros near each face (within `rings` rings of faces of their
+  // star), each with its position in the face's frame: a ray notes the
+  // zeros near the faces it crosses, so rays may be as far apart as the
+  // rings are wide. Compressed rows: face f's are entries begin[f] .. begin[f+1].
+  void zeros_near_faces(int rings, std::vector<int>& begin, std::vector<std::pair<int, Complex> >& entries) const
+  {
+    std::vector<std::pair<int, std::pair<int, Complex> > > found; // (face, (zero, position))
+    std::vector<int> corners;
+    std::unordered_map<int, Complex> shift; // face -> translation from its frame to the zero's first face's
+    for(int zero : zeros_)
+    {
+      map_.corners_around(zero, corners);
+      const int root = Indexed_mesh::face_of(corners.front());
+      const Complex at = map_.uv(corners.front());
+      // The star, developed around the zero: corner k + 1 is across prev(corner k).
+      shift.clear();
+      shift.emplace(root, Complex(0., 0.));
+      std::vector<int> layer(1, root);
+      for(std::size_t k = 1; k < corners.size(); ++k)
+      {
+        const int from = Indexed_mesh::face_of(corners[k - 1]), f = Indexed_mesh::face_of(corners[k]);
+        shift.emplace(f, shift[from] - map_.transition(Indexed_mesh::prev(corners[k - 1])));
+        layer.push_back(f);
+      }
+      for(int ring = 0; ring < rings; ++ring)
+      {
+        std::vector<int> next;
+        for(int f : layer)
           for(int h = 3 * f; h < 3 * f + 3; ++h)
           {
-            const int v = m_.source(h);
-            if(target[std::size_t(v)])
+            const int t = map_.twin(h);
+            if(t == no_index || shift.count(Indexed_mesh::face_of(t)))
+              continue;
+            shift.emplace(Indexed_mesh::face_of(t), shift[f] - map_.transition(h));
+            next.push_back(Indexed_mesh::face_of(t));
+          }
+        layer.insert(layer.end(), next.begin(), next.end());
+      }
+      for(const auto& fs : shift)
+        found.emplace_back(fs.first, std::make_pair(zero, at - fs.second));
+    }
+    std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) {
+      return x.first < y.first || (x.first == y.first && x.second.first < y.second.first);
+    });
+    begin.assign(map_.number_of_faces() + 1, 0);
+    entries.clear();
+    for(const auto& e : found)
+    {
+      ++begin[std::size_t(e.first) + 1];
+      entries.push_back(e.second);
+    }
+    for(std::size_t f = 0; f < map_.number_of_faces(); ++f)
+      begin[f + 1] += begin[f];
+  }
+
+  // Validated saddle connections from every zero, by rays.
+  void saddle_connections(double reach, std::vector<Saddle_connection>& out) const
+  {
+    const double pi = 3.14159265358979323846;
+    const int rings = 3;
+    std::vector<int> near_begin;
+    std::vector<std::pair<int, Complex> > near;
+    auto t0 = std::chrono::steady_clock::now();
+    zeros_near_faces(rings, near_begin, near);
+    if(std::getenv("GCP_TIME")) std::cerr << "near table " << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() << " ms\n";
+    // Directions spaced so that a ray passes within the rings of every
+    // zero up to `reach` (typical edge sqrt(2 area / F)).
+    const double edge = std::sqrt(2. * flat_area_ / double(map_.number_of_faces()));
+    const int rays = std::max(options_.rays_per_zero, std::min(1 << 14, int(std::ceil(2. * pi * reach / (rings * edge)))));
+    std::vector<Face_record> faces;
+    reserve_large(faces, map_.number_of_faces());
+    for(std::size_t f = 0; f < map_.number_of_faces(); ++f)
+    {
+      Face_record r;
+      for(int k = 0; k < 3; ++k)
+      {
+        r.uv[k] = map_.uv(int(3 * f) + k);
+        r.twin[k] = map_.twin(int(3 * f) + k);
+      }
+      r.near = near_begin[f] < near_begin[f + 1] ? int(f) : no_index;
+      faces.push_back(r);
+    }
+    std::vector<int> corners;
+    std::vector<double> position;
+    std::map<std::tuple<int, int, int, std::size_t>, char> seen; // (start, to, last crossed, count)
+    std::map<std::pair<int, int>, std::vector<Complex> > traced; // (corner, zero) -> segments traced
+    for(int zero : zeros_)
+    {
+      sheets(zero, corners, position);
+      for(std::size_t i = 0; i < corners.size(); ++i)
+      {
+        const int h = corners[i];
+        const Complex a = map_.uv(h), e = map_.uv(Indexed_mesh::next(h)) - a;
+        const double first = std::arg(e), width = corner_angle(h);
+        // Ray k has direction 2 pi (k + offset) / rays; the irrational
+        // offset keeps rays off the edges through the zero.
+        const double offset = 0.3819660112501051;
+        const double k0 = std::ceil(first * rays / (2. * pi) - offset);
+        for(double k = k0; (k + offset) * 2. * pi / rays < first + width; k += 1.)
+        {
+          const Complex d = std::polar(1., (k + offset) * 2. * pi / rays);
+          std::vector<std::pair<int, Complex> > candidates;
+          ray(faces, h, d, reach, [&](int f, Complex shift) {
+            if(faces[std::size_t(f)].near == no_index)
+              return;
+            for(int n = near_begin[std::size_t(f)]; n < near_begin[std::size_t(f) + 1]; ++n)
+              if(near[std::size_t(n)].first != zero &&
+                 std::none_of(candidates.begin(), candidates.end(),
+                              [&](const std::pair<int, Complex>& c) { return c.first == near[std::size_t(n)].first; }))
+                candidates.emplace_back(near[std::size_t(n)].first, near[std::size_t(n)].second + shift - a);
+          });
+          for(const auto& c : candidates)
+          {
+            // Neighbouring rays find the same zero through the same corridor
+            // (the same segment, up to round-off): each is traced once.
+            std::vector<Complex>& done = traced[std::make_pair(h, c.first)];
+            if(std::any_of(done.begin(), done.end(), [&](Complex s) { return std::abs(s - c.second) <= 1e-7 * std::abs(s); }))
+              continue;
+            done.push_back(c.second);
+            // The corner of this sheet holding direction c.second.
+            Saddle_connection sc;
+            for(int j = -1; j <= 1; ++j)
             {
-              const Complex segment = traced_uv_[h] - origin;
-              if(std::abs(segment) <= reach)
-                out.push_back(Candidate{from, v, segment});
+              const int hj = corners[(i + corners.size() + std::size_t(j + 1) - 1) % corners.size()];
+              if(trace(hj, c.first, c.second, sc))
+              {
+                const auto key = std::make_tuple(sc.start, sc.to, sc.crossed.empty() ? no_index : sc.crossed.back(),
+                                                 sc.crossed.size());
+                if(seen.emplace(key, 1).second)
+                  out.push_back(sc);
+                break;
+              }
             }
           }
-          return true;
-        }, nullptr);
-      }
-    }
-  }
-
-  int first_corner(int v) const { return tracer_.corner_of(v); }
-
-  // The corners around v counterclockwise (halfedges leaving v), each with
-  // the translation from the first corner's frame to its own.
-  bool star_of(int v, std::vector<int>& corners, std::vector<Complex>& shifts) const
-  {
-    corners.clear();
-    shifts.clear();
-    const int start = first_corner(v);
-    int h = start;
-    Complex shift(0., 0.);
-    do
-    {
-      corners.push_back(h);
-      shifts.push_back(shift);
-      const int back = Indexed_mesh::prev(h);
-      if(m_.twin[back] == no_index || corners.size() > m_.face_vertex.size())
-        return false;
-      shift += tracer_.transition(back);
-      h = m_.twin[back];
-    } while(h != start);
-    return true;
-  }
-
-  // A piecewise linear map branches only at vertices, so the discrete map of
-  // a form whose zero lies inside a face folds there instead (some faces
-  // flip). For tracing, the zero is moved to a vertex u nearby and u to a
-  // point around which the image of its link winds twice, so that its faces
-  // cover a neighbourhood twice, as at a simple zero. True if such a point
-  // exists; then the corners of u are moved (in `traced_uv_` only).
-  bool place_branch_point(int u)
-  {
-    std::vector<int> corners;
-    std::vector<Complex> shifts;
-    if(!star_of(u, corners, shifts))
-      return false;
-    const std::size_t n = corners.size();
-    std::vector<Complex> link(n);
-    Complex mean(0., 0.);
-    for(std::size_t k = 0; k < n; ++k)
-    {
-      link[k] = traced_uv_[std::size_t(Indexed_mesh::next(corners[k]))] - shifts[k];
-      mean += link[k] / double(n);
-    }
-    const Complex position = traced_uv_[std::size_t(corners[0])];
-    std::vector<Complex> trials{position, mean};
-    for(std::size_t k = 0; k < n; ++k)
-    {
-      trials.push_back(0.5 * (position + link[k]));
-      trials.push_back((position + link[k] + link[(k + 1) % n]) / 3.);
-    }
-    // Then a grid over the link's bounding box.
-    double x0 = link[0].real(), x1 = x0, y0 = link[0].imag(), y1 = y0;
-    for(const Complex& p : link)
-    {
-      x0 = std::min(x0, p.real()); x1 = std::max(x1, p.real());
-      y0 = std::min(y0, p.imag()); y1 = std::max(y1, p.imag());
-    }
-    const int grid = 24;
-    for(int i = 1; i < grid; ++i)
-      for(int j = 1; j < grid; ++j)
-        trials.push_back(Complex(x0 + (x1 - x0) * i / grid, y0 + (y1 - y0) * j / grid));
-    const double pi = 3.14159265358979323846;
-    for(const Complex& z : trials)
-    {
-      double turn = 0.;
-      bool positive = true;
-      for(std::size_t k = 0; k < n; ++k)
-      {
-        const Complex a = link[k] - z, b = link[(k + 1) % n] - z;
-        positive = positive && cross2(a, b) > 0.;
-        turn += std::arg(b / a);
-      }
-      if(positive && std::lround(turn / (2. * pi)) == 2)
-      {
-        for(int c : corners)
-          traced_uv_[std::size_t(c)] += z - position;
-        return true;
-      }
-    }
-    return false;
-  }
-
-  // Moves each zero to the nearest vertex (itself, or breadth first within
-  // four rings) where `place_branch_point` succeeds.
-  bool place_zeros(std::string& failure)
-  {
-    std::vector<char> taken(m_.number_of_vertices, 0);
-    for(int z : zeros_)
-      taken[std::size_t(z)] = 1;
-    for(int& zero : zeros_)
-    {
-      const int u = place_branch_point(zero) ? zero : nearby_vertex(zero, 4, [&](int w) {
-        return !taken[std::size_t(w)] && place_branch_point(w);
-      });
-      if(u == no_index)
-      {
-        failure = "the map folds near the zero at vertex " + std::to_string(zero) +
-                  " and no vertex nearby can carry the branch point: refine the mesh there";
-        return false;
-      }
-      taken[std::size_t(zero)] = 0;
-      taken[std::size_t(u)] = 1;
-      zero = u;
-    }
-    return true;
-  }
-
-  // The lifts of the segment from `from` that end exactly at `to`, as vertex
-  // paths along the edges next to the segment.
-  std::vector<std::vector<int> > halves(const Candidate& c, double& deviation) const
-  {
-    const double length = std::abs(c.segment);
-    const Complex d = c.segment / length;
-    const double tolerance = 1e-7 * length;
-    std::vector<std::vector<int> > paths;
-    deviation = 0.;
-    for(int start : tracer_.lifts(c.from, d))
-    {
-      std::vector<Flat_tracer::Crossing> crossings;
-      Complex end_origin;
-      const int end = tracer_.trace(start, d, length, blocked_, [&](int, Complex origin) {
-        end_origin = origin;
-        return true;
-      }, &crossings);
-      if(end == no_index)
-        continue;
-      bool reached = false;
-      for(int h = 3 * end; h < 3 * end + 3; ++h)
-        reached = reached || (m_.source(h) == c.to && std::abs(end_origin + c.segment - traced_uv_[h]) <= tolerance);
-      if(!reached)
-        continue;
-      // Snap: at each crossed edge keep the end nearer to the crossing point.
-      std::vector<int> path(1, c.from);
-      for(const Flat_tracer::Crossing& x : crossings)
-      {
-        const int v = x.parameter < 0.5 ? m_.source(x.halfedge) : m_.target(x.halfedge);
-        const double offset = (x.parameter < 0.5 ? x.parameter : 1. - x.parameter) *
-                              std::abs(traced_uv_[Indexed_mesh::next(x.halfedge)] - traced_uv_[x.halfedge]);
-        deviation = std::max(deviation, offset / length);
-        append_simple(path, v);
-      }
-      append_simple(path, c.to);
-      paths.push_back(path);
-    }
-    return paths;
-  }
-
-  // Appends v to a vertex path, cutting off the loop if v was visited before.
-  static void append_simple(std::vector<int>& path, int v)
-  {
-    const auto seen = std::find(path.begin(), path.end(), v);
-    if(seen != path.end())
-      path.erase(seen + 1, path.end());
-    else
-      path.push_back(v);
-  }
-
-  // Genus of the faces of region r cut along every separator edge, and the
-  // number of its boundary loops (the separators it touches).
-  void region_topology(int r, int& genus, int& loops) const
-  {
-    std::vector<char> vertex_seen(m_.number_of_vertices, 0), edge_seen(m_.number_of_edges, 0);
-    std::vector<char> separator_seen(separators_.size() + 1, 0);
-    long long v = 0, e = 0, f = 0;
-    loops = 0;
-    for(std::size_t face = 0; face < m_.number_of_faces; ++face)
-    {
-      if(region_[face] != r)
-        continue;
-      ++f;
-      for(std::size_t h = 3 * face; h < 3 * face + 3; ++h)
-      {
-        const int vertex = m_.source(int(h)), edge = m_.halfedge_edge[h];
-        if(!vertex_seen[std::size_t(vertex)]) { vertex_seen[std::size_t(vertex)] = 1; ++v; }
-        if(!edge_seen[std::size_t(edge)]) { edge_seen[std::size_t(edge)] = 1; ++e; }
-        const int s = separator_of_edge_[std::size_t(edge)];
-        if(s != no_index && !separator_seen[std::size_t(s)]) { separator_seen[std::size_t(s)] = 1; ++loops; }
-      }
-    }
-    genus = int((2 - (v - e + f) - loops) / 2);
-  }
-
-  // Unused zeros other than the candidate's ends whose faces lie in region r.
-  int interior_zeros(int r, const Candidate& c) const
-  {
-    int count = 0;
-    for(std::size_t i = 0; i < zeros_.size(); ++i)
-      if(!used_[i] && zeros_[i] != c.from && zeros_[i] != c.to &&
-         region_[std::size_t(Indexed_mesh::face_of(first_corner(zeros_[i])))] == r)
-        ++count;
-    return count;
-  }
-
-  // Flood fill of region r across non-separator edges from `seed`, relabelling to `label`.
-  void relabel(int seed, int r, int label)
-  {
-    std::vector<int> stack(1, seed);
-    region_[std::size_t(seed)] = label;
-    while(!stack.empty())
-    {
-      const int f = stack.back();
-      stack.pop_back();
-      for(int h = 3 * f; h < 3 * f + 3; ++h)
-      {
-        const int t = m_.twin[h];
-        if(t == no_index || blocked_[std::size_t(m_.halfedge_edge[h])])
-          continue;
-        const int g = Indexed_mesh::face_of(t);
-        if(region_[std::size_t(g)] == r)
-        {
-          region_[std::size_t(g)] = label;
-          stack.push_back(g);
         }
       }
     }
   }
 
-  // Tries a candidate: both halves must reach the other zero, form a simple
-  // loop away from the earlier separators, and cut its region into two
-  // parts that each hold at least one handle.
-  bool try_candidate(const Candidate& c)
+  struct Pair
   {
-    double deviation = 0.;
-    const std::vector<std::vector<int> > paths = halves(c, deviation);
-    if(paths.size() != 2)
-      return false;
-    std::vector<int> loop = paths[0];
-    for(std::size_t i = paths[1].size() - 1; i-- > 1;)
-      loop.push_back(paths[1][i]);
-    std::vector<int> sorted = loop;
-    std::sort(sorted.begin(), sorted.end());
-    if(std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-      return false; // not simple
-    std::vector<int> loop_edges;
-    for(std::size_t i = 0; i < loop.size(); ++i)
-    {
-      const int a = loop[i], b = loop[(i + 1) % loop.size()];
-      if(on_separator_[std::size_t(a)])
-        return false; // touches an earlier separator
-      const int e = tracer_.edge_between(a, b);
-      if(e == no_index)
-        return false;
-      loop_edges.push_back(e);
-    }
-    const int r = region_[std::size_t(Indexed_mesh::face_of(first_corner(c.from)))];
-    const int id = int(separators_.size());
-    for(int e : loop_edges) { blocked_[std::size_t(e)] = 1; separator_of_edge_[std::size_t(e)] = id; }
+    Saddle_connection halves[2];
+    double length;
+  };
 
-    // The two sides: relabel from a face on one side of the first edge.
-    const int label = id + 1; // regions are numbered 0..separators
-    const int h = m_.edge_halfedge[std::size_t(loop_edges[0])];
-    const int side_a = Indexed_mesh::face_of(h), side_b = Indexed_mesh::face_of(m_.twin[h]);
-    bool accepted = region_[std::size_t(side_a)] == r && region_[std::size_t(side_b)] == r;
-    if(accepted)
+  // Null-homologous pairs: for each saddle connection, the segment with the
+  // same holonomy on the other sheet of its first zero.
+  std::vector<Pair> separator_candidates(const std::vector<Saddle_connection>& connections) const
+  {
+    std::vector<Pair> pairs;
+    std::map<std::tuple<int, int, int, int, long long>, char> seen; // (smaller zero, larger, its two corners, direction)
+    std::vector<int> corners;
+    std::vector<double> position;
+    std::vector<long long> n;
+    for(const Saddle_connection& sc : connections)
     {
-      relabel(side_a, r, label);
-      accepted = region_[std::size_t(side_b)] == r; // the loop separates
-      int genus_a = 0, genus_b = 0, loops_a = 0, loops_b = 0;
-      if(accepted)
+      sheets(sc.from, corners, position);
+      const std::size_t i = std::size_t(std::find(corners.begin(), corners.end(), sc.start) - corners.begin());
+      // The other sheet: half the total angle away.
+      const double half = 0.5 * position.back();
+      const double at = position[i] + std::arg(sc.holonomy / (map_.uv(Indexed_mesh::next(sc.start)) - map_.uv(sc.start)));
+      const double other = std::fmod(at + half, position.back());
+      std::size_t j = 0;
+      while(j + 1 < corners.size() && position[j + 1] <= other)
+        ++j;
+      Saddle_connection twin;
+      bool found = false;
+      for(int dj = -1; dj <= 1 && !found; ++dj)
       {
-        region_topology(label, genus_a, loops_a);
-        region_topology(r, genus_b, loops_b);
-        // Gauss-Bonnet for the flat metric: a part of genus h bounded by
-        // separators holds 2h - 2 zeros inside.
-        accepted = genus_a >= 1 && genus_b >= 1 && interior_zeros(label, c) == 2 * genus_a - 2 &&
-                   interior_zeros(r, c) == 2 * genus_b - 2;
+        const int h = corners[(j + corners.size() + std::size_t(dj + 1) - 1) % corners.size()];
+        found = h != sc.start && trace(h, sc.to, sc.holonomy, twin);
       }
-      if(!accepted)
-        relabel(side_a, label, r);
+      if(!found)
+        continue;
+      std::vector<double> loop(sc.homology.size());
+      for(std::size_t k = 0; k < loop.size(); ++k)
+        loop[k] = sc.homology[k] - twin.homology[k];
+      if(!Cocycle_integrals::round(loop, n) || std::any_of(n.begin(), n.end(), [](long long x) { return x != 0; }))
+        continue;
+      // The key from the smaller zero: its corners (the starts or the ends)
+      // and the direction (a duplicate where that is rounded differently is
+      // harmless: it touches the pair it repeats).
+      const bool forward = sc.from < sc.to;
+      int c1 = forward ? sc.start : end_corner(sc), c2 = forward ? twin.start : end_corner(twin);
+      if(c1 > c2)
+        std::swap(c1, c2);
+      const long long direction = std::llround(1e6 * std::arg(forward ? sc.holonomy : -sc.holonomy));
+      if(!seen.emplace(std::make_tuple(std::min(sc.from, sc.to), std::max(sc.from, sc.to), c1, c2, direction), 1).second)
+        continue;
+      Pair p;
+      p.halves[0] = sc;
+      p.halves[1] = twin;
+      p.length = 0.5 * (sc.length() + twin.length());
+      pairs.push_back(p);
     }
-    if(!accepted)
-    {
-      for(int e : loop_edges) { blocked_[std::size_t(e)] = 0; separator_of_edge_[std::size_t(e)] = no_index; }
-      return false;
-    }
-    for(int v : loop)
-      on_separator_[std::size_t(v)] = 1;
-    Separator_data s;
-    s.first_zero = c.from;
-    s.second_zero = c.to;
-    s.vertices = loop;
-    s.segment = c.segment;
-    s.deviation = deviation;
-    separators_.push_back(s);
-    for(std::size_t i = 0; i < zeros_.size(); ++i)
-      if(zeros_[i] == c.from || zeros_[i] == c.to)
-        used_[i] = 1;
-    return true;
+    std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.length < b.length; });
+    return pairs;
   }
 
-  // Undoes the last `try_candidate()` that succeeded: its region takes back
-  // the part it gave away, and the loop's edges, vertices and zeros are free again.
-  void remove_last_separator()
+  // The pieces of a saddle connection in the faces' frames, for crossing tests.
+  void add_chords(const Saddle_connection& sc, int id)
   {
-    const Separator_data& s = separators_.back();
-    const int id = int(separators_.size()) - 1, part = id + 1; // the label of the part it cut off
-    int region = no_index;                                     // the region it was cut from
-    for(std::size_t e = 0; e < separator_of_edge_.size(); ++e)
-      if(separator_of_edge_[e] == id)
-      {
-        const int h = m_.edge_halfedge[e];
-        for(int f : {Indexed_mesh::face_of(h), Indexed_mesh::face_of(m_.twin[h])})
-          if(region_[std::size_t(f)] != part)
-            region = region_[std::size_t(f)];
-        separator_of_edge_[e] = no_index;
-        blocked_[e] = 0;
-      }
-    for(int& r : region_)
-      if(r == part)
-        r = region;
-    for(int v : s.vertices)
-      on_separator_[std::size_t(v)] = 0;
-    for(std::size_t i = 0; i < zeros_.size(); ++i)
-      if(zeros_[i] == s.first_zero || zeros_[i] == s.second_zero)
-        used_[i] = 0;
-    separators_.pop_back();
+    for_each_piece(sc, [&](int f, const std::array<double, 3>&, const std::array<double, 3>&, Complex x, Complex y) {
+      chords_[f].push_back(std::make_tuple(id, x, y));
+    });
   }
 
-  // Depth-first search for `remaining` more separators: the candidates of
-  // each step shortest first, backtracking when a choice leaves no separator
-  // for a later step; at most `budget` candidates are tried in all.
-  bool add_separators(int remaining, std::size_t& budget, std::string& failure)
+  void remove_chords(int id)
+  {
+    for(auto it = chords_.begin(); it != chords_.end();)
+    {
+      auto& v = it->second;
+      v.erase(std::remove_if(v.begin(), v.end(), [id](const std::tuple<int, Complex, Complex>& c) { return std::get<0>(c) == id; }),
+              v.end());
+      it = v.empty() ? chords_.erase(it) : std::next(it);
+    }
+  }
+
+  // Whether a saddle connection meets an accepted one (touching counts).
+  bool crosses_accepted(const Saddle_connection& sc) const
+  {
+    bool crosses = false;
+    for_each_piece(sc, [&](int f, const std::array<double, 3>&, const std::array<double, 3>&, Complex x, Complex y) {
+      const auto found = chords_.find(f);
+      if(found == chords_.end() || crosses)
+        return;
+      for(const auto& c : found->second)
+      {
+        const Complex p = std::get<1>(c), q = std::get<2>(c);
+        const int o1 = orientation_sign(x, y, p), o2 = orientation_sign(x, y, q);
+        const int o3 = orientation_sign(p, q, x), o4 = orientation_sign(p, q, y);
+        crosses = crosses || (o1 * o2 <= 0 && o3 * o4 <= 0);
+      }
+    });
+    return crosses;
+  }
+
+  bool depth_first(const std::vector<Pair>& pairs, int remaining, std::vector<char>& used, std::size_t& budget,
+                   Atlas_search_report& report)
   {
     if(remaining == 0)
       return true;
-    std::vector<Candidate> candidates;
-    for(std::size_t i = 0; i < zeros_.size(); ++i)
-      if(!used_[i])
-        propose(zeros_[i], candidates);
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-      return std::abs(a.segment) < std::abs(b.segment);
-    });
-    std::vector<Candidate> tried;
-    for(const Candidate& c : candidates)
+    for(const Pair& p : pairs)
     {
-      if(tried.size() == options_.candidates_per_separator || budget == 0)
-        break;
-      const double tolerance = 1e-9 * std::abs(c.segment);
-      bool repeated = false;
-      for(const Candidate& t : tried)
-        repeated = repeated || (t.from == c.from && t.to == c.to && std::abs(t.segment - c.segment) <= tolerance) ||
-                   (t.from == c.to && t.to == c.from && std::abs(t.segment + c.segment) <= tolerance);
-      if(repeated)
+      const int a = p.halves[0].from, b = p.halves[0].to;
+      const std::size_t ia = std::size_t(std::find(zeros_.begin(), zeros_.end(), a) - zeros_.begin());
+      const std::size_t ib = std::size_t(std::find(zeros_.begin(), zeros_.end(), b) - zeros_.begin());
+      if(used[ia] || used[ib] || crosses_accepted(p.halves[0]) || crosses_accepted(p.halves[1]))
         continue;
-      tried.push_back(c);
+      if(budget == 0)
+        return false;
       --budget;
-      if(try_candidate(c))
-      {
-        if(add_separators(remaining - 1, budget, failure))
-          return true;
-        remove_last_separator();
-      }
+      ++report.tried;
+      const int id = int(accepted_.size());
+      accepted_.push_back(&p);
+      add_chords(p.halves[0], id);
+      add_chords(p.halves[1], id);
+      used[ia] = used[ib] = 1;
+      report.found = std::max(report.found, accepted_.size());
+      if(depth_first(pairs, remaining - 1, used, budget, report))
+        return true;
+      used[ia] = used[ib] = 0;
+      remove_chords(id);
+      accepted_.pop_back();
     }
-    if(failure.empty())
-      failure = "no handle separator found among " + std::to_string(tried.size()) +
-                " straight segments between zeros (separator " + std::to_string(separators_.size() + 1) +
-                " of " + std::to_string(topo_.genus - 1) + ")";
     return false;
   }
 
-  // Develops each region from one of its faces, reads its period lattice off
-  // the loops of the development (intersection numbers with the generators
-  // kept exactly), and places every face in the chart's parallelogram.
+  bool find_separators(Atlas_data& atlas)
+  {
+    const int g = topo_.genus;
+    const double unit = std::sqrt(flat_area_);
+    // Wider searches (twice the reach) only when the first finds no atlas.
+    for(int attempt = 0; attempt < 2; ++attempt)
+    {
+      const double reach = options_.search_length * (attempt == 0 ? 1. : 2.);
+      std::vector<Saddle_connection> connections;
+      auto t0 = std::chrono::steady_clock::now();
+      saddle_connections(reach * unit, connections);
+      auto t1 = std::chrono::steady_clock::now();
+      pairs_ = separator_candidates(connections);
+      auto t2 = std::chrono::steady_clock::now();
+      if(std::getenv("GCP_TIME")) std::cerr << "reach " << reach << ": rays " << std::chrono::duration<double, std::milli>(t1 - t0).count() << " ms, pairs " << std::chrono::duration<double, std::milli>(t2 - t1).count() << " ms, " << connections.size() << " connections, " << traced_ << " traced, " << steps_ << " ray steps\n";
+      if(std::getenv("GCP_DEBUG")) { for(const Pair& p : pairs_) std::cerr << "pair " << p.halves[0].from << "-" << p.halves[0].to << " length " << p.length / unit << "\n"; }
+      Atlas_search_report& r = atlas.report;
+      r.saddle_connections = connections.size();
+      r.pairs = pairs_.size();
+      r.search_length = reach;
+      std::vector<char> used(zeros_.size(), 0);
+      std::size_t budget = options_.candidates_per_separator * std::size_t(g - 1);
+      accepted_.clear();
+      chords_.clear();
+      if(depth_first(pairs_, g - 1, used, budget, r))
+        return true;
+    }
+    const Atlas_search_report& r = atlas.report;
+    atlas.failure = "no " + std::to_string(g - 1) + " disjoint handle separators among " + std::to_string(r.pairs) +
+                    " null-homologous pairs of saddle connections (from " + std::to_string(r.saddle_connections) +
+                    " saddle connections up to " + std::to_string(r.search_length) +
+                    " times the square root of the flat area; " + std::to_string(r.tried) +
+                    " pairs tried, at most " + std::to_string(r.found) + " held at once)";
+    return false;
+  }
+
+  // Cuts the map exactly along both halves of every separator and blocks
+  // the edges of the cut.
+  bool cut_separators(Atlas_data& atlas)
+  {
+    Segment_cutter cutter(map_);
+    std::vector<std::vector<int> > paths;
+    for(std::size_t i = 0; i < accepted_.size(); ++i)
+      for(int half = 0; half < 2; ++half)
+      {
+        const Saddle_connection& sc = accepted_[i]->halves[half];
+        const int k = int(2 * i) + half;
+        std::vector<int> path(1, sc.from);
+        int entry = sc.from;
+        for(std::size_t c = 0; c < sc.crossed.size(); ++c)
+        {
+          const int x = cutter.crossing(sc.crossed[c], sc.parameter[c], k);
+          cutter.chord(Indexed_mesh::face_of(sc.crossed[c]), entry, x);
+          path.push_back(x);
+          entry = x;
+        }
+        if(!sc.crossed.empty())
+          cutter.chord(Indexed_mesh::face_of(map_.twin(sc.crossed.back())), entry, sc.to);
+        path.push_back(sc.to);
+        paths.push_back(path);
+      }
+    if(!cutter.cut([&](int h) { return map_.uv(h); }))
+    {
+      atlas.failure = "a handle separator cannot be cut in round-off";
+      return false;
+    }
+    blocked_.assign(3 * map_.number_of_faces(), 0);
+    std::vector<int> corners;
+    for(std::size_t i = 0; i < accepted_.size(); ++i)
+    {
+      Separator_data s;
+      s.halves[0] = accepted_[i]->halves[0];
+      s.halves[1] = accepted_[i]->halves[1];
+      const std::vector<int>& first = paths[2 * i];
+      const std::vector<int>& second = paths[2 * i + 1];
+      s.vertices = first;
+      for(std::size_t k = second.size() - 1; k-- > 1;)
+        s.vertices.push_back(second[k]);
+      for(const std::vector<int>* path : {&first, &second})
+        for(std::size_t k = 0; k + 1 < path->size(); ++k)
+        {
+          const int u = (*path)[k], v = (*path)[k + 1];
+          map_.corners_around(u, corners);
+          int h = no_index;
+          for(int c : corners)
+            if(map_.target(c) == v)
+              h = c;
+          if(h == no_index)
+          {
+            atlas.failure = "a handle separator is not a path of edges after the cut";
+            return false;
+          }
+          blocked_[std::size_t(h)] = 1;
+          blocked_[std::size_t(map_.twin(h))] = 1;
+        }
+      atlas.separators.push_back(s);
+    }
+    return true;
+  }
+
+  // ---------------------------------------------------------------------
+  // Charts.
+
   void build_charts(Atlas_data& atlas)
   {
-    const std::size_t nf = m_.number_of_faces, n = topo_.generators.size();
-    // Intersection numbers of a crossing of each edge with each generator.
-    std::vector<signed char> crossing(m_.number_of_edges * n, 0);
-    for(std::size_t j = 0; j < n; ++j)
-      for(int de : topo_.generators[j])
-        crossing[std::size_t(edge_of(de)) * n + j] = static_cast<signed char>(direction_sign(de));
-
-    const int charts = int(separators_.size()) + 1;
-    atlas.face_chart = region_;
+    const std::size_t nf = map_.number_of_faces(), n = integrals_.size();
+    if(blocked_.empty())
+      blocked_.assign(3 * nf, 0);
+    // The inverse of K, whose transpose gives the intersection numbers of
+    // cycles written in the generators (K is unimodular: the inverse is integer).
+    const Eigen::MatrixXd K = topo_.intersection_form.cast<double>();
+    const Eigen::MatrixXd K_inverse = K.inverse();
+    std::vector<int> region(nf, no_index), roots;
+    int charts = 0;
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      if(region[f] != no_index)
+        continue;
+      roots.push_back(int(f));
+      std::vector<int> stack(1, int(f));
+      region[f] = charts;
+      while(!stack.empty())
+      {
+        const int x = stack.back();
+        stack.pop_back();
+        for(int h = 3 * x; h < 3 * x + 3; ++h)
+        {
+          const int t = map_.twin(h);
+          if(t == no_index || blocked_[std::size_t(h)] || region[std::size_t(Indexed_mesh::face_of(t))] != no_index)
+            continue;
+          region[std::size_t(Indexed_mesh::face_of(t))] = charts;
+          stack.push_back(Indexed_mesh::face_of(t));
+        }
+      }
+      ++charts;
+    }
+    if(charts != topo_.genus)
+    {
+      atlas.failure = "the separators cut the surface into " + std::to_string(charts) + " parts, not g";
+      return;
+    }
+    atlas.face_chart = region;
     atlas.corner_uv.assign(3 * nf, Complex(0., 0.));
     atlas.charts.assign(std::size_t(charts), Atlas_chart());
     std::vector<Complex> offset(nf, Complex(0., 0.));
-    std::vector<long long> numbers(nf * n, 0);
+    std::vector<double> reach(nf * n, 0.);   // per face: the cocycle integrals from its root's centroid
     std::vector<char> placed(nf, 0);
+    std::vector<int> stamp(map_.number_of_vertices(), no_index);
+    std::vector<double> step(n), loop(n);
+    std::vector<long long> loop_class;
+    auto centroid = [&](int f) {
+      return lerp(lerp(map_.barycentric(3 * f), map_.barycentric(3 * f + 1), 0.5), map_.barycentric(3 * f + 2), 1. / 3.);
+    };
+    auto midpoint = [&](int h) { return lerp(map_.barycentric(h), map_.barycentric(Indexed_mesh::next(h)), 0.5); };
     for(int r = 0; r < charts; ++r)
     {
       Atlas_chart& chart = atlas.charts[std::size_t(r)];
       Integer_span_with_periods lattice(n);
-      int root = no_index;
-      for(std::size_t f = 0; f < nf && root == no_index; ++f)
-        if(region_[f] == r)
-          root = int(f);
+      const int root = roots[std::size_t(r)];
       std::vector<int> queue(1, root);
       placed[std::size_t(root)] = 1;
       bool lattice_ok = true;
@@ -814,54 +938,92 @@ private:
         const int f = queue[head];
         for(int h = 3 * f; h < 3 * f + 3; ++h)
         {
-          const int t = m_.twin[h], e = m_.halfedge_edge[h];
-          const int g = Indexed_mesh::face_of(t);
-          if(blocked_[std::size_t(e)] || region_[std::size_t(g)] != r)
+          const int t = map_.twin(h);
+          if(t == no_index || blocked_[std::size_t(h)])
             continue;
-          const Complex moved = offset[std::size_t(f)] + (uv_[Indexed_mesh::next(h)] - uv_[t] + uv_[h] - uv_[Indexed_mesh::next(t)]) * 0.5;
-          const long long s = m_.halfedge_sign[h];
+          const int g = Indexed_mesh::face_of(t);
+          const Complex moved = offset[std::size_t(f)] - map_.transition(h);
+          std::copy(reach.begin() + std::ptrdiff_t(std::size_t(f) * n), reach.begin() + std::ptrdiff_t(std::size_t(f) * n + n),
+                    step.begin());
+          integrals_.add(map_.parent(f), centroid(f), midpoint(h), step);
+          integrals_.add(map_.parent(g), midpoint(t), centroid(g), step);
           if(!placed[std::size_t(g)])
           {
             placed[std::size_t(g)] = 1;
             offset[std::size_t(g)] = moved;
-            for(std::size_t j = 0; j < n; ++j)
-              numbers[std::size_t(g) * n + j] = numbers[std::size_t(f) * n + j] + s * crossing[std::size_t(e) * n + j];
+            std::copy(step.begin(), step.end(), reach.begin() + std::ptrdiff_t(std::size_t(g) * n));
             queue.push_back(g);
           }
           else if(h < t)
           {
-            std::vector<long long> loop(n);
-            bool trivial = true;
-            for(std::size_t j = 0; j < n; ++j)
-            {
-              loop[j] = numbers[std::size_t(f) * n + j] + s * crossing[std::size_t(e) * n + j] - numbers[std::size_t(g) * n + j];
-              trivial = trivial && loop[j] == 0;
-            }
+            for(std::size_t k = 0; k < n; ++k)
+              loop[k] = step[k] - reach[std::size_t(g) * n + k];
             const Complex period = moved - offset[std::size_t(g)];
-            if(trivial)
+            if(!Cocycle_integrals::round(loop, loop_class))
+              lattice_ok = false;
+            else if(std::all_of(loop_class.begin(), loop_class.end(), [](long long x) { return x == 0; }))
               chart.closure_residual = std::max(chart.closure_residual, std::abs(period));
             else
-              lattice_ok = lattice.insert(loop, period) && lattice_ok;
+              lattice_ok = lattice.insert(loop_class, period) && lattice_ok;
           }
         }
       }
       chart.faces = queue.size();
       int genus = 0;
-      region_topology(r, genus, chart.boundary_loops);
+      chart_topology(queue, r, stamp, genus, chart.boundary_loops);
       if(!lattice_ok || lattice.rank() != 2 || genus != 1)
       {
         atlas.failure = "chart " + std::to_string(r) + " is not a handle (genus " + std::to_string(genus) +
                         ", period lattice of rank " + std::to_string(lattice.rank()) + ")";
         return;
       }
-      const Integer_matrix_type& K = topo_.intersection_form;
+      double crossing = 0.;
       for(std::size_t i = 0; i < n; ++i)
         for(std::size_t j = 0; j < n; ++j)
-          chart.intersection_number += lattice.row(0)[i] * K(Eigen::Index(i), Eigen::Index(j)) * lattice.row(1)[j];
+          crossing += double(lattice.row(0)[i]) * K_inverse(Eigen::Index(j), Eigen::Index(i)) * double(lattice.row(1)[j]);
+      chart.intersection_number = std::llround(crossing);
       chart.domain = reduced_domain(lattice.period(0), lattice.period(1));
-      place_chart(r, offset, chart, atlas);
+      place_chart(queue, region, r, offset, chart, atlas);
     }
     measure_transitions(atlas);
+  }
+
+  // Genus of the faces `faces` of a chart, and the number of its border
+  // loops (the slits); `stamp` marks the vertices seen (with `mark`).
+  void chart_topology(const std::vector<int>& faces, int mark, std::vector<int>& stamp, int& genus, int& loops) const
+  {
+    long long vertices = 0, e2 = 0;
+    for(int face : faces)
+      for(int h = 3 * face; h < 3 * face + 3; ++h)
+      {
+        int& seen = stamp[std::size_t(map_.source(h))];
+        if(seen != mark)
+        {
+          seen = mark;
+          ++vertices;
+        }
+        e2 += blocked_[std::size_t(h)] ? 2 : 1;
+      }
+    // Each border loop once: from a border halfedge, the next one leaves its
+    // target, found by turning around the target inside the chart.
+    loops = 0;
+    std::unordered_map<int, char> visited;
+    for(int face : faces)
+      for(int h = 3 * face; h < 3 * face + 3; ++h)
+      {
+        if(!blocked_[std::size_t(h)] || visited.count(h))
+          continue;
+        ++loops;
+        for(int c = h; visited.emplace(c, 1).second;)
+        {
+          int next = Indexed_mesh::next(c);
+          while(!blocked_[std::size_t(next)])
+            next = Indexed_mesh::next(map_.twin(next));
+          c = next;
+        }
+      }
+    const long long euler = vertices - e2 / 2 + (long long)(faces.size());
+    genus = int((2 - euler - loops) / 2);
   }
 
   // Gauss-reduced, counterclockwise basis of the lattice spanned by a and b.
@@ -882,36 +1044,38 @@ private:
     return domain;
   }
 
-  void place_chart(int r, const std::vector<Complex>& offset, Atlas_chart& chart, Atlas_data& atlas) const
+  // Translates every face of chart r by a period into the chart's
+  // parallelogram, centred on the middle of its first slit.
+  void place_chart(const std::vector<int>& faces, const std::vector<int>& region, int r,
+                   const std::vector<Complex>& offset, Atlas_chart& chart, Atlas_data& atlas) const
   {
-    // Centre the chart on the middle of its first slit, so the slit lies inside.
     Chart_domain& domain = chart.domain;
     domain.origin = Complex(0., 0.);
-    std::vector<int> corners;
-    std::vector<Complex> shifts;
     bool centred = false;
+    std::vector<int> corners;
     for(const Separator_data& s : atlas.separators)
-      if(!centred && star_of(s.first_zero, corners, shifts))
-        for(int h : corners)
-          if(!centred && region_[std::size_t(Indexed_mesh::face_of(h))] == r)
-          {
-            const Complex zero = uv_[std::size_t(h)] + offset[std::size_t(Indexed_mesh::face_of(h))];
-            domain.origin = zero + 0.5 * s.segment - 0.5 * (domain.first_side + domain.second_side);
-            centred = true;
-          }
-    for(std::size_t f = 0; f < m_.number_of_faces; ++f)
     {
-      if(region_[f] != r)
-        continue;
-      const Complex centroid = (uv_[3 * f] + uv_[3 * f + 1] + uv_[3 * f + 2]) / 3. + offset[f];
+      map_.corners_around(s.halves[0].from, corners);
+      for(int h : corners)
+        if(!centred && region[std::size_t(Indexed_mesh::face_of(h))] == r)
+        {
+          const Complex zero = map_.uv(h) + offset[std::size_t(Indexed_mesh::face_of(h))];
+          domain.origin = zero + 0.5 * s.halves[0].holonomy - 0.5 * (domain.first_side + domain.second_side);
+          centred = true;
+        }
+    }
+    for(int face : faces)
+    {
+      const std::size_t f = std::size_t(face);
+      const Complex centroid = (map_.uv(int(3 * f)) + map_.uv(int(3 * f + 1)) + map_.uv(int(3 * f + 2))) / 3. + offset[f];
       double s = 0., t = 0.;
       domain.coordinates(centroid, s, t);
       const Complex shift = offset[f] - std::floor(s) * domain.first_side - std::floor(t) * domain.second_side;
       for(std::size_t h = 3 * f; h < 3 * f + 3; ++h)
-        atlas.corner_uv[h] = uv_[h] + shift;
-      const double area = triangle_area(int(f));
+        atlas.corner_uv[h] = map_.uv(int(h)) + shift;
+      const double area = 0.5 * map_.doubled_area(int(f));
       chart.flat_area += area;
-      if(area <= 0.)
+      if(orientation_sign(atlas.corner_uv[3 * f], atlas.corner_uv[3 * f + 1], atlas.corner_uv[3 * f + 2]) <= 0)
         ++chart.flipped_faces;
     }
     chart.covering = chart.flat_area / domain.signed_area();
@@ -921,10 +1085,10 @@ private:
   // ends must differ by the same translation.
   void measure_transitions(Atlas_data& atlas) const
   {
-    for(std::size_t h = 0; h < m_.face_vertex.size(); ++h)
+    for(std::size_t h = 0; h < 3 * map_.number_of_faces(); ++h)
     {
-      const int t = m_.twin[h];
-      if(t == no_index || !blocked_[std::size_t(m_.halfedge_edge[h])] || int(h) > t)
+      const int t = map_.twin(int(h));
+      if(t == no_index || !blocked_[h] || int(h) > t)
         continue;
       const Complex at_source = atlas.corner_uv[std::size_t(Indexed_mesh::next(t))] - atlas.corner_uv[h];
       const Complex at_target = atlas.corner_uv[std::size_t(t)] - atlas.corner_uv[std::size_t(Indexed_mesh::next(int(h)))];
@@ -933,20 +1097,16 @@ private:
   }
 
   const Topology_data& topo_;
-  const Indexed_mesh& m_;
-  const Eigen::VectorXcd& form_;
+  Refined_map& map_;
   Atlas_options options_;
-  std::vector<Complex> uv_;           // the map of the fundamental domain
-  std::vector<Complex> traced_uv_;    // the same, with each zero moved to where its star winds twice
-  Flat_tracer tracer_;
+  Cocycle_integrals integrals_;
   double flat_area_ = 0.;
   std::vector<int> zeros_;
-  std::vector<char> used_;
-  std::vector<int> region_;
-  std::vector<int> separator_of_edge_;
-  std::vector<char> blocked_;
-  std::vector<char> on_separator_;
-  std::vector<Separator_data> separators_;
+  std::vector<Pair> pairs_;
+  std::vector<const Pair*> accepted_;
+  std::unordered_map<int, std::vector<std::tuple<int, Complex, Complex> > > chords_; // face -> accepted pieces
+  std::vector<char> blocked_;       // per halfedge of the cut map: on a separator
+  mutable std::size_t traced_ = 0, steps_ = 0;
 };
 
 } // namespace internal

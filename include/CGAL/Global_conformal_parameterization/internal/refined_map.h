@@ -32,9 +32,18 @@ typedef std::complex<double> Complex;
 inline double cross2(Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); }
 
 // The sign of the orientation of three plane points, exactly (the doubles
-// as given, no round-off in the decision).
+// as given, no round-off in the decision): the determinant in doubles when
+// it exceeds Shewchuk's bound on its error (orient2d's first stage), CGAL's
+// exact predicate otherwise.
 inline int orientation_sign(Complex a, Complex b, Complex c)
 {
+  const double left = (b.real() - a.real()) * (c.imag() - a.imag());
+  const double right = (b.imag() - a.imag()) * (c.real() - a.real());
+  const double det = left - right, bound = 3.3306690738754716e-16 * (std::abs(left) + std::abs(right));
+  if(det > bound)
+    return 1;
+  if(det < -bound)
+    return -1;
   typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_2 Point;
   return int(CGAL::orientation(Point(a.real(), a.imag()), Point(b.real(), b.imag()), Point(c.real(), c.imag())));
 }
