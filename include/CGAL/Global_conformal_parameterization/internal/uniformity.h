@@ -4,14 +4,14 @@
 #ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_UNIFORMITY_H
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_UNIFORMITY_H
 
-#include <CGAL/Global_conformal_parameterization/internal/zeros.h>
+#include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
+#include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
 
 #include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <functional>
 #include <limits>
 #include <vector>
 
@@ -25,50 +25,74 @@ namespace internal {
 // (|grad Re phi|^2 + |grad Im phi|^2) / 2 of the map, which is its area scale
 // where the map is conformal. It is invariant under phi -> lambda phi (a
 // rotation mixes Re and Im but keeps the sum), so it measures the shape of
-// the factor, not its scale. The face gradients of the
-// real and imaginary parts of every basis form are computed once; an
-// evaluation then costs O(F n).
+// the factor, not its scale.
+//
+// On a face, in an orthonormal frame of its plane, the map of basis form k
+// has the complex partial derivatives d_x F_k and d_y F_k; the factor of
+// sum_k c_k F_k is (|sum c_k d_x F_k|^2 + |sum c_k d_y F_k|^2) / 2. These
+// 2n numbers per face are computed once; an evaluation then costs two
+// complex dot products and a log per face, and its gradient as much again.
 class Uniformity_measure
 {
 public:
   Uniformity_measure(const Indexed_mesh& m, const Eigen::MatrixXcd& forms)
-    : n_(int(forms.cols())), area_(m.number_of_faces), re_(m.number_of_faces), im_(m.number_of_faces)
+    : n_(int(forms.cols())), area_(m.number_of_faces)
   {
-    std::array<double, 3> normal;
-    for(std::size_t f = 0; f < m.number_of_faces; ++f)
+    const std::size_t nf = m.number_of_faces;
+    assign_large(dx_, nf * std::size_t(n_));
+    assign_large(dy_, nf * std::size_t(n_));
+    for(std::size_t f = 0; f < nf; ++f)
     {
       area_[f] = face_area(m, int(f));
-      re_[f].resize(n_);
-      im_[f].resize(n_);
+      // The face in its plane: p0 = (0, 0), p1 = (l1, 0), p2 = (x2, y2).
+      const std::array<double, 3>& p0 = m.points[std::size_t(m.face_vertex[3 * f])];
+      const std::array<double, 3> e1 = difference(m.points[std::size_t(m.face_vertex[3 * f + 1])], p0);
+      const std::array<double, 3> e2 = difference(m.points[std::size_t(m.face_vertex[3 * f + 2])], p0);
+      const double l1 = std::sqrt(dot(e1, e1)), x2 = dot(e1, e2) / l1;
+      const std::array<double, 3> normal = cross(e1, e2);
+      const double y2 = std::sqrt(dot(normal, normal)) / l1;
+      const int h0 = int(3 * f), h1 = h0 + 1;
       for(int k = 0; k < n_; ++k)
       {
-        const int h = int(3 * f);
-        const std::complex<double> a0 = double(m.halfedge_sign[h]) * forms(m.halfedge_edge[h], k);
-        const std::complex<double> a1 = double(m.halfedge_sign[h + 1]) * forms(m.halfedge_edge[h + 1], k);
-        re_[f][k] = face_gradient(m, int(f), a0.real(), a1.real(), normal);
-        im_[f][k] = face_gradient(m, int(f), a0.imag(), a1.imag(), normal);
+        // F(p1) - F(p0) = l1 F_x, F(p2) - F(p0) = x2 F_x + y2 F_y.
+        const std::complex<double> a0 = double(m.halfedge_sign[std::size_t(h0)]) * forms(m.halfedge_edge[std::size_t(h0)], k);
+        const std::complex<double> a1 = double(m.halfedge_sign[std::size_t(h1)]) * forms(m.halfedge_edge[std::size_t(h1)], k);
+        const std::complex<double> fx = a0 / l1;
+        dx_[f * std::size_t(n_) + std::size_t(k)] = fx;
+        dy_[f * std::size_t(n_) + std::size_t(k)] = (a0 + a1 - x2 * fx) / y2;
       }
     }
   }
 
-  // Re(c phi) = sum_k Re(c_k) Re(phi_k) - Im(c_k) Im(phi_k),
-  // Im(c phi) = sum_k Re(c_k) Im(phi_k) + Im(c_k) Re(phi_k).
-  double operator()(const Eigen::VectorXcd& c) const
+  int number_of_forms() const { return n_; }
+
+  double operator()(const Eigen::VectorXcd& c) const { return evaluate(c, nullptr); }
+
+  // The value and, if `gradient` is given, the gradient with respect to the
+  // real and imaginary parts of c (gradient[k] = dS/dRe c_k + i dS/dIm c_k).
+  double evaluate(const Eigen::VectorXcd& c, Eigen::VectorXcd* gradient) const
   {
+    const std::size_t nf = area_.size(), n = std::size_t(n_);
     double sum = 0., square_sum = 0., total = 0.;
-    for(std::size_t f = 0; f < area_.size(); ++f)
+    std::vector<double> log_factor(gradient ? nf : 0);
+    for(std::size_t f = 0; f < nf; ++f)
     {
-      std::array<double, 3> gu{{0., 0., 0.}}, gv{{0., 0., 0.}};
-      for(int k = 0; k < n_; ++k)
-        for(int i = 0; i < 3; ++i)
-        {
-          gu[i] += c[k].real() * re_[f][k][i] - c[k].imag() * im_[f][k][i];
-          gv[i] += c[k].real() * im_[f][k][i] + c[k].imag() * re_[f][k][i];
-        }
-      const double factor = 0.5 * (dot(gu, gu) + dot(gv, gv));
+      std::complex<double> a(0., 0.), b(0., 0.);
+      for(std::size_t k = 0; k < n; ++k)
+      {
+        a += c[Eigen::Index(k)] * dx_[f * n + k];
+        b += c[Eigen::Index(k)] * dy_[f * n + k];
+      }
+      const double factor = 0.5 * (std::norm(a) + std::norm(b));
       if(!(factor > 0.))
+      {
+        if(gradient)
+          log_factor[f] = std::numeric_limits<double>::quiet_NaN();
         continue; // a face where the form vanishes exactly carries no factor
+      }
       const double x = std::log(factor);
+      if(gradient)
+        log_factor[f] = x;
       sum += area_[f] * x;
       square_sum += area_[f] * x * x;
       total += area_[f];
@@ -76,102 +100,137 @@ public:
     if(total == 0.)
       return std::numeric_limits<double>::infinity();
     const double mean = sum / total;
-    return std::sqrt(std::max(square_sum / total - mean * mean, 0.));
+    const double deviation = std::sqrt(std::max(square_sum / total - mean * mean, 0.));
+    if(gradient)
+    {
+      // dS = (1 / (S total)) sum_f area (x_f - mean) d factor_f / factor_f,
+      // d factor = Re(conj(a) da + conj(b) db), da = sum_k dc_k d_x F_k.
+      gradient->setZero(Eigen::Index(n));
+      if(deviation > 0.)
+        for(std::size_t f = 0; f < nf; ++f)
+        {
+          if(std::isnan(log_factor[f]))
+            continue;
+          std::complex<double> a(0., 0.), b(0., 0.);
+          for(std::size_t k = 0; k < n; ++k)
+          {
+            a += c[Eigen::Index(k)] * dx_[f * n + k];
+            b += c[Eigen::Index(k)] * dy_[f * n + k];
+          }
+          const double factor = 0.5 * (std::norm(a) + std::norm(b));
+          const double w = area_[f] * (log_factor[f] - mean) / (factor * deviation * total);
+          // d factor / d Re c_k + i d factor / d Im c_k = conj(conj(a) dxF_k + conj(b) dyF_k).
+          for(std::size_t k = 0; k < n; ++k)
+            (*gradient)[Eigen::Index(k)] += w * std::conj(std::conj(a) * dx_[f * n + k] + std::conj(b) * dy_[f * n + k]);
+        }
+    }
+    return deviation;
   }
 
 private:
   int n_;
   std::vector<double> area_;
-  std::vector<std::vector<std::array<double, 3> > > re_, im_;
+  std::vector<std::complex<double> > dx_, dy_; // per face, per form
 };
 
-// Nelder-Mead minimisation of f over R^d from x0 (initial steps `step`),
-// at most `evaluations` calls; returns the best point found (never worse than x0).
-inline Eigen::VectorXd nelder_mead(const std::function<double(const Eigen::VectorXd&)>& f, Eigen::VectorXd x0,
-                                   double step, int evaluations)
-{
-  const int d = int(x0.size());
-  std::vector<Eigen::VectorXd> x(d + 1, x0);
-  std::vector<double> y(d + 1);
-  for(int i = 0; i < d; ++i) x[i + 1][i] += step;
-  for(int i = 0; i <= d; ++i) y[i] = f(x[i]);
-  int used = d + 1;
-  std::vector<int> order(d + 1);
-  while(used < evaluations)
-  {
-    for(int i = 0; i <= d; ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return y[a] < y[b]; });
-    const int best = order[0], worst = order[d], second = order[d - 1];
-    if(std::abs(y[worst] - y[best]) <= 1e-10 * (std::abs(y[best]) + 1e-300))
-      break;
-    Eigen::VectorXd centroid = Eigen::VectorXd::Zero(d);
-    for(int i = 0; i < d; ++i) centroid += x[order[i]] / double(d);
-    const Eigen::VectorXd reflected = centroid + (centroid - x[worst]);
-    const double yr = f(reflected);
-    ++used;
-    if(yr < y[best])
-    {
-      const Eigen::VectorXd expanded = centroid + 2. * (centroid - x[worst]);
-      const double ye = f(expanded);
-      ++used;
-      if(ye < yr) { x[worst] = expanded; y[worst] = ye; }
-      else { x[worst] = reflected; y[worst] = yr; }
-    }
-    else if(yr < y[second]) { x[worst] = reflected; y[worst] = yr; }
-    else
-    {
-      const Eigen::VectorXd contracted = centroid + 0.5 * (x[worst] - centroid);
-      const double yc = f(contracted);
-      ++used;
-      if(yc < y[worst]) { x[worst] = contracted; y[worst] = yc; }
-      else
-        for(int i = 1; i <= d; ++i)
-        {
-          x[order[i]] = x[best] + 0.5 * (x[order[i]] - x[best]);
-          y[order[i]] = f(x[order[i]]);
-          ++used;
-        }
-    }
-  }
-  return x[std::min_element(y.begin(), y.end()) - y.begin()];
-}
-
-// The combination of basis forms with the most uniform conformal factor:
-// Nelder-Mead over the 2n real coordinates of c, from the best basis form and
-// from the sum of the basis forms; the result is no worse than any basis form.
+// The combination of basis forms with the most uniform conformal factor: a
+// quasi-Newton descent (BFGS, backtracking line search) over the 2n real
+// coordinates of c, with c kept at unit norm (the measure does not depend on
+// it), from the best basis form and from the sum of the basis forms, at most
+// `evaluations` evaluations each; the result is no worse than any basis form.
 inline Eigen::VectorXcd most_uniform_combination(const Uniformity_measure& measure, int n, int evaluations)
 {
-  auto to_complex = [n](const Eigen::VectorXd& x) {
+  typedef Eigen::VectorXd Vector;
+  auto to_complex = [n](const Vector& x) {
     Eigen::VectorXcd c(n);
-    for(int k = 0; k < n; ++k) c[k] = std::complex<double>(x[2 * k], x[2 * k + 1]);
-    const double norm = c.norm();
-    return norm > 0. ? Eigen::VectorXcd(c / norm) : c;
+    for(int k = 0; k < n; ++k)
+      c[k] = std::complex<double>(x[2 * k], x[2 * k + 1]);
+    return c;
   };
-  const std::function<double(const Eigen::VectorXd&)> objective = [&](const Eigen::VectorXd& x) {
-    return measure(to_complex(x));
+  auto to_real = [n](const Eigen::VectorXcd& c) {
+    Vector x(2 * n);
+    for(int k = 0; k < n; ++k)
+    {
+      x[2 * k] = c[k].real();
+      x[2 * k + 1] = c[k].imag();
+    }
+    return x;
   };
-  std::vector<Eigen::VectorXd> starts;
-  Eigen::VectorXd best_basis = Eigen::VectorXd::Zero(2 * n), all = Eigen::VectorXd::Zero(2 * n);
+  auto evaluate = [&](const Vector& x, Vector& g) {
+    Eigen::VectorXcd gc;
+    const double value = measure.evaluate(to_complex(x), &gc);
+    g = to_real(gc);
+    return value;
+  };
+  Vector best_basis = Vector::Zero(2 * n), all = Vector::Zero(2 * n);
   double best_value = std::numeric_limits<double>::infinity();
   for(int k = 0; k < n; ++k)
   {
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(2 * n);
+    Vector e = Vector::Zero(2 * n);
     e[2 * k] = 1.;
     all[2 * k] = 1. / std::sqrt(double(n));
-    const double value = objective(e);
-    if(value < best_value) { best_value = value; best_basis = e; }
+    const double value = measure(to_complex(e));
+    if(value < best_value)
+    {
+      best_value = value;
+      best_basis = e;
+    }
   }
-  starts.push_back(best_basis);
+  std::vector<Vector> starts(1, best_basis);
   if(n > 1)
     starts.push_back(all);
-  Eigen::VectorXd best = best_basis;
-  for(const Eigen::VectorXd& start : starts)
+  Vector best = best_basis;
+  for(const Vector& start : starts)
   {
-    const Eigen::VectorXd x = nelder_mead(objective, start, 0.3, evaluations);
-    if(objective(x) < objective(best))
+    Vector x = start / start.norm(), g, x_new, g_new;
+    double value = evaluate(x, g);
+    int used = 1;
+    Eigen::MatrixXd H = Eigen::MatrixXd::Identity(2 * n, 2 * n); // inverse Hessian estimate
+    while(used < evaluations && g.norm() > 1e-12)
+    {
+      Vector p = -H * g;
+      if(p.dot(g) >= 0.)
+      {
+        H.setIdentity();
+        p = -g;
+      }
+      // Steps of at most a quarter of the unit sphere's radius.
+      double step = std::min(1., 0.25 / p.norm()), new_value = value;
+      bool moved = false;
+      while(used < evaluations && step * p.norm() > 1e-14)
+      {
+        x_new = x + step * p;
+        x_new /= x_new.norm();
+        new_value = evaluate(x_new, g_new);
+        ++used;
+        if(new_value <= value + 1e-4 * step * p.dot(g))
+        {
+          moved = true;
+          break;
+        }
+        step *= 0.5;
+      }
+      if(!moved)
+        break;
+      const Vector s = x_new - x, y = g_new - g;
+      const double decrease = value - new_value;
+      x = x_new;
+      g = g_new;
+      value = new_value;
+      const double sy = s.dot(y);
+      if(sy > 1e-300)
+      {
+        const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(2 * n, 2 * n);
+        H = (I - s * y.transpose() / sy) * H * (I - y * s.transpose() / sy) + s * s.transpose() / sy;
+      }
+      if(decrease <= 1e-12 * std::abs(value))
+        break;
+    }
+    if(measure(to_complex(x)) < measure(to_complex(best)))
       best = x;
   }
-  return to_complex(best);
+  const Eigen::VectorXcd c = to_complex(best);
+  return c / c.norm();
 }
 
 } // namespace internal
