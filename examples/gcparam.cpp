@@ -8,11 +8,14 @@
 // Reads any format CGAL::IO::read_polygon_soup reads, validates it, computes
 // its exact topology, the holomorphic one-forms (of the mesh when closed, the
 // mirror-symmetric ones of its double cover when bordered), the period matrix
-// and a conformal map.
+// and a conformal map: the map of the chosen form, branched at its zeros (the
+// faces holding a zero are split there, so that no face folds; the OBJ of --uv
+// holds the refined triangles).
 // A closed genus-0 mesh is mapped to the unit sphere and a topological disk to
 // the unit disk instead (the report's "method" says which).
 // --atlas cuts a closed mesh into one parallelogram chart per handle (the UVs
-// of --uv are then the charts', one OBJ group per chart); --geometry-image
+// of --uv are then the charts', one OBJ group per chart, on the triangles
+// refined at the zeros and along the handle separators); --geometry-image
 // resamples every chart on an N x N grid and writes PREFIX_chartK_positions.pfm,
 // _normals.pfm, _mask.pfm and the rebuilt mesh PREFIX_chartK.off. Both use
 // the most uniform form unless --form is given. --auto-holes punches up to MAX
@@ -311,22 +314,72 @@ int run_genus_zero(Mesh& mesh, const Options& options, const Solver& solver, boo
   return 0;
 }
 
+// The triangles of a branched map (the input mesh refined at the zeros, and
+// along the separators of an atlas) as a mesh, vertex i and face t being
+// vertex i and triangle t of the map, with the corner images in `uv` and, in
+// an atlas, the charts in `charts`.
+Mesh refined_mesh(const GCP::Branched_map<Mesh>& map, UV_map& uv, Chart_map& charts)
+{
+  Mesh refined;
+  for(const std::array<double, 3>& p : map.points)
+    refined.add_vertex(Point_3(p[0], p[1], p[2]));
+  uv = refined.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
+  charts = refined.add_property_map<Mesh::Face_index, int>("f:chart", 0).first;
+  for(std::size_t t = 0; t < map.triangles.size(); ++t)
+  {
+    const std::array<std::size_t, 3>& c = map.triangles[t];
+    const Mesh::Face_index f = refined.add_face(Mesh::Vertex_index(Mesh::size_type(c[0])),
+                                                Mesh::Vertex_index(Mesh::size_type(c[1])),
+                                                Mesh::Vertex_index(Mesh::size_type(c[2])));
+    if(f == Mesh::null_face())
+      continue; // cannot happen for a valid map: its triangles form a manifold
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, refined), refined))
+      for(int k = 0; k < 3; ++k)
+        if(std::size_t(target(h, refined)) == c[std::size_t(k)])
+          uv[h] = Point_2(map.corner_uv[t][std::size_t(k)].real(), map.corner_uv[t][std::size_t(k)].imag());
+    if(!map.triangle_charts.empty())
+      charts[f] = map.triangle_charts[t];
+  }
+  return refined;
+}
+
+nlohmann::json branched_map_json(const GCP::Branched_map<Mesh>& map)
+{
+  nlohmann::json zeros = nlohmann::json::array();
+  for(const auto& b : map.branch_points)
+  {
+    const std::array<double, 3>& p = map.points[b.vertex];
+    zeros.push_back({{"vertex", b.vertex}, {"multiplicity", b.multiplicity}, {"position", {p[0], p[1], p[2]}}});
+  }
+  return {{"vertices", map.number_of_vertices()}, {"triangles", map.number_of_triangles()},
+          {"new_vertices", map.new_vertices.size()}, {"split_faces", map.split_faces},
+          {"folded_faces_of_the_plain_map", map.folded_faces}, {"branch_points", zeros},
+          {"distortion", distortion_json(map.distortion)}};
+}
+
 // The conformal atlas of the map of `coefficients`, and its geometry images.
 template <class Forms>
-int run_atlas(Mesh& mesh, const Forms& forms, const Eigen::VectorXcd& coefficients, const Options& options,
-              nlohmann::json& report)
+int run_atlas(const Forms& forms, const Eigen::VectorXcd& coefficients, const Options& options, nlohmann::json& report)
 {
-  Chart_map charts = mesh.add_property_map<Mesh::Face_index, int>("f:chart", -1).first;
-  UV_map uv = mesh.add_property_map<halfedge_descriptor, Point_2>("h:chart_uv").first;
-  const auto atlas = forms.conformal_atlas(coefficients, charts, uv);
+  const auto start = std::chrono::steady_clock::now();
+  const auto atlas = forms.conformal_atlas(coefficients);
+  const double atlas_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json& out = report["atlas"];
   out["status"] = GCP::get_error_message(atlas.code);
+  out["time_ms"] = atlas_ms;
+  out["search"] = {{"forms_tried", atlas.search.forms_tried}, {"saddle_connections", atlas.search.saddle_connections},
+                   {"separator_pairs", atlas.search.separator_pairs}, {"pairs_tried", atlas.search.pairs_tried},
+                   {"search_length", atlas.search.search_length}};
   if(atlas.code != GCP::OK)
   {
     out["message"] = atlas.message;
     std::cerr << "gcparam: atlas: " << atlas.message << "\n";
     return 1;
   }
+  nlohmann::json form = nlohmann::json::array();
+  for(Eigen::Index k = 0; k < atlas.coefficients.size(); ++k)
+    form.push_back({atlas.coefficients[k].real(), atlas.coefficients[k].imag()});
+  out["coefficients"] = form;
   nlohmann::json chart_list = nlohmann::json::array();
   for(const GCP::Atlas_chart& c : atlas.charts)
     chart_list.push_back({{"faces", c.faces}, {"slits", c.boundary_loops},
@@ -337,18 +390,21 @@ int run_atlas(Mesh& mesh, const Forms& forms, const Eigen::VectorXcd& coefficien
                           {"intersection_number", c.intersection_number}, {"closure_residual", c.closure_residual}});
   nlohmann::json separator_list = nlohmann::json::array();
   for(const auto& s : atlas.separators)
-    separator_list.push_back({{"zeros", {std::size_t(s.first_zero), std::size_t(s.second_zero)}},
-                              {"edges", s.vertices.size()},
-                              {"segment", {s.segment.real(), s.segment.imag()}}, {"deviation", s.deviation}});
+    separator_list.push_back({{"zeros", {s.first_zero, s.second_zero}}, {"edges", s.vertices.size()},
+                              {"segment", {s.segment.real(), s.segment.imag()}}, {"length", std::abs(s.segment)}});
   out["charts"] = chart_list;
   out["separators"] = separator_list;
   out["transition_residual"] = atlas.transition_residual;
-  std::cout << "atlas: " << atlas.charts.size() << " charts, " << atlas.separators.size()
-            << " handle separators; covering of each parallelogram:";
+  out["map"] = branched_map_json(atlas.map);
+  std::cout << "atlas: " << atlas.charts.size() << " charts, " << atlas.separators.size() << " handle separators ("
+            << atlas_ms << " ms, form " << atlas.search.forms_tried << " tried); covering of each parallelogram:";
   for(const GCP::Atlas_chart& c : atlas.charts)
     std::cout << " " << c.covering;
   std::cout << "\n";
 
+  UV_map uv;
+  Chart_map charts;
+  Mesh mesh = refined_mesh(atlas.map, uv, charts);
   if(!options.uv.empty())
   {
     if(!write_uv_obj(options.uv, mesh, uv, &charts))
@@ -356,7 +412,8 @@ int run_atlas(Mesh& mesh, const Forms& forms, const Eigen::VectorXcd& coefficien
       std::cerr << "gcparam: cannot write " << options.uv << "\n";
       return 1;
     }
-    std::cout << "atlas UVs written to " << options.uv << "\n";
+    std::cout << "atlas UVs written to " << options.uv << " (" << atlas.map.number_of_triangles()
+              << " triangles: the input refined at the zeros and along the separators)\n";
   }
   std::vector<GCP::Chart_domain> domains;
   for(const GCP::Atlas_chart& c : atlas.charts)
@@ -364,8 +421,8 @@ int run_atlas(Mesh& mesh, const Forms& forms, const Eigen::VectorXcd& coefficien
   std::vector<Mesh::Vertex_index> ends;
   for(const auto& separator : atlas.separators)
   {
-    ends.push_back(separator.first_zero);
-    ends.push_back(separator.second_zero);
+    ends.push_back(Mesh::Vertex_index(Mesh::size_type(separator.first_zero)));
+    ends.push_back(Mesh::Vertex_index(Mesh::size_type(separator.second_zero)));
   }
   if(!draw(mesh, uv, &charts, domains, ends, options))
     return 1;
@@ -517,22 +574,27 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
     }
   }
   const auto start = std::chrono::steady_clock::now();
-  UV_map uv = mesh.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
-  const GCP::Map_distortion d = forms.integrate(coefficients, uv);
+  UV_map plain_uv = mesh.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
+  const GCP::Map_distortion plain = forms.integrate(coefficients, plain_uv);
   const double integration_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  // The map written and drawn: the same, branched at the zeros, with no fold.
+  const auto branched_start = std::chrono::steady_clock::now();
+  const GCP::Branched_map<Mesh> branched = forms.branched_map(coefficients);
+  const double branched_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - branched_start).count();
   report["form"] = options.form;
-  report["distortion"] = distortion_json(d);
+  report["plain_map_distortion"] = distortion_json(plain);
+  report["branched_map"] = branched_map_json(branched);
+  report["branched_map"]["status"] = GCP::get_error_message(branched.code);
+  report["distortion"] = distortion_json(branched.distortion);
   nlohmann::json boundary = nlohmann::json::array();
   for(const GCP::Boundary_image& b : forms.boundary_images(coefficients))
     boundary.push_back({{"edges", b.edges}, {"image_length", b.image_length},
                         {"vertical_deviation", b.vertical_deviation}});
   report["boundary_images"] = boundary;
   nlohmann::json zeros = nlohmann::json::array();
-  std::vector<Mesh::Vertex_index> zero_vertices;
   int zero_count = 0;
   for(const auto& zero : forms.zeros(coefficients))
   {
-    zero_vertices.push_back(zero.vertex);
     const Point_3& p = mesh.point(zero.vertex);
     zeros.push_back({{"multiplicity", zero.multiplicity}, {"vertex", std::size_t(zero.vertex)},
                      {"position", {p.x(), p.y(), p.z()}}});
@@ -555,7 +617,7 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
                           {"factorization", t.factorization_ms},
                           {"symbolic_factorization", t.symbolic_factorization_ms},
                           {"homology_wait", t.homology_wait_ms}, {"solves", t.solves_ms}, {"periods", t.periods_ms},
-                          {"integration", integration_ms}};
+                          {"integration", integration_ms}, {"branched_map", branched_ms}};
 
   std::cout.precision(10);
   if(forms.is_bordered())
@@ -570,14 +632,21 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
             << r.conjugate << ", |Omega-Omega^T|/|Omega| " << r.period_symmetry << ", min eig Im Omega " << r.im_period_min_eigenvalue << "\n";
   std::cout << "zeros of form " << options.form << ": " << zeros.size() << " vertices, " << zero_count
             << " counted with multiplicity\n";
-  std::cout << "map of form " << options.form << ": mean angle error " << d.angle_mean_deg << " deg, max "
-            << d.angle_max_deg << " deg, mean sigma1/sigma2 " << d.qc_mean << "\n";
+  std::cout << "map of form " << options.form << ": mean angle error " << plain.angle_mean_deg << " deg, max "
+            << plain.angle_max_deg << " deg, mean sigma1/sigma2 " << plain.qc_mean << ", folded faces "
+            << plain.flipped_faces << "\n";
+  if(branched.code == GCP::OK)
+    std::cout << "branched at its zeros: " << branched.branch_points.size() << " branch points, "
+              << branched.split_faces << " input faces split into " << branched.number_of_triangles()
+              << " triangles in all, flipped faces " << branched.distortion.flipped_faces << ", mean angle error "
+              << branched.distortion.angle_mean_deg << " deg\n";
   if(options.verbose)
     std::cout << "timings (ms): validation " << t.validation_ms << ", topology " << t.topology_ms << " (homology "
               << t.homology_ms << (t.concurrent_topology ? ", beside the factorization" : "") << "), assembly "
               << t.assembly_ms << (t.concurrent_assembly ? " (beside the symbolic factorization)" : "") << ", factorization " << t.factorization_ms << " (symbolic "
               << t.symbolic_factorization_ms << "), wait for the homology " << t.homology_wait_ms << ", solves " << t.solves_ms
-              << ", periods " << t.periods_ms << ", integration " << integration_ms << "\n";
+              << ", periods " << t.periods_ms << ", integration " << integration_ms << ", branched map "
+              << branched_ms << "\n";
 
   if(options.atlas)
   {
@@ -586,18 +655,32 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
       std::cerr << "gcparam: the conformal atlas is defined for closed meshes\n";
       return 1;
     }
-    return run_atlas(mesh, forms, coefficients, options, report);
+    return run_atlas(forms, coefficients, options, report);
   }
+  if(branched.code != GCP::OK)
+  {
+    std::cerr << "gcparam: " << GCP::get_error_message(branched.code) << ": " << branched.message << "\n";
+    report["status"] = GCP::get_error_message(branched.code);
+    report["message"] = branched.message;
+    return 1;
+  }
+  UV_map uv;
+  Chart_map unused_charts;
+  const Mesh refined = refined_mesh(branched, uv, unused_charts);
   if(!options.uv.empty())
   {
-    if(!write_uv_obj(options.uv, mesh, uv))
+    if(!write_uv_obj(options.uv, refined, uv))
     {
       std::cerr << "gcparam: cannot write " << options.uv << "\n";
       return 1;
     }
-    std::cout << "UV map written to " << options.uv << "\n";
+    std::cout << "UV map written to " << options.uv << " (" << branched.number_of_triangles()
+              << " triangles: the input refined at the zeros)\n";
   }
-  return draw(mesh, uv, nullptr, {}, zero_vertices, options) ? 0 : 1;
+  std::vector<Mesh::Vertex_index> branch_vertices;
+  for(const auto& b : branched.branch_points)
+    branch_vertices.push_back(Mesh::Vertex_index(Mesh::size_type(b.vertex)));
+  return draw(refined, uv, nullptr, {}, branch_vertices, options) ? 0 : 1;
 }
 
 } // namespace

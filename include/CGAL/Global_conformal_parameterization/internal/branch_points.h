@@ -10,10 +10,9 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
-#include <fstream>
-#include <iostream>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <unordered_map>
@@ -104,6 +103,7 @@ private:
     int label = 0;
     std::vector<int> loop;
     std::vector<Complex> polygon;
+    std::vector<char> on_mesh_border; // per loop edge (loop[i], loop[i + 1])
   };
 
   // The faces that are not positive, grouped: two share a group when their
@@ -181,7 +181,7 @@ private:
   {
     const std::unordered_set<int> in(region.begin(), region.end());
     std::unordered_set<int> outside;
-    const std::size_t limit = 4 * region.size() + 64;
+    const std::size_t limit = region.size() + 64;
     std::vector<int> added;
     for(int f : region)
       for(int k = 0; k < 3; ++k)
@@ -222,11 +222,11 @@ private:
       if(develop(patch_) && remap(0, 0, found, why))
       {
         vertices.resize(patch_.number_of_vertices(), no_index);
+        across_.resize(patch_.number_of_vertices(), no_index); // new vertices are on the mesh's border if at all
         map_.replace(region, patch_, vertices, across_);
         windings.insert(windings.end(), found.begin(), found.end());
         return true;
       }
-      if(std::getenv("GCP_DEBUG")) std::cerr << "ring " << ring << " (" << region.size() << " faces): " << why << "\n";
     }
     return false;
   }
@@ -299,11 +299,14 @@ private:
       return false;
     disk.loop.clear();
     disk.polygon.clear();
+    disk.on_mesh_border.clear();
     int h = first;
     do
     {
       disk.loop.push_back(patch_.source(h));
       disk.polygon.push_back(patch_.uv(h));
+      const std::size_t v = std::size_t(patch_.source(h));
+      disk.on_mesh_border.push_back(patch_.twin(h) == no_index && (v >= across_.size() || across_[v] == no_index));
       const auto next = out.find(patch_.target(h));
       h = next == out.end() ? no_index : next->second;
     } while(h != no_index && h != first && disk.loop.size() <= out.size());
@@ -321,21 +324,14 @@ private:
       why = "the faces around the fold do not form a disk";
       return false;
     }
-    for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
-      for(int h = int(3 * f); h < int(3 * f + 3) && in_disk(int(f), label); ++h)
-        if(patch_.twin(h) == no_index && across_[std::size_t(patch_.source(h))] == no_index)
-        {
-          why = "the fold touches the border of the mesh";
-          return false;
-        }
+    if(std::any_of(disk.on_mesh_border.begin(), disk.on_mesh_border.end(), [](char b) { return b != 0; }))
+      return half_fan(disk, windings, why);
     Complex z;
     if(kernel_point(disk.polygon, z, nullptr))
       return fan(disk, z, windings, why);
-    if(std::getenv("GCP_DEBUG")) { const auto& P = disk.polygon; double turn = 0; for(std::size_t i = 0; i < P.size(); ++i) { Complex a = P[(i+1)%P.size()]-P[i], b = P[(i+2)%P.size()]-P[(i+1)%P.size()]; turn += std::arg(b/a);} std::cerr << "no kernel: n " << P.size() << " turning " << turn/(2*M_PI) << "\n"; }
     if(depth < max_chord_depth)
       return split_along_chord(disk, depth, windings, why);
     why = "no point sees the border of the disk counterclockwise";
-    if(std::getenv("GCP_DEBUG")) { std::cerr << "depth 1 polygon:"; for(std::size_t i = 0; i < disk.polygon.size(); ++i) std::cerr << " " << disk.loop[i] << ":" << disk.polygon[i]; std::cerr << "\n"; }
     return false;
   }
 
@@ -434,6 +430,237 @@ private:
       }
     }
     windings.push_back(winding);
+    return true;
+  }
+
+  // A disk that meets the border of the mesh, along one chain of border
+  // edges from c0 to ck, mapped again keeping that border horizontal: the
+  // rest of its border (the arc from ck to c0) keeps its images, the branch
+  // point goes on the border at z, on the line of the border's image, seen
+  // counterclockwise from every edge of the arc; the disk is embedded in
+  // the upper half of the unit disk (the arc on the half circle, the chain
+  // on the diameter by length, with 0 at its middle), and each sector over
+  // an arc edge is mapped affinely onto the triangle of z and that edge, so
+  // the chain maps to the segments from z to the images of c0 and ck (a
+  // boundary zero when both lie on the same side of z).
+  bool half_fan(const Disk& disk, std::vector<int>& windings, std::string& why)
+  {
+    const std::size_t n = disk.loop.size();
+    // The chain: loop edges s, s + 1, ..., e - 1 (cyclically) on the mesh border.
+    std::size_t s = 0;
+    while(s < n && !(disk.on_mesh_border[s] && !disk.on_mesh_border[(s + n - 1) % n]))
+      ++s;
+    if(s == n)
+    {
+      why = "the whole border of the disk is the mesh's";
+      return false;
+    }
+    std::size_t e = s;
+    while(disk.on_mesh_border[e % n])
+      ++e;
+    e %= n;
+    for(std::size_t i = e; i != s; i = (i + 1) % n)
+      if(disk.on_mesh_border[i])
+      {
+        why = "the fold meets the border of the mesh in several places";
+        return false;
+      }
+    // The arc: loop vertices e, e + 1, ..., s (from ck to c0).
+    std::vector<int> arc;
+    std::vector<Complex> image;
+    for(std::size_t i = e; ; i = (i + 1) % n)
+    {
+      arc.push_back(disk.loop[i]);
+      image.push_back(disk.polygon[i]);
+      if(i == s)
+        break;
+    }
+    const double y0 = image.front().imag(), scale = std::abs(image.back() - image.front()) + std::abs(image[1] - image[0]);
+    if(!(std::abs(image.back().imag() - y0) <= 1e-9 * scale) || arc.size() < 3)
+    {
+      why = "the border of the mesh does not map to a horizontal line";
+      return false;
+    }
+    // z = (x, y0) left of every arc edge: an interval of x.
+    double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+    for(std::size_t i = 0; i + 1 < arc.size(); ++i)
+    {
+      const Complex p = image[i], d = image[i + 1] - p;
+      // cross(d, z - p) = d.x (y0 - p.y) - d.y (x - p.x) > 0
+      const double c = d.real() * (y0 - p.imag());
+      if(d.imag() > 0.)
+        hi = std::min(hi, p.real() + c / d.imag());
+      else if(d.imag() < 0.)
+        lo = std::max(lo, p.real() + c / d.imag());
+      else if(!(c > 0.))
+        lo = hi = 0.;
+    }
+    if(!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi))
+    {
+      why = "no point of the border's line sees the rest of the disk's border counterclockwise";
+      return false;
+    }
+    const Complex z(0.5 * (lo + hi), y0);
+    for(std::size_t i = 0; i + 1 < arc.size(); ++i)
+      if(orientation_sign(image[i], image[i + 1], z) <= 0)
+      {
+        why = "no point of the border's line sees the rest of the disk's border counterclockwise";
+        return false;
+      }
+    const double pi = 3.14159265358979323846;
+    std::vector<double> theta(arc.size() - 1);
+    double total = 0.;
+    for(std::size_t i = 0; i + 1 < arc.size(); ++i)
+      total += theta[i] = std::arg((image[i + 1] - z) / (image[i] - z));
+    const int half_turns = int(std::lround(total / pi));
+    if(half_turns < 1)
+    {
+      why = "the border does not turn around the branch point";
+      return false;
+    }
+    // The half disk: the arc on the half circle, the chain on the diameter.
+    std::vector<Complex> circle(n);
+    std::vector<Complex> half_circle(arc.size());
+    double alpha = 0.;
+    for(std::size_t i = 0; i < arc.size(); ++i)
+    {
+      half_circle[i] = i + 1 == arc.size() ? Complex(-1., 0.) : std::polar(1., alpha);
+      if(i + 1 < arc.size())
+        alpha += theta[i] / double(half_turns);
+    }
+    // Edges joining two chain vertices inside the disk would lie on the
+    // diameter: split them first (their new vertices are inside).
+    std::unordered_set<int> on_chain;
+    for(std::size_t i = s; ; i = (i + 1) % n)
+    {
+      on_chain.insert(disk.loop[i]);
+      if(i == e)
+        break;
+    }
+    for(bool split = true; split;)
+    {
+      split = false;
+      for(std::size_t f = 0; f < patch_.number_of_faces() && !split; ++f)
+        for(int h = int(3 * f); h < int(3 * f + 3) && in_disk(int(f), disk.label) && !split; ++h)
+          if(patch_.twin(h) != no_index && in_disk(Indexed_mesh::face_of(patch_.twin(h)), disk.label) &&
+             on_chain.count(patch_.source(h)) && on_chain.count(patch_.target(h)))
+          {
+            split_edge(h, 0.5);
+            split = true;
+          }
+    }
+    std::vector<double> along(1, 0.); // chain length from c0
+    for(std::size_t i = s; i != e; i = (i + 1) % n)
+    {
+      const std::array<double, 3> d = difference(patch_.point(disk.loop[(i + 1) % n]), patch_.point(disk.loop[i]));
+      along.push_back(along.back() + std::sqrt(dot(d, d)));
+    }
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const std::size_t from_e = (i + n - e) % n, from_s = (i + n - s) % n;
+      if(from_e < arc.size())
+        circle[i] = half_circle[from_e];
+      else
+        circle[i] = Complex(-1. + 2. * along[from_s] / along.back(), 0.);
+    }
+    std::vector<Complex> position;
+    if(!embed(disk, circle, position))
+    {
+      why = "the Tutte embedding folds in round-off";
+      return false;
+    }
+    // The branch point: 0, on a chain vertex or edge.
+    int centre = no_index;
+    for(std::size_t i = s; i != e && centre == no_index; i = (i + 1) % n)
+    {
+      const int a = disk.loop[i], b = disk.loop[(i + 1) % n];
+      const double xa = position[std::size_t(a)].real(), xb = position[std::size_t(b)].real();
+      if(xa == 0.)
+        centre = a;
+      else if(xa < 0. && xb > 0.)
+      {
+        std::vector<int> corners;
+        patch_.corners_around(a, corners);
+        for(int h : corners)
+          if(patch_.target(h) == b && patch_.twin(h) == no_index && centre == no_index)
+          {
+            centre = split_edge(h, -xa / (xb - xa));
+            position.push_back(Complex(0., 0.));
+          }
+      }
+    }
+    if(centre == no_index)
+    {
+      why = "the middle of the border chain is not found";
+      return false;
+    }
+    std::unordered_map<int, int> arc_index;
+    std::unordered_set<int> chain;
+    for(std::size_t i = s; i != e; i = (i + 1) % n)
+      chain.insert(disk.loop[i]);
+    chain.insert(centre);
+    std::vector<std::pair<int, int> > rays;
+    for(std::size_t i = 0; i < arc.size(); ++i)
+    {
+      arc_index.emplace(arc[i], int(i));
+      if(i > 0 && i + 1 < arc.size())
+        rays.emplace_back(centre, arc[i]);
+    }
+    std::vector<int> segment_of;
+    if(!cut_segments(disk, position, rays, segment_of))
+    {
+      why = "the segments from the branch point cannot be cut in round-off";
+      return false;
+    }
+    if(!all_positive(disk.label, position))
+    {
+      why = "the segments fold the embedding in round-off";
+      return false;
+    }
+    std::unordered_map<int, Complex> mapped;
+    for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
+      for(int h = int(3 * f); h < int(3 * f + 3) && in_disk(int(f), disk.label); ++h)
+      {
+        const int v = patch_.source(h);
+        if(mapped.count(v))
+          continue;
+        const Complex x = position[std::size_t(v)];
+        const auto on_arc = arc_index.find(v);
+        if(v == centre)
+          mapped[v] = z;
+        else if(on_arc != arc_index.end())
+          mapped[v] = image[std::size_t(on_arc->second)];
+        else if(segment_of[std::size_t(v)] != no_index)
+        {
+          // Ray k goes to arc vertex k + 1.
+          const std::size_t i = std::size_t(segment_of[std::size_t(v)]) + 1;
+          mapped[v] = z + (std::real(x * std::conj(half_circle[i])) / std::norm(half_circle[i])) * (image[i] - z);
+        }
+        else if(chain.count(v))
+          mapped[v] = z + std::abs(x.real()) * ((x.real() > 0. ? image.front() : image.back()) - z);
+        else
+        {
+          std::size_t i = 0;
+          while(i + 2 < arc.size() && !(orientation_sign(Complex(0., 0.), half_circle[i + 1], x) < 0))
+            ++i;
+          const Complex a = half_circle[i], b = half_circle[i + 1];
+          const double det = cross2(a, b);
+          mapped[v] = z + (cross2(x, b) / det) * (image[i] - z) + (cross2(a, x) / det) * (image[i + 1] - z);
+        }
+      }
+    for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
+    {
+      if(!in_disk(int(f), disk.label))
+        continue;
+      for(int h = int(3 * f); h < int(3 * f + 3); ++h)
+        patch_.uv(h) = mapped[patch_.source(h)];
+      if(!patch_.is_positive(int(f)))
+      {
+        why = "a new triangle is flat in round-off";
+        return false;
+      }
+    }
+    windings.push_back(half_turns);
     return true;
   }
 

@@ -14,10 +14,9 @@
 #include <Eigen/LU>
 
 #include <algorithm>
-#include <chrono>
-#include <iostream>
 #include <cmath>
 #include <complex>
+#include <deque>
 #include <map>
 #include <string>
 #include <tuple>
@@ -392,7 +391,6 @@ private:
       // shift -= transition(exit): the mean of the two ends' jumps.
       shift -= 0.5 * ((g->uv[j] - f->uv[(exit + 1) % 3]) + (g->uv[(j + 1) % 3] - f->uv[exit]));
       enter(Indexed_mesh::face_of(t), shift);
-      ++steps_;
       const Complex w = g->uv[(j + 2) % 3] + shift;
       const int ow = orientation_sign(a, b, w);
       if(ow == 0)
@@ -408,7 +406,6 @@ private:
   // against that corridor. False if there is none.
   bool trace(int start, int to, Complex s, Saddle_connection& sc) const
   {
-    ++traced_;
     std::vector<Step> steps;
     Complex end;
     const Complex a = map_.uv(start);
@@ -558,16 +555,16 @@ private:
       begin[f + 1] += begin[f];
   }
 
-  // Validated saddle connections from every zero, by rays.
-  void saddle_connections(double reach, std::vector<Saddle_connection>& out) const
+  // Validated saddle connections from the zeros `from` to the zeros `to`
+  // (flags per zero of zeros_), by rays.
+  void saddle_connections(double reach, const std::vector<char>& from, const std::vector<char>& to,
+                          std::vector<Saddle_connection>& out) const
   {
     const double pi = 3.14159265358979323846;
     const int rings = 3;
     std::vector<int> near_begin;
     std::vector<std::pair<int, Complex> > near;
-    auto t0 = std::chrono::steady_clock::now();
     zeros_near_faces(rings, near_begin, near);
-    if(std::getenv("GCP_TIME")) std::cerr << "near table " << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() << " ms\n";
     // Directions spaced so that a ray passes within the rings of every
     // zero up to `reach` (typical edge sqrt(2 area / F)).
     const double edge = std::sqrt(2. * flat_area_ / double(map_.number_of_faces()));
@@ -589,8 +586,14 @@ private:
     std::vector<double> position;
     std::map<std::tuple<int, int, int, std::size_t>, char> seen; // (start, to, last crossed, count)
     std::map<std::pair<int, int>, std::vector<Complex> > traced; // (corner, zero) -> segments traced
-    for(int zero : zeros_)
+    std::vector<char> is_target(map_.number_of_vertices(), 0);
+    for(std::size_t z = 0; z < zeros_.size(); ++z)
+      is_target[std::size_t(zeros_[z])] = to[z];
+    for(std::size_t z = 0; z < zeros_.size(); ++z)
     {
+      if(!from[z])
+        continue;
+      const int zero = zeros_[z];
       sheets(zero, corners, position);
       for(std::size_t i = 0; i < corners.size(); ++i)
       {
@@ -609,7 +612,7 @@ private:
             if(faces[std::size_t(f)].near == no_index)
               return;
             for(int n = near_begin[std::size_t(f)]; n < near_begin[std::size_t(f) + 1]; ++n)
-              if(near[std::size_t(n)].first != zero &&
+              if(near[std::size_t(n)].first != zero && is_target[std::size_t(near[std::size_t(n)].first)] &&
                  std::none_of(candidates.begin(), candidates.end(),
                               [&](const std::pair<int, Complex>& c) { return c.first == near[std::size_t(n)].first; }))
                 candidates.emplace_back(near[std::size_t(n)].first, near[std::size_t(n)].second + shift - a);
@@ -740,27 +743,35 @@ private:
     return crosses;
   }
 
-  bool depth_first(const std::vector<Pair>& pairs, int remaining, std::vector<char>& used, std::size_t& budget,
+  std::size_t zero_index(int v) const
+  {
+    return std::size_t(std::find(zeros_.begin(), zeros_.end(), v) - zeros_.begin());
+  }
+
+  // Depth-first search for `remaining` more separators among `pairs`
+  // (shortest first), from the accepted ones; each try costs one unit of
+  // `budget`. The deepest set of separators held is kept in deepest_.
+  bool depth_first(const std::vector<const Pair*>& pairs, int remaining, std::vector<char>& used, std::size_t& budget,
                    Atlas_search_report& report)
   {
     if(remaining == 0)
       return true;
-    for(const Pair& p : pairs)
+    for(const Pair* p : pairs)
     {
-      const int a = p.halves[0].from, b = p.halves[0].to;
-      const std::size_t ia = std::size_t(std::find(zeros_.begin(), zeros_.end(), a) - zeros_.begin());
-      const std::size_t ib = std::size_t(std::find(zeros_.begin(), zeros_.end(), b) - zeros_.begin());
-      if(used[ia] || used[ib] || crosses_accepted(p.halves[0]) || crosses_accepted(p.halves[1]))
+      const std::size_t ia = zero_index(p->halves[0].from), ib = zero_index(p->halves[0].to);
+      if(used[ia] || used[ib] || crosses_accepted(p->halves[0]) || crosses_accepted(p->halves[1]))
         continue;
       if(budget == 0)
         return false;
       --budget;
       ++report.tried;
       const int id = int(accepted_.size());
-      accepted_.push_back(&p);
-      add_chords(p.halves[0], id);
-      add_chords(p.halves[1], id);
+      accepted_.push_back(p);
+      add_chords(p->halves[0], id);
+      add_chords(p->halves[1], id);
       used[ia] = used[ib] = 1;
+      if(accepted_.size() > deepest_.size())
+        deepest_ = accepted_;
       report.found = std::max(report.found, accepted_.size());
       if(depth_first(pairs, remaining - 1, used, budget, report))
         return true;
@@ -771,38 +782,73 @@ private:
     return false;
   }
 
+  // Pairs from saddle connections, stored for the search (pointers stay valid).
+  std::vector<const Pair*> store(std::vector<Pair> pairs)
+  {
+    std::vector<const Pair*> out;
+    for(Pair& p : pairs)
+    {
+      pair_store_.push_back(std::move(p));
+      out.push_back(&pair_store_.back());
+    }
+    return out;
+  }
+
+  // The search: all zeros to the search length, then twice as far; if that
+  // leaves some zeros unpaired, the deepest set of separators found is kept
+  // and the remaining zeros alone are searched two and four times farther.
   bool find_separators(Atlas_data& atlas)
   {
     const int g = topo_.genus;
     const double unit = std::sqrt(flat_area_);
-    // Wider searches (twice the reach) only when the first finds no atlas.
-    for(int attempt = 0; attempt < 2; ++attempt)
+    Atlas_search_report& r = atlas.report;
+    std::size_t budget = options_.candidates_per_separator * std::size_t(g - 1);
+    const std::vector<char> all(zeros_.size(), 1);
+    std::vector<const Pair*> pairs;
+    double reach = options_.search_length;
+    for(int attempt = 0; attempt < 2; ++attempt, reach *= 2.)
     {
-      const double reach = options_.search_length * (attempt == 0 ? 1. : 2.);
       std::vector<Saddle_connection> connections;
-      auto t0 = std::chrono::steady_clock::now();
-      saddle_connections(reach * unit, connections);
-      auto t1 = std::chrono::steady_clock::now();
-      pairs_ = separator_candidates(connections);
-      auto t2 = std::chrono::steady_clock::now();
-      if(std::getenv("GCP_TIME")) std::cerr << "reach " << reach << ": rays " << std::chrono::duration<double, std::milli>(t1 - t0).count() << " ms, pairs " << std::chrono::duration<double, std::milli>(t2 - t1).count() << " ms, " << connections.size() << " connections, " << traced_ << " traced, " << steps_ << " ray steps\n";
-      if(std::getenv("GCP_DEBUG")) { for(const Pair& p : pairs_) std::cerr << "pair " << p.halves[0].from << "-" << p.halves[0].to << " length " << p.length / unit << "\n"; }
-      Atlas_search_report& r = atlas.report;
-      r.saddle_connections = connections.size();
-      r.pairs = pairs_.size();
+      saddle_connections(reach * unit, all, all, connections);
+      pairs = store(separator_candidates(connections));
+      r.saddle_connections += connections.size();
+      r.pairs = pairs.size();
       r.search_length = reach;
       std::vector<char> used(zeros_.size(), 0);
-      std::size_t budget = options_.candidates_per_separator * std::size_t(g - 1);
       accepted_.clear();
       chords_.clear();
-      if(depth_first(pairs_, g - 1, used, budget, r))
+      if(depth_first(pairs, g - 1, used, budget, r))
         return true;
     }
-    const Atlas_search_report& r = atlas.report;
+    // From the deepest partial set: the zeros it leaves, farther.
+    for(int attempt = 0; attempt < 2 && !deepest_.empty(); ++attempt, reach *= 2.)
+    {
+      accepted_.clear();
+      chords_.clear();
+      std::vector<char> used(zeros_.size(), 0);
+      for(const Pair* p : deepest_)
+      {
+        add_chords(p->halves[0], int(accepted_.size()));
+        add_chords(p->halves[1], int(accepted_.size()));
+        accepted_.push_back(p);
+        used[zero_index(p->halves[0].from)] = used[zero_index(p->halves[0].to)] = 1;
+      }
+      std::vector<char> free(zeros_.size(), 0);
+      for(std::size_t z = 0; z < zeros_.size(); ++z)
+        free[z] = !used[z];
+      std::vector<Saddle_connection> connections;
+      saddle_connections(reach * unit, free, free, connections);
+      std::vector<const Pair*> more = store(separator_candidates(connections));
+      r.saddle_connections += connections.size();
+      r.pairs += more.size();
+      r.search_length = reach;
+      if(depth_first(more, g - 1 - int(accepted_.size()), used, budget, r))
+        return true;
+    }
     atlas.failure = "no " + std::to_string(g - 1) + " disjoint handle separators among " + std::to_string(r.pairs) +
                     " null-homologous pairs of saddle connections (from " + std::to_string(r.saddle_connections) +
-                    " saddle connections up to " + std::to_string(r.search_length) +
-                    " times the square root of the flat area; " + std::to_string(r.tried) +
+                    " saddle connections, up to " + std::to_string(r.search_length) +
+                    " times the square root of the flat area from the zeros left unpaired; " + std::to_string(r.tried) +
                     " pairs tried, at most " + std::to_string(r.found) + " held at once)";
     return false;
   }
@@ -1102,11 +1148,10 @@ private:
   Cocycle_integrals integrals_;
   double flat_area_ = 0.;
   std::vector<int> zeros_;
-  std::vector<Pair> pairs_;
-  std::vector<const Pair*> accepted_;
+  std::deque<Pair> pair_store_;
+  std::vector<const Pair*> accepted_, deepest_;
   std::unordered_map<int, std::vector<std::tuple<int, Complex, Complex> > > chords_; // face -> accepted pieces
   std::vector<char> blocked_;       // per halfedge of the cut map: on a separator
-  mutable std::size_t traced_ = 0, steps_ = 0;
 };
 
 } // namespace internal

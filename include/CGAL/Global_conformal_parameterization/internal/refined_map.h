@@ -11,8 +11,6 @@
 #include <array>
 #include <complex>
 #include <cstddef>
-#include <cstdlib>
-#include <iostream>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -632,16 +630,14 @@ private:
         if(a > b)
           std::swap(a, b);
         if(b == a + 1 || (a == 0 && b + 1 == piece.size()))
-        { if(std::getenv("GCP_DEBUG")) std::cerr << "cut: chord along border " << chord.first << " " << chord.second << "\n";
-          return false; } // the chord runs along the border
+          return false; // the chord runs along the border
         std::vector<int> other(piece.begin() + std::ptrdiff_t(a), piece.begin() + std::ptrdiff_t(b) + 1);
         piece.erase(piece.begin() + std::ptrdiff_t(a) + 1, piece.begin() + std::ptrdiff_t(b));
         pieces.push_back(other);
         cut = true;
       }
       if(!cut)
-      { if(std::getenv("GCP_DEBUG")) { std::cerr << "cut: chord not in a piece " << chord.first << " " << chord.second << " border"; for(int b : border) std::cerr << " " << b; std::cerr << "\n"; }
-        return false; }
+        return false;
     }
     for(const std::vector<int>& piece : pieces)
       for(std::size_t i = 1; i + 1 < piece.size(); ++i)
@@ -658,8 +654,7 @@ private:
           x[std::size_t(c)] = cc.position;
         }
         if(orientation_sign(x[0], x[1], x[2]) <= 0)
-        { if(std::getenv("GCP_DEBUG")) std::cerr << "cut: piece not positive\n";
-          return false; }
+          return false;
         triangles.push_back(t);
       }
     return true;
