@@ -327,11 +327,17 @@ private:
     if(std::any_of(disk.on_mesh_border.begin(), disk.on_mesh_border.end(), [](char b) { return b != 0; }))
       return half_fan(disk, windings, why);
     Complex z;
+    std::size_t i = 0, j = 0;
     if(kernel_point(disk.polygon, z, nullptr))
+    {
+      // Two zeros or more inside: as simple zeros on two sides of a chord if possible.
+      if(winding_around(disk.polygon, z) > 2 && depth < max_chord_depth && choose_chord(disk, depth, true, i, j))
+        return split_along_chord(disk, depth, i, j, windings, why);
       return fan(disk, z, windings, why);
-    if(depth < max_chord_depth)
-      return split_along_chord(disk, depth, windings, why);
-    why = "no point sees the border of the disk counterclockwise";
+    }
+    if(depth < max_chord_depth && choose_chord(disk, depth, false, i, j))
+      return split_along_chord(disk, depth, i, j, windings, why);
+    why = "no point, nor any two points on either side of a chord, see the border of the disk counterclockwise";
     return false;
   }
 
@@ -667,13 +673,17 @@ private:
   // Cuts the disk along a straight chord of its embedding between two
   // border vertices whose two sides both have a kernel, maps the chord onto
   // the segment between the two images, and maps each side with fan().
-  bool split_along_chord(const Disk& disk, int depth, std::vector<int>& windings, std::string& why)
+  // The chord (i, j) of the disk's border whose worse side has the largest
+  // kernel, relative to the side's size; failing that (unless
+  // `simple_zeros`), the one whose better side has. With `simple_zeros`,
+  // both sides must turn at most twice around their kernels (so that two
+  // zeros in a disk stay two simple zeros). False if there is none.
+  bool choose_chord(const Disk& disk, int depth, bool simple_zeros, std::size_t& best_i, std::size_t& best_j) const
   {
     const std::vector<Complex>& polygon = disk.polygon;
     const std::size_t n = polygon.size();
-    // The chord (i, j) whose worse side has the largest kernel, relative to
-    // the side's size; failing that, the one whose better side has.
-    std::size_t best_i = n, best_j = n, one_i = n, one_j = n;
+    std::size_t one_i = n, one_j = n;
+    best_i = best_j = n;
     double best = 0., best_one = 0.;
     std::vector<Complex> side;
     for(std::size_t i = 0; i < n; ++i)
@@ -691,7 +701,7 @@ private:
           }
           double area = 0.;
           Complex z;
-          if(kernel_point(side, z, &area))
+          if(kernel_point(side, z, &area) && (!simple_zeros || winding_around(side, z) <= 2))
             quality[std::size_t(s)] = area / perimeter_squared(side);
         }
         const double worse = std::min(quality[0], quality[1]), better = std::max(quality[0], quality[1]);
@@ -708,16 +718,30 @@ private:
           one_j = j;
         }
       }
-    if(best_i == n && depth + 1 < max_chord_depth)
+    if(best_i == n && !simple_zeros && depth + 1 < max_chord_depth)
     {
       best_i = one_i;
       best_j = one_j;
     }
-    if(best_i == n)
-    {
-      why = "no point, nor any two points on either side of a chord, see the border of the disk counterclockwise";
-      return false;
-    }
+    return best_i != n;
+  }
+
+  static int winding_around(const std::vector<Complex>& polygon, Complex z)
+  {
+    double total = 0.;
+    for(std::size_t i = 0; i < polygon.size(); ++i)
+      total += std::arg((polygon[(i + 1) % polygon.size()] - z) / (polygon[i] - z));
+    return int(std::lround(total / (2. * 3.14159265358979323846)));
+  }
+
+  // Cuts the disk along the chord (best_i, best_j) of choose_chord(),
+  // maps the chord onto the segment between the two images, and maps each
+  // side again.
+  bool split_along_chord(const Disk& disk, int depth, std::size_t best_i, std::size_t best_j,
+                         std::vector<int>& windings, std::string& why)
+  {
+    const std::vector<Complex>& polygon = disk.polygon;
+    const std::size_t n = polygon.size();
     // Any convex embedding: border vertices on the unit circle by length.
     std::vector<double> length(n);
     double total = 0.;
