@@ -11,7 +11,10 @@ add_executable(gcp_tests
   test_atlas.cpp
   test_pictures.cpp)
 target_link_libraries(gcp_tests PRIVATE Global_conformal_parameterization Catch2::Catch2 PNG::PNG)
-target_compile_definitions(gcp_tests PRIVATE GCP_DATA_DIR="${GCP_DATA_DIR}")
+# The curated meshes beside the repository (../shared/data/meshes), when
+# present: tests that read them skip cleanly otherwise.
+set(GCP_SHARED_MESHES_DIR "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH "Curated meshes read by some tests, if present")
+target_compile_definitions(gcp_tests PRIVATE GCP_DATA_DIR="${GCP_DATA_DIR}" GCP_SHARED_MESHES_DIR="${GCP_SHARED_MESHES_DIR}")
 
 add_test(NAME unit_tests COMMAND gcp_tests)
 

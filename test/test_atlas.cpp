@@ -1,7 +1,8 @@
-// The conformal atlas (one chart per handle, handle separators) and conformal
-// geometry images: coverage of a periodic chart, samples on the surface, the
-// rebuilt closed mesh, errors falling with the image size, the PFM files, a
-// planar chart with a mask, and bad input.
+// Conformal geometry images (coverage of a periodic chart, samples on the
+// surface, the rebuilt closed mesh, errors falling with the image size, the
+// PFM files, a planar chart with a mask, bad input), maps branched at the
+// zeros of their form, and the conformal atlas (one chart per handle, handle
+// separators).
 
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
 #include <CGAL/Global_conformal_parameterization/internal/lattice.h>
@@ -11,12 +12,13 @@
 #include <CGAL/Global_conformal_parameterization/validate.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <catch2/catch.hpp>
 
-#include <algorithm>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -26,7 +28,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <set>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -390,25 +392,143 @@ TEST_CASE("Geometry images: bad input gives an error code", "[geometry_image]")
 }
 
 // ---------------------------------------------------------------------------
-// The conformal atlas.
+// Maps branched at the zeros, and the conformal atlas.
 
 namespace {
 
-typedef boost::graph_traits<Surface_mesh>::vertex_descriptor vertex_descriptor;
+typedef GCP::Branched_map<Surface_mesh> Branched;
+typedef CGAL::Polyhedron_3<Kernel> Polyhedron;
 
 std::complex<double> to_complex(const Point_2& p) { return std::complex<double>(p.x(), p.y()); }
 
-// Everything a user can check of an atlas from its outputs alone: g charts,
-// each connected and a handle covering its parallelogram, every face inside
-// its chart's parallelogram, the charts meeting along the separators only and
-// there by translations, each separator a closed edge path through its zeros.
-void check_atlas(const Surface_mesh& sm, const GCP::Conformal_atlas<vertex_descriptor>& atlas, const Chart_map& chart,
-                 const UV_map& uv, int genus, double covering_tolerance)
+bool read_mesh(const std::string& path, Surface_mesh& sm)
 {
+  return CGAL::IO::read_polygon_mesh(path, sm) && !is_empty(sm);
+}
+
+// Meshes of ../shared/data/meshes, when the folder is there.
+std::string shared_mesh(const std::string& name)
+{
+  const std::string path = std::string(GCP_SHARED_MESHES_DIR) + "/" + name;
+  return std::filesystem::exists(path) ? path : std::string();
+}
+
+// The exact orientation of a triangle's image.
+CGAL::Orientation orientation_of(const std::array<std::complex<double>, 3>& z)
+{
+  return CGAL::orientation(Point_2(z[0].real(), z[0].imag()), Point_2(z[1].real(), z[1].imag()),
+                           Point_2(z[2].real(), z[2].imag()));
+}
+
+double area_3(const std::array<double, 3>& p, const std::array<double, 3>& q, const std::array<double, 3>& r)
+{
+  const Vec a = {{q[0] - p[0], q[1] - p[1], q[2] - p[2]}}, b = {{r[0] - p[0], r[1] - p[1], r[2] - p[2]}};
+  const Vec c = {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+  return 0.5 * vec_norm(c);
+}
+
+// The triangles of a branched map as a Surface_mesh (vertex i and face t are
+// those of the map), with the corner images and the charts.
+struct Refined_mesh
+{
+  Surface_mesh mesh;
+  UV_map uv;
+  Chart_map chart;
+  explicit Refined_mesh(const Branched& map)
+  {
+    for(const std::array<double, 3>& p : map.points)
+      mesh.add_vertex(Point_3(p[0], p[1], p[2]));
+    uv = mesh.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
+    chart = mesh.add_property_map<Surface_mesh::Face_index, int>("f:chart", 0).first;
+    for(std::size_t t = 0; t < map.triangles.size(); ++t)
+    {
+      const auto& c = map.triangles[t];
+      const auto f = mesh.add_face(Surface_mesh::Vertex_index(Surface_mesh::size_type(c[0])),
+                                   Surface_mesh::Vertex_index(Surface_mesh::size_type(c[1])),
+                                   Surface_mesh::Vertex_index(Surface_mesh::size_type(c[2])));
+      REQUIRE(f != Surface_mesh::null_face());
+      REQUIRE(std::size_t(f) == t);
+      for(auto h : halfedges_around_face(halfedge(f, mesh), mesh))
+        for(int k = 0; k < 3; ++k)
+          if(std::size_t(target(h, mesh)) == c[std::size_t(k)])
+            put(uv, h, Point_2(map.corner_uv[t][std::size_t(k)].real(), map.corner_uv[t][std::size_t(k)].imag()));
+      if(!map.triangle_charts.empty())
+        put(chart, f, map.triangle_charts[t]);
+    }
+  }
+};
+
+// What any branched map of a form on `input` must be: every triangle
+// positive (exactly, as written), a valid refinement of the input (same
+// topology, each input face the union of its triangles, the new vertices
+// where their locations say), and zeros of total multiplicity 2g - 2 on a
+// closed mesh.
+void check_branched_map(const Surface_mesh& input, const Branched& map, bool closed, int genus)
+{
+  INFO(map.message);
+  REQUIRE(map.code == GCP::OK);
+  REQUIRE(map.input_vertices.size() == input.number_of_vertices());
+  REQUIRE(map.points.size() == map.input_vertices.size() + map.new_vertices.size());
+  std::size_t flipped = 0;
+  for(const auto& z : map.corner_uv)
+    flipped += orientation_of(z) == CGAL::POSITIVE ? 0 : 1;
+  CHECK(flipped == 0);
+  CHECK(map.distortion.flipped_faces == 0);
+  // A valid triangulation of the same surface.
+  Refined_mesh refined(map);
+  CHECK(GCP::validate_triangle_mesh(refined.mesh).is_valid());
+  GCP::Surface_topology<Surface_mesh> topology(refined.mesh);
+  REQUIRE(topology.is_valid());
+  CHECK(topology.genus() == genus);
+  CHECK(topology.is_closed() == closed);
+  // New vertices are where their locations say; triangles tile their input faces.
+  for(std::size_t i = 0; i < map.new_vertices.size(); ++i)
+  {
+    const auto& location = map.new_vertices[i];
+    const Point_3 p = CGAL::Polygon_mesh_processing::construct_point(location, input);
+    const std::array<double, 3>& q = map.points[map.input_vertices.size() + i];
+    REQUIRE(std::abs(p.x() - q[0]) + std::abs(p.y() - q[1]) + std::abs(p.z() - q[2]) < 1e-9);
+  }
+  std::map<Surface_mesh::Face_index, double> covered;
+  for(std::size_t t = 0; t < map.triangles.size(); ++t)
+  {
+    const auto& c = map.triangles[t];
+    covered[map.triangle_faces[t]] += area_3(map.points[c[0]], map.points[c[1]], map.points[c[2]]);
+  }
+  for(auto f : faces(input))
+  {
+    const auto h = halfedge(f, input);
+    auto p = [&](Surface_mesh::Vertex_index v) {
+      const Point_3& x = input.point(v);
+      return std::array<double, 3>{{x.x(), x.y(), x.z()}};
+    };
+    const double a = area_3(p(source(h, input)), p(target(h, input)), p(target(next(h, input), input)));
+    REQUIRE_THAT(covered[f], WithinRel(a, 1e-9));
+  }
+  if(closed)
+  {
+    int total = 0;
+    for(const auto& b : map.branch_points)
+      total += b.multiplicity;
+    CHECK(total == 2 * genus - 2);
+  }
+}
+
+// Everything a user can check of an atlas from its outputs alone: g charts,
+// each connected and a handle covering its parallelogram once, every face
+// inside its chart's parallelogram, the charts meeting along the separators
+// only and there by translations, each separator a closed edge path through
+// its zeros, which are simple zeros of the map.
+void check_atlas(const Surface_mesh& input, const GCP::Conformal_atlas<Surface_mesh>& atlas, int genus)
+{
+  INFO(atlas.message);
   REQUIRE(atlas.code == GCP::OK);
   REQUIRE(int(atlas.charts.size()) == genus);
   CHECK(int(atlas.separators.size()) == genus - 1);
   CHECK(atlas.transition_residual < 1e-9);
+  check_branched_map(input, atlas.map, true, genus);
+  const Branched& map = atlas.map;
+  REQUIRE(map.triangle_charts.size() == map.triangles.size());
 
   std::size_t total_faces = 0;
   for(std::size_t k = 0; k < atlas.charts.size(); ++k)
@@ -418,32 +538,31 @@ void check_atlas(const Surface_mesh& sm, const GCP::Conformal_atlas<vertex_descr
     CHECK(std::abs(c.intersection_number) == 1);
     CHECK(c.domain.periodic);
     CHECK(c.domain.signed_area() > 0.);
-    CHECK(std::abs(c.covering - 1.) < covering_tolerance);
+    CHECK(std::abs(c.covering - 1.) < 1e-9); // the separators are cut exactly
+    CHECK(c.flipped_faces == 0);
     CHECK(c.closure_residual < 1e-9);
     total_faces += c.faces;
   }
-  CHECK(total_faces == sm.number_of_faces());
+  CHECK(total_faces == map.triangles.size());
 
-  // Each chart is connected, has the announced number of faces, and holds
-  // every face's centroid inside its parallelogram.
-  std::vector<std::size_t> counted(atlas.charts.size(), 0);
-  std::vector<std::size_t> reached(atlas.charts.size(), 0);
+  Refined_mesh refined(map);
+  const Surface_mesh& sm = refined.mesh;
+  std::vector<std::size_t> counted(atlas.charts.size(), 0), reached(atlas.charts.size(), 0);
   std::vector<char> seen(sm.number_of_faces(), 0);
   for(auto f : faces(sm))
   {
-    const int k = get(chart, f);
+    const int k = get(refined.chart, f);
     REQUIRE(k >= 0);
     REQUIRE(k < int(atlas.charts.size()));
     ++counted[std::size_t(k)];
     std::complex<double> centroid(0., 0.);
     for(auto h : halfedges_around_face(halfedge(f, sm), sm))
-      centroid += to_complex(get(uv, h)) / 3.;
+      centroid += to_complex(get(refined.uv, h)) / 3.;
     double s = 0., t = 0.;
     atlas.charts[std::size_t(k)].domain.coordinates(centroid, s, t);
     CHECK((s >= -1e-9 && s < 1. + 1e-9 && t >= -1e-9 && t < 1. + 1e-9));
     if(seen[std::size_t(f)])
       continue;
-    // Flood fill of this face's chart.
     std::vector<Surface_mesh::Face_index> stack(1, f);
     seen[std::size_t(f)] = 1;
     while(!stack.empty())
@@ -454,7 +573,7 @@ void check_atlas(const Surface_mesh& sm, const GCP::Conformal_atlas<vertex_descr
       for(auto h : halfedges_around_face(halfedge(g, sm), sm))
       {
         const auto n = face(opposite(h, sm), sm);
-        if(get(chart, n) == k && !seen[std::size_t(n)])
+        if(get(refined.chart, n) == k && !seen[std::size_t(n)])
         {
           seen[std::size_t(n)] = 1;
           stack.push_back(n);
@@ -470,17 +589,22 @@ void check_atlas(const Surface_mesh& sm, const GCP::Conformal_atlas<vertex_descr
 
   // Edges between charts are exactly the separator edges, and across each the
   // two charts' coordinates differ by one translation at both ends.
-  std::set<std::pair<vertex_descriptor, vertex_descriptor> > separator_edges;
+  std::set<std::pair<std::size_t, std::size_t> > separator_edges;
+  std::map<std::size_t, int> zeros;
+  for(const auto& b : map.branch_points)
+    zeros[b.vertex] = b.multiplicity;
   for(const auto& s : atlas.separators)
   {
-    REQUIRE(s.vertices.size() >= 3);
+    REQUIRE(s.vertices.size() >= 2);
     CHECK(s.vertices.front() == s.first_zero);
     CHECK(std::find(s.vertices.begin(), s.vertices.end(), s.second_zero) != s.vertices.end());
-    CHECK(s.deviation < 0.5);
+    CHECK(zeros[s.first_zero] == 1);
+    CHECK(zeros[s.second_zero] == 1);
     for(std::size_t i = 0; i < s.vertices.size(); ++i)
     {
-      const vertex_descriptor a = s.vertices[i], b = s.vertices[(i + 1) % s.vertices.size()];
-      CHECK(halfedge(a, b, sm).second); // consecutive vertices are adjacent
+      const std::size_t a = s.vertices[i], b = s.vertices[(i + 1) % s.vertices.size()];
+      CHECK(halfedge(Surface_mesh::Vertex_index(Surface_mesh::size_type(a)),
+                     Surface_mesh::Vertex_index(Surface_mesh::size_type(b)), sm).second);
       separator_edges.insert(std::make_pair(std::min(a, b), std::max(a, b)));
     }
   }
@@ -489,32 +613,82 @@ void check_atlas(const Surface_mesh& sm, const GCP::Conformal_atlas<vertex_descr
   for(auto h : halfedges(sm))
   {
     const auto t = opposite(h, sm);
-    if(get(chart, face(h, sm)) == get(chart, face(t, sm)) || h > t)
+    if(get(refined.chart, face(h, sm)) == get(refined.chart, face(t, sm)) || h > t)
       continue;
     ++between_charts;
-    const vertex_descriptor a = source(h, sm), b = target(h, sm);
+    const std::size_t a = source(h, sm), b = target(h, sm);
     CHECK(separator_edges.count(std::make_pair(std::min(a, b), std::max(a, b))) == 1);
-    // uv(h) is the corner at target(h) in face(h), uv(prev(h)) the one at source(h).
-    const std::complex<double> at_a = to_complex(get(uv, t)) - to_complex(get(uv, prev(h, sm)));
-    const std::complex<double> at_b = to_complex(get(uv, prev(t, sm))) - to_complex(get(uv, h));
+    const std::complex<double> at_a = to_complex(get(refined.uv, t)) - to_complex(get(refined.uv, prev(h, sm)));
+    const std::complex<double> at_b = to_complex(get(refined.uv, prev(t, sm))) - to_complex(get(refined.uv, h));
     largest_jump = std::max(largest_jump, std::abs(at_a - at_b));
   }
   CHECK(between_charts == separator_edges.size());
   CHECK(largest_jump < 1e-9);
 }
 
-struct Atlas_maps
+// The closed meshes of genus 2 to 12 of data/ and ../shared/data/meshes.
+std::vector<std::string> closed_higher_genus_meshes()
 {
-  Chart_map chart;
-  UV_map uv;
-  explicit Atlas_maps(Surface_mesh& sm)
-  {
-    chart = sm.add_property_map<Surface_mesh::Face_index, int>("f:atlas_chart", -1).first;
-    uv = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:atlas_uv").first;
-  }
-};
+  std::vector<std::string> paths{std::string(GCP_DATA_DIR) + "/eight.off", std::string(GCP_DATA_DIR) + "/double-torus.obj",
+                                 std::string(GCP_DATA_DIR) + "/boot.obj"};
+  for(const std::string name : {"3holes.off", "fertility.off", "botijo.obj"})
+    if(!shared_mesh(name).empty())
+      paths.push_back(shared_mesh(name));
+  return paths;
+}
 
 } // namespace
+
+TEST_CASE("Branched maps: no fold on any closed or bordered mesh of data/, zeros of total order 2g - 2", "[branched]")
+{
+  std::vector<std::string> paths;
+  for(const std::string name : {"torus.obj", "kitten.off", "eight.off", "double-torus.obj", "boot.obj", "chipped-torus.obj",
+                                "half-torus.obj", "eight-hole.off"})
+    paths.push_back(std::string(GCP_DATA_DIR) + "/" + name);
+  for(const std::string name : {"3holes.off", "fertility.off", "botijo.obj", "soccerball.obj", "bunny-holes.off"})
+    if(!shared_mesh(name).empty())
+      paths.push_back(shared_mesh(name));
+  std::size_t folded = 0;
+  for(const std::string& path : paths)
+  {
+    INFO(path);
+    Surface_mesh sm;
+    REQUIRE(read_mesh(path, sm));
+    GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+    REQUIRE(forms.is_valid());
+    const int n = int(forms.number_of_forms());
+    // The first basis form (gcparam's default) and the most uniform one.
+    Eigen::VectorXcd first = Eigen::VectorXcd::Zero(n);
+    first[0] = 1.;
+    for(const Eigen::VectorXcd& c : {first, forms.most_uniform_form()})
+    {
+      const Branched map = forms.branched_map(c);
+      check_branched_map(sm, map, !forms.is_bordered(), forms.genus());
+      folded += map.folded_faces;
+      // Without folds the map is that of integrate(), face for face; with
+      // folds, the zeros inside faces are new vertices.
+      UV_map plain = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:plain").first;
+      const GCP::Map_distortion d = forms.integrate(c, plain);
+      CHECK(map.folded_faces >= d.flipped_faces);
+      if(map.folded_faces == 0)
+      {
+        REQUIRE(map.triangles.size() == sm.number_of_faces());
+        for(std::size_t t = 0; t < map.triangles.size(); ++t)
+        {
+          const auto f = map.triangle_faces[t];
+          for(auto h : halfedges_around_face(halfedge(f, sm), sm))
+            for(int k = 0; k < 3; ++k)
+              if(std::size_t(target(h, sm)) == map.triangles[t][std::size_t(k)])
+                REQUIRE(std::abs(to_complex(get(plain, h)) - map.corner_uv[t][std::size_t(k)]) == 0.);
+        }
+      }
+      else
+        CHECK(map.split_faces > 0);
+      sm.remove_property_map(plain);
+    }
+  }
+  CHECK(folded > 0); // the meshes do have folds to repair
+}
 
 TEST_CASE("Genus 1: one chart covers the period parallelogram once", "[atlas]")
 {
@@ -523,14 +697,12 @@ TEST_CASE("Genus 1: one chart covers the period parallelogram once", "[atlas]")
   irregular.jitter = 0.2;
   irregular.random_diagonals = true;
   REQUIRE(GCP::make_torus_of_revolution(2., 1., 48, 24, sm, irregular));
-  Atlas_maps maps(sm);
   GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
   REQUIRE(forms.is_valid());
-  const auto atlas = forms.conformal_atlas(Eigen::VectorXcd::Ones(1), maps.chart, maps.uv);
-  check_atlas(sm, atlas, maps.chart, maps.uv, 1, 1e-9);
+  const auto atlas = forms.conformal_atlas(Eigen::VectorXcd::Ones(1));
+  check_atlas(sm, atlas, 1);
   const GCP::Atlas_chart& c = atlas.charts[0];
   CHECK(c.boundary_loops == 0);
-  CHECK(c.flipped_faces == 0);
   // The sides span the period lattice {1, tau}: same reduced modulus.
   const std::complex<double> tau = GCP::internal::reduce_modulus(forms.period_matrix()(0, 0));
   const std::complex<double> ratio = GCP::internal::reduce_modulus(c.domain.second_side / c.domain.first_side);
@@ -538,43 +710,43 @@ TEST_CASE("Genus 1: one chart covers the period parallelogram once", "[atlas]")
   CHECK(std::abs(std::abs(c.domain.first_side) - 1.) < 1e-9); // the shortest period of the basis form is its a-period
 }
 
-TEST_CASE("Genus 2 and 3: handle separators cut one chart per handle", "[atlas]")
+TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of genus 2 to 8", "[atlas]")
 {
   std::vector<std::pair<std::string, Surface_mesh> > meshes;
-  for(const std::string name : {"eight.off", "double-torus.obj"})
+  for(const std::string& path : closed_higher_genus_meshes())
   {
     Surface_mesh sm;
-    REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/" + name, sm));
-    meshes.emplace_back(name, std::move(sm));
+    REQUIRE(read_mesh(path, sm));
+    meshes.emplace_back(path, std::move(sm));
   }
-  {
-    Surface_mesh sm;
-    REQUIRE(GCP::make_pretzel(3, 16, 8, sm));
-    meshes.emplace_back("pretzel genus 3", std::move(sm));
-  }
+  for(int g = 2; g <= 8; ++g)
+    for(std::size_t n : {std::size_t(8), std::size_t(16)})
+    {
+      Surface_mesh sm;
+      REQUIRE(GCP::make_pretzel(g, n, n / 2, sm));
+      meshes.emplace_back("pretzel of genus " + std::to_string(g) + ", " + std::to_string(n) + " segments", std::move(sm));
+    }
   for(auto& entry : meshes)
   {
     INFO(entry.first);
     Surface_mesh& sm = entry.second;
-    Atlas_maps maps(sm);
     GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
     REQUIRE(forms.is_valid());
     const Eigen::VectorXcd c = forms.most_uniform_form();
-    const auto atlas = forms.conformal_atlas(c, maps.chart, maps.uv);
-    INFO(atlas.message);
-    check_atlas(sm, atlas, maps.chart, maps.uv, forms.genus(), 0.03);
+    const auto atlas = forms.conformal_atlas(c);
+    check_atlas(sm, atlas, forms.genus());
     // A chart bounded by k separators is a torus with k slits.
     int slits = 0;
-    for(const auto& chart : atlas.charts)
-      slits += chart.boundary_loops;
-    CHECK(slits == 2 * (forms.genus() - 1));
-    // The separators pass through zeros: the charts' flat areas add up to the
-    // area of the whole map.
     double area = 0.;
     for(const auto& chart : atlas.charts)
+    {
+      slits += chart.boundary_loops;
       area += chart.flat_area;
+    }
+    CHECK(slits == 2 * (forms.genus() - 1));
+    // The charts' flat areas add up to the area of the map of the form of the atlas.
     UV_map global = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:global_uv").first;
-    forms.integrate(c, global);
+    forms.integrate(atlas.coefficients, global);
     double global_area = 0.;
     for(auto f : faces(sm))
     {
@@ -586,49 +758,105 @@ TEST_CASE("Genus 2 and 3: handle separators cut one chart per handle", "[atlas]"
   }
 }
 
-TEST_CASE("A chart of a genus-2 atlas resamples into a geometry image", "[atlas][geometry_image]")
+TEST_CASE("The same atlas on Surface_mesh and Polyhedron_3, with or without the second thread", "[atlas]")
 {
-  Surface_mesh sm;
-  REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/eight.off", sm));
-  Atlas_maps maps(sm);
-  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
-  const auto atlas = forms.conformal_atlas(forms.most_uniform_form(), maps.chart, maps.uv);
-  REQUIRE(atlas.code == GCP::OK);
-  for(int k = 0; k < 2; ++k)
+  std::vector<std::string> paths{std::string(GCP_DATA_DIR) + "/eight.off"};
+  if(!shared_mesh("fertility.off").empty())
+    paths.push_back(shared_mesh("fertility.off"));
+  for(const std::string& path : paths)
   {
-    const GCP::Geometry_image image =
-      GCP::sample_geometry_image(sm, maps.uv, maps.chart, k, atlas.charts[std::size_t(k)].domain, 32);
-    REQUIRE(image.code == GCP::OK);
-    // Only the pixels along the slit, where the edge path leaves a sliver, are missed.
-    CHECK(image.number_of_valid_pixels > 0.9 * 32 * 32);
+    INFO(path);
+    Surface_mesh sm;
+    Polyhedron poly;
+    REQUIRE(read_mesh(path, sm));
+    REQUIRE(CGAL::IO::read_polygon_mesh(path, poly));
+    GCP::Holomorphic_options serial;
+    serial.concurrent_topology = false;
+    GCP::Holomorphic_one_forms<Surface_mesh> a(sm);
+    GCP::Holomorphic_one_forms<Surface_mesh> b(sm, serial);
+    GCP::Holomorphic_one_forms<Polyhedron> c(poly);
+    const Eigen::VectorXcd form = a.most_uniform_form();
+    REQUIRE((form - b.most_uniform_form()).norm() == 0.);
+    REQUIRE((form - c.most_uniform_form()).norm() == 0.);
+    const auto x = a.conformal_atlas(form);
+    const auto y = b.conformal_atlas(form);
+    const auto z = c.conformal_atlas(form);
+    REQUIRE(x.code == GCP::OK);
+    REQUIRE(y.code == GCP::OK);
+    REQUIRE(z.code == GCP::OK);
+    CHECK(x.map.triangles == y.map.triangles);
+    CHECK(x.map.triangles == z.map.triangles);
+    CHECK(x.map.corner_uv == y.map.corner_uv);
+    CHECK(x.map.corner_uv == z.map.corner_uv);
+    CHECK(x.map.triangle_charts == z.map.triangle_charts);
+    CHECK(x.map.points == z.map.points);
+    REQUIRE(x.separators.size() == z.separators.size());
+    for(std::size_t k = 0; k < x.separators.size(); ++k)
+    {
+      CHECK(x.separators[k].vertices == z.separators[k].vertices);
+      CHECK(x.separators[k].segment == z.separators[k].segment);
+    }
+    for(std::size_t k = 0; k < x.charts.size(); ++k)
+      CHECK(x.charts[k].covering == z.charts[k].covering);
   }
 }
 
-TEST_CASE("The atlas reports what it cannot do", "[atlas]")
+TEST_CASE("A chart of a genus-2 atlas resamples into a geometry image", "[atlas][geometry_image]")
+{
+  Surface_mesh sm;
+  REQUIRE(read_mesh(std::string(GCP_DATA_DIR) + "/eight.off", sm));
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+  const auto atlas = forms.conformal_atlas(forms.most_uniform_form());
+  REQUIRE(atlas.code == GCP::OK);
+  Refined_mesh refined(atlas.map);
+  for(int k = 0; k < 2; ++k)
+  {
+    const GCP::Geometry_image image = GCP::sample_geometry_image(refined.mesh, refined.uv, refined.chart, k,
+                                                                 atlas.charts[std::size_t(k)].domain, 32);
+    REQUIRE(image.code == GCP::OK);
+    // The charts cover their parallelograms: every pixel is valid.
+    CHECK(image.number_of_valid_pixels == 32 * 32);
+  }
+}
+
+TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")
 {
   Surface_mesh bordered;
-  REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/chipped-torus.obj", bordered));
-  Atlas_maps maps(bordered);
+  REQUIRE(read_mesh(std::string(GCP_DATA_DIR) + "/chipped-torus.obj", bordered));
   GCP::Holomorphic_one_forms<Surface_mesh> forms(bordered);
   REQUIRE(forms.is_valid());
-  const auto atlas = forms.conformal_atlas(Eigen::VectorXcd::Ones(Eigen::Index(forms.number_of_forms())),
-                                           maps.chart, maps.uv);
+  const auto atlas = forms.conformal_atlas(Eigen::VectorXcd::Ones(Eigen::Index(forms.number_of_forms())));
   CHECK(atlas.code == GCP::ERROR_WRONG_PARAMETER);
   CHECK(!atlas.message.empty());
 
   Surface_mesh torus;
   REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 8, torus));
-  Atlas_maps torus_maps(torus);
   GCP::Holomorphic_one_forms<Surface_mesh> torus_forms(torus);
-  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(2), torus_maps.chart, torus_maps.uv).code ==
-        GCP::ERROR_WRONG_PARAMETER);
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(torus_forms.branched_map(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_PARAMETER);
   GCP::Atlas_options no_rays;
   no_rays.rays_per_zero = 0;
-  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), torus_maps.chart, torus_maps.uv, no_rays).code ==
-        GCP::ERROR_WRONG_PARAMETER);
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_rays).code == GCP::ERROR_WRONG_PARAMETER);
+  GCP::Atlas_options no_forms;
+  no_forms.forms_to_try = 0;
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_forms).code == GCP::ERROR_WRONG_PARAMETER);
   Eigen::VectorXcd not_finite = Eigen::VectorXcd::Ones(1);
   not_finite[0] = std::numeric_limits<double>::quiet_NaN();
-  CHECK(torus_forms.conformal_atlas(not_finite, torus_maps.chart, torus_maps.uv).code == GCP::ERROR_WRONG_PARAMETER);
-  for(auto f : faces(torus))
-    CHECK(get(torus_maps.chart, f) == -1); // nothing written on failure
+  CHECK(torus_forms.conformal_atlas(not_finite).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Zero(1)).code == GCP::ERROR_WRONG_PARAMETER);
+
+  // A search too short to meet a second zero: the message says what was tried.
+  Surface_mesh eight;
+  REQUIRE(read_mesh(std::string(GCP_DATA_DIR) + "/eight.off", eight));
+  GCP::Holomorphic_one_forms<Surface_mesh> eight_forms(eight);
+  GCP::Atlas_options short_search;
+  short_search.search_length = 1e-6;
+  short_search.forms_to_try = 3;
+  const auto failed = eight_forms.conformal_atlas(eight_forms.most_uniform_form(), short_search);
+  CHECK(failed.code == GCP::ERROR_ATLAS_FAILED);
+  CHECK(failed.search.forms_tried == 3);
+  CHECK(failed.map.triangles.empty());
+  INFO(failed.message);
+  CHECK(failed.message.find("nor the 2 forms tried near it") != std::string::npos);
+  CHECK(failed.message.find("null-homologous pairs of saddle connections") != std::string::npos);
 }

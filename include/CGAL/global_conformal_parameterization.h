@@ -14,6 +14,7 @@
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
 #include <CGAL/Global_conformal_parameterization/Chart_domain.h>
+#include <CGAL/Global_conformal_parameterization/Branched_map.h>
 #include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
 #include <CGAL/Global_conformal_parameterization/geometry_image.h>
