@@ -158,12 +158,14 @@ struct Case_result
   int bordered = 0;           // 1 when the forms come from the double cover (and so does the floor)
   int period_genus = 0;       // genus of the surface whose forms are computed (the double cover's when bordered)
   // The conformal atlas of the most uniform form, in a pipeline run of its
-  // own after the timed ones: atlas_ms covers most_uniform_form() and
+  // own after the timed ones: uniform_ms is most_uniform_form(), atlas_ms
   // conformal_atlas(); atlas_code is its Error_code (-1: not run, as on a
   // bordered mesh, for which the atlas is not defined).
-  double atlas_ms = 0.;
+  double uniform_ms = 0., atlas_ms = 0.;
   int atlas_code = -1;
   int atlas_charts = 0;
+  int atlas_forms = 0;        // forms tried
+  long atlas_triangles = 0;   // triangles of the atlas (the input refined at the zeros and along the separators)
 };
 
 struct Disk_result
@@ -627,13 +629,17 @@ void measure_case(const Case& c, const Settings& settings, Case_result& r)
   r.period_genus = best.period_genus;
   if(settings.atlas && !best.bordered)
   {
-    const auto chart_map = get(CGAL::dynamic_face_property_t<int>(), std::as_const(mesh));
     const auto atlas = [&](const GCP::Holomorphic_one_forms<Mesh, GCP::Default_solver_traits>& forms) {
-      const auto start = Clock::now();
-      const GCP::Conformal_atlas<vertex_descriptor> result = forms.conformal_atlas(forms.most_uniform_form(), chart_map, uv);
+      auto start = Clock::now();
+      const Eigen::VectorXcd c = forms.most_uniform_form();
+      r.uniform_ms = ms_since(start);
+      start = Clock::now();
+      const GCP::Conformal_atlas<Mesh> result = forms.conformal_atlas(c);
       r.atlas_ms = ms_since(start);
       r.atlas_code = int(result.code);
       r.atlas_charts = int(result.charts.size());
+      r.atlas_forms = int(result.search.forms_tried);
+      r.atlas_triangles = long(result.map.triangles.size());
     };
     Pipeline_run untimed;
     settle();
@@ -984,6 +990,14 @@ int main(int argc, char** argv)
   torus("torus 100k", 158);
   torus("torus 300k", 274);
   torus("torus 1M", 500);
+  // The closed meshes of genus 2 to 12 as read, for the atlas (and fertility
+  // and boot Loop-subdivided once).
+  from_file("eight", settings.data_dir, "eight.off", 1536, 0, 2);
+  from_file("double-torus", settings.data_dir, "double-torus.obj", 6144, 0, 2);
+  from_file("3holes", settings.shared_dir, "3holes.off", 7200, 0, 3);
+  from_file("fertility", settings.shared_dir, "fertility.off", 9000, 0, 4);
+  from_file("fertility L1", settings.shared_dir, "fertility.off", 9000, 1, 4);
+  from_file("boot", settings.data_dir, "boot.obj", 39906, 0, 12);
   for(int k = 3; k <= 5; ++k)
     from_file("eight L" + std::to_string(k), settings.data_dir, "eight.off", 1536, k, 2);
   for(int k = 2; k <= 4; ++k)
@@ -1140,15 +1154,17 @@ int main(int argc, char** argv)
 
     // Details.
     md << "Details: disk face counts of the CGAL runs, the floor's split, memory, a sanity value, and the conformal "
-          "atlas of the most uniform form (most_uniform_form() + conformal_atlas(), timed once in a pipeline run of its "
-          "own, not in the total; closed meshes only). On a bordered mesh the forms and the floor are those of the "
+          "atlas of the most uniform form (most_uniform_form() and conformal_atlas(), timed once in a pipeline run of its "
+          "own, not in the total; closed meshes only; \"atlas / total\" is conformal_atlas() over the pipeline's total, "
+          "the form search included, the most uniform form not). On a bordered mesh the forms and the floor are those of the "
           "double cover (twice the faces; V and E are the mesh's).\n\n"
        << "| mesh | V | E | disk faces | floor factor ms | floor solves ms (one by one / blocked) | floor:";
     for(int v = 0; v < number_of_floor_variants; ++v)
       md << (v ? " / " : " ") << floor_variant_names[v];
     md << " ms | fastest | periods: dense 2g x 2g ms | untimed overhead ms | mesh RSS MB "
-          "| child peak RSS MB (incl. preparation) | Omega_11 | period symmetry | atlas ms (charts) |\n"
-       << "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|---:|\n";
+          "| child peak RSS MB (incl. preparation) | Omega_11 | period symmetry | most uniform form ms "
+          "| atlas ms (charts, forms tried, triangles) | atlas / total |\n"
+       << "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|---:|---:|---:|\n";
     for(std::size_t i = 0; i < cases.size(); ++i)
     {
       const Case_result& r = results[i];
@@ -1172,10 +1188,13 @@ int main(int argc, char** argv)
       md << " | " << (r.floor_variant >= 0 ? floor_variant_names[r.floor_variant] : "n/a") << " | "
          << fixed(r.dense_ms, 1) << " | " << fixed(r.total_ms - stages, 1) << " | " << fixed(double(r.mesh_rss_kb) / 1024., 0) << " | "
          << fixed(double(r.child_maxrss_kb) / 1024., 0) << " | " << omega.str() << " | " << sym.str() << " | "
+         << (r.atlas_code == -1 ? std::string("n/a") : fixed(r.uniform_ms, 0)) << " | "
          << (r.atlas_code == -1  ? std::string(r.bordered ? "n/a (bordered)" : "not run")
-             : r.atlas_code == 0 ? fixed(r.atlas_ms, 0) + " (" + std::to_string(r.atlas_charts) + ")"
-                                 : "failed, code " + std::to_string(r.atlas_code) + " (" + fixed(r.atlas_ms, 0) + ")")
-         << " |\n";
+             : r.atlas_code == 0 ? fixed(r.atlas_ms, 0) + " (" + std::to_string(r.atlas_charts) + ", " +
+                                     std::to_string(r.atlas_forms) + ", " + grouped(r.atlas_triangles) + ")"
+                                 : "failed, code " + std::to_string(r.atlas_code) + " (" + fixed(r.atlas_ms, 0) + ", " +
+                                     std::to_string(r.atlas_forms) + " forms)")
+         << " | " << (r.atlas_code == -1 ? std::string("n/a") : fixed(r.atlas_ms / r.total_ms, 2)) << " |\n";
     }
     md << "\n";
 
