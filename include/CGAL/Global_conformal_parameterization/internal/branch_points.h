@@ -14,6 +14,7 @@
 #include <complex>
 #include <limits>
 #include <numeric>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -72,26 +73,46 @@ public:
   static constexpr int max_rings = 6;
   static constexpr std::size_t max_region_faces = 4000;
   static constexpr int max_chord_depth = 12;
+  static constexpr int max_pinch_rounds = 8;
 
   explicit Fold_repair(Refined_map& map) : map_(map) {}
 
   Fold_repair_result run()
   {
     Fold_repair_result result;
-    for(std::vector<int>& region : folded_clusters(result.folded_faces))
+    // The clusters are found again after each disk is mapped again: a disk
+    // grown around one cluster may have swallowed another.
+    std::set<std::vector<int> > skipped;
+    for(std::size_t round = 0;; ++round)
     {
+      std::size_t folded = 0;
+      std::vector<char> folds;
+      const std::vector<std::vector<int> > clusters = folded_clusters(folded, folds);
+      if(round == 0)
+        result.folded_faces = folded;
+      std::size_t c = 0;
+      while(c < clusters.size() && skipped.count(clusters[c]))
+        ++c;
+      if(c == clusters.size())
+        return result;
+      std::vector<int> region = clusters[c];
       std::string why;
       const std::size_t windings = result.region_windings.size();
-      if(!repair(region, result.region_windings, why))
+      // A cluster without a fold (a zero of higher order at a vertex) is
+      // only mapped again where that gives simple zeros.
+      if(round > 4 * (result.folded_faces + 4) || !repair(region, !folds[c], result.region_windings, why))
       {
-        result.failure = "the map folds near input face " + std::to_string(map_.parent(region.front())) +
-                         ", and no disk of faces around it (up to " + std::to_string(max_rings) +
-                         " rings) can be mapped again without a fold: " + why;
-        return result;
+        if(folds[c])
+        {
+          result.failure = "the map folds near input face " + std::to_string(map_.parent(clusters[c].front())) +
+                           ", and no disk of faces around it (up to " + std::to_string(max_rings) +
+                           " rings) can be mapped again without a fold: " + why;
+          return result;
+        }
+        skipped.insert(clusters[c]);
       }
       result.regions += result.region_windings.size() > windings ? 1 : 0;
     }
-    return result;
   }
 
 private:
@@ -106,15 +127,22 @@ private:
     std::vector<char> on_mesh_border; // per loop edge (loop[i], loop[i + 1])
   };
 
-  // The faces that are not positive, grouped: two share a group when their
-  // closed stars (the faces around their vertices) overlap. Returns the
-  // union of the closed stars of each group, faces sorted.
-  std::vector<std::vector<int> > folded_clusters(std::size_t& folded) const
+  // The faces that are not positive, and the faces around the interior
+  // vertices where the map turns three times or more (a zero of higher
+  // order, or two simple zeros of the form in one vertex's faces), grouped:
+  // two share a group when their closed stars (the faces around their
+  // vertices) overlap. Returns the union of the closed stars of each group,
+  // faces sorted, and whether each holds a fold (`folds`).
+  std::vector<std::vector<int> > folded_clusters(std::size_t& folded, std::vector<char>& folds) const
   {
     std::vector<int> bad;
+    std::vector<char> is_bad(map_.number_of_faces(), 0);
     for(std::size_t f = 0; f < map_.number_of_faces(); ++f)
       if(!map_.is_positive(int(f)))
+      {
         bad.push_back(int(f));
+        is_bad[f] = 1;
+      }
     folded = bad.size();
     std::vector<std::vector<int> > stars;
     for(int f : bad)
@@ -122,6 +150,29 @@ private:
       std::vector<int> star(1, f);
       grow(star);
       stars.push_back(star);
+    }
+    std::vector<int> corners;
+    for(std::size_t v = 0; v < map_.number_of_vertices(); ++v)
+    {
+      if(map_.vertex_out(int(v)) == no_index)
+        continue;
+      map_.corners_around(int(v), corners);
+      double angle = 0.;
+      bool closed_positive = !corners.empty();
+      for(int h : corners)
+      {
+        closed_positive = closed_positive && !is_bad[std::size_t(Indexed_mesh::face_of(h))] &&
+                          map_.twin(Indexed_mesh::prev(h)) != no_index;
+        angle += std::arg((map_.uv(Indexed_mesh::prev(h)) - map_.uv(h)) / (map_.uv(Indexed_mesh::next(h)) - map_.uv(h)));
+      }
+      if(closed_positive && std::lround(angle / (2. * 3.14159265358979323846)) >= 3)
+      {
+        std::vector<int> star;
+        for(int h : corners)
+          star.push_back(Indexed_mesh::face_of(h));
+        std::sort(star.begin(), star.end());
+        stars.push_back(star);
+      }
     }
     std::vector<int> group(stars.size());
     std::iota(group.begin(), group.end(), 0);
@@ -148,8 +199,10 @@ private:
         cluster_of[std::size_t(root)] = int(clusters.size());
         clusters.emplace_back();
       }
-      std::vector<int>& c = clusters[std::size_t(cluster_of[std::size_t(root)])];
-      c.insert(c.end(), stars[i].begin(), stars[i].end());
+      const std::size_t k = std::size_t(cluster_of[std::size_t(root)]);
+      clusters[k].insert(clusters[k].end(), stars[i].begin(), stars[i].end());
+      folds.resize(clusters.size(), 0);
+      folds[k] = folds[k] || i < bad.size();
     }
     for(std::vector<int>& c : clusters)
     {
@@ -159,8 +212,9 @@ private:
     return clusters;
   }
 
-  // Adds the faces around the vertices of `region`.
-  void grow(std::vector<int>& region) const
+  // Adds the faces around the vertices of `region` (true: always some on a
+  // closed mesh).
+  bool grow(std::vector<int>& region) const
   {
     std::vector<int> grown = region, corners;
     for(int f : region)
@@ -172,7 +226,71 @@ private:
       }
     std::sort(grown.begin(), grown.end());
     grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+    const bool added = grown.size() > region.size();
     region.swap(grown);
+    return added;
+  }
+
+  // Whether the faces of `region` form a disk with a simple border.
+  bool is_disk(const std::vector<int>& region) const
+  {
+    const std::unordered_set<int> in(region.begin(), region.end());
+    std::unordered_set<int> vertices, border_sources;
+    long long half_edges = 0;
+    for(int f : region)
+      for(int h = 3 * f; h < 3 * f + 3; ++h)
+      {
+        vertices.insert(map_.source(h));
+        const int t = map_.twin(h);
+        const bool border = t == no_index || !in.count(Indexed_mesh::face_of(t));
+        half_edges += border ? 2 : 1;
+        if(border && !border_sources.insert(map_.source(h)).second)
+          return false;
+      }
+    return !border_sources.empty() && (long long)(vertices.size()) - half_edges / 2 + (long long)(region.size()) == 1;
+  }
+
+  // Adds, one ring at a time, the faces across the border of the disk
+  // `region` that keep it a disk: those that share two edges with it, or
+  // one edge and a third vertex outside it. Around a thin handle, growing
+  // by whole rings would close the disk into an annulus; this grows along
+  // the handle instead. False if no face could be added.
+  bool grow_as_disk(std::vector<int>& region) const
+  {
+    std::unordered_set<int> in(region.begin(), region.end()), vertices;
+    std::vector<int> across;
+    for(int f : region)
+      for(int h = 3 * f; h < 3 * f + 3; ++h)
+      {
+        vertices.insert(map_.source(h));
+        const int t = map_.twin(h);
+        if(t != no_index && !in.count(Indexed_mesh::face_of(t)))
+          across.push_back(Indexed_mesh::face_of(t));
+      }
+    std::sort(across.begin(), across.end());
+    across.erase(std::unique(across.begin(), across.end()), across.end());
+    const std::size_t before = region.size();
+    for(int f : across)
+    {
+      int shared = 0, opposite = no_index;
+      for(int h = 3 * f; h < 3 * f + 3; ++h)
+      {
+        const int t = map_.twin(h);
+        if(t != no_index && in.count(Indexed_mesh::face_of(t)))
+        {
+          ++shared;
+          opposite = map_.source(Indexed_mesh::prev(h));
+        }
+      }
+      if(shared == 3 || (shared == 1 && vertices.count(opposite)) || shared == 0)
+        continue;
+      in.insert(f);
+      region.push_back(f);
+      for(int h = 3 * f; h < 3 * f + 3; ++h)
+        vertices.insert(map_.source(h));
+    }
+    std::sort(region.begin(), region.end());
+    return region.size() > before;
   }
 
   // Adds the small components of the complement that touch `region`
@@ -208,27 +326,93 @@ private:
     std::sort(region.begin(), region.end());
   }
 
-  bool repair(std::vector<int>& region, std::vector<int>& windings, std::string& why)
+  // Adds the faces around each vertex through which the border of `region`
+  // passes more than once (where two parts of the region touch at a vertex
+  // only, it is not a disk); false if there is none.
+  bool open_pinches(std::vector<int>& region) const
   {
-    for(int ring = 0; ring <= max_rings && region.size() <= max_region_faces; ++ring)
-    {
-      if(ring > 0)
-        grow(region);
-      fill_holes(region);
-      std::vector<int> vertices;
-      patch_ = map_.extract(region, vertices, across_);
-      label_.assign(patch_.number_of_faces(), 0);
-      std::vector<int> found;
-      if(develop(patch_) && remap(0, 0, found, why))
+    const std::unordered_set<int> in(region.begin(), region.end());
+    std::unordered_map<int, int> border_out; // vertex -> border halfedges leaving it
+    for(int f : region)
+      for(int h = 3 * f; h < 3 * f + 3; ++h)
       {
-        vertices.resize(patch_.number_of_vertices(), no_index);
-        across_.resize(patch_.number_of_vertices(), no_index); // new vertices are on the mesh's border if at all
-        map_.replace(region, patch_, vertices, across_);
-        windings.insert(windings.end(), found.begin(), found.end());
-        return true;
+        const int t = map_.twin(h);
+        if(t == no_index || !in.count(Indexed_mesh::face_of(t)))
+          ++border_out[map_.source(h)];
       }
+    std::vector<int> added, corners;
+    for(const auto& entry : border_out)
+      if(entry.second > 1)
+      {
+        map_.corners_around(entry.first, corners);
+        for(int h : corners)
+          if(!in.count(Indexed_mesh::face_of(h)))
+            added.push_back(Indexed_mesh::face_of(h));
+      }
+    if(added.empty())
+      return false;
+    region.insert(region.end(), added.begin(), added.end());
+    std::sort(region.begin(), region.end());
+    region.erase(std::unique(region.begin(), region.end()), region.end());
+    return true;
+  }
+
+  // Maps the disk `region` (grown ring by ring) again. A disk whose map has
+  // a zero of higher order (two simple zeros of the form too close for the
+  // disk to hold them apart) is kept as a fallback while larger disks are
+  // tried, which may separate them by a chord: the conformal atlas needs
+  // simple zeros. With `simple_only`, there is no fallback.
+  bool repair(std::vector<int>& region, bool simple_only, std::vector<int>& windings, std::string& why)
+  {
+    std::vector<int> fallback;
+    std::string fallback_why;
+    for(int ring = 0; ring <= 2 * max_rings && region.size() <= max_region_faces; ++ring)
+    {
+      // Whole rings (up to max_rings) while they leave a disk; where a ring
+      // would close the disk around a handle, the faces that keep it a disk.
+      std::vector<int> grown = region;
+      const bool whole_ring = ring == 0 || (ring <= max_rings && grow(grown));
+      if(whole_ring)
+      {
+        fill_holes(grown);
+        for(int k = 0; k < max_pinch_rounds && open_pinches(grown); ++k)
+          fill_holes(grown);
+      }
+      if(whole_ring && (ring == 0 || is_disk(grown) || !is_disk(region)))
+        region.swap(grown);
+      else if(!is_disk(region) || !grow_as_disk(region))
+        break;
+      std::vector<int> found;
+      if(!remap_region(region, found, why))
+        continue;
+      if(std::all_of(found.begin(), found.end(), [](int w) { return w <= 2; }))
+        return commit(region, found, windings);
+      if(fallback.empty() && !simple_only)
+        fallback = region;
     }
-    return false;
+    std::vector<int> found;
+    if(fallback.empty() || !remap_region(fallback, found, fallback_why))
+      return false;
+    return commit(fallback, found, windings);
+  }
+
+  // Extracts `region` into patch_ and maps it again there; the windings of
+  // its parts go to `found`.
+  bool remap_region(const std::vector<int>& region, std::vector<int>& found, std::string& why)
+  {
+    patch_ = map_.extract(region, patch_vertices_, across_);
+    label_.assign(patch_.number_of_faces(), 0);
+    return develop(patch_) && remap(0, 0, found, why);
+  }
+
+  // Puts the patch mapped again by remap_region() in place of `region`.
+  bool commit(const std::vector<int>& region, const std::vector<int>& found, std::vector<int>& windings)
+  {
+    patch_vertices_.resize(patch_.number_of_vertices(), no_index);
+    across_.resize(patch_.number_of_vertices(), no_index); // new vertices are on the mesh's border if at all
+    map_.replace(region, patch_, patch_vertices_, across_);
+    windings.insert(windings.end(), found.begin(), found.end());
+    return true;
   }
 
   // Translates the faces of a patch into the frame of its face 0 (false if
@@ -1159,6 +1343,7 @@ private:
 
   Refined_map& map_;
   Refined_map patch_;            // the disk being mapped again
+  std::vector<int> patch_vertices_; // per patch vertex: the vertex of the map (extract())
   std::vector<int> across_;      // per patch vertex on its border: the map's halfedge across
   std::vector<int> label_;       // per patch face: the disk it belongs to
 };
