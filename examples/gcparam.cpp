@@ -1,7 +1,7 @@
 // gcparam: global conformal parameterization of a triangle mesh of any genus.
 //
 //   gcparam INPUT [--report FILE.json] [--uv FILE.obj] [--form K | --form 're,im,...' | --form optimal]
-//           [--atlas] [--geometry-image N PREFIX] [--auto-holes MAX]
+//           [--atlas] [--atlas-forms N] [--atlas-search-length L] [--geometry-image N PREFIX] [--auto-holes MAX]
 //           [--render FILE.png] [--render-uv FILE.png] [--picture-size PIXELS]
 //           [--solver ldlt|cg|cholmod] [--exact-complex-structure] [--verbose]
 //
@@ -18,7 +18,8 @@
 // refined at the zeros and along the handle separators); --geometry-image
 // resamples every chart on an N x N grid and writes PREFIX_chartK_positions.pfm,
 // _normals.pfm, _mask.pfm and the rebuilt mesh PREFIX_chartK.off. Both use
-// the most uniform form unless --form is given. --auto-holes punches up to MAX
+// the most uniform form unless --form is given; --atlas-forms and
+// --atlas-search-length set the search's budget (Atlas_options). --auto-holes punches up to MAX
 // small holes where the map shrinks most, while that makes it more uniform
 // (Gu & Yau, section 6.2), and maps the punched mesh. --render draws the mesh
 // with a checkerboard from its UVs (a sphere map from longitude and latitude),
@@ -63,6 +64,7 @@ struct Options
   int picture_size = 1024;
   std::size_t geometry_image_size = 0;
   std::string geometry_image_prefix;
+  GCP::Atlas_options atlas_options;
 };
 
 template <class Matrix>
@@ -362,7 +364,7 @@ template <class Forms>
 int run_atlas(const Forms& forms, const Eigen::VectorXcd& coefficients, const Options& options, nlohmann::json& report)
 {
   const auto start = std::chrono::steady_clock::now();
-  const auto atlas = forms.conformal_atlas(coefficients);
+  const auto atlas = forms.conformal_atlas(coefficients, options.atlas_options);
   const double atlas_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json& out = report["atlas"];
   out["status"] = GCP::get_error_message(atlas.code);
@@ -698,6 +700,12 @@ int main(int argc, char** argv)
   app.add_flag("--exact-complex-structure", options.exact_complex_structure,
                "Use the exact complex structure Lambda(-Lambda^2)^(-1/2)");
   app.add_flag("--atlas", options.atlas, "Cut a closed mesh into one parallelogram chart per handle");
+  app.add_option("--atlas-forms", options.atlas_options.forms_to_try,
+                 "Forms the atlas search tries, the given one first (default 13)")
+    ->check(CLI::Range(1, 1000));
+  app.add_option("--atlas-search-length", options.atlas_options.search_length,
+                 "Reach of the atlas search, in square roots of the flat area (default 1)")
+    ->check(CLI::Range(1e-6, 1e3));
   std::vector<std::string> geometry_image;
   app.add_option("--geometry-image", geometry_image,
                  "N PREFIX: resample each atlas chart on an N x N grid, write PREFIX_chartK_* files")
