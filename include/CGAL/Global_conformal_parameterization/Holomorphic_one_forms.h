@@ -429,9 +429,10 @@ public:
 
   /// The coefficients of the most uniform form (Gu and Yau section 3.3; Jin
   /// et al. 2004): the minimum of `non_uniformity()` over all combinations, by
-  /// Nelder-Mead over their 2n real coordinates from the best basis form and
-  /// from the sum of the basis forms (several starts, at most `evaluations`
-  /// evaluations each). Never worse than the best basis form. Unit norm.
+  /// a quasi-Newton descent (BFGS with a backtracking line search and the
+  /// analytic gradient) over their 2n real coordinates from the best basis form
+  /// and from the sum of the basis forms (at most `evaluations` evaluations
+  /// each). Never worse than the best basis form. Unit norm.
   /// \param evaluations evaluation budget per start.
   Eigen::VectorXcd most_uniform_form(int evaluations = 400) const
   {
