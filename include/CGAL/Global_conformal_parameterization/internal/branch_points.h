@@ -127,12 +127,13 @@ private:
     std::vector<char> on_mesh_border; // per loop edge (loop[i], loop[i + 1])
   };
 
-  // The faces that are not positive, and the faces around the interior
-  // vertices where the map turns three times or more (a zero of higher
-  // order, or two simple zeros of the form in one vertex's faces), grouped:
-  // two share a group when their closed stars (the faces around their
-  // vertices) overlap. Returns the union of the closed stars of each group,
-  // faces sorted, and whether each holds a fold (`folds`).
+  // The faces that are not positive, grouped: two share a group when their
+  // closed stars (the faces around their vertices) overlap. Returns the
+  // union of the closed stars of each group, faces sorted, and whether each
+  // holds a fold (`folds`). Once there is no fold, the groups are instead
+  // the faces around the interior vertices where the map turns three times
+  // or more (a zero of higher order, or two simple zeros of the form in one
+  // vertex's faces).
   std::vector<std::vector<int> > folded_clusters(std::size_t& folded, std::vector<char>& folds) const
   {
     std::vector<int> bad;
@@ -152,7 +153,7 @@ private:
       stars.push_back(star);
     }
     std::vector<int> corners;
-    for(std::size_t v = 0; v < map_.number_of_vertices(); ++v)
+    for(std::size_t v = 0; v < map_.number_of_vertices() && bad.empty(); ++v)
     {
       if(map_.vertex_out(int(v)) == no_index)
         continue;
@@ -366,29 +367,42 @@ private:
   {
     std::vector<int> fallback;
     std::string fallback_why;
+    std::vector<int> last_disk; // the last region tried that was a disk
     for(int ring = 0; ring <= 2 * max_rings && region.size() <= max_region_faces; ++ring)
     {
-      // Whole rings (up to max_rings) while they leave a disk; where a ring
-      // would close the disk around a handle, the faces that keep it a disk.
-      std::vector<int> grown = region;
-      const bool whole_ring = ring == 0 || (ring <= max_rings && grow(grown));
-      if(whole_ring)
+      // Whole rings (up to max_rings). Where a ring is not a disk, the faces
+      // around the vertices where it touches itself are added; if it still
+      // is not (it closed around a thin handle), the last disk grows instead
+      // by the faces that keep it a disk (also after max_rings).
+      std::vector<int> candidate;
+      if(ring <= max_rings)
       {
-        fill_holes(grown);
-        for(int k = 0; k < max_pinch_rounds && open_pinches(grown); ++k)
-          fill_holes(grown);
+        if(ring > 0)
+          grow(region);
+        fill_holes(region);
+        candidate = region;
+        for(int k = 0; k < max_pinch_rounds && !is_disk(candidate) && open_pinches(candidate); ++k)
+          fill_holes(candidate);
       }
-      if(whole_ring && (ring == 0 || is_disk(grown) || !is_disk(region)))
-        region.swap(grown);
-      else if(!is_disk(region) || !grow_as_disk(region))
-        break;
+      if(ring > max_rings || !is_disk(candidate))
+      {
+        if(last_disk.empty() || !grow_as_disk(last_disk))
+        {
+          if(ring > max_rings)
+            break;
+        }
+        else
+          candidate = last_disk;
+      }
+      if(is_disk(candidate))
+        last_disk = candidate;
       std::vector<int> found;
-      if(!remap_region(region, found, why))
+      if(!remap_region(candidate, found, why))
         continue;
       if(std::all_of(found.begin(), found.end(), [](int w) { return w <= 2; }))
-        return commit(region, found, windings);
+        return commit(candidate, found, windings);
       if(fallback.empty() && !simple_only)
-        fallback = region;
+        fallback = candidate;
     }
     std::vector<int> found;
     if(fallback.empty() || !remap_region(fallback, found, fallback_why))
