@@ -787,21 +787,11 @@ TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of ge
 TEST_CASE("Known failures: the atlas of botijo and boot, the branched maps of boot, eight-hole and bunny-holes",
           "[.][known_failure]")
 {
-  std::vector<std::string> bordered{std::string(GCP_DATA_DIR) + "/eight-hole.off"};
-  if(!shared_mesh("bunny-holes.off").empty())
-    bordered.push_back(shared_mesh("bunny-holes.off"));
-  for(const std::string& path : bordered)
-  {
-    INFO(path);
-    Surface_mesh sm;
-    REQUIRE(read_mesh(path, sm));
-    GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
-    REQUIRE(forms.is_valid());
-    CHECK(forms.branched_map(forms.most_uniform_form()).code == GCP::OK);
-  }
-  std::vector<std::string> paths{std::string(GCP_DATA_DIR) + "/boot.obj"};
-  if(!shared_mesh("botijo.obj").empty())
-    paths.push_back(shared_mesh("botijo.obj"));
+  // The bordered meshes' most uniform forms; boot's maps and atlas, botijo's atlas.
+  std::vector<std::string> paths{std::string(GCP_DATA_DIR) + "/eight-hole.off", std::string(GCP_DATA_DIR) + "/boot.obj"};
+  for(const std::string name : {"bunny-holes.off", "botijo.obj"})
+    if(!shared_mesh(name).empty())
+      paths.push_back(shared_mesh(name));
   for(const std::string& path : paths)
   {
     INFO(path);
@@ -810,8 +800,10 @@ TEST_CASE("Known failures: the atlas of botijo and boot, the branched maps of bo
     GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
     REQUIRE(forms.is_valid());
     const Eigen::VectorXcd c = forms.most_uniform_form();
-    CHECK(forms.branched_map(first_basis_form(forms.number_of_forms())).code == GCP::OK);
     CHECK(forms.branched_map(c).code == GCP::OK);
+    if(forms.is_bordered())
+      continue;
+    CHECK(forms.branched_map(first_basis_form(forms.number_of_forms())).code == GCP::OK);
     check_atlas(sm, forms.conformal_atlas(c), forms.genus());
   }
 }
