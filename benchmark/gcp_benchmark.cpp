@@ -12,7 +12,11 @@
 // Every case runs in a forked child, so that its peak resident set size is its
 // own. Prints a Markdown table (and writes it to --output FILE).
 //
-// Usage: gcp_benchmark [--quick] [--max-faces N] [--only SUBSTRING] [--repeat N]
+// With --laplacian-accuracy it instead measures the period matrices of the
+// cotangent and the intrinsic Delaunay Laplacians against a reference on the
+// same polyhedral surface refined (see laplacian_accuracy()).
+//
+// Usage: gcp_benchmark [--laplacian-accuracy] [--quick] [--max-faces N] [--only SUBSTRING] [--repeat N]
 //                      [--settle-ms N] [--no-cgal] [--no-floor] [--no-atlas] [--no-fork] [--solvers]
 //                      [--data DIR] [--shared-data DIR] [--output FILE.md]
 
@@ -31,6 +35,7 @@
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
 #include <CGAL/Global_conformal_parameterization/validate.h>
 #include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
+#include <CGAL/Global_conformal_parameterization/internal/intrinsic_delaunay.h>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -57,6 +62,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -488,6 +494,7 @@ struct Settings
   bool solvers = false;
   bool solvers_only = false;
   bool atlas = true;
+  bool laplacian_accuracy = false;
   std::string data_dir;
   std::string shared_dir;
   std::string output;
@@ -876,10 +883,195 @@ std::string solver_comparison(const std::vector<Case>& cases, const Settings& se
 
 // ---------------------------------------------------------------------------
 
+// The midpoint refinement of `m` (each face split in four, the new vertices
+// at the edges' midpoints, numbered after the old ones in edge order): the
+// same polyhedral surface, so the same conformal structure. `to_coarse` maps
+// each new vertex to the smaller end of its edge and keeps the old ones: a
+// simplicial map onto `m` homotopic to the identity, through which cocycles
+// pull back to the same classes.
+GCP::internal::Indexed_mesh midpoint_refinement(const GCP::internal::Indexed_mesh& m, std::vector<int>& to_coarse)
+{
+  Mesh fine;
+  std::vector<Mesh::Vertex_index> vertex;
+  for(const std::array<double, 3>& p : m.points)
+    vertex.push_back(fine.add_vertex(Point_3(p[0], p[1], p[2])));
+  to_coarse.resize(m.number_of_vertices);
+  for(std::size_t v = 0; v < m.number_of_vertices; ++v)
+    to_coarse[v] = int(v);
+  for(std::size_t e = 0; e < m.number_of_edges; ++e)
+  {
+    const std::array<double, 3>& a = m.points[std::size_t(m.edge_vertices[e][0])];
+    const std::array<double, 3>& b = m.points[std::size_t(m.edge_vertices[e][1])];
+    vertex.push_back(fine.add_vertex(Point_3(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]))));
+    to_coarse.push_back(m.edge_vertices[e][0]);
+  }
+  const std::size_t nv = m.number_of_vertices;
+  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+  {
+    std::array<Mesh::Vertex_index, 3> corner, middle;
+    for(std::size_t i = 0; i < 3; ++i)
+    {
+      corner[i] = vertex[std::size_t(m.face_vertex[3 * f + i])];
+      middle[i] = vertex[nv + std::size_t(m.halfedge_edge[3 * f + i])]; // of the edge from corner i to i + 1
+    }
+    fine.add_face(corner[0], middle[0], middle[2]);
+    fine.add_face(middle[0], corner[1], middle[1]);
+    fine.add_face(middle[2], middle[1], corner[2]);
+    fine.add_face(middle[0], middle[1], middle[2]);
+  }
+  GCP::internal::Indexed_mesh refined;
+  GCP::internal::Mesh_descriptors<Mesh> descriptors;
+  GCP::internal::build_indexed_mesh(fine, get(CGAL::vertex_point, fine), refined, descriptors);
+  return refined;
+}
+
+// The homology of `coarse` on `fine` (cocycles pulled back through
+// `to_coarse`, the same intersection form and symplectic basis).
+GCP::internal::Topology_data pulled_back_homology(const GCP::internal::Topology_data& coarse,
+                                                  const GCP::internal::Indexed_mesh& fine,
+                                                  const std::vector<int>& to_coarse)
+{
+  std::map<std::pair<int, int>, int> coarse_edge;
+  for(std::size_t e = 0; e < coarse.mesh.number_of_edges; ++e)
+    coarse_edge[{coarse.mesh.edge_vertices[e][0], coarse.mesh.edge_vertices[e][1]}] = int(e);
+  GCP::internal::Topology_data t;
+  t.mesh = fine;
+  t.genus = coarse.genus;
+  t.intersection_form = coarse.intersection_form;
+  t.symplectic = coarse.symplectic;
+  for(const std::vector<signed char>& zeta : coarse.cocycles)
+  {
+    t.cocycles.emplace_back(fine.number_of_edges, static_cast<signed char>(0));
+    t.cocycle_supports.emplace_back();
+    for(std::size_t e = 0; e < fine.number_of_edges; ++e)
+    {
+      const int u = to_coarse[std::size_t(fine.edge_vertices[e][0])], v = to_coarse[std::size_t(fine.edge_vertices[e][1])];
+      if(u == v)
+        continue;
+      const int value = zeta[std::size_t(coarse_edge.at({std::min(u, v), std::max(u, v)}))] * (u < v ? 1 : -1);
+      if(value != 0)
+      {
+        t.cocycles.back()[e] = static_cast<signed char>(value);
+        t.cocycle_supports.back().push_back(int(e));
+      }
+    }
+  }
+  return t;
+}
+
+// The period matrix of the intrinsic Delaunay Laplacian of `t`'s mesh in
+// `t`'s homology basis (empty if a solve fails).
+Eigen::MatrixXcd intrinsic_delaunay_periods(const GCP::internal::Topology_data& t)
+{
+  const GCP::internal::Intrinsic_delaunay_triangulation delaunay(t.mesh);
+  GCP::internal::Topology_data flipped;
+  GCP::internal::Holomorphic_basis basis;
+  basis.star = delaunay.cotangent_star();
+  std::string message;
+  GCP::Default_solver_traits solver;
+  if(!GCP::internal::transport_homology(delaunay, t, flipped) ||
+     GCP::internal::compute_holomorphic_basis(flipped, solver, 0, false, [] { return true; }, false, basis, message) !=
+       GCP::OK)
+    return Eigen::MatrixXcd();
+  return basis.period_matrix;
+}
+
+// The period matrices of the cotangent and of the intrinsic Delaunay
+// Laplacians, each against the intrinsic Delaunay one of the same surface
+// refined twice by midpoints (16 times the faces; the two Laplacians agree
+// there to about 1e-5, and a refinement lowers the error about fourfold), in
+// the mesh's own homology basis: relative Frobenius distances. Meshes of the
+// data and generated tori of revolution (R = 2, r = 1), jittered by up to 0.3
+// or 0.45 cells with random diagonals, some stretched (cells of aspect 1:8).
+int laplacian_accuracy(const Settings& settings)
+{
+  struct Accuracy_case
+  {
+    std::string name, file;
+    std::size_t n_major = 0, n_minor = 0;
+    double jitter = 0.;
+  };
+  std::vector<Accuracy_case> cases = {
+    {"torus 32x16, jitter 0.45", "", 32, 16, 0.45},   {"torus 128x32 (R = 3), jitter 0.45", "", 128, 32, 0.45},
+    {"torus 16x64, jitter 0.3", "", 16, 64, 0.3},     {"torus 256x8, jitter 0.3", "", 256, 8, 0.3},
+    {"torus.obj", settings.shared_dir + "/torus.obj"}, {"rocker-arm.obj", settings.shared_dir + "/rocker-arm.obj"},
+    {"kitten.off", settings.shared_dir + "/kitten.off"}, {"eight.off", settings.shared_dir + "/eight.off"},
+    {"double-torus.obj", settings.shared_dir + "/double-torus.obj"}, {"3holes.off", settings.shared_dir + "/3holes.off"},
+    {"fertility.off", settings.shared_dir + "/fertility.off"}};
+  std::ostringstream table;
+  table << "| mesh | faces | genus | flips | cotangent forms (ms) | intrinsic Delaunay forms (ms) | error, cotangent "
+           "| error, intrinsic Delaunay | ratio |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for(const Accuracy_case& c : cases)
+  {
+    if(!settings.only.empty() && std::none_of(settings.only.begin(), settings.only.end(),
+                                              [&](const std::string& o) { return c.name.find(o) != std::string::npos; }))
+      continue;
+    Mesh mesh;
+    std::string error;
+    if(c.file.empty())
+    {
+      GCP::Grid_triangulation grid;
+      grid.jitter = c.jitter;
+      grid.random_diagonals = true;
+      GCP::make_torus_of_revolution(c.n_major == 128 ? 3. : 2., 1., c.n_major, c.n_minor, mesh, grid);
+    }
+    else if(!file_exists(c.file) || !read_mesh(c.file, mesh, error))
+    {
+      std::cerr << "skipped " << c.name << ": " << (error.empty() ? "absent" : error) << "\n";
+      continue;
+    }
+    GCP::Holomorphic_options options;
+    options.concurrent_topology = false; // as the intrinsic Delaunay path runs
+    auto clock = Clock::now();
+    GCP::Holomorphic_one_forms<Mesh> cotangent(mesh, options);
+    const double cotangent_ms = ms_since(clock);
+    options.laplacian = GCP::Laplacian_discretization::INTRINSIC_DELAUNAY;
+    clock = Clock::now();
+    GCP::Holomorphic_one_forms<Mesh> delaunay(mesh, options);
+    const double delaunay_ms = ms_since(clock);
+    if(!cotangent.is_valid() || !delaunay.is_valid() || cotangent.topology().is_bordered())
+    {
+      std::cerr << "skipped " << c.name << ": not a closed mesh with holomorphic forms\n";
+      continue;
+    }
+    const GCP::internal::Topology_data& coarse = cotangent.topology().data();
+    GCP::internal::Indexed_mesh fine = coarse.mesh;
+    std::vector<int> to_coarse(coarse.mesh.number_of_vertices);
+    std::iota(to_coarse.begin(), to_coarse.end(), 0);
+    for(int level = 0; level < 2; ++level)
+    {
+      std::vector<int> step;
+      fine = midpoint_refinement(fine, step);
+      for(int& v : step)
+        v = to_coarse[std::size_t(v)];
+      to_coarse.swap(step);
+    }
+    const Eigen::MatrixXcd reference = intrinsic_delaunay_periods(pulled_back_homology(coarse, fine, to_coarse));
+    if(reference.size() == 0)
+    {
+      std::cerr << "skipped " << c.name << ": the reference failed\n";
+      continue;
+    }
+    const double e_cot = (cotangent.period_matrix() - reference).norm() / reference.norm();
+    const double e_idt = (delaunay.period_matrix() - reference).norm() / reference.norm();
+    table << "| " << c.name << " | " << coarse.mesh.number_of_faces << " | " << coarse.genus << " | "
+          << delaunay.intrinsic_delaunay_flips() << " | " << std::fixed << std::setprecision(1) << cotangent_ms << " | "
+          << delaunay_ms << " | " << std::scientific << std::setprecision(2) << e_cot << " | " << e_idt << " | "
+          << std::fixed << std::setprecision(2) << e_idt / e_cot << " |\n" << std::defaultfloat;
+    std::cout << c.name << " done\n" << std::flush;
+  }
+  std::cout << table.str();
+  if(!settings.output.empty())
+    std::ofstream(settings.output) << table.str();
+  return 0;
+}
+
 void usage()
 {
   std::cout <<
     "gcp_benchmark [options]\n"
+    "  --laplacian-accuracy  period matrices of the cotangent and intrinsic Delaunay Laplacians against\n"
+    "                     a refined reference (uses --only, --shared-data, --output), instead of the timings\n"
     "  --quick            only the cases of at most 200k faces\n"
     "  --max-faces N      skip cases with more than N faces\n"
     "  --cgal-max-faces N run CGAL DCM / LSCM only up to N faces\n"
@@ -934,6 +1126,7 @@ int main(int argc, char** argv)
       return argv[++i];
     };
     if(a == "--quick") settings.quick = true;
+    else if(a == "--laplacian-accuracy") settings.laplacian_accuracy = true;
     else if(a == "--max-faces") settings.max_faces = std::stoul(value());
     else if(a == "--cgal-max-faces") settings.cgal_max_faces = std::stoul(value());
     else if(a == "--only") settings.only = split_commas(value());
@@ -956,6 +1149,9 @@ int main(int argc, char** argv)
       return 2;
     }
   }
+
+  if(settings.laplacian_accuracy)
+    return laplacian_accuracy(settings);
 
   // The cases. Tori: F = 2 n_major n_minor, n_major = 2 n_minor (R = 1, r = 0.5,
   // jitter 0.2, random diagonals). Loop subdivision multiplies F by 4.

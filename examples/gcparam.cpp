@@ -4,7 +4,8 @@
 //           [--atlas] [--atlas-forms N] [--atlas-search-length L] [--geometry-image N PREFIX] [--auto-holes MAX]
 //           [--render FILE.png] [--render-uv FILE.png] [--picture-size PIXELS]
 //           [--repair] [--merge-points TOL] [--needle-ratio R] [--components largest|all]
-//           [--solver ldlt|cg|cholmod] [--exact-complex-structure] [--angle-optimization when-needed|always]
+//           [--solver ldlt|cg|cholmod] [--laplacian cotangent|intrinsic-delaunay] [--exact-complex-structure]
+//           [--angle-optimization when-needed|always]
 //           [--verbose]
 //
 // Reads an OFF, OBJ, PLY, STL or GOCAD file (GCP::read_polygon_soup_file),
@@ -24,6 +25,9 @@
 // at all (exit 1); --angle-optimization always also minimizes the angle
 // distortion of a linear map that does not fold. Options that do not apply
 // to the topology are named in one line and under "ignored_options".
+// --laplacian intrinsic-delaunay solves the harmonic forms of a closed mesh
+// with the Laplacian of its intrinsic Delaunay triangulation (no negative
+// weight; closer to the mesh's own conformal structure on obtuse meshes).
 // --atlas cuts a closed mesh into one parallelogram chart per handle (the UVs
 // of --uv are then the charts', one OBJ group per chart, on the triangles
 // refined at the zeros and along the handle separators); --geometry-image
@@ -82,7 +86,7 @@ struct Options
 {
   gcparam::Input_options input;
   std::string mesh_comment; // the comment lines the output files begin with
-  std::string report, uv, form = "1", solver = GCP::default_solver_name();
+  std::string report, uv, form = "1", solver = GCP::default_solver_name(), laplacian = "cotangent";
   bool exact_complex_structure = false, verbose = false, atlas = false;
   int auto_holes = 0;
   std::string render, render_uv;
@@ -398,7 +402,8 @@ void note_ignored_options(const std::vector<std::string>& given, const std::stri
   for(const std::string& option : given)
     list += (list.empty() ? "" : ", ") + option;
   std::cout << "ignored: " << list << " (not for " << surface << ")\n";
-  report["ignored_options"] = given;
+  for(const std::string& option : given)
+    report["ignored_options"].push_back(option);
 }
 
 // A sphere goes to the unit sphere (the OBJ of --uv then holds the mapped
@@ -664,9 +669,14 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
     return 1;
   GCP::Holomorphic_options forms_options;
   forms_options.exact_complex_structure = options.exact_complex_structure;
+  if(options.laplacian == "intrinsic-delaunay")
+    forms_options.laplacian = GCP::Laplacian_discretization::INTRINSIC_DELAUNAY;
   GCP::Holomorphic_one_forms<Mesh, Solver> forms(mesh, forms_options, solver);
   print_topology(forms.topology(), report);
   report["solver"] = options.solver;
+  const bool delaunay = forms.laplacian() == GCP::Laplacian_discretization::INTRINSIC_DELAUNAY;
+  report["laplacian"] = {{"used", delaunay ? "intrinsic-delaunay" : "cotangent"},
+                         {"intrinsic_delaunay_flips", forms.intrinsic_delaunay_flips()}};
   report["method"] = forms.is_bordered() ? "symmetric holomorphic forms of the double cover"
                                          : "holomorphic forms of the closed surface";
   report["double_cover"] = {{"used", forms.is_bordered()}, {"genus", forms.period_genus()}};
@@ -685,6 +695,8 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   }
 
   note_ignored_options(options.genus_zero_options, "a surface with holomorphic one-forms", report);
+  if(forms.is_bordered() && forms_options.laplacian != forms.laplacian())
+    note_ignored_options({"--laplacian"}, "a bordered surface, solved on its mirror-symmetric double cover", report);
   const int g = forms.period_genus();
   const Eigen::MatrixXcd& omega = forms.period_matrix();
   report["harmonic_gram"] = to_json(forms.harmonic_gram());
@@ -976,6 +988,10 @@ int main(int argc, char** argv)
   app.add_option("--form", options.form,
                  "Form to integrate: K (the K-th basis form), re,im,... (coefficients), or optimal (most uniform)");
   app.add_option("--solver", options.solver, "Sparse solver")->check(CLI::IsMember({"ldlt", "cg", "cholmod"}));
+  app.add_option("--laplacian", options.laplacian,
+                 "Laplacian of the harmonic forms: cotangent, or intrinsic-delaunay (no negative weight, more accurate "
+                 "on obtuse meshes; closed meshes only)")
+    ->check(CLI::IsMember({"cotangent", "intrinsic-delaunay"}));
   app.add_flag("--exact-complex-structure", options.exact_complex_structure,
                "Use the exact complex structure Lambda(-Lambda^2)^(-1/2)");
   app.add_flag("--atlas", options.atlas, "Cut a closed mesh into one parallelogram chart per handle");
@@ -1030,7 +1046,7 @@ int main(int argc, char** argv)
   options.angle_optimization =
     angle_optimization == "always" ? GCP::Angle_optimization::ALWAYS : GCP::Angle_optimization::WHEN_NEEDED;
   for(const char* name : {"--form", "--atlas", "--atlas-forms", "--atlas-search-length", "--geometry-image",
-                           "--exact-complex-structure"})
+                           "--exact-complex-structure", "--laplacian"})
     if(app.count(name) > 0)
       options.holomorphic_form_options.push_back(name);
   if(app.count("--angle-optimization") > 0)

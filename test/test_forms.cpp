@@ -79,6 +79,33 @@ double torus_error(double R, double r, std::size_t n_major, const GCP::Grid_tria
 
 } // namespace
 
+// A mask for CGAL's PTQ that puts the new vertices at the midpoints of the
+// edges and keeps the old ones: the refined mesh is the same polyhedral
+// surface, with the same conformal structure.
+struct Midpoint_mask
+{
+  typedef boost::graph_traits<Surface_mesh>::halfedge_descriptor halfedge_descriptor;
+  typedef boost::graph_traits<Surface_mesh>::vertex_descriptor vertex_descriptor;
+  const Surface_mesh* mesh;
+  void edge_node(halfedge_descriptor h, Point_3& p)
+  {
+    p = CGAL::midpoint(mesh->point(source(h, *mesh)), mesh->point(target(h, *mesh)));
+  }
+  void vertex_node(vertex_descriptor v, Point_3& p) { p = mesh->point(v); }
+  void border_node(halfedge_descriptor h, Point_3& edge_point, Point_3& vertex_point)
+  {
+    edge_node(h, edge_point);
+    vertex_point = mesh->point(target(h, *mesh));
+  }
+};
+
+GCP::Holomorphic_options intrinsic_delaunay_options()
+{
+  GCP::Holomorphic_options options;
+  options.laplacian = GCP::Laplacian_discretization::INTRINSIC_DELAUNAY;
+  return options;
+}
+
 TEST_CASE("Torus of revolution: modulus, convergence order, reduction", "[forms]")
 {
   // R = 2, r = 1: tau = i sqrt(3).
@@ -108,6 +135,57 @@ TEST_CASE("Torus of revolution: modulus, convergence order, reduction", "[forms]
   }
 }
 
+
+TEST_CASE("Intrinsic Delaunay Laplacian: no negative weight, closer to the mesh's own modulus", "[forms]")
+{
+  // A stretched, jittered torus (2048 faces, cells of aspect about 1:4 to 4:1
+  // with random diagonals), many of whose cotangent weights are negative.
+  GCP::Grid_triangulation poor;
+  poor.jitter = 0.3;
+  poor.random_diagonals = true;
+  Surface_mesh sm;
+  REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 64, sm, poor));
+  GCP::Holomorphic_one_forms<Surface_mesh> cotangent(sm), delaunay(sm, intrinsic_delaunay_options());
+  REQUIRE(cotangent.is_valid());
+  REQUIRE(delaunay.is_valid());
+  CHECK(cotangent.laplacian() == GCP::Laplacian_discretization::COTANGENT);
+  CHECK(delaunay.laplacian() == GCP::Laplacian_discretization::INTRINSIC_DELAUNAY);
+
+  // The flipped triangulation has no negative weight; the transported
+  // cocycles stay closed and keep their intersection form exactly.
+  const GCP::internal::Intrinsic_delaunay_triangulation flipped(cotangent.topology().data().mesh);
+  const std::vector<double> star = flipped.cotangent_star();
+  const std::vector<double> input_star = GCP::internal::hodge_star_1(cotangent.topology().data().mesh);
+  CHECK(flipped.number_of_flips() == delaunay.intrinsic_delaunay_flips());
+  CHECK(flipped.number_of_flips() > 100);
+  CHECK(flipped.skipped_edges() == 0);
+  CHECK(*std::min_element(star.begin(), star.end()) >= -1e-12);
+  CHECK(std::count_if(input_star.begin(), input_star.end(), [](double w) { return w < -1e-3; }) > 100);
+  const GCP::Form_residuals& r = delaunay.residuals();
+  CHECK(r.closedness <= 1e-12);
+  CHECK(r.coclosedness <= 1e-9);
+  CHECK(r.intersection_form <= 1e-9);
+
+  // The reference: the same polyhedral surface refined twice by midpoints
+  // (32768 faces). Measured: the cotangent modulus is 1.2e-2 off, the
+  // intrinsic Delaunay one 6.0e-3 (gcp_benchmark --laplacian-accuracy).
+  Surface_mesh fine = sm;
+  CGAL::Subdivision_method_3::PTQ(fine, Midpoint_mask{&fine}, CGAL::parameters::number_of_iterations(2));
+  GCP::Holomorphic_one_forms<Surface_mesh> reference(fine, intrinsic_delaunay_options());
+  REQUIRE(reference.is_valid());
+  const Complex exact = reference.reduced_modulus();
+  const double e_cotangent = std::abs(cotangent.reduced_modulus() - exact) / std::abs(exact);
+  const double e_delaunay = std::abs(delaunay.reduced_modulus() - exact) / std::abs(exact);
+  INFO("relative errors: cotangent " << e_cotangent << ", intrinsic Delaunay " << e_delaunay);
+  CHECK(e_delaunay < 0.6 * e_cotangent);
+
+  // Bordered meshes keep the cotangent Laplacian, and say so.
+  const Surface_mesh half = read_data("half-torus.obj");
+  GCP::Holomorphic_one_forms<Surface_mesh> bordered(half, intrinsic_delaunay_options());
+  REQUIRE(bordered.is_valid());
+  CHECK(bordered.laplacian() == GCP::Laplacian_discretization::COTANGENT);
+  CHECK(bordered.intrinsic_delaunay_flips() == 0);
+}
 TEST_CASE("Conjugate defect |Lambda^2 + I| falls at second order", "[forms]")
 {
   double previous = 0.;

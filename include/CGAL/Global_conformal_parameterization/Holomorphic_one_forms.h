@@ -13,6 +13,7 @@
 #include <CGAL/Global_conformal_parameterization/internal/conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/internal/double_cover.h>
 #include <CGAL/Global_conformal_parameterization/internal/holomorphic_basis.h>
+#include <CGAL/Global_conformal_parameterization/internal/intrinsic_delaunay.h>
 #include <CGAL/Global_conformal_parameterization/internal/lattice.h>
 #include <CGAL/Global_conformal_parameterization/internal/uv_map.h>
 #include <CGAL/Global_conformal_parameterization/internal/uniformity.h>
@@ -34,9 +35,28 @@ namespace CGAL {
 namespace Global_conformal_parameterization {
 
 /// \ingroup PkgGlobalConformalParameterizationForms
+/// The discrete Laplacian of the harmonic forms.
+enum class Laplacian_discretization
+{
+  /// The cotangent Laplacian of the mesh (Pinkall and Polthier). Its weights
+  /// are negative across edges whose facing angles sum to more than pi,
+  /// which obtuse meshes have.
+  COTANGENT,
+  /// The cotangent Laplacian of the mesh's intrinsic Delaunay triangulation
+  /// (Bobenko and Springborn 2007): the same vertices and flat metric,
+  /// re-triangulated by edge flips until no weight is negative. Closed
+  /// meshes only: a bordered mesh is solved on its double cover, whose
+  /// mirror symmetry the flips would break, and uses `COTANGENT`
+  /// (`Holomorphic_one_forms::laplacian()` says which one was used).
+  INTRINSIC_DELAUNAY
+};
+
+/// \ingroup PkgGlobalConformalParameterizationForms
 /// Options of `Holomorphic_one_forms`.
 struct Holomorphic_options
 {
+  /// The discrete Laplacian; see `Laplacian_discretization`.
+  Laplacian_discretization laplacian = Laplacian_discretization::COTANGENT;
   /// How the homology basis is built.
   Topology_options topology;
   /// Replace the Galerkin conjugate \f$\Lambda\f$ (which squares to \f$-I\f$
@@ -114,6 +134,12 @@ public:
                                  const NamedParameters& np = CGAL::parameters::default_values())
     : tm_(tm), topology_(tm, options.topology, np, internal::Deferred_homology()), solver_(solver)
   {
+    if(topology_.is_closed() && topology_.genus() > 0 &&
+       options.laplacian == Laplacian_discretization::INTRINSIC_DELAUNAY)
+    {
+      solve_on_intrinsic_delaunay_triangulation(options);
+      return;
+    }
     if(topology_.is_closed() && topology_.genus() > 0)
     {
       // The homology is needed only from the back-solves on.
@@ -198,6 +224,12 @@ public:
   }
   /// The exact topology (valid whenever the input mesh was valid).
   const Surface_topology<TriangleMesh>& topology() const { return topology_; }
+  /// The Laplacian the harmonic forms were solved with (`COTANGENT` on a
+  /// bordered mesh whatever the options asked, see `Laplacian_discretization`).
+  Laplacian_discretization laplacian() const { return laplacian_; }
+  /// The edge flips that made the intrinsic Delaunay triangulation (0 with
+  /// the cotangent Laplacian); their time is part of `Stage_timings::assembly_ms`.
+  std::size_t intrinsic_delaunay_flips() const { return intrinsic_flips_; }
   /// Genus g.
   int genus() const { return topology_.genus(); }
   /// `true` if the mesh has boundary loops (the forms then come from its double cover).
@@ -487,6 +519,41 @@ public:
   /// @}
 
 private:
+  // The harmonic basis with the Laplacian of the intrinsic Delaunay
+  // triangulation of a closed mesh. The homology comes first (no second
+  // thread): its cocycles are carried onto the flipped edges. The potentials
+  // live on the vertices, which the flips keep, so the forms on the input's
+  // edges are the input's cocycles minus their differences, as with the
+  // cotangent Laplacian; the Gram matrix and the residuals are those of the
+  // flipped triangulation, where the forms are harmonic.
+  void solve_on_intrinsic_delaunay_triangulation(const Holomorphic_options& options)
+  {
+    topology_.compute_homology();
+    if(!topology_.is_valid())
+    {
+      code_ = topology_.error_code();
+      message_ = topology_.error_message();
+      return;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const internal::Intrinsic_delaunay_triangulation delaunay(topology_.data().mesh);
+    internal::Topology_data flipped;
+    if(!internal::transport_homology(delaunay, topology_.data(), flipped))
+    {
+      code_ = ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+      message_ = "an edge of the intrinsic Delaunay triangulation crosses a homology cut more than 127 times; "
+                 "use the cotangent Laplacian";
+      return;
+    }
+    basis_.star = delaunay.cotangent_star();
+    intrinsic_flips_ = delaunay.number_of_flips();
+    const double flips_ms = internal::elapsed_ms(start);
+    code_ = internal::compute_holomorphic_basis(flipped, solver_, 0, options.exact_complex_structure,
+                                                [] { return true; }, false, basis_, message_);
+    basis_.timings.assembly_ms += flips_ms;
+    laplacian_ = Laplacian_discretization::INTRINSIC_DELAUNAY;
+  }
+
   // The t-th form tried for an atlas: the given one (t = 0), then the given
   // one plus a perturbation of norm 0.2 t in a direction drawn from a
   // generator with a fixed seed (std::minstd_rand, whose sequence the
@@ -641,6 +708,8 @@ private:
   internal::Double_cover cover_;
   internal::Topology_data cover_topology_;
   double cover_topology_ms_ = 0.;
+  Laplacian_discretization laplacian_ = Laplacian_discretization::COTANGENT;
+  std::size_t intrinsic_flips_ = 0;
   mutable std::shared_ptr<internal::Uniformity_measure> uniformity_; // built on first use
 };
 

@@ -31,7 +31,7 @@ namespace internal {
 // The harmonic and holomorphic forms of a closed mesh of genus g >= 1.
 struct Holomorphic_basis
 {
-  std::vector<double> star;        // *1 per edge
+  std::vector<double> star;        // *1 per edge: the cotangent star, unless set before compute_holomorphic_basis()
   // omega_k = zeta_k - d0 f_k, omega_k(gamma_j) = delta_kj: column k holds the
   // potential f_k at every vertex but `pinned`, where it is 0. The E x 2g
   // forms are not stored: they are evaluated from the cocycles and these.
@@ -351,6 +351,8 @@ constexpr std::size_t solve_chunk = 32;
 // Solves for the harmonic basis with one factorization of the Laplacian and
 // blocked solves of its 2g right-hand sides, then the conjugates, the
 // period matrix and the residuals.
+// The Hodge star is `basis.star` if it is given (one value per edge, e.g.
+// the intrinsic Delaunay triangulation's), else the cotangent star of the mesh.
 // `pinned` is the vertex whose potential is fixed to 0 (removing the
 // constant kernel exactly; no regularisation).
 // `homology()` completes `topology` (generators, cocycles, intersection form)
@@ -386,7 +388,8 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   Matrix laplacian = empty_laplacian<Matrix>(n);
   auto assemble = [&]() {
     const auto assembly_clock = std::chrono::steady_clock::now();
-    basis.star = hodge_star_1(m);
+    if(basis.star.size() != m.number_of_edges)
+      basis.star = hodge_star_1(m);
     fill_pinned_laplacian(m, basis.star, pinned, laplacian);
     basis.timings.assembly_ms = elapsed_ms(assembly_clock);
   };

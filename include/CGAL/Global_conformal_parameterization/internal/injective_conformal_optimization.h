@@ -395,6 +395,52 @@ Matrix matrix_from_eigen(const Eigen::SparseMatrix<double>& s)
   }
 }
 
+// Solves the damped Newton systems of one descent. Their sparsity pattern is
+// the same at every step, so a solver whose symbolic analysis runs apart
+// (Has_pattern_analysis) orders the matrix once and only refactorizes.
+template <class SolverTraits>
+class Newton_system_solver
+{
+public:
+  explicit Newton_system_solver(SolverTraits& solver) : solver_(solver) {}
+
+  // Solves a d = b; false when the factorization or the solve fails.
+  bool solve(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& b, Eigen::VectorXd& d)
+  {
+    typedef typename SolverTraits::Matrix Matrix;
+    typedef typename SolverTraits::NT NT;
+    Matrix matrix = matrix_from_eigen<Matrix>(a);
+    d.resize(b.size());
+    if constexpr(Has_pattern_analysis<SolverTraits>::value)
+    {
+      // info() is read after factorize() only: Eigen's SparseLU leaves it
+      // unset by analyzePattern().
+      if(!analyzed_)
+        solver_.solver().analyzePattern(matrix.eigen_object());
+      solver_.solver().factorize(matrix.eigen_object());
+      analyzed_ = solver_.solver().info() == Eigen::Success;
+      return analyzed_ && solve_columns(solver_, NT(1), b, d);
+    }
+    else
+    {
+      typedef typename SolverTraits::Vector Vector;
+      NT denominator = 1;
+      Vector rhs(b.size()), x(b.size());
+      for(Eigen::Index i = 0; i < b.size(); ++i)
+        rhs[i] = b[i];
+      if(!solver_.factor(matrix, denominator) || !solver_.linear_solver(rhs, x))
+        return false;
+      for(Eigen::Index i = 0; i < b.size(); ++i)
+        d[i] = double(x[i] / denominator);
+      return true;
+    }
+  }
+
+private:
+  SolverTraits& solver_;
+  bool analyzed_ = false;
+};
+
 // What minimize_conformal_energy() did.
 struct Conformal_energy_descent
 {
@@ -420,9 +466,6 @@ Conformal_energy_descent minimize_conformal_energy(const Indexed_mesh& m, const 
                                                    SolverTraits& solver, const Conformal_energy_settings& settings,
                                                    std::vector<Point_array>& x)
 {
-  typedef typename SolverTraits::Matrix Matrix;
-  typedef typename SolverTraits::Vector Vector;
-  typedef typename SolverTraits::NT NT;
   const Image_surface surface = settings.surface;
   const std::size_t nv = m.number_of_vertices;
   const std::vector<Conformal_energy_face> faces = conformal_energy_faces(m);
@@ -450,7 +493,8 @@ Conformal_energy_descent minimize_conformal_energy(const Indexed_mesh& m, const 
   double damping = 1e-9; // relative to the mean diagonal of the Hessian
   std::vector<std::array<Point_array, 2> > basis(nv);
   std::vector<Eigen::Triplet<double> > triplets;
-  Eigen::VectorXd gradient(n);
+  Eigen::VectorXd gradient(n), d(n);
+  Newton_system_solver<SolverTraits> newton(solver);
   std::vector<Point_array> step(nv), trial(nv);
   double stalled_worst = -std::numeric_limits<double>::infinity();
   int stalled_since = 0;
@@ -526,19 +570,12 @@ Conformal_energy_descent minimize_conformal_energy(const Indexed_mesh& m, const 
       Eigen::SparseMatrix<double> damped = hessian;
       for(int i = 0; i < n; ++i)
         damped.coeffRef(i, i) += damping * mean_diagonal;
-      Matrix a = matrix_from_eigen<Matrix>(damped);
-      NT denominator = 1;
-      Vector b(n), d(n);
-      for(int i = 0; i < n; ++i)
-        b[i] = -gradient[i];
-      if(!solver.factor(a, denominator) || !solver.linear_solver(b, d))
+      if(!newton.solve(damped, -gradient, d))
       {
         damping *= 100.;
         continue;
       }
-      double slope = 0.;
-      for(int i = 0; i < n; ++i)
-        slope -= double(d[i] / denominator) * b[i];
+      const double slope = d.dot(gradient);
       if(!(slope < 0.))
       {
         damping *= 100.;
@@ -551,8 +588,8 @@ Conformal_energy_descent minimize_conformal_energy(const Indexed_mesh& m, const 
         if(r == no_index)
           continue;
         for(int k = 0; k < 3; ++k)
-          step[v][std::size_t(k)] = double(d[r] / denominator) * basis[v][0][std::size_t(k)] +
-                                    double(d[r + 1] / denominator) * basis[v][1][std::size_t(k)];
+          step[v][std::size_t(k)] = d[r] * basis[v][0][std::size_t(k)] +
+                                    d[r + 1] * basis[v][1][std::size_t(k)];
       }
       double t = 1.;
       if(!settings.untangle)
