@@ -1029,7 +1029,7 @@ int laplacian_accuracy(const Settings& settings)
     clock = Clock::now();
     GCP::Holomorphic_one_forms<Mesh> delaunay(mesh, options);
     const double delaunay_ms = ms_since(clock);
-    if(!cotangent.is_valid() || !delaunay.is_valid() || cotangent.topology().is_bordered())
+    if(!cotangent.is_valid() || !delaunay.is_valid() || !cotangent.topology().is_closed())
     {
       std::cerr << "skipped " << c.name << ": not a closed mesh with holomorphic forms\n";
       continue;

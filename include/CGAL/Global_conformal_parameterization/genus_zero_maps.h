@@ -269,6 +269,15 @@ void map_to_sphere(const Indexed_mesh& m, SolverTraits& solver, const Genus_zero
         found = true;
       }
     }
+  if(found)
+  {
+    // Centred on to round-off, if it stays one-to-one.
+    std::vector<Point_array> centred = points;
+    center_by_moebius(centred, areas, 200, result.normalization_iterations,
+                      [](const std::vector<Point_array>&) { return true; });
+    if(is_bijective_sphere_map(m, centred))
+      points.swap(centred);
+  }
   if(!found && !candidates.empty())
   {
     std::size_t fewest = std::numeric_limits<std::size_t>::max();

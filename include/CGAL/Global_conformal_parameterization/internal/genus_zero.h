@@ -308,10 +308,11 @@ inline std::array<double, 3> weighted_centre(const std::vector<std::array<double
 // to the sphere. A Moebius transformation maps circles to circles but not
 // great circles to great circles, so it can turn a thin chord triangle over:
 // a step that `accept` refuses is halved (up to 20 times, then the centring
-// stops there). Returns the final distance of the centre to the origin.
+// stops there). It stops when the centre is within `tolerance` of the
+// origin. Returns the final distance of the centre to the origin.
 template <class Accept>
 double center_by_moebius(std::vector<std::array<double, 3> >& x, const std::vector<double>& weight,
-                         int max_iterations, int& iterations, Accept accept)
+                         int max_iterations, int& iterations, Accept accept, double tolerance = 1e-12)
 {
   double residual = 1.;
   std::vector<std::array<double, 3> > moved(x.size());
@@ -319,7 +320,7 @@ double center_by_moebius(std::vector<std::array<double, 3> >& x, const std::vect
   {
     const std::array<double, 3> c = weighted_centre(x, weight);
     residual = std::sqrt(dot(c, c));
-    if(residual < 1e-12)
+    if(residual < tolerance)
       break;
     // Damped near the sphere, where one full step can overshoot.
     double step = residual > 0.5 ? 0.5 / residual : 1.;
@@ -450,9 +451,10 @@ inline Eigen::Vector4cd fit_moebius(const std::vector<Complex>& z1, const std::v
   return eigen.eigenvectors().col(0);
 }
 
-// Linear conformal maps of a closed genus-0 mesh to the sphere, each
-// centred (none where the mesh is too small for two poles and a pinned
-// vertex, or the solver fails). They are made from two dipole maps, with
+// Linear conformal maps of a closed genus-0 mesh to the sphere (none where
+// the mesh is too small for two poles and a pinned vertex, or the solver
+// fails), each centred to 1e-3: enough to compare them; the caller centres
+// the one it keeps on to round-off, along the same iterations. They are made from two dipole maps, with
 // poles in the first face and in the face farthest from it (Euclidean
 // distances), one factorization. A dipole map is accurate away from its
 // pole only, and which way of mending that works best depends on the mesh:
@@ -522,7 +524,8 @@ std::vector<std::vector<Point_array> > linear_sphere_maps(const Indexed_mesh& m,
   {
     candidates.push_back(project_to_sphere(m, p));
     int iterations = 0;
-    center_by_moebius(candidates.back(), areas, 200, iterations, [](const std::vector<Point_array>&) { return true; });
+    center_by_moebius(candidates.back(), areas, 200, iterations, [](const std::vector<Point_array>&) { return true; },
+                      1e-3);
   }
   return candidates;
 }
