@@ -386,13 +386,18 @@ bool run_pipeline(const Mesh& mesh, const Solver& solver, Corner_uv_map uv, Pipe
   Eigen::VectorXcd coefficients = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
   coefficients[0] = 1.;
   const auto integration_start = Clock::now();
-  const GCP::Map_distortion distortion = forms.integrate(coefficients, uv);
+  GCP::Map_distortion distortion; // measured as part of the integration, as users get it
+  const GCP::Error_code integrated = forms.integrate(coefficients, uv, distortion);
   run.integration_ms = ms_since(integration_start);
+  if(integrated != GCP::OK)
+  {
+    error = GCP::get_error_message(integrated);
+    return false;
+  }
   run.total_ms = ms_since(start);
   run.stages = forms.timings();
   run.bordered = forms.is_bordered();
   run.period_genus = forms.period_genus();
-  (void)distortion;
   if(omega != nullptr)
     *omega = forms.period_matrix();
   if(genus != nullptr)

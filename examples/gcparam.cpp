@@ -233,25 +233,10 @@ void write_uv_obj(const Options& options, const Mesh& mesh, const UV_map& uv, co
 {
   std::ofstream out = open_output(options.uv);
   write_mesh_comment(out, options);
-  for(auto v : vertices(mesh))
-    out << "v " << mesh.point(v) << "\n";
-  for(auto f : faces(mesh))
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh))
-      out << "vt " << uv[h].x() << " " << uv[h].y() << "\n";
-  std::size_t corner = 1;
-  int group = -1;
-  for(auto f : faces(mesh))
-  {
-    if(charts && (*charts)[f] != group)
-    {
-      group = (*charts)[f];
-      out << "g chart" << group << "\n";
-    }
-    out << "f";
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh))
-      out << " " << (std::size_t(target(h, mesh)) + 1) << "/" << corner++;
-    out << "\n";
-  }
+  const bool written = charts ? GCP::write_textured_obj(out, mesh, uv, CGAL::parameters::face_patch_map(*charts))
+                               : GCP::write_textured_obj(out, mesh, uv);
+  if(!written)
+    throw Output_error("cannot write " + options.uv + (out ? ": a UV or a point is not finite" : ": " + std::string(std::strerror(errno))));
   close_output(out, options.uv);
 }
 
@@ -712,19 +697,23 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   {
     Eigen::VectorXcd e = Eigen::VectorXcd::Zero(n);
     e[k] = 1.;
-    basis_uniformity.push_back(forms.non_uniformity(e));
+    double value = 0.;
+    forms.non_uniformity(e, value); // a basis form: always accepted
+    basis_uniformity.push_back(value);
   }
   report["non_uniformity"]["basis"] = basis_uniformity;
   Eigen::VectorXcd coefficients;
   if(options.form == "optimal")
   {
     coefficients = forms.most_uniform_form();
-    report["non_uniformity"]["optimal"] = forms.non_uniformity(coefficients);
+    double optimal = 0.;
+    forms.non_uniformity(coefficients, optimal); // from most_uniform_form(): always accepted
+    report["non_uniformity"]["optimal"] = optimal;
     nlohmann::json c = nlohmann::json::array();
     for(Eigen::Index k = 0; k < coefficients.size(); ++k)
       c.push_back({coefficients[k].real(), coefficients[k].imag()});
     report["non_uniformity"]["optimal_coefficients"] = c;
-    std::cout << "most uniform form: non-uniformity " << forms.non_uniformity(coefficients) << " (basis forms: best "
+    std::cout << "most uniform form: non-uniformity " << optimal << " (basis forms: best "
               << *std::min_element(basis_uniformity.begin(), basis_uniformity.end()) << ")\n";
   }
   else
@@ -738,7 +727,14 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   }
   const auto start = std::chrono::steady_clock::now();
   UV_map plain_uv = mesh.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
-  const GCP::Map_distortion plain = forms.integrate(coefficients, plain_uv);
+  GCP::Map_distortion plain;
+  const GCP::Error_code integrated = forms.integrate(coefficients, plain_uv, plain);
+  if(integrated != GCP::OK)
+  {
+    std::cerr << "gcparam: --form: " << GCP::get_error_message(integrated) << "\n";
+    report["status"] = GCP::get_error_message(integrated);
+    return 1;
+  }
   const double integration_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   // The map written and drawn: the same, branched at the zeros, with no fold.
   const auto branched_start = std::chrono::steady_clock::now();
@@ -749,14 +745,19 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   report["branched_map"] = branched_map_json(branched);
   report["branched_map"]["status"] = GCP::get_error_message(branched.code);
   report["distortion"] = distortion_json(branched.distortion);
+  // The form was accepted by integrate(): the queries below succeed.
+  std::vector<GCP::Boundary_image> boundary_images;
+  forms.boundary_images(coefficients, boundary_images);
   nlohmann::json boundary = nlohmann::json::array();
-  for(const GCP::Boundary_image& b : forms.boundary_images(coefficients))
+  for(const GCP::Boundary_image& b : boundary_images)
     boundary.push_back({{"edges", b.edges}, {"image_length", b.image_length},
                         {"vertical_deviation", b.vertical_deviation}});
   report["boundary_images"] = boundary;
   nlohmann::json zeros = nlohmann::json::array();
   int zero_count = 0;
-  for(const auto& zero : forms.zeros(coefficients))
+  std::vector<typename GCP::Holomorphic_one_forms<Mesh, Solver>::Zero_point> zero_points;
+  forms.zeros(coefficients, zero_points);
+  for(const auto& zero : zero_points)
   {
     const Point_3& p = mesh.point(zero.vertex);
     zeros.push_back({{"multiplicity", zero.multiplicity}, {"vertex", std::size_t(zero.vertex)},
@@ -766,7 +767,9 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   report["zeros"] = zeros;
   // The paper's approximation of the zeros, to compare with the index-based ones.
   nlohmann::json minima = nlohmann::json::array();
-  for(const auto v : forms.stretching_factor_minima(coefficients))
+  std::vector<boost::graph_traits<Mesh>::vertex_descriptor> stretching_minima;
+  forms.stretching_factor_minima(coefficients, stretching_minima);
+  for(const auto v : stretching_minima)
   {
     const Point_3& p = mesh.point(v);
     minima.push_back({{"vertex", std::size_t(v)}, {"position", {p.x(), p.y(), p.z()}}});

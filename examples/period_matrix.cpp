@@ -41,7 +41,9 @@ int main(int argc, char** argv)
   auto uv = mesh.add_property_map<halfedge_descriptor, Kernel::Point_2>("h:uv").first;
   Eigen::VectorXcd first = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
   first[0] = 1.;
-  const GCP::Map_distortion distortion = forms.integrate(first, uv);
+  GCP::Map_distortion distortion;
+  if(forms.integrate(first, uv, distortion) != GCP::OK)
+    return 1;
   std::cout << "mean angle error " << distortion.angle_mean_deg << " degrees\n";
   return 0;
 }

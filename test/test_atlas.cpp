@@ -79,7 +79,7 @@ void make_periodic_chart(Chart& c)
   GCP::Holomorphic_one_forms<Surface_mesh> forms(c.mesh);
   REQUIRE(forms.is_valid());
   REQUIRE(forms.genus() == 1);
-  forms.integrate(Eigen::VectorXcd::Ones(1), c.uv);
+  REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), c.uv) == GCP::OK);
   c.domain.first_side = 1.;
   c.domain.second_side = forms.period_matrix()(0, 0);
   c.domain.periodic = true;
@@ -685,7 +685,8 @@ TEST_CASE("Branched maps: no fold on any closed or bordered mesh of data/, zeros
       // face; with folds (or a vertex where the map turns three times), the
       // zeros inside faces are new vertices.
       UV_map plain = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:plain").first;
-      const GCP::Map_distortion d = forms.integrate(c, plain);
+      GCP::Map_distortion d;
+      REQUIRE(forms.integrate(c, plain, d) == GCP::OK);
       CHECK(map.folded_faces >= d.flipped_faces);
       if(map.folded_faces > 0)
         CHECK(map.split_faces > 0);
@@ -763,7 +764,7 @@ TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of ge
     CHECK(slits == 2 * (forms.genus() - 1));
     // The charts' flat areas add up to the area of the map of the form of the atlas.
     UV_map global = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:global_uv").first;
-    forms.integrate(atlas.coefficients, global);
+    REQUIRE(forms.integrate(atlas.coefficients, global) == GCP::OK);
     double global_area = 0.;
     for(auto f : faces(sm))
     {

@@ -12,8 +12,13 @@
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Eigen_matrix.h>
+#include <CGAL/Eigen_vector.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <Eigen/SparseLU>
+#include <boost/property_map/property_map.hpp>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -21,7 +26,9 @@
 #include <complex>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -146,7 +153,7 @@ Eigen::MatrixXd harmonic_edge_values(const GCP::Holomorphic_one_forms<Surface_me
   for(Eigen::Index k = 0; k < H.cols(); ++k)
   {
     std::map<Surface_mesh::Edge_index, double> values;
-    forms.harmonic_form(std::size_t(k), boost::make_assoc_property_map(values));
+    REQUIRE(forms.harmonic_form(std::size_t(k), boost::make_assoc_property_map(values)) == GCP::OK);
     for(std::size_t e = 0; e < d.edges.size(); ++e)
       H(Eigen::Index(e), k) = d.edge_orientation[e] * values[d.edges[e]];
   }
@@ -253,7 +260,9 @@ TEST_CASE("Real closed meshes of genus 1 to 12: invariants and residuals", "[for
         Eigen::VectorXcd c = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
         c[Eigen::Index(k)] = 1.;
         int total = 0, negative = 0;
-        for(const auto& zero : forms.zeros(c))
+        std::vector<GCP::Holomorphic_one_forms<Surface_mesh>::Zero_point> zeros;
+        REQUIRE(forms.zeros(c, zeros) == GCP::OK);
+        for(const auto& zero : zeros)
         {
           total += zero.multiplicity;
           negative += zero.multiplicity < 0 ? 1 : 0;
@@ -479,6 +488,283 @@ TEST_CASE("LDLT, conjugate gradients and CHOLMOD agree", "[forms]")
   REQUIRE(cholmod.is_valid());
   CHECK((ldlt.period_matrix() - cholmod.period_matrix()).cwiseAbs().maxCoeff() < 1e-8);
 #endif
+}
+
+namespace {
+
+// A hand-written model of SparseLinearAlgebraWithFactorTraits_d that provides
+// the concept's members and nothing more (no `solver()`, so the library can
+// neither split the analysis nor solve in blocks): a sparse Cholesky
+// factorization of the full matrix with its own fill-reducing ordering.
+// Copies share the factorization (Eigen's solvers cannot be copied).
+class Hand_written_llt
+{
+public:
+  typedef double NT;
+  typedef CGAL::Eigen_vector<double> Vector;
+  typedef CGAL::Eigen_sparse_matrix<double> Matrix;
+  bool factor(const Matrix& A, NT& D)
+  {
+    D = 1.;
+    llt_->compute(A.eigen_object());
+    return llt_->info() == Eigen::Success;
+  }
+  bool linear_solver(const Vector& B, Vector& X)
+  {
+    X = llt_->solve(B);
+    return llt_->info() == Eigen::Success;
+  }
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D)
+  {
+    return factor(A, D) && linear_solver(B, X);
+  }
+
+private:
+  typedef Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int> > LLT;
+  std::shared_ptr<LLT> llt_ = std::make_shared<LLT>();
+};
+
+typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int> > >
+  Sparse_lu_traits;
+
+// The period matrix of `sm` with `Solver`, and how far it is from the default solver's.
+template <class Solver>
+double period_matrix_difference(const Surface_mesh& sm, const GCP::Holomorphic_one_forms<Surface_mesh>& reference,
+                                const Solver& solver = Solver())
+{
+  GCP::Holomorphic_one_forms<Surface_mesh, Solver> forms(sm, GCP::Holomorphic_options(), solver);
+  INFO(forms.error_message());
+  REQUIRE(forms.is_valid());
+  REQUIRE(forms.period_matrix().rows() == reference.period_matrix().rows());
+  return (forms.period_matrix() - reference.period_matrix()).cwiseAbs().maxCoeff();
+}
+
+} // namespace
+
+TEST_CASE("Any model of the solver concept gives the default solver's period matrix", "[forms][solvers]")
+{
+  // SparseLU's info() is unset between analyzePattern() and factorize(): the
+  // library must not read it there (it did, and refused the Laplacian).
+  STATIC_REQUIRE(GCP::internal::Has_pattern_analysis<Sparse_lu_traits>::value);
+  STATIC_REQUIRE(!GCP::internal::Has_pattern_analysis<Hand_written_llt>::value);
+  for(const char* name : {"double-torus.obj", "half-torus.obj", "chipped-torus.obj"})
+  {
+    SECTION(name)
+    {
+      const Surface_mesh sm = read_data(name);
+      GCP::Holomorphic_one_forms<Surface_mesh> reference(sm);
+      REQUIRE(reference.is_valid());
+      GCP::CG_solver_traits cg;
+      cg.solver().setTolerance(1e-13);
+      cg.solver().setMaxIterations(100000);
+      // Direct solvers agree to round-off; CG to its tolerance.
+      CHECK(period_matrix_difference<Sparse_lu_traits>(sm, reference) < 1e-10);
+      CHECK(period_matrix_difference<GCP::LDLT_solver_traits>(sm, reference) < 1e-10);
+      CHECK(period_matrix_difference<Hand_written_llt>(sm, reference) < 1e-10);
+      CHECK(period_matrix_difference(sm, reference, cg) < 1e-8);
+    }
+  }
+  // The one-shot functions take the same solvers as a named parameter.
+  const Surface_mesh half = read_data("half-torus.obj");
+  const GCP::Global_conformal_map_result lu =
+    GCP::compute_period_matrix(half, CGAL::parameters::sparse_linear_solver(Sparse_lu_traits()));
+  CHECK(lu.code == GCP::OK);
+}
+
+namespace {
+
+typedef GCP::Holomorphic_one_forms<Surface_mesh> Forms;
+
+// Calls every query of `forms` that takes coefficients with `c` and checks
+// that each refuses it with `expected`, writing nothing.
+void check_refused(const Forms& forms, const Surface_mesh& sm, const Eigen::VectorXcd& c, GCP::Error_code expected)
+{
+  CHECK(forms.check_coefficients(c) == expected);
+  const Point_2 untouched(-7., -7.);
+  auto uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), sm);
+  for(auto h : halfedges(sm))
+    put(uv, h, untouched);
+  GCP::Map_distortion distortion;
+  distortion.angle_mean_deg = -1.;
+  CHECK(forms.integrate(c, uv, distortion) == expected);
+  CHECK(distortion.angle_mean_deg == -1.);
+  CHECK(forms.integrate(c, uv) == expected);
+  std::size_t written = 0;
+  for(auto h : halfedges(sm))
+    written += get(uv, h) != untouched ? 1 : 0;
+  CHECK(written == 0);
+
+  std::map<Surface_mesh::Edge_index, Complex> form;
+  CHECK(forms.holomorphic_form(c, boost::make_assoc_property_map(form)) == expected);
+  CHECK(form.empty());
+  std::vector<Forms::Zero_point> zeros(1, Forms::Zero_point{Forms::vertex_descriptor(), 7});
+  CHECK(forms.zeros(c, zeros) == expected);
+  CHECK((zeros.size() == 1 && zeros[0].multiplicity == 7));
+  double value = -1.;
+  CHECK(forms.non_uniformity(c, value) == expected);
+  CHECK(value == -1.);
+  std::vector<Forms::vertex_descriptor> minima;
+  CHECK(forms.stretching_factor_minima(c, minima) == expected);
+  CHECK(minima.empty());
+  std::vector<GCP::Boundary_image> images;
+  CHECK(forms.boundary_images(c, images) == expected);
+  CHECK(images.empty());
+  const GCP::Branched_map<Surface_mesh> branched = forms.branched_map(c);
+  CHECK(branched.code == expected);
+  CHECK(!branched.message.empty());
+  CHECK(branched.triangles.empty());
+  const GCP::Conformal_atlas<Surface_mesh> atlas = forms.conformal_atlas(c);
+  CHECK(atlas.code == expected);
+  CHECK(!atlas.message.empty());
+  CHECK(atlas.charts.empty());
+}
+
+} // namespace
+
+TEST_CASE("Misuse: every query refuses wrong coefficients with its own code", "[forms][misuse]")
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for(const char* name : {"eight.off", "half-torus.obj", "chipped-torus.obj"})
+  {
+    SECTION(name)
+    {
+      const Surface_mesh sm = read_data(name);
+      const Forms forms(sm);
+      REQUIRE(forms.is_valid());
+      const Eigen::Index n = Eigen::Index(forms.number_of_forms());
+      REQUIRE(n >= 1);
+      for(const Eigen::Index size : {Eigen::Index(0), Eigen::Index(1), n - 1, n + 1, 2 * n + 1})
+        if(size != n)
+        {
+          INFO(size << " coefficients for " << n << " forms");
+          check_refused(forms, sm, Eigen::VectorXcd::Ones(size), GCP::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
+        }
+      Eigen::VectorXcd c = Eigen::VectorXcd::Ones(n);
+      c[n - 1] = Complex(nan, 0.);
+      check_refused(forms, sm, c, GCP::ERROR_INVALID_COEFFICIENTS);
+      c[n - 1] = Complex(1., inf);
+      check_refused(forms, sm, c, GCP::ERROR_INVALID_COEFFICIENTS);
+      check_refused(forms, sm, Eigen::VectorXcd::Zero(n), GCP::ERROR_INVALID_COEFFICIENTS);
+
+      // The same coefficients, well formed, are accepted by every query.
+      const Eigen::VectorXcd good = Eigen::VectorXcd::Ones(n);
+      CHECK(forms.check_coefficients(good) == GCP::OK);
+      auto uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), sm);
+      GCP::Map_distortion distortion;
+      CHECK(forms.integrate(good, uv, distortion) == GCP::OK);
+      CHECK(std::isfinite(distortion.angle_mean_deg));
+      std::vector<Forms::Zero_point> zeros;
+      CHECK(forms.zeros(good, zeros) == GCP::OK);
+      double value = -1.;
+      CHECK(forms.non_uniformity(good, value) == GCP::OK);
+      CHECK(std::isfinite(value));
+      std::vector<GCP::Boundary_image> images;
+      CHECK(forms.boundary_images(good, images) == GCP::OK);
+      CHECK(images.size() == forms.topology().number_of_boundary_loops());
+
+      // Other arguments out of range.
+      std::map<Surface_mesh::Edge_index, double> real_form;
+      const std::size_t harmonic = forms.is_bordered() ? forms.number_of_forms() : std::size_t(2 * forms.genus());
+      CHECK(forms.harmonic_form(harmonic, boost::make_assoc_property_map(real_form)) == GCP::ERROR_WRONG_PARAMETER);
+      CHECK(real_form.empty());
+      CHECK(forms.harmonic_form(harmonic - 1, boost::make_assoc_property_map(real_form)) == GCP::OK);
+      CHECK(forms.most_uniform_form(0).size() == 0);
+      CHECK(forms.lattice_minima(0).empty());
+      CHECK(forms.topology().generator(forms.topology().number_of_generators()).empty());
+      CHECK(std::isnan(forms.topology().generator_length(forms.topology().number_of_generators())));
+      std::map<Surface_mesh::Edge_index, int> cocycle;
+      CHECK(forms.topology().cocycle(forms.topology().number_of_generators(), boost::make_assoc_property_map(cocycle)) ==
+            GCP::ERROR_WRONG_PARAMETER);
+      CHECK(cocycle.empty());
+    }
+  }
+}
+
+TEST_CASE("Misuse: queries on an invalid object return its error", "[forms][misuse]")
+{
+  // A sphere (valid mesh, no form), a Moebius strip (invalid mesh), and a
+  // torus with a base vertex out of range (invalid option).
+  GCP::Holomorphic_options bad_base;
+  bad_base.topology.base_vertex = 1000000;
+  const Surface_mesh torus = read_data("torus.obj");
+  const Surface_mesh sphere = read_data("sphere.obj");
+  Surface_mesh moebius;
+  CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/moebius.obj", moebius); // may refuse: then empty
+  const std::pair<const Surface_mesh*, GCP::Holomorphic_options> cases[] = {
+    {&sphere, GCP::Holomorphic_options()}, {&moebius, GCP::Holomorphic_options()}, {&torus, bad_base}};
+  for(const auto& input : cases)
+  {
+    const Surface_mesh& sm = *input.first;
+    const Forms forms(sm, input.second);
+    INFO(num_faces(sm) << " faces: " << forms.error_message());
+    REQUIRE(!forms.is_valid());
+    const GCP::Error_code code = forms.error_code();
+    CHECK(!forms.error_message().empty());
+    CHECK(forms.number_of_forms() == 0);
+    CHECK(forms.period_matrix().size() == 0);
+    CHECK(forms.harmonic_gram().size() == 0);
+    CHECK(std::isnan(forms.reduced_modulus().real()));
+    CHECK(forms.lattice_minima().empty());
+    CHECK(forms.most_uniform_form().size() == 0);
+    std::map<Surface_mesh::Edge_index, double> real_form;
+    CHECK(forms.harmonic_form(0, boost::make_assoc_property_map(real_form)) == code);
+    CHECK(real_form.empty());
+    for(const Eigen::Index size : {0, 1, 2})
+      check_refused(forms, sm, Eigen::VectorXcd::Ones(size), code);
+    // The topology's queries are safe too.
+    const GCP::Surface_topology<Surface_mesh>& topology = forms.topology();
+    CHECK(topology.generator(0).empty());
+    auto cut = get(CGAL::dynamic_edge_property_t<bool>(), sm);
+    if(!topology.is_valid())
+    {
+      std::map<Surface_mesh::Edge_index, int> cocycle;
+      CHECK(topology.cocycle(0, boost::make_assoc_property_map(cocycle)) == topology.error_code());
+      CHECK(topology.cut_graph(cut) == 0);
+    }
+    // The one-shot functions say the same.
+    Surface_mesh copy = sm;
+    auto uv = copy.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
+    if(input.second.topology.base_vertex == 0)
+      CHECK(GCP::global_conformal_map(copy, uv).code == code);
+  }
+}
+
+TEST_CASE("global_conformal_map on bordered meshes: the first symmetric form", "[forms][bordered]")
+{
+  // It built g coefficients where number_of_forms() are needed: the half
+  // torus (g = 0) crashed, the chipped torus (g = 1, 2 forms) failed Eigen's assertion.
+  for(const char* name : {"half-torus.obj", "chipped-torus.obj", "eight-hole.off"})
+  {
+    SECTION(name)
+    {
+      Surface_mesh sm = read_data(name);
+      const Forms forms(sm);
+      REQUIRE(forms.is_valid());
+      REQUIRE(forms.is_bordered());
+      auto uv = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
+      const GCP::Global_conformal_map_result map = GCP::global_conformal_map(sm, uv);
+      REQUIRE(map.code == GCP::OK);
+      CHECK((map.period_matrix - forms.period_matrix()).cwiseAbs().maxCoeff() == 0.);
+      // The same map as integrate() of the first basis form.
+      Eigen::VectorXcd first = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
+      first[0] = 1.;
+      auto expected = get(CGAL::dynamic_halfedge_property_t<Point_2>(), sm);
+      GCP::Map_distortion distortion;
+      REQUIRE(forms.integrate(first, expected, distortion) == GCP::OK);
+      std::size_t different = 0, not_finite = 0;
+      for(auto f : faces(sm))
+        for(auto h : CGAL::halfedges_around_face(halfedge(f, sm), sm))
+        {
+          different += get(uv, h) != get(expected, h) ? 1 : 0;
+          not_finite += std::isfinite(get(uv, h).x()) && std::isfinite(get(uv, h).y()) ? 0 : 1;
+        }
+      CHECK(different == 0);
+      CHECK(not_finite == 0);
+      CHECK(map.distortion.angle_mean_deg == distortion.angle_mean_deg);
+      CHECK(map.distortion.angle_mean_deg < 20.);
+    }
+  }
 }
 
 #if defined(GCP_HAS_CHOLMOD)
@@ -838,7 +1124,8 @@ TEST_CASE("Conformal map of the torus: angle error and seams", "[forms]")
     GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
     REQUIRE(forms.is_valid());
     auto uv = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
-    const GCP::Map_distortion d = forms.integrate(Eigen::VectorXcd::Ones(1), uv);
+    GCP::Map_distortion d;
+    REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), uv, d) == GCP::OK);
     INFO(num_faces(sm) << " faces: mean angle error " << d.angle_mean_deg << " deg");
     CHECK(d.angle_mean_deg <= (n == 128 ? 0.7 : 0.35));
     CHECK(d.flipped_faces == 0);
@@ -846,7 +1133,8 @@ TEST_CASE("Conformal map of the torus: angle error and seams", "[forms]")
     // From 20,000 faces (here n = 256) two threads measure the distortion in
     // parts as the walk places the faces: whichever measured which part, the
     // sums are merged in the same order.
-    const GCP::Map_distortion again = forms.integrate(Eigen::VectorXcd::Ones(1), uv);
+    GCP::Map_distortion again;
+    REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), uv, again) == GCP::OK);
     CHECK(again.angle_mean_deg == d.angle_mean_deg);
     CHECK(again.angle_max_deg == d.angle_max_deg);
     CHECK(again.qc_mean == d.qc_mean);
@@ -936,7 +1224,8 @@ void check_horizontal_boundaries(const Surface_mesh& sm, std::size_t expected_lo
   {
     Eigen::VectorXcd c = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
     c[Eigen::Index(k)] = 1.;
-    const std::vector<GCP::Boundary_image> images = forms.boundary_images(c);
+    std::vector<GCP::Boundary_image> images;
+    REQUIRE(forms.boundary_images(c, images) == GCP::OK);
     REQUIRE(images.size() == b);
     for(const GCP::Boundary_image& image : images)
     {
@@ -986,7 +1275,8 @@ TEST_CASE("Double cover of the cases a naive gluing breaks on", "[forms][bordere
     CHECK(forms.period_genus() == 1);
     CHECK(forms.residuals().im_period_min_eigenvalue > 0.);
     CHECK(forms.residuals().mirror_symmetry < 1e-10);
-    const std::vector<GCP::Boundary_image> images = forms.boundary_images(Eigen::VectorXcd::Ones(1));
+    std::vector<GCP::Boundary_image> images;
+    REQUIRE(forms.boundary_images(Eigen::VectorXcd::Ones(1), images) == GCP::OK);
     REQUIRE(images.size() == 2);
     CHECK(images[0].edges == around);
     for(const GCP::Boundary_image& image : images)
@@ -1075,19 +1365,24 @@ TEST_CASE("The most uniform form is no worse than every basis form", "[forms][un
       GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
       REQUIRE(forms.is_valid());
       const Eigen::Index n = Eigen::Index(forms.number_of_forms());
+      const auto non_uniformity = [&](const Eigen::VectorXcd& c) {
+        double value = std::numeric_limits<double>::quiet_NaN();
+        REQUIRE(forms.non_uniformity(c, value) == GCP::OK);
+        return value;
+      };
       double best_basis = std::numeric_limits<double>::infinity();
       for(Eigen::Index k = 0; k < n; ++k)
       {
         Eigen::VectorXcd e = Eigen::VectorXcd::Zero(n);
         e[k] = 1.;
-        best_basis = std::min(best_basis, forms.non_uniformity(e));
+        best_basis = std::min(best_basis, non_uniformity(e));
         // Invariant under phi -> lambda phi.
-        CHECK_THAT(forms.non_uniformity(Complex(0.3, -2.) * e), WithinAbs(forms.non_uniformity(e), 1e-9));
+        CHECK_THAT(non_uniformity(Complex(0.3, -2.) * e), WithinAbs(non_uniformity(e), 1e-9));
       }
       const Eigen::VectorXcd optimal = forms.most_uniform_form();
       CHECK_THAT(optimal.norm(), WithinAbs(1., 1e-12));
-      INFO("best basis " << best_basis << ", optimum " << forms.non_uniformity(optimal));
-      CHECK(forms.non_uniformity(optimal) <= best_basis);
+      INFO("best basis " << best_basis << ", optimum " << non_uniformity(optimal));
+      CHECK(non_uniformity(optimal) <= best_basis);
     }
   }
 }

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <complex>
 #include <filesystem>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -231,6 +232,31 @@ GCP::Genus_zero_map_result map_and_check_disk(const Surface_mesh& sm,
 }
 
 } // namespace
+
+TEST_CASE("Misuse: genus-0 options and centres out of range", "[genus0][misuse]")
+{
+  const Surface_mesh octa = octahedron();
+  auto sphere = get(CGAL::dynamic_vertex_property_t<Point_3>(), octa);
+  GCP::Genus_zero_map_options negative;
+  negative.max_optimization_steps = -1;
+  CHECK(GCP::conformal_map_to_sphere(octa, sphere, negative).code == GCP::ERROR_WRONG_PARAMETER);
+  GCP::Genus_zero_map_options not_a_number;
+  not_a_number.optimization_tolerance = std::numeric_limits<double>::quiet_NaN();
+  CHECK(GCP::conformal_map_to_sphere(octa, sphere, not_a_number).code == GCP::ERROR_WRONG_PARAMETER);
+  Surface_mesh disk;
+  REQUIRE(GCP::make_planar_disk(1., 4, disk));
+  auto uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), disk);
+  CHECK(GCP::conformal_map_to_disk(disk, boost::graph_traits<Surface_mesh>::null_vertex(), uv, negative).code ==
+        GCP::ERROR_WRONG_PARAMETER);
+  // A centre that is not a vertex of the mesh; the wrong topology.
+  CHECK(GCP::conformal_map_to_disk(disk, Surface_mesh::Vertex_index(num_vertices(disk) + 3), uv).code ==
+        GCP::ERROR_WRONG_PARAMETER);
+  auto octa_uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), octa);
+  CHECK(GCP::conformal_map_to_disk(octa, boost::graph_traits<Surface_mesh>::null_vertex(), octa_uv).code ==
+        GCP::ERROR_WRONG_PARAMETER);
+  auto disk_sphere = get(CGAL::dynamic_vertex_property_t<Point_3>(), disk);
+  CHECK(GCP::conformal_map_to_sphere(disk, disk_sphere).code == GCP::ERROR_WRONG_PARAMETER);
+}
 
 TEST_CASE("Sphere maps of the smallest closed meshes", "[genus0]")
 {

@@ -1,9 +1,11 @@
 // Pictures: the textured rendering of a parameterized torus (fit, checker,
-// projection, markers), its UV layout, bad input, and the PNG writer.
+// projection, markers), its UV layout, bad input, the PNG writer and the
+// textured OBJ writer.
 
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
 #include <CGAL/Global_conformal_parameterization/draw_parameterization.h>
 #include <CGAL/Global_conformal_parameterization/IO/write_png.h>
+#include <CGAL/Global_conformal_parameterization/IO/write_textured_obj.h>
 #include <CGAL/Global_conformal_parameterization/make_surfaces.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -22,6 +24,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -48,7 +51,7 @@ struct Parameterized_torus
     GCP::Holomorphic_one_forms<Surface_mesh> forms(mesh);
     REQUIRE(forms.is_valid());
     uv = mesh.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
-    forms.integrate(Eigen::VectorXcd::Ones(1), uv);
+    REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), uv) == GCP::OK);
   }
 };
 
@@ -268,9 +271,11 @@ TEST_CASE("Genus 2 and bordered data meshes: both pictures, zeros marked", "[pic
     Eigen::VectorXcd coefficients = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
     coefficients[0] = 1.;
     Uv_map uv = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
-    forms.integrate(coefficients, uv);
+    REQUIRE(forms.integrate(coefficients, uv) == GCP::OK);
+    std::vector<GCP::Holomorphic_one_forms<Surface_mesh>::Zero_point> zero_points;
+    REQUIRE(forms.zeros(coefficients, zero_points) == GCP::OK);
     std::vector<vertex_descriptor> zeros;
-    for(const auto& zero : forms.zeros(coefficients))
+    for(const auto& zero : zero_points)
       zeros.push_back(zero.vertex);
 
     GCP::Render_options options;
@@ -508,4 +513,93 @@ TEST_CASE("write_png fails cleanly on an unwritable path and round-trips pixels"
   REQUIRE(png_image_finish_read(&png, nullptr, pixels.data(), 0, nullptr) != 0);
   CHECK(pixels == image.pixels);
   std::remove(path.c_str());
+}
+
+TEST_CASE("write_textured_obj writes one vt per corner that reads back exactly", "[pictures][obj]")
+{
+  const Parameterized_torus& t = torus();
+  std::ostringstream out;
+  auto group = [](Surface_mesh::Face_index f) { return int(std::size_t(f) / 1000); };
+  REQUIRE(GCP::write_textured_obj(out, t.mesh, t.uv,
+                                  CGAL::parameters::face_patch_map(
+                                    boost::make_function_property_map<Surface_mesh::Face_index>(group))));
+
+  // Read it back: points, corners and faces.
+  std::istringstream in(out.str());
+  std::vector<Point_3> points;
+  std::vector<Point_2> corners;
+  std::vector<std::array<std::pair<std::size_t, std::size_t>, 3> > triangles;
+  std::vector<std::string> groups;
+  std::string keyword;
+  while(in >> keyword)
+  {
+    if(keyword == "v")
+    {
+      double x, y, z;
+      in >> x >> y >> z;
+      points.emplace_back(x, y, z);
+    }
+    else if(keyword == "vt")
+    {
+      double u, v;
+      in >> u >> v;
+      corners.emplace_back(u, v);
+    }
+    else if(keyword == "g")
+    {
+      std::string name;
+      in >> name;
+      groups.push_back(name);
+    }
+    else
+    {
+      REQUIRE(keyword == "f");
+      std::array<std::pair<std::size_t, std::size_t>, 3> corner;
+      for(auto& c : corner)
+      {
+        char slash;
+        in >> c.first >> slash >> c.second;
+        REQUIRE(slash == '/');
+      }
+      triangles.push_back(corner);
+    }
+  }
+  REQUIRE(points.size() == num_vertices(t.mesh));
+  REQUIRE(corners.size() == 3 * num_faces(t.mesh));
+  REQUIRE(triangles.size() == num_faces(t.mesh));
+  CHECK(groups.size() == (num_faces(t.mesh) + 999) / 1000);
+  CHECK(groups.front() == "chart0");
+  std::size_t f = 0, mismatches = 0;
+  for(auto fd : faces(t.mesh))
+  {
+    std::size_t k = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(fd, t.mesh), t.mesh))
+    {
+      const auto& c = triangles[f][k++];
+      mismatches += points[c.first - 1] != t.mesh.point(target(h, t.mesh)) ? 1 : 0;
+      mismatches += corners[c.second - 1] != get(t.uv, h) ? 1 : 0; // 17 digits: exact
+    }
+    ++f;
+  }
+  CHECK(mismatches == 0);
+
+  // A UV that is not finite: nothing is written.
+  auto broken = get(CGAL::dynamic_halfedge_property_t<Point_2>(), t.mesh);
+  for(auto h : halfedges(t.mesh))
+    put(broken, h, get(t.uv, h));
+  put(broken, halfedge(*faces(t.mesh).begin(), t.mesh), Point_2(std::numeric_limits<double>::quiet_NaN(), 0.));
+  std::ostringstream refused;
+  CHECK(!GCP::write_textured_obj(refused, t.mesh, broken));
+  CHECK(refused.str().empty());
+  CHECK(!GCP::write_textured_obj(std::string("/nonexistent-folder/out.obj"), t.mesh, t.uv));
+}
+
+TEST_CASE("Misuse: a marker that is not a vertex of the mesh", "[pictures][misuse]")
+{
+  const Parameterized_torus& t = torus();
+  GCP::Rgb_image image;
+  const std::vector<vertex_descriptor> markers{vertex_descriptor(num_vertices(t.mesh) + 1)};
+  const GCP::Render_result r = GCP::render_textured_mesh(t.mesh, t.uv, markers, GCP::Render_options(), image);
+  CHECK(r.code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(image.pixels.empty());
 }

@@ -6,12 +6,17 @@
 #include <CGAL/Global_conformal_parameterization/make_surfaces.h>
 #include <CGAL/Global_conformal_parameterization/modify_topology.h>
 #include <CGAL/Global_conformal_parameterization/punch_holes.h>
+#include <CGAL/Global_conformal_parameterization/seam_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/Seam_mesh.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
 #include <catch2/catch.hpp>
 
@@ -181,33 +186,50 @@ void check_topology(const Mesh& tm, int expected_genus, std::size_t expected_bou
   }
 }
 
-// Cutting along the cut graph with CGAL::Seam_mesh gives one disk.
+// Cutting along the cut graph with CGAL::Seam_mesh gives one disk, on which
+// Surface_mesh_parameterization's own functions run.
 void check_cut_graph_is_a_disk(const Surface_mesh& input)
 {
   Surface_mesh sm = input; // the seam maps are properties of the mesh: work on a copy
   typedef Surface_mesh::Property_map<Surface_mesh::Edge_index, bool> Seam_edges;
   typedef Surface_mesh::Property_map<Surface_mesh::Vertex_index, bool> Seam_vertices;
+  typedef CGAL::Seam_mesh<Surface_mesh, Seam_edges, Seam_vertices> Seam;
+  typedef boost::graph_traits<Seam>::halfedge_descriptor seam_halfedge;
   Seam_edges seam_edges = sm.add_property_map<Surface_mesh::Edge_index, bool>("e:seam", false).first;
   Seam_vertices seam_vertices = sm.add_property_map<Surface_mesh::Vertex_index, bool>("v:seam", false).first;
 
   GCP::Surface_topology<Surface_mesh> topology(sm);
   REQUIRE(topology.is_valid());
-  const std::size_t cut_edges = topology.cut_graph(seam_edges);
+  Seam seam_mesh(sm, seam_edges, seam_vertices);
+  std::size_t added = 0;
+  REQUIRE(GCP::add_cut_graph_seams(topology, seam_mesh, added) == GCP::OK);
+  auto cut = get(CGAL::dynamic_edge_property_t<bool>(), sm);
+  CHECK(added == topology.cut_graph(cut));
+  CHECK(seam_mesh.number_of_seam_edges() == added);
   for(auto e : edges(sm))
-    if(get(seam_edges, e))
+  {
+    CHECK(get(seam_edges, e) == get(cut, e));
+    if(get(cut, e))
     {
       CHECK(!is_border(e, sm));
-      put(seam_vertices, source(e, sm), true);
-      put(seam_vertices, target(e, sm), true);
+      CHECK(get(seam_vertices, source(e, sm)));
+      CHECK(get(seam_vertices, target(e, sm)));
     }
-  CGAL::Seam_mesh<Surface_mesh, Seam_edges, Seam_vertices> seam_mesh(sm, seam_edges, seam_vertices);
-  seam_mesh.set_seam_edges_number(cut_edges);
+  }
+  // A second call would mark the seams twice: refused (a disk has none: nothing to mark again).
+  std::size_t again = 0;
+  CHECK(GCP::add_cut_graph_seams(topology, seam_mesh, again) == (added > 0 ? GCP::ERROR_WRONG_PARAMETER : GCP::OK));
+  CHECK(again == 0);
 
+  // The counts Seam_mesh reports are those of its halfedge structure.
+  CHECK(std::size_t(num_halfedges(seam_mesh)) == std::size_t(std::distance(halfedges(seam_mesh).begin(),
+                                                                           halfedges(seam_mesh).end())));
+  CHECK(std::size_t(num_halfedges(seam_mesh)) == 2 * std::size_t(num_edges(seam_mesh)));
   const long long chi = (long long)(num_vertices(seam_mesh)) - (long long)(num_edges(seam_mesh)) +
                         (long long)(num_faces(seam_mesh));
   CHECK(chi == 1);
   std::size_t border_cycles = 0;
-  std::set<typename boost::graph_traits<decltype(seam_mesh)>::halfedge_descriptor> seen;
+  std::set<seam_halfedge> seen;
   for(auto h : halfedges(seam_mesh))
   {
     if(!is_border(h, seam_mesh) || seen.count(h))
@@ -217,6 +239,34 @@ void check_cut_graph_is_a_disk(const Surface_mesh& input)
       seen.insert(c);
   }
   CHECK(border_cycles == 1);
+
+  // Tutte's embedding onto a circle (Surface_mesh_parameterization) of the
+  // seam mesh: a disk, so SMP succeeds and no face turns over. Not on a
+  // sphere, whose cut is one edge: a border of two edges is no polygon.
+  if(seen.size() < 3)
+  {
+    CHECK((topology.is_closed() && topology.genus() == 0));
+    return;
+  }
+  typedef Surface_mesh::Property_map<Surface_mesh::Halfedge_index, Kernel::Point_2> Seam_uv;
+  Seam_uv uv = sm.add_property_map<Surface_mesh::Halfedge_index, Kernel::Point_2>("h:seam_uv").first;
+  const seam_halfedge border = CGAL::Polygon_mesh_processing::longest_border(seam_mesh).first;
+  REQUIRE(border != seam_halfedge());
+  typedef CGAL::Surface_mesh_parameterization::Circular_border_uniform_parameterizer_3<Seam> Circle;
+  typedef CGAL::Surface_mesh_parameterization::Barycentric_mapping_parameterizer_3<Seam, Circle> Tutte;
+  REQUIRE(CGAL::Surface_mesh_parameterization::parameterize(seam_mesh, Tutte(), border, uv) ==
+          CGAL::Surface_mesh_parameterization::OK);
+  std::size_t flipped = 0;
+  for(auto f : faces(seam_mesh))
+  {
+    const seam_halfedge h = halfedge(f, seam_mesh);
+    // The UV of a seam mesh vertex is stored on one halfedge of the mesh.
+    const auto point = [&](seam_halfedge c) { return get(uv, target(c, seam_mesh)); };
+    flipped += CGAL::orientation(point(h), point(next(h, seam_mesh)), point(next(next(h, seam_mesh), seam_mesh))) !=
+                   CGAL::LEFT_TURN ? 1 : 0;
+  }
+  CHECK(flipped == 0);
+
   // Pruned: every vertex of the cut graph that is not on the border has cut degree >= 2.
   std::map<Surface_mesh::Vertex_index, int> degree;
   for(auto e : edges(sm))
@@ -426,6 +476,47 @@ TEST_CASE("Punching holes adds one boundary loop per hole and keeps the genus", 
   REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 8, sm));
   std::vector<Surface_mesh::Vertex_index> none;
   CHECK(GCP::punch_holes(sm, none, -1., out).code == GCP::ERROR_WRONG_PARAMETER);
+  // Misuse: a seed of another mesh (here an index past the end), the input as output.
+  const std::vector<Surface_mesh::Vertex_index> foreign{*vertices(sm).begin(),
+                                                        Surface_mesh::Vertex_index(num_vertices(sm) + 5)};
+  const GCP::Hole_punching_result r = GCP::punch_holes(sm, foreign, 0., out);
+  CHECK(r.code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(r.message.find("seed 1") != std::string::npos);
+  const std::size_t faces_before = num_faces(sm);
+  CHECK(GCP::punch_holes(sm, none, 0., sm).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(num_faces(sm) == faces_before);
+  CHECK(GCP::modify_topology(sm, sm).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(num_faces(sm) == faces_before);
+}
+
+TEST_CASE("Misuse: add_cut_graph_seams refuses another mesh and an invalid topology", "[topology][misuse]")
+{
+  typedef Surface_mesh::Property_map<Surface_mesh::Edge_index, bool> Seam_edges;
+  typedef Surface_mesh::Property_map<Surface_mesh::Vertex_index, bool> Seam_vertices;
+  typedef CGAL::Seam_mesh<Surface_mesh, Seam_edges, Seam_vertices> Seam;
+  Surface_mesh sm, other;
+  REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 8, sm));
+  other = sm;
+  Seam_edges edges_of_other = other.add_property_map<Surface_mesh::Edge_index, bool>("e:seam", false).first;
+  Seam_vertices vertices_of_other = other.add_property_map<Surface_mesh::Vertex_index, bool>("v:seam", false).first;
+  Seam seam_of_other(other, edges_of_other, vertices_of_other);
+  const GCP::Surface_topology<Surface_mesh> topology(sm);
+  REQUIRE(topology.is_valid());
+  std::size_t added = 7;
+  CHECK(GCP::add_cut_graph_seams(topology, seam_of_other, added) == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(added == 7);
+  CHECK(seam_of_other.number_of_seam_edges() == 0);
+  GCP::Topology_options bad;
+  bad.base_vertex = num_vertices(sm);
+  const GCP::Surface_topology<Surface_mesh> invalid(sm, bad);
+  REQUIRE(invalid.error_code() == GCP::ERROR_WRONG_PARAMETER);
+  Seam_edges seam_edges = sm.add_property_map<Surface_mesh::Edge_index, bool>("e:seam", false).first;
+  Seam_vertices seam_vertices = sm.add_property_map<Surface_mesh::Vertex_index, bool>("v:seam", false).first;
+  Seam seam_mesh(sm, seam_edges, seam_vertices);
+  CHECK(GCP::add_cut_graph_seams(invalid, seam_mesh, added) == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(seam_mesh.number_of_seam_edges() == 0);
+  auto cut = get(CGAL::dynamic_edge_property_t<bool>(), sm);
+  CHECK(invalid.cut_graph(cut) == 0);
 }
 
 TEST_CASE("Automatic topology modification makes the map of spot more uniform", "[topology]")
@@ -500,8 +591,9 @@ TEST_CASE("Automatic topology modification makes the map of spot more uniform", 
   GCP::Holomorphic_one_forms<Surface_mesh> forms(out);
   REQUIRE(forms.is_valid());
   auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), out);
-  CHECK_THAT(forms.integrate(forms.most_uniform_form(options.form_evaluations), uv).log_area_scale_std,
-             Catch::Matchers::WithinRel(r.non_uniformity.back(), 1e-9));
+  GCP::Map_distortion d;
+  REQUIRE(forms.integrate(forms.most_uniform_form(options.form_evaluations), uv, d) == GCP::OK);
+  CHECK_THAT(d.log_area_scale_std, Catch::Matchers::WithinRel(r.non_uniformity.back(), 1e-9));
 
   // Polyhedron_3 punches the same holes.
   const Polyhedron poly = read_mesh<Polyhedron>("spot.obj");

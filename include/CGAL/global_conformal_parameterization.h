@@ -13,6 +13,8 @@
 #include <CGAL/Global_conformal_parameterization/IO/read_polygon_soup_file.h>
 #include <CGAL/Global_conformal_parameterization/prepare_polygon_soup.h>
 #include <CGAL/Global_conformal_parameterization/Surface_topology.h>
+#include <CGAL/Global_conformal_parameterization/seam_mesh.h>
+#include <CGAL/Global_conformal_parameterization/IO/write_textured_obj.h>
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
 #include <CGAL/Global_conformal_parameterization/Chart_domain.h>

@@ -38,7 +38,9 @@ enum Error_code
   ERROR_MALFORMED_FILE,            ///< A syntax error, a truncated file, or a header declaring more than the file holds.
   ERROR_MAP_NOT_BIJECTIVE,         ///< No one-to-one map was found: some face images would turn the wrong way (the map is still written, for inspection).
   ERROR_COORDINATE_OUT_OF_RANGE,   ///< The mesh is too small or too large for double precision (below 2^-200 across, or coordinates above 2^200).
-  ERROR_FOLDED_MAP                 ///< The map of the form folds somewhere and no disk of faces around the fold could be mapped again without a fold.
+  ERROR_FOLDED_MAP,                ///< The map of the form folds somewhere and no disk of faces around the fold could be mapped again without a fold.
+  ERROR_WRONG_NUMBER_OF_COEFFICIENTS, ///< A form was given by a number of coefficients other than `Holomorphic_one_forms::number_of_forms()`.
+  ERROR_INVALID_COEFFICIENTS       ///< The coefficients of a form are all zero, or one is NaN or infinite, or the form they give overflows.
 };
 
 /// \ingroup PkgGlobalConformalParameterizationEnums
@@ -74,6 +76,8 @@ inline const char* get_error_message(int error_code)
     case ERROR_MAP_NOT_BIJECTIVE: return "No one-to-one map was found";
     case ERROR_COORDINATE_OUT_OF_RANGE: return "The mesh's coordinates are out of range";
     case ERROR_FOLDED_MAP: return "The map of the form folds and could not be mapped again without a fold";
+    case ERROR_WRONG_NUMBER_OF_COEFFICIENTS: return "The number of coefficients is not the number of basis forms";
+    case ERROR_INVALID_COEFFICIENTS: return "The coefficients are all zero, not finite, or give a form that overflows";
     default: return "Unknown error";
   }
 }

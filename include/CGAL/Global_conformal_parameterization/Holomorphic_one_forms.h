@@ -25,6 +25,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
@@ -80,6 +81,21 @@ struct Holomorphic_options
 /// One-form convention: a form is one value per edge, its integral along
 /// `halfedge(e, tm)`. UV convention: one point per halfedge, the corner at
 /// `target(h)` inside `face(h)`; border halfedges are not written.
+///
+/// <b>Errors and invalid objects.</b> Every query that takes coefficients
+/// checks them first (`check_coefficients()`) and returns an `Error_code`,
+/// writing nothing on failure: `ERROR_WRONG_NUMBER_OF_COEFFICIENTS` unless
+/// there are `number_of_forms()` of them, `ERROR_INVALID_COEFFICIENTS` when
+/// they are all zero, one is not finite, or the form overflows. When the
+/// constructor failed (`!is_valid()`: a sphere, a disk, an invalid mesh, a
+/// failed factorization), the status calls (`error_code()`,
+/// `error_message()`, `is_valid()`, `timings()`, `topology()`, `genus()`,
+/// `is_bordered()`, `period_genus()`, `number_of_forms()`, which is then 0)
+/// keep their meaning where the step that computes them ran (the genus is
+/// 0 when validation failed); the matrix getters return empty matrices,
+/// `residuals()` zeros, `lattice_minima()` an empty vector and
+/// `reduced_modulus()` NaN; every other query returns `error_code()` (or a
+/// result holding it, for `branched_map()` and `conformal_atlas()`).
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`.
 /// \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`;
@@ -211,6 +227,22 @@ public:
   {
     return std::size_t(is_bordered() ? forms_.cols() : basis_.normalization.cols());
   }
+
+  /// Checks coefficients before any query that takes them (each query does).
+  /// \param coefficients the coefficients \f$c_j\f$ of a form \f$\sum_j c_j \Phi_j\f$.
+  /// \return `OK`; `error_code()` when `!is_valid()`; `ERROR_WRONG_NUMBER_OF_COEFFICIENTS`
+  ///         unless there are `number_of_forms()` coefficients; `ERROR_INVALID_COEFFICIENTS`
+  ///         when they are all zero or one is NaN or infinite.
+  Error_code check_coefficients(const Eigen::VectorXcd& coefficients) const
+  {
+    if(!is_valid())
+      return code_;
+    if(std::size_t(coefficients.size()) != number_of_forms())
+      return ERROR_WRONG_NUMBER_OF_COEFFICIENTS;
+    if(!coefficients.allFinite() || coefficients.cwiseAbs().maxCoeff() == 0.) // not empty: number_of_forms() >= 1
+      return ERROR_INVALID_COEFFICIENTS;
+    return OK;
+  }
   /// @}
 
   /// \name Forms and periods
@@ -222,9 +254,15 @@ public:
   /// field whose periods on the generators of the mesh are \f$\delta_{jk}\f$.
   /// \param k the form index.
   /// \param form_map a writable property map from edges to `double`.
+  /// \return `OK`, `error_code()` when `!is_valid()`, or `ERROR_WRONG_PARAMETER`
+  ///         when k is out of range (nothing is written then).
   template <class EdgeDoubleMap>
-  void harmonic_form(std::size_t k, EdgeDoubleMap form_map) const
+  Error_code harmonic_form(std::size_t k, EdgeDoubleMap form_map) const
   {
+    if(!is_valid())
+      return code_;
+    if(k >= (is_bordered() ? number_of_forms() : std::size_t(basis_.gram.rows())))
+      return ERROR_WRONG_PARAMETER;
     const auto& d = topology_.descriptors();
     for(std::size_t e = 0; e < d.edges.size(); ++e)
     {
@@ -232,18 +270,24 @@ public:
                                          : internal::harmonic_value(basis_, topology_.data(), Eigen::Index(k), e);
       put(form_map, d.edges[e], d.edge_orientation[e] * value);
     }
+    return OK;
   }
 
   /// Writes the holomorphic form \f$\sum_j c_j \Phi_j\f$ into an edge map of `std::complex<double>`.
   /// \param coefficients `number_of_forms()` complex coefficients.
   /// \param form_map a writable property map from edges to `std::complex<double>`.
+  /// \return `OK`, or the error of `check_coefficients()`, or `ERROR_INVALID_COEFFICIENTS` when the form overflows (nothing is written then).
   template <class EdgeComplexMap>
-  void holomorphic_form(const Eigen::VectorXcd& coefficients, EdgeComplexMap form_map) const
+  Error_code holomorphic_form(const Eigen::VectorXcd& coefficients, EdgeComplexMap form_map) const
   {
-    const Eigen::VectorXcd form = combination(coefficients);
+    Eigen::VectorXcd form;
+    const Error_code code = checked_combination(coefficients, form);
+    if(code != OK)
+      return code;
     const auto& d = topology_.descriptors();
     for(std::size_t e = 0; e < d.edges.size(); ++e)
       put(form_map, d.edges[e], double(d.edge_orientation[e]) * form[Eigen::Index(e)]);
+    return OK;
   }
 
   /// Gram matrix \f$G_{ij} = \omega_i^T \star_1 \omega_j\f$ of the harmonic basis (2g x 2g).
@@ -259,13 +303,22 @@ public:
   /// When `period_genus()` is 1 (a torus, or an annulus through its double
   /// cover): the modulus \f$\tau = \Omega_{11}\f$ reduced to the fundamental
   /// domain of SL(2,Z) (\f$|\mathrm{Re}\,\tau| \le 1/2\f$, \f$|\tau| \ge 1\f$).
-  std::complex<double> reduced_modulus() const { return internal::reduce_modulus(basis_.period_matrix(0, 0)); }
+  /// NaN when `!is_valid()` or `period_genus()` is not 1.
+  std::complex<double> reduced_modulus() const
+  {
+    if(!is_valid() || period_genus() != 1)
+      return std::complex<double>(std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN());
+    return internal::reduce_modulus(basis_.period_matrix(0, 0));
+  }
 
   /// The `count` smallest Dirichlet energies \f$n^T G n\f$ of harmonic forms with
   /// integer periods (n non-zero, n and -n once), in increasing order: a conformal
   /// invariant that does not depend on the homology basis. For `period_genus()` <= 6.
+  /// Empty when `!is_valid()` or `count` is 0.
   std::vector<double> lattice_minima(std::size_t count = 8) const
   {
+    if(!is_valid() || count == 0)
+      return std::vector<double>();
     return internal::lattice_minima(basis_.gram, count);
   }
 
@@ -283,13 +336,31 @@ public:
   /// \tparam HalfedgeUVMap a writable property map from halfedges to a 2D point type.
   /// \param coefficients `number_of_forms()` complex coefficients.
   /// \param uv_map the output map.
-  /// \return the distortion of the map.
+  /// \param distortion the distortion of the map (unchanged on failure).
+  /// \return `OK`, or the error of `check_coefficients()`, or `ERROR_INVALID_COEFFICIENTS` when the form overflows (nothing is written then).
   template <class HalfedgeUVMap>
-  Map_distortion integrate(const Eigen::VectorXcd& coefficients, HalfedgeUVMap uv_map) const
+  Error_code integrate(const Eigen::VectorXcd& coefficients, HalfedgeUVMap uv_map, Map_distortion& distortion) const
   {
-    return internal::integrate_and_measure(
-      topology_.data().mesh, topology_.data().cut, combination(coefficients),
+    Eigen::VectorXcd form;
+    const Error_code code = checked_combination(coefficients, form);
+    if(code != OK)
+      return code;
+    distortion = internal::integrate_and_measure(
+      topology_.data().mesh, topology_.data().cut, form,
       [&](const std::vector<std::complex<double> >& uv) { write_corners(uv, uv_map); });
+    return OK;
+  }
+
+  /// `integrate()` without the distortion.
+  template <class HalfedgeUVMap>
+  Error_code integrate(const Eigen::VectorXcd& coefficients, HalfedgeUVMap uv_map) const
+  {
+    Eigen::VectorXcd form;
+    const Error_code code = checked_combination(coefficients, form);
+    if(code == OK)
+      write_corners(internal::integrate_over_fundamental_domain(topology_.data().mesh, topology_.data().cut, form),
+                    uv_map);
+    return code;
   }
 
   /// The map of \f$\sum_j c_j \Phi_j\f$ branched at its zeros (see
@@ -306,10 +377,11 @@ public:
   Branched_map<TriangleMesh> branched_map(const Eigen::VectorXcd& coefficients) const
   {
     Branched_map<TriangleMesh> result;
-    if(!is_valid() || std::size_t(coefficients.size()) != number_of_forms() || !coefficients.allFinite())
+    Eigen::VectorXcd form;
+    result.code = checked_combination(coefficients, form);
+    if(result.code != OK)
     {
-      result.code = !is_valid() ? code_ : ERROR_WRONG_PARAMETER;
-      result.message = !is_valid() ? message_ : "the coefficients must be number_of_forms() finite numbers";
+      result.message = coefficient_message(result.code, coefficients);
       return result;
     }
     internal::Refined_map map = unfolded_map(coefficients, result.folded_faces, result.message);
@@ -354,15 +426,19 @@ public:
     const bool good_options = options.rays_per_zero >= 1 && options.rays_per_zero <= (1 << 20) &&
                               options.search_length > 0. && std::isfinite(options.search_length) &&
                               options.candidates_per_separator >= 1 && options.forms_to_try >= 1;
-    if(!is_valid() || is_bordered() || std::size_t(coefficients.size()) != number_of_forms() || !good_options ||
-       !coefficients.allFinite() || coefficients.norm() == 0.)
+    Eigen::VectorXcd form;
+    result.code = checked_combination(coefficients, form);
+    if(result.code != OK)
     {
-      result.code = !is_valid() ? code_ : ERROR_WRONG_PARAMETER;
-      result.message = !is_valid() ? message_
-                       : is_bordered() ? "the conformal atlas is defined for closed meshes"
-                       : !good_options ? "Atlas_options out of range (rays >= 1, search length > 0, candidates >= 1, "
-                                         "forms >= 1)"
-                                       : "the coefficients must be number_of_forms() finite numbers, not all 0";
+      result.message = coefficient_message(result.code, coefficients);
+      return result;
+    }
+    if(is_bordered() || !good_options)
+    {
+      result.code = ERROR_WRONG_PARAMETER;
+      result.message = is_bordered() ? "the conformal atlas is defined for closed meshes"
+                                     : "Atlas_options out of range (rays >= 1, search length > 0, candidates >= 1, "
+                                       "forms >= 1)";
       return result;
     }
     const std::size_t forms = genus() == 1 ? 1 : options.forms_to_try;
@@ -422,9 +498,15 @@ public:
   /// (0 for a map that scales all faces alike; invariant under \f$\phi \to \lambda\phi\f$). The log measures ratios,
   /// so a region shrunk ten times weighs as much as one enlarged ten times.
   /// \param coefficients `number_of_forms()` complex coefficients.
-  double non_uniformity(const Eigen::VectorXcd& coefficients) const
+  /// \param value the non-uniformity (unchanged on failure).
+  /// \return `OK`, or the error of `check_coefficients()`, or `ERROR_INVALID_COEFFICIENTS` when the form overflows.
+  Error_code non_uniformity(const Eigen::VectorXcd& coefficients, double& value) const
   {
-    return uniformity().operator()(coefficients);
+    Eigen::VectorXcd form;
+    const Error_code code = checked_combination(coefficients, form);
+    if(code == OK)
+      value = uniformity().operator()(coefficients);
+    return code;
   }
 
   /// The coefficients of the most uniform form (Gu and Yau section 3.3; Jin
@@ -433,9 +515,14 @@ public:
   /// analytic gradient) over their 2n real coordinates from the best basis form
   /// and from the sum of the basis forms (at most `evaluations` evaluations
   /// each). Never worse than the best basis form. Unit norm.
-  /// \param evaluations evaluation budget per start.
+  /// \param evaluations evaluation budget per start, at least 1.
+  /// \return `number_of_forms()` coefficients; an empty vector when `!is_valid()` or
+  ///         `evaluations` < 1 (which the queries taking coefficients refuse with
+  ///         `ERROR_WRONG_NUMBER_OF_COEFFICIENTS`, or `error_code()`).
   Eigen::VectorXcd most_uniform_form(int evaluations = 400) const
   {
+    if(!is_valid() || evaluations < 1)
+      return Eigen::VectorXcd();
     return internal::most_uniform_combination(uniformity(), int(number_of_forms()), evaluations);
   }
   /// @}
@@ -451,14 +538,20 @@ public:
   /// positive index (a pole, which a holomorphic form does not have) is
   /// reported with a negative multiplicity.
   /// \param coefficients `number_of_forms()` complex coefficients.
-  std::vector<Zero_point> zeros(const Eigen::VectorXcd& coefficients) const
+  /// \param zero_points the zeros (replaced on success, unchanged on failure).
+  /// \return `OK`, or the error of `check_coefficients()`, or `ERROR_INVALID_COEFFICIENTS` when the form overflows.
+  Error_code zeros(const Eigen::VectorXcd& coefficients, std::vector<Zero_point>& zero_points) const
   {
-    const std::vector<int> index = internal::vertex_indices(topology_.data().mesh, combination(coefficients));
-    std::vector<Zero_point> result;
+    Eigen::VectorXcd form;
+    const Error_code code = checked_combination(coefficients, form);
+    if(code != OK)
+      return code;
+    const std::vector<int> index = internal::vertex_indices(topology_.data().mesh, form);
+    zero_points.clear();
     for(std::size_t v = 0; v < index.size(); ++v)
       if(index[v] != 0)
-        result.push_back(Zero_point{topology_.descriptors().vertices[v], -index[v]});
-    return result;
+        zero_points.push_back(Zero_point{topology_.descriptors().vertices[v], -index[v]});
+    return OK;
   }
 
   /// The vertices where the stretching factor of Gu and Yau (eq. 24),
@@ -466,13 +559,19 @@ public:
   /// is a strict local minimum: the paper's approximation of the zeros, to
   /// compare with `zeros()`.
   /// \param coefficients `number_of_forms()` complex coefficients.
-  std::vector<vertex_descriptor> stretching_factor_minima(const Eigen::VectorXcd& coefficients) const
+  /// \param minima the vertices (replaced on success, unchanged on failure).
+  /// \return `OK`, or the error of `check_coefficients()`, or `ERROR_INVALID_COEFFICIENTS` when the form overflows.
+  Error_code stretching_factor_minima(const Eigen::VectorXcd& coefficients, std::vector<vertex_descriptor>& minima) const
   {
+    Eigen::VectorXcd form;
+    const Error_code code = checked_combination(coefficients, form);
+    if(code != OK)
+      return code;
     const internal::Indexed_mesh& m = topology_.data().mesh;
-    std::vector<vertex_descriptor> result;
-    for(int v : internal::strict_local_minima(m, internal::stretching_factor(m, combination(coefficients))))
-      result.push_back(topology_.descriptors().vertices[v]);
-    return result;
+    minima.clear();
+    for(int v : internal::strict_local_minima(m, internal::stretching_factor(m, form)))
+      minima.push_back(topology_.descriptors().vertices[v]);
+    return OK;
   }
   /// @}
 
@@ -480,13 +579,45 @@ public:
   /// closed mesh). With real coefficients on a bordered mesh every boundary
   /// edge maps to a horizontal segment: `vertical_deviation` is then round-off.
   /// \param coefficients `number_of_forms()` complex coefficients.
-  std::vector<Boundary_image> boundary_images(const Eigen::VectorXcd& coefficients) const
+  /// \param images one per boundary loop (replaced on success, unchanged on failure).
+  /// \return `OK`, or the error of `check_coefficients()`, or `ERROR_INVALID_COEFFICIENTS` when the form overflows.
+  Error_code boundary_images(const Eigen::VectorXcd& coefficients, std::vector<Boundary_image>& images) const
   {
-    return internal::boundary_images(topology_.data().mesh, corner_coordinates(coefficients));
+    Eigen::VectorXcd form;
+    const Error_code code = checked_combination(coefficients, form);
+    if(code == OK)
+      images = internal::boundary_images(topology_.data().mesh, internal::integrate_over_fundamental_domain(
+                                                                  topology_.data().mesh, topology_.data().cut, form));
+    return code;
   }
   /// @}
 
 private:
+  // The edge values of sum_j c_j Phi_j after check_coefficients(), and
+  // ERROR_INVALID_COEFFICIENTS when they overflow; `form` is unchanged on failure.
+  Error_code checked_combination(const Eigen::VectorXcd& coefficients, Eigen::VectorXcd& form) const
+  {
+    const Error_code code = check_coefficients(coefficients);
+    if(code != OK)
+      return code;
+    Eigen::VectorXcd values = combination(coefficients);
+    if(!values.allFinite())
+      return ERROR_INVALID_COEFFICIENTS;
+    form.swap(values);
+    return OK;
+  }
+
+  // The message of a failed check of coefficients, naming the numbers.
+  std::string coefficient_message(Error_code code, const Eigen::VectorXcd& coefficients) const
+  {
+    if(code == ERROR_WRONG_NUMBER_OF_COEFFICIENTS)
+      return std::to_string(coefficients.size()) + " coefficients given, " + std::to_string(number_of_forms()) +
+             " expected (number_of_forms())";
+    if(code == ERROR_INVALID_COEFFICIENTS)
+      return "the coefficients must be finite, not all zero, and give a finite form";
+    return message_;
+  }
+
   // The t-th form tried for an atlas: the given one (t = 0), then the given
   // one plus a perturbation of norm 0.2 t in a direction drawn from a
   // generator with a fixed seed (std::minstd_rand, whose sequence the

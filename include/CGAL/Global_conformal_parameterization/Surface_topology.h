@@ -15,6 +15,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <chrono>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,11 @@ struct Topology_options
 ///
 /// Everything here is computed with integers only; no tolerance is involved.
 /// The input is validated first (see `validate_triangle_mesh()`); on invalid
-/// input `error_code()` says why and no other query may be called.
+/// input `error_code()` says why. Every query may still be called then: the
+/// counts are 0 (or, when only the base vertex was out of range, the counts
+/// of vertices, edges and faces are right and the others 0), there are no
+/// generators, the matrices are empty, `cut_graph()` marks nothing,
+/// `cocycle()` returns the error code and writes nothing.
 ///
 /// Homology generators: leftover edge k of the tree-cotree decomposition
 /// closes the loop \f$\gamma_k\f$ made of that edge and the primal-tree paths
@@ -204,9 +209,12 @@ public:
   /// Generator loop \f$\gamma_k\f$: a simple closed sequence of halfedges
   /// (`target` of each is the `source` of the next), starting with leftover
   /// edge k. On a bordered mesh a halfedge may be a border halfedge.
+  /// Empty when k >= `number_of_generators()`.
   std::vector<halfedge_descriptor> generator(std::size_t k) const
   {
     std::vector<halfedge_descriptor> loop;
+    if(k >= number_of_generators())
+      return loop;
     loop.reserve(data_.generators[k].size());
     for(int de : data_.generators[k])
     {
@@ -218,19 +226,29 @@ public:
     return loop;
   }
 
-  /// Euclidean length of generator loop k.
-  double generator_length(std::size_t k) const { return data_.generator_lengths[k]; }
+  /// Euclidean length of generator loop k; NaN when k >= `number_of_generators()`.
+  double generator_length(std::size_t k) const
+  {
+    return k < data_.generator_lengths.size() ? data_.generator_lengths[k] : std::numeric_limits<double>::quiet_NaN();
+  }
 
   /// Writes the integer cocycle \f$\zeta_k\f$ into `cocycle_map`: for each
   /// edge e, its integral along `halfedge(e, tm)`, in {-1, 0, 1}.
   /// \tparam EdgeIntMap a writable property map from `edge_descriptor` to an integer type.
   /// \param k the generator index.
   /// \param cocycle_map the output map.
+  /// \return `OK`; `error_code()` when `!is_valid()`; `ERROR_WRONG_PARAMETER` when
+  ///         k >= `number_of_generators()` (nothing is written then).
   template <class EdgeIntMap>
-  void cocycle(std::size_t k, EdgeIntMap cocycle_map) const
+  Error_code cocycle(std::size_t k, EdgeIntMap cocycle_map) const
   {
+    if(!is_valid())
+      return code_;
+    if(k >= data_.cocycles.size())
+      return ERROR_WRONG_PARAMETER;
     for(std::size_t e = 0; e < data_.mesh.number_of_edges; ++e)
       put(cocycle_map, descriptors_.edges[e], descriptors_.edge_orientation[e] * data_.cocycles[k][e]);
+    return OK;
   }
 
   /// Exact intersection form \f$K_{ij} = \int \zeta_i \wedge \zeta_j\f$ of the
@@ -260,12 +278,16 @@ public:
   /// bordered mesh it joins the boundary loops; on a sphere it is one edge;
   /// on a disk it is empty. Border edges are never marked.
   /// \tparam EdgeBoolMap a writable property map from `edge_descriptor` to `bool`.
-  /// \param seam_map the output map; every edge is written.
-  /// \return the number of edges marked.
+  /// \param seam_map the output map; every edge is written (none when `!is_valid()`).
+  /// \return the number of edges marked (0 when `!is_valid()`). To give the
+  ///         cut to `CGAL::Seam_mesh`, use `add_cut_graph_seams()`: the seam
+  ///         mesh needs more than this map.
   template <class EdgeBoolMap>
   std::size_t cut_graph(EdgeBoolMap seam_map) const
   {
     std::size_t marked = 0;
+    if(!is_valid())
+      return marked;
     for(std::size_t e = 0; e < data_.mesh.number_of_edges; ++e)
     {
       put(seam_map, descriptors_.edges[e], bool(data_.cut[e]));
@@ -273,6 +295,9 @@ public:
     }
     return marked;
   }
+
+  /// The mesh given to the constructor.
+  const TriangleMesh& mesh() const { return tm_; }
 
   /// Number of edges in the primal tree (V - 1).
   std::size_t number_of_primal_tree_edges() const { return count(data_.tree_cotree.in_primal_tree); }

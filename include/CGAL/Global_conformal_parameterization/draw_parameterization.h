@@ -11,6 +11,7 @@
 
 #include <CGAL/Global_conformal_parameterization/Chart_domain.h>
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
+#include <CGAL/Global_conformal_parameterization/internal/foreign_vertex.h>
 
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Named_function_parameters.h>
@@ -599,9 +600,10 @@ inline bool choose_axes(const std::vector<Vec3>& points, const Render_options& o
 /// \param options image size, colors, view; see `Render_options`.
 /// \param image the output (emptied on failure).
 /// \param np optional named parameters: `vertex_point_map` (default `get(CGAL::vertex_point, tm)`).
-/// \return `OK`, or `ERROR_WRONG_PARAMETER` (options out of range),
-///         `ERROR_EMPTY_MESH`, `ERROR_NON_TRIANGLE_FACE`, `ERROR_NON_FINITE_COORDINATE`
-///         (a point); faces with non-finite UVs are counted and drawn untextured.
+/// \return `OK`, or `ERROR_WRONG_PARAMETER` (options out of range, or a marker
+///         that is not a vertex of `tm`), `ERROR_EMPTY_MESH`, `ERROR_NON_TRIANGLE_FACE`,
+///         `ERROR_NON_FINITE_COORDINATE` (a point); faces with non-finite UVs are
+///         counted and drawn untextured.
 template <class TriangleMesh, class HalfedgeUVMap, class VertexRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Render_result render_textured_mesh(const TriangleMesh& tm, HalfedgeUVMap uv, const VertexRange& markers,
@@ -613,6 +615,12 @@ Render_result render_textured_mesh(const TriangleMesh& tm, HalfedgeUVMap uv, con
   image = Rgb_image();
   if(!check_options(options, result))
     return result;
+  result.message = internal::foreign_vertex_message(tm, markers, "marker");
+  if(!result.message.empty())
+  {
+    result.code = ERROR_WRONG_PARAMETER;
+    return result;
+  }
   const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                                 get_const_property_map(CGAL::vertex_point, tm));
   auto index = get(CGAL::dynamic_vertex_property_t<int>(), tm);

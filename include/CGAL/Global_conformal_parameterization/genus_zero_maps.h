@@ -14,6 +14,7 @@
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <cmath>
 #include <complex>
 #include <cstddef>
 #include <string>
@@ -37,9 +38,10 @@ struct Genus_zero_map_options
 {
   /// When to minimize the angle distortion of the map.
   Angle_optimization angle_optimization = Angle_optimization::WHEN_NEEDED;
-  /// Largest number of Newton steps of the minimization.
+  /// Largest number of Newton steps of the minimization (>= 0; `ERROR_WRONG_PARAMETER` otherwise).
   int max_optimization_steps = 100;
-  /// The minimization stops when a step lowers the energy by less than this fraction of it.
+  /// The minimization stops when a step lowers the energy by less than this
+  /// fraction of it (finite, >= 0; `ERROR_WRONG_PARAMETER` otherwise).
   double optimization_tolerance = 1e-7;
 };
 
@@ -525,6 +527,23 @@ void map_to_disk(const Indexed_mesh& m, int centre, SolverTraits& solver, const 
 } // namespace internal
 /// \endcond
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// Refuses options out of their documented range, naming the member.
+inline bool check_genus_zero_options(const Genus_zero_map_options& options, Genus_zero_map_result& result)
+{
+  if(options.max_optimization_steps >= 0 && options.optimization_tolerance >= 0. &&
+     std::isfinite(options.optimization_tolerance))
+    return true;
+  result.code = ERROR_WRONG_PARAMETER;
+  result.message = options.max_optimization_steps < 0 ? "Genus_zero_map_options::max_optimization_steps is negative"
+                                                      : "Genus_zero_map_options::optimization_tolerance must be a "
+                                                        "finite number >= 0";
+  return false;
+}
+} // namespace internal
+/// \endcond
+
 /// \ingroup PkgGlobalConformalParameterizationGenusZero
 /// One-to-one conformal map of a closed genus-0 mesh onto the unit sphere.
 ///
@@ -558,6 +577,8 @@ Genus_zero_map_result conformal_map_to_sphere(const TriangleMesh& tm, VertexPoin
 {
   typedef typename boost::property_traits<VertexPointMap>::value_type Point_3;
   Genus_zero_map_result result;
+  if(!internal::check_genus_zero_options(options, result))
+    return result;
   Surface_topology<TriangleMesh> topology(tm, Topology_options(), np);
   if(!topology.is_valid() || !topology.is_closed() || topology.genus() != 0)
   {
@@ -620,6 +641,8 @@ Genus_zero_map_result conformal_map_to_disk(const TriangleMesh& tm,
 {
   typedef typename boost::property_traits<HalfedgeUVMap>::value_type Point_2;
   Genus_zero_map_result result;
+  if(!internal::check_genus_zero_options(options, result))
+    return result;
   Surface_topology<TriangleMesh> topology(tm, Topology_options(), np);
   if(!topology.is_valid() || topology.genus() != 0 || topology.number_of_boundary_loops() != 1)
   {

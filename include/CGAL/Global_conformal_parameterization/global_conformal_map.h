@@ -54,7 +54,8 @@ Global_conformal_map_result result_of(const Forms& forms)
 /// \endcond
 
 /// \ingroup PkgGlobalConformalParameterizationForms
-/// Computes the period matrix of a closed mesh of genus g >= 1 (see `Holomorphic_one_forms`).
+/// Computes the period matrix of a closed mesh of genus g >= 1, or of the
+/// double cover of a bordered mesh other than a disk (see `Holomorphic_one_forms`).
 /// \param tm the mesh.
 /// \param np optional named parameters: `vertex_point_map`, `geom_traits`, and
 ///        `sparse_linear_solver` (a model of `SparseLinearAlgebraWithFactorTraits_d`,
@@ -68,10 +69,12 @@ Global_conformal_map_result compute_period_matrix(const TriangleMesh& tm,
 }
 
 /// \ingroup PkgGlobalConformalParameterizationForms
-/// Computes a global conformal map of a closed mesh of genus g >= 1: the
-/// integral of the first normalized holomorphic form \f$\Phi_1\f$ over the
-/// fundamental domain, one UV point per face halfedge (the corner at
-/// `target(h)` in `face(h)`).
+/// Computes a global conformal map of a mesh that has holomorphic forms (a
+/// closed mesh of genus g >= 1, or a bordered mesh other than a disk): the
+/// integral of the first basis form over the fundamental domain (the first
+/// normalized form \f$\Phi_1\f$ when closed, the first symmetric form of the
+/// double cover when bordered, see `Holomorphic_one_forms::number_of_forms()`),
+/// one UV point per face halfedge (the corner at `target(h)` in `face(h)`).
 /// \param tm the mesh.
 /// \param uv_map a writable property map from halfedges to a 2D point type.
 /// \param np optional named parameters, as for `compute_period_matrix()`.
@@ -85,9 +88,12 @@ Global_conformal_map_result global_conformal_map(const TriangleMesh& tm, Halfedg
   Global_conformal_map_result result = internal::result_of(forms);
   if(forms.is_valid())
   {
-    Eigen::VectorXcd first = Eigen::VectorXcd::Zero(forms.genus());
+    // The first basis form: Phi_1 on a closed mesh, the first symmetric form on a bordered one.
+    Eigen::VectorXcd first = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
     first[0] = 1.;
-    result.distortion = forms.integrate(first, uv_map);
+    result.code = forms.integrate(first, uv_map, result.distortion);
+    if(result.code != OK)
+      result.message = get_error_message(result.code);
   }
   return result;
 }

@@ -259,8 +259,12 @@ Measured_mesh<TriangleMesh> measure_mesh(const TriangleMesh& tm, const Solver& s
       if(forms.is_valid())
       {
         const Eigen::VectorXcd c = forms.most_uniform_form(form_evaluations);
-        forms.integrate(c, uv);
-        const auto zeros = forms.zeros(c);
+        std::vector<typename Holomorphic_one_forms<TriangleMesh, Solver>::Zero_point> zeros;
+        result.code = forms.integrate(c, uv);
+        if(result.code == OK)
+          result.code = forms.zeros(c, zeros);
+        if(result.code != OK)
+          result.message = get_error_message(result.code);
         for(const auto& zero : zeros)
           avoided.push_back(zero.vertex);
         if(!zeros.empty())
@@ -355,7 +359,7 @@ Measured_mesh<TriangleMesh> measure_mesh(const TriangleMesh& tm, const Solver& s
 ///         default constructible, with an internal `vertex_point` property.
 /// \param tm the input mesh (any valid mesh; not modified).
 /// \param out the output mesh: a copy of `tm` with the kept holes (cleared
-///        first, left empty on failure). Must not be `tm`.
+///        first, left empty on failure). Must not be `tm` (`ERROR_WRONG_PARAMETER`, `tm` untouched).
 /// \param options the number of holes, their size and their separation.
 /// \param np optional named parameters: `vertex_point_map` of `tm` and
 ///        `sparse_linear_solver` (a model of `SparseLinearAlgebraWithFactorTraits_d`,
@@ -376,13 +380,15 @@ modify_topology(const TriangleMesh& tm, TriangleMesh& out,
     typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type Point_3;
   typedef typename internal::Solver_from_parameters<NamedParameters>::type Solver;
   Topology_modification_result<Point_3> result;
-  CGAL::clear(out);
   auto fail = [&result](Error_code code, const std::string& message) {
     result.code = code;
     result.message = message;
     result.stop = Topology_modification_stop::FAILED;
     return result;
   };
+  if(&out == &tm)
+    return fail(ERROR_WRONG_PARAMETER, "the output mesh must not be the input mesh");
+  CGAL::clear(out);
   if(options.max_holes < 0 || !(options.relative_radius >= 0.) || !std::isfinite(options.relative_radius) ||
      !(options.separation >= 1.) || !std::isfinite(options.separation) || options.form_evaluations < 1)
     return fail(ERROR_WRONG_PARAMETER, "need max_holes >= 0, a finite relative_radius >= 0, a finite separation "

@@ -6,6 +6,7 @@
 
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
 #include <CGAL/Global_conformal_parameterization/validate.h>
+#include <CGAL/Global_conformal_parameterization/internal/foreign_vertex.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
@@ -92,11 +93,13 @@ struct Hole_punching_result
 /// \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph`.
 /// \tparam VertexRange a range of `vertex_descriptor`s of `tm`.
 /// \param tm the input mesh.
-/// \param seeds the vertices around which holes are punched.
+/// \param seeds the vertices around which holes are punched (each a vertex of `tm`).
 /// \param radius the geodesic radius, >= 0.
-/// \param out the output mesh (cleared first).
+/// \param out the output mesh (cleared first), another object than `tm`.
 /// \param np optional named parameters: `vertex_point_map` of `tm` (default `get(CGAL::vertex_point, tm)`).
-/// \return the number of removed faces and the validation of `out`.
+/// \return the number of removed faces and the validation of `out`;
+///         `ERROR_WRONG_PARAMETER` (and `out` untouched) for a radius that is
+///         negative or not finite, a seed that is not a vertex of `tm`, or `out` being `tm`.
 template <class TriangleMesh, class VertexRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Hole_punching_result punch_holes(const TriangleMesh& tm, const VertexRange& seeds, double radius,
@@ -110,6 +113,18 @@ Hole_punching_result punch_holes(const TriangleMesh& tm, const VertexRange& seed
   {
     result.code = ERROR_WRONG_PARAMETER;
     result.message = "the radius must be finite and >= 0";
+    return result;
+  }
+  if(&out == &tm)
+  {
+    result.code = ERROR_WRONG_PARAMETER;
+    result.message = "the output mesh must not be the input mesh";
+    return result;
+  }
+  result.message = internal::foreign_vertex_message(tm, seeds, "seed");
+  if(!result.message.empty())
+  {
+    result.code = ERROR_WRONG_PARAMETER;
     return result;
   }
   const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),

@@ -430,12 +430,17 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   bool factored = false;
   if constexpr(Has_pattern_analysis<SolverTraits>::value)
   {
+    // Only `analyze_lower_pattern()` says through info() whether the analysis
+    // succeeded; Eigen's solvers report a failure from factorize(), and
+    // SparseLU's info() is not even set before it.
+    bool analysed = true;
     if constexpr(pattern_first)
     {
       if(basis.timings.concurrent_assembly)
       {
         const Lower_pattern pattern = pinned_laplacian_lower_pattern(m, pinned);
         solver.solver().analyze_lower_pattern(n, pattern.column_starts.data(), pattern.rows.data());
+        analysed = solver.solver().info() == Eigen::Success;
       }
     }
     if(!basis.timings.concurrent_assembly)
@@ -443,7 +448,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
     basis.timings.symbolic_factorization_ms = elapsed_ms(clock);
     if(basis.timings.concurrent_assembly)
       assembly_done.get();
-    if(solver.solver().info() == Eigen::Success)
+    if(analysed)
     {
       solver.solver().factorize(laplacian.eigen_object());
       factored = solver.solver().info() == Eigen::Success;
