@@ -883,8 +883,8 @@ TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")
   Surface_mesh torus;
   REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 8, torus));
   GCP::Holomorphic_one_forms<Surface_mesh> torus_forms(torus);
-  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_PARAMETER);
-  CHECK(torus_forms.branched_map(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
+  CHECK(torus_forms.branched_map(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
   GCP::Atlas_options no_rays;
   no_rays.rays_per_zero = 0;
   CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_rays).code == GCP::ERROR_WRONG_PARAMETER);
@@ -893,8 +893,8 @@ TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")
   CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_forms).code == GCP::ERROR_WRONG_PARAMETER);
   Eigen::VectorXcd not_finite = Eigen::VectorXcd::Ones(1);
   not_finite[0] = std::numeric_limits<double>::quiet_NaN();
-  CHECK(torus_forms.conformal_atlas(not_finite).code == GCP::ERROR_WRONG_PARAMETER);
-  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Zero(1)).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(torus_forms.conformal_atlas(not_finite).code == GCP::ERROR_INVALID_COEFFICIENTS);
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Zero(1)).code == GCP::ERROR_INVALID_COEFFICIENTS);
 
   // A search too short to meet a second zero: the message says what was tried.
   Surface_mesh eight;
