@@ -79,7 +79,7 @@ void make_periodic_chart(Chart& c)
   GCP::Holomorphic_one_forms<Surface_mesh> forms(c.mesh);
   REQUIRE(forms.is_valid());
   REQUIRE(forms.genus() == 1);
-  forms.integrate(Eigen::VectorXcd::Ones(1), c.uv);
+  REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), c.uv) == GCP::OK);
   c.domain.first_side = 1.;
   c.domain.second_side = forms.period_matrix()(0, 0);
   c.domain.periodic = true;
@@ -685,7 +685,8 @@ TEST_CASE("Branched maps: no fold on any closed or bordered mesh of data/, zeros
       // face; with folds (or a vertex where the map turns three times), the
       // zeros inside faces are new vertices.
       UV_map plain = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:plain").first;
-      const GCP::Map_distortion d = forms.integrate(c, plain);
+      GCP::Map_distortion d;
+      REQUIRE(forms.integrate(c, plain, d) == GCP::OK);
       CHECK(map.folded_faces >= d.flipped_faces);
       if(map.folded_faces > 0)
         CHECK(map.split_faces > 0);
@@ -763,7 +764,7 @@ TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of ge
     CHECK(slits == 2 * (forms.genus() - 1));
     // The charts' flat areas add up to the area of the map of the form of the atlas.
     UV_map global = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:global_uv").first;
-    forms.integrate(atlas.coefficients, global);
+    REQUIRE(forms.integrate(atlas.coefficients, global) == GCP::OK);
     double global_area = 0.;
     for(auto f : faces(sm))
     {
@@ -882,8 +883,8 @@ TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")
   Surface_mesh torus;
   REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 8, torus));
   GCP::Holomorphic_one_forms<Surface_mesh> torus_forms(torus);
-  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_PARAMETER);
-  CHECK(torus_forms.branched_map(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
+  CHECK(torus_forms.branched_map(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
   GCP::Atlas_options no_rays;
   no_rays.rays_per_zero = 0;
   CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_rays).code == GCP::ERROR_WRONG_PARAMETER);
@@ -892,8 +893,8 @@ TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")
   CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_forms).code == GCP::ERROR_WRONG_PARAMETER);
   Eigen::VectorXcd not_finite = Eigen::VectorXcd::Ones(1);
   not_finite[0] = std::numeric_limits<double>::quiet_NaN();
-  CHECK(torus_forms.conformal_atlas(not_finite).code == GCP::ERROR_WRONG_PARAMETER);
-  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Zero(1)).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(torus_forms.conformal_atlas(not_finite).code == GCP::ERROR_INVALID_COEFFICIENTS);
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Zero(1)).code == GCP::ERROR_INVALID_COEFFICIENTS);
 
   // A search too short to meet a second zero: the message says what was tried.
   Surface_mesh eight;
