@@ -15,7 +15,27 @@ option(GCP_BUILD_DOC "Add the 'doc' target (needs Doxygen)" ON)
 # Measured with GCC 12 on 2 cores: precompiling the CGAL/Eigen/Catch2 headers
 # costs about 2.5 times parsing them (a 570 MB .gch), and saves about 3 s per
 # test source; with 3 such sources it does not pay, hence OFF by default.
+# The second build of scripts/test.sh: the tests and gcparam under
+# AddressSanitizer and UndefinedBehaviorSanitizer (any report fails its test).
+option(GCP_SANITIZE "Build with -fsanitize=address,undefined (scripts/test.sh's sanitizer stage)" OFF)
 option(GCP_USE_PCH "Precompile the heavy CGAL/Eigen/Catch2 headers of the test executable" OFF)
+
+if(GCP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # A sanitizer report exits with 86, which no test accepts (gcparam's
+  # statuses are 0-3); the stack of an undefined behaviour is printed.
+  set(GCP_SANITIZER_ENVIRONMENT "ASAN_OPTIONS=exitcode=86:detect_leaks=1:halt_on_error=1"
+      "UBSAN_OPTIONS=exitcode=86:print_stacktrace=1:halt_on_error=1")
+endif()
+# Gives every test of the calling directory the sanitizers' options (called
+# at the end of examples/ and test/).
+function(gcp_set_sanitizer_environment)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  if(GCP_SANITIZE AND tests)
+    set_tests_properties(${tests} PROPERTIES ENVIRONMENT "${GCP_SANITIZER_ENVIRONMENT}")
+  endif()
+endfunction()
 
 # Dependencies, all from Debian packages.
 find_package(CGAL REQUIRED)
@@ -100,14 +120,4 @@ if(GCP_BUILD_TESTS)
 endif()
 if(GCP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
-endif()
-
-# Reference manual: the 'doc' target (Doxygen warnings are errors).
-if(GCP_BUILD_DOC)
-  find_package(Doxygen)
-  if(DOXYGEN_FOUND)
-    add_subdirectory(doc)
-  else()
-    message(STATUS "Doxygen not found: no 'doc' target")
-  endif()
 endif()

@@ -242,7 +242,7 @@ bool prepare_mesh(const Case& c, Mesh& mesh, std::string& error)
 // OpenBLAS's threads at every size; AMD with CHOLMOD's own OpenMP teams) and
 // the fastest is the floor; the factorization is the library's
 // Cholmod_supernodal_llt (huge-page advice for CHOLMOD's allocations, serial
-// OpenMP loops and one BLAS thread below 5e9 flops by default, blocked
+// OpenMP loops and one BLAS thread below 5e9 flops, allowed in main(), blocked
 // solves in place), the fastest way we know. METIS alone, a variant of
 // earlier tables, was never the fastest (twice AMD's time on every mesh);
 // CHOLMOD's default still tries it on large matrices.
@@ -914,6 +914,13 @@ std::vector<std::string> split_commas(const std::string& s)
 
 int main(int argc, char** argv)
 {
+#if defined(GCP_HAS_CHOLMOD)
+  // The benchmark owns its process: CHOLMOD as gcparam runs it (huge pages,
+  // OpenBLAS on one thread for small factorizations).
+  GCP::Process_wide_settings process_wide;
+  process_wide.suitesparse_allocator = process_wide.openblas_threads = true;
+  GCP::set_default_process_wide_settings(process_wide);
+#endif
   Settings settings;
 #if defined(GCP_SOURCE_DIR)
   settings.data_dir = std::string(GCP_SOURCE_DIR) + "/data";

@@ -6,7 +6,9 @@
 #
 # ARGS and CHECKS are separated by '|'. EXPECT_RC "any" accepts 0 and 1 (a
 # result or a clean refusal, for maps that other work is still improving);
-# another status, a crash, fails. INPUT must be unchanged by the run (its
+# another status, a crash, fails. EXPECT_RC "documented" accepts 0-3 (the
+# fuzz corpus), and a success only without a null (NaN) in the report. A
+# sanitizer report on standard error fails every run. INPUT must be unchanged by the run (its
 # SHA-256 is compared). In CHECKS, a key path goes through the JSON report
 # with '.' (array elements by index); "=" compares the value, "~" looks for
 # a substring. OUTPUT must begin with gcparam's comment on its mesh.
@@ -36,7 +38,23 @@ endif()
 execute_process(COMMAND "${GCPARAM}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 
-if(EXPECT_RC STREQUAL "any")
+# A sanitizer's report, or a status no one documented, fails whatever was expected.
+if(err MATCHES "Sanitizer|runtime error:")
+  message(FATAL_ERROR "gcparam's run has a sanitizer report")
+endif()
+if(EXPECT_RC STREQUAL "documented")
+  if(NOT rc MATCHES "^[0-3]$")
+    message(FATAL_ERROR "gcparam exited with '${rc}', none of the documented statuses 0-3")
+  endif()
+  # A success reports only finite numbers (the JSON writer turns NaN and
+  # infinities into null).
+  if(rc STREQUAL "0" AND EXISTS "${REPORT}")
+    file(READ "${REPORT}" json)
+    if(json MATCHES ": null")
+      message(FATAL_ERROR "gcparam succeeded with a non-finite number in its report")
+    endif()
+  endif()
+elseif(EXPECT_RC STREQUAL "any")
   if(NOT (rc STREQUAL "0" OR rc STREQUAL "1"))
     message(FATAL_ERROR "gcparam exited with '${rc}', expected 0 or 1")
   endif()

@@ -128,9 +128,35 @@ endif()
 
 # A malformed command line is a usage error (2), whatever it is.
 foreach(bad "--form;a,b" "--form;," "--form;1e999,0" "--form;1 2" "--form;0,0" "--geometry-image;16x;prefix"
-            "--needle-ratio;0.5" "--merge-points;-1" "--no-such-option")
+            "--needle-ratio;0.5" "--merge-points;-1" "--no-such-option" "--max-memory;12Q" "--max-memory;-1")
   string(MAKE_C_IDENTIFIER "${bad}" id)
   gcparam_case(usage${id} RC 2 INPUT "${GCP_DATA_DIR}/torus.obj" ARGS ${bad})
+endforeach()
+
+# The same input gives the same report (but for its timings) and the same UV
+# file, run after run.
+add_test(NAME gcparam_same_report_twice
+         COMMAND "${CMAKE_COMMAND}" "-DGCPARAM=$<TARGET_FILE:gcparam>" "-DINPUT=${GCP_DATA_DIR}/eight.off"
+                 "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}" -P "${PROJECT_SOURCE_DIR}/cmake/GCPSameReport.cmake")
+
+# --max-memory: an input that would need more is refused before it is read
+# (from its size) or before it is mapped (from its triangles); 0 is no limit.
+gcparam_case(max_memory_file RC 1 INPUT "${GCP_DATA_DIR}/torus.obj" ARGS --max-memory 1M
+             CHECKS "status=Not enough memory" "message~reading")
+gcparam_case(max_memory_triangles RC 1 INPUT "${GCP_DATA_DIR}/boot.obj" ARGS --max-memory 100M
+             CHECKS "status=Not enough memory" "message~mapping")
+gcparam_case(max_memory_unlimited INPUT "${GCP_DATA_DIR}/torus.obj" ARGS --max-memory 0 CHECKS status=Success)
+
+# The fuzz corpus (test/fuzz/corpus/, written by test/fuzz/make_corpus.py):
+# every input ends with a documented status, without a crash or a sanitizer
+# report (in the sanitizer build) and a success without NaN; once as it is,
+# once with --repair.
+file(GLOB fuzz_inputs "${PROJECT_SOURCE_DIR}/test/fuzz/corpus/*")
+foreach(input ${fuzz_inputs})
+  get_filename_component(name "${input}" NAME)
+  string(MAKE_C_IDENTIFIER "${name}" id)
+  gcparam_case(fuzz_${id} RC documented INPUT "${input}" ARGS --uv "${out}/fuzz_${id}.obj")
+  gcparam_case(fuzz_repair_${id} RC documented INPUT "${input}" ARGS --repair)
 endforeach()
 
 # The shared real meshes, when present.
@@ -156,4 +182,8 @@ if(EXISTS "${real}/igl_horse_quad.obj")
                  OUTPUT "${out}/real_genus0_${id}.obj" CHECKS status=Success distortion.flipped_faces=0)
   endforeach()
 endif()
-add_test(NAME example_period_matrix COMMAND period_matrix)
+if(NOT GCP_SANITIZE) # the sanitizer build makes only gcparam
+  add_test(NAME example_period_matrix COMMAND period_matrix)
+endif()
+
+gcp_set_sanitizer_environment()

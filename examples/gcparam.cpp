@@ -5,7 +5,7 @@
 //           [--render FILE.png] [--render-uv FILE.png] [--picture-size PIXELS]
 //           [--repair] [--merge-points TOL] [--needle-ratio R] [--components largest|all]
 //           [--solver ldlt|cg|cholmod] [--exact-complex-structure] [--angle-optimization when-needed|always]
-//           [--verbose]
+//           [--max-memory SIZE] [--verbose]
 //
 // Reads an OFF, OBJ, PLY, STL or GOCAD file (GCP::read_polygon_soup_file),
 // triangulates its polygons and leaves out the points no face uses
@@ -37,6 +37,9 @@
 // zeros in red; --render-uv draws the UV layout, charts coloured.
 // The output files begin with comment lines that say how their mesh was
 // made from the input (what was triangulated, left out or repaired).
+// --max-memory refuses (exit 1) an input whose file size, or whose numbers of
+// points and triangles once read, imply more memory than SIZE (default: half
+// the physical memory).
 // Exit status: 0 on success, 1 on invalid input or no result, 2 on a
 // malformed command line, 3 when a file cannot be read or written.
 
@@ -967,6 +970,13 @@ void write_report_file(const std::string& path, const nlohmann::json& report)
 
 int main(int argc, char** argv)
 {
+#if defined(GCP_HAS_CHOLMOD)
+  // gcparam owns its process: CHOLMOD may use huge pages and run OpenBLAS on
+  // one thread for small factorizations (GCP::Process_wide_settings).
+  GCP::Process_wide_settings process_wide;
+  process_wide.suitesparse_allocator = process_wide.openblas_threads = true;
+  GCP::set_default_process_wide_settings(process_wide);
+#endif
   Options options;
   CLI::App app{"Global conformal parameterization of a triangle or polygon mesh (Gu & Yau 2003)"};
   app.add_option("input", options.input.file, "Input mesh (OFF, OBJ, PLY, STL or GOCAD .ts)")->required();
@@ -1009,6 +1019,12 @@ int main(int argc, char** argv)
                  "largest: map the largest connected component; all: map each one on its own")
     ->check(CLI::IsMember({"largest", "all"}));
   app.add_flag("--verbose", options.verbose, "Print the stage timings");
+  std::string max_memory;
+  app.add_option("--max-memory", max_memory,
+                 "SIZE (bytes, or with a K, M, G or T suffix; 0: no limit): refuse an input estimated to need more "
+                 "(default: half the physical memory)");
+  app.footer("Exit status: 0 every map asked for was made and written; 1 invalid input or no valid result (also an "
+             "input larger than --max-memory allows); 2 malformed command line; 3 a file cannot be read or written.");
   std::string angle_optimization = "when-needed";
   app.add_option("--angle-optimization", angle_optimization,
                  "Sphere and disk maps: minimize their angle distortion when-needed (the linear map folds) or always")
@@ -1022,6 +1038,12 @@ int main(int argc, char** argv)
     return app.exit(e) == 0 ? Exit::success : Exit::usage; // --help prints and succeeds
   }
   std::string error;
+  options.input.max_memory = gcparam::Memory::default_limit();
+  if(app.count("--max-memory") != 0 && !gcparam::Memory::parse_size(max_memory, options.input.max_memory))
+  {
+    std::cerr << "gcparam: --max-memory needs a size such as 4096M, 8G or 0 (no limit), not '" << max_memory << "'\n";
+    return Exit::usage;
+  }
   if(!check_options(options, app, geometry_image, error))
   {
     std::cerr << "gcparam: " << error << "\n";

@@ -13,11 +13,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cstddef>
+#include <cstdint>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h>
+#endif
 
 namespace gcparam {
 
@@ -38,7 +44,55 @@ struct Input_options
   double merge_tolerance = -1.; // negative: no merge
   double needle_ratio = 1000.;
   std::string components;       // "", "largest" or "all"
+  std::uint64_t max_memory = 0; // bytes an input may need (--max-memory); 0: no limit
 };
+
+// --max-memory: the memory an input is estimated to need, from the size of
+// its file before it is read (the reader checks every count a header declares
+// against the bytes left, so the file's size bounds what it allocates) and
+// from its numbers of points and triangles once read, before the pipeline.
+// The factors are 2-2.5 times the peak resident sizes measured on gcparam
+// (the manual's gcparam section gives the measurements).
+namespace Memory {
+constexpr std::uint64_t per_file_byte = 12;  // reading: the file's bytes, the points and polygons
+constexpr std::uint64_t per_triangle = 4096; // the pipeline of the largest map, per triangle
+constexpr std::uint64_t fixed = std::uint64_t(64) << 20;
+
+// Half of the machine's physical memory (0 where it is not known: no limit).
+inline std::uint64_t default_limit()
+{
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGE_SIZE)
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if(pages > 0 && page > 0)
+    return std::uint64_t(pages) * std::uint64_t(page) / 2;
+#endif
+  return 0;
+}
+
+// Parses "SIZE" with an optional K, M, G or T suffix (powers of 1024); 0: no limit.
+inline bool parse_size(const std::string& text, std::uint64_t& bytes)
+{
+  std::size_t digits = 0;
+  while(digits < text.size() && std::isdigit(static_cast<unsigned char>(text[digits]))) ++digits;
+  if(digits == 0 || digits > 15 || text.size() > digits + 1) return false;
+  std::uint64_t value = std::stoull(text.substr(0, digits));
+  if(digits < text.size())
+  {
+    const std::string units = "KMGT";
+    const std::size_t unit = units.find(char(std::toupper(static_cast<unsigned char>(text[digits]))));
+    if(unit == std::string::npos) return false;
+    for(std::size_t k = 0; k <= unit; ++k)
+    {
+      if(value > (std::uint64_t(-1) >> 10)) return false;
+      value <<= 10;
+    }
+  }
+  bytes = value;
+  return true;
+}
+
+inline std::string megabytes(std::uint64_t bytes) { return std::to_string((bytes + (1 << 20) - 1) >> 20) + " MiB"; }
+} // namespace Memory
 
 // A mesh to map, and the comment lines (each starting with "# ") that say
 // how it was made from the input file.
@@ -169,6 +223,23 @@ int read_input(const Input_options& options, std::vector<Input_mesh<Mesh> >& mes
     return exit_status(code);
   };
 
+  // An input that needs more memory than --max-memory is refused before
+  // the memory is asked for.
+  auto too_large = [&](std::uint64_t needed, const std::string& what) {
+    const std::string message = what + " needs about " + Memory::megabytes(needed) + ", more than --max-memory " +
+                                Memory::megabytes(options.max_memory) + " allows";
+    std::cerr << "gcparam: not enough memory: " << message << "\n";
+    report["status"] = "Not enough memory";
+    report["message"] = message;
+    return Exit::invalid_input;
+  };
+  std::error_code size_error;
+  const std::uintmax_t file_bytes = std::filesystem::file_size(options.file, size_error);
+  if(options.max_memory != 0 && !size_error &&
+     Memory::fixed + Memory::per_file_byte * std::uint64_t(file_bytes) > options.max_memory)
+    return too_large(Memory::fixed + Memory::per_file_byte * std::uint64_t(file_bytes),
+                     "reading " + options.file + " (" + std::to_string(file_bytes) + " bytes)");
+
   std::vector<Point> points;
   std::vector<std::vector<std::size_t> > polygons;
   const GCP::File_read_report read = GCP::read_polygon_soup_file(options.file, points, polygons);
@@ -180,6 +251,16 @@ int read_input(const Input_options& options, std::vector<Input_mesh<Mesh> >& mes
     return reject(read.code, read.message, std::string());
   input["file_points"] = points.size();
   input["file_faces"] = polygons.size();
+  if(options.max_memory != 0)
+  {
+    std::uint64_t triangles = 0;
+    for(const std::vector<std::size_t>& polygon : polygons)
+      triangles += polygon.size() > 2 ? polygon.size() - 2 : 0;
+    const std::uint64_t needed = Memory::fixed + Memory::per_file_byte * std::uint64_t(file_bytes) +
+                                 Memory::per_triangle * triangles;
+    if(needed > options.max_memory)
+      return too_large(needed, "mapping " + std::to_string(triangles) + " triangles");
+  }
 
   GCP::Soup_preparation_options prepare;
   prepare.repair = options.repair;

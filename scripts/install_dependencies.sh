@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs, with apt-get, the Debian packages this project needs that are not
 # installed yet. Does nothing (and never calls apt-get) when all are present.
-# Runs as root, or through sudo when not root.
+# Runs as root, or through sudo when not root. With --fuzz, also clang (its
+# libFuzzer), which only scripts/fuzz.sh needs.
 set -euo pipefail
 
 packages=(
@@ -20,6 +21,9 @@ packages=(
   doxygen
   libpng-dev
 )
+if [[ "${1:-}" == "--fuzz" ]]; then
+  packages+=(clang)
+fi
 
 missing=()
 for pkg in "${packages[@]}"; do

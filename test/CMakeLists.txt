@@ -30,14 +30,19 @@ if(GCP_USE_PCH)
 endif()
 
 # Install this build tree into a scratch prefix and build test/downstream
-# against it (find_package + the exported target).
-add_test(NAME downstream_install
-  COMMAND "${CMAKE_COMMAND}"
-          "-DGCP_BUILD_DIR=${PROJECT_BINARY_DIR}"
-          "-DGCP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-          "-DGCP_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream"
-          "-DGCP_CONFIG=$<CONFIG>"
-          "-DGCP_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
-          "-DGCP_GENERATOR=${CMAKE_GENERATOR}"
-          -P "${PROJECT_SOURCE_DIR}/cmake/GCPDownstreamTest.cmake")
-set_tests_properties(downstream_install PROPERTIES TIMEOUT 600)
+# against it (find_package + the exported target); not in the sanitizer
+# build, which builds only the tests and gcparam.
+if(NOT GCP_SANITIZE)
+  add_test(NAME downstream_install
+    COMMAND "${CMAKE_COMMAND}"
+            "-DGCP_BUILD_DIR=${PROJECT_BINARY_DIR}"
+            "-DGCP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+            "-DGCP_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream"
+            "-DGCP_CONFIG=$<CONFIG>"
+            "-DGCP_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+            "-DGCP_GENERATOR=${CMAKE_GENERATOR}"
+            -P "${PROJECT_SOURCE_DIR}/cmake/GCPDownstreamTest.cmake")
+  set_tests_properties(downstream_install PROPERTIES TIMEOUT 600)
+endif()
+
+gcp_set_sanitizer_environment()

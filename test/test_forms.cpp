@@ -21,9 +21,12 @@
 #include <complex>
 #include <cstdint>
 #include <cstdlib>
+#include <future>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
+#include <thread>
 
 #if defined(__linux__) && defined(__x86_64__)
 #include <linux/filter.h>
@@ -527,10 +530,23 @@ TEST_CASE("CHOLMOD solves in place, in blocks of any width", "[forms]")
   const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(n, 40, [&]() { return uniform(random); });
   const Eigen::MatrixXd expected = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> >(A).solve(B);
 
+  // A solver changes SuiteSparse's allocator only when allowed to.
+  const bool advised_before = GCP::internal::suitesparse_allocations_advised();
+  {
+    GCP::Cholmod_supernodal_llt guest;
+    CHECK(!guest.process_wide_settings().suitesparse_allocator);
+    CHECK(!guest.process_wide_settings().openblas_threads);
+    guest.compute(A);
+    REQUIRE(guest.info() == Eigen::Success);
+    CHECK(GCP::internal::suitesparse_allocations_advised() == advised_before);
+  }
   GCP::Cholmod_supernodal_llt solver;
+  GCP::Process_wide_settings allocator_only;
+  allocator_only.suitesparse_allocator = true;
+  solver.set_process_wide_settings(allocator_only);
   Eigen::MatrixXd X = Eigen::MatrixXd::Zero(n, 40);
   CHECK(!solver.solve_in_place(B, X)); // nothing factored yet
-  // Constructing the solver advised SuiteSparse's allocations (nobody else set them here).
+  // Allowed, the solver advised SuiteSparse's allocations (nobody else set them here).
   CHECK(GCP::internal::suitesparse_allocations_advised());
   // Large blocks on whole huge pages (Linux), zeroed by calloc; all of them freed by free().
   for(const std::size_t bytes : {std::size_t(100), std::size_t(3) << 20, (std::size_t(5) << 20) + 8})
@@ -678,10 +694,14 @@ TEST_CASE("CHOLMOD's BLAS runs on one thread below the bound and gives the same 
     GCP::internal::Single_blas_thread_scope disengaged(false);
     CHECK(Threads::get() == threads);
   }
+  // Only a solver allowed to change OpenBLAS's thread count does so.
   GCP::Cholmod_supernodal_llt single, threaded;
+  GCP::Process_wide_settings blas_only;
+  blas_only.openblas_threads = true;
+  single.set_process_wide_settings(blas_only);
   CHECK(single.single_blas_thread_below_flops() == 5e9);
   CHECK(single.analysis_flops() == 0.);
-  threaded.set_single_blas_thread_below_flops(0.);
+  CHECK(threaded.single_blas_thread_below_flops() == 5e9); // but not allowed
   factor_both(A, single, threaded);
   CHECK(single.analysis_flops() > 0.);
   CHECK(single.analysis_flops() < single.single_blas_thread_below_flops()); // below the bound
@@ -704,6 +724,9 @@ TEST_CASE("CHOLMOD solves the two halves of many right-hand sides on two threads
   const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(70, 70);
   const Eigen::MatrixXd B = wavy_right_hand_sides(A.rows(), 21); // halves of 10 and 11 columns
   GCP::Cholmod_supernodal_llt two, one;
+  GCP::Process_wide_settings blas_only; // with OpenBLAS, two halves need its count at 1
+  blas_only.openblas_threads = true;
+  two.set_process_wide_settings(blas_only);
   CHECK(two.two_thread_solve_columns() == 16);
   one.set_two_thread_solve_columns(0);
   factor_both(A, two, one);
@@ -734,6 +757,99 @@ TEST_CASE("CHOLMOD solves the two halves of many right-hand sides on two threads
   CHECK(wide.rightCols(2).isZero(0.));
 }
 #endif
+
+namespace {
+
+// Whether two results have the same bits: period matrix, residuals and the
+// corners of the first form's map.
+bool same_bits(const GCP::Holomorphic_one_forms<Surface_mesh>& a, const GCP::Holomorphic_one_forms<Surface_mesh>& b,
+               Surface_mesh& mesh)
+{
+  if(!a.is_valid() || !b.is_valid() || a.period_matrix() != b.period_matrix() ||
+     a.residuals().closedness != b.residuals().closedness || a.residuals().conjugate != b.residuals().conjugate)
+    return false;
+  Eigen::VectorXcd first = Eigen::VectorXcd::Zero(Eigen::Index(a.number_of_forms()));
+  first[0] = 1.;
+  auto uv_a = mesh.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:same_bits_a").first;
+  auto uv_b = mesh.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:same_bits_b").first;
+  a.integrate(first, uv_a);
+  b.integrate(first, uv_b);
+  bool same = true;
+  for(Surface_mesh::Halfedge_index h : halfedges(mesh))
+    same = same && uv_a[h] == uv_b[h];
+  mesh.remove_property_map(uv_a);
+  mesh.remove_property_map(uv_b);
+  return same;
+}
+
+} // namespace
+
+TEST_CASE("Two Holomorphic_one_forms on two threads give the bits of one after the other", "[forms][threads]")
+{
+  typedef GCP::Holomorphic_one_forms<Surface_mesh> Forms; // the default solver: CHOLMOD when present
+  Surface_mesh eight = read_data("eight.off"), torus = read_data("torus.obj");
+  const Forms eight_alone(eight), torus_alone(torus);
+  REQUIRE(eight_alone.is_valid());
+  REQUIRE(torus_alone.is_valid());
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+  const int levels = omp_get_max_active_levels();
+#endif
+  for(int round = 0; round < 4; ++round)
+  {
+    std::unique_ptr<Forms> eight_beside, torus_beside;
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+    int levels_after_eight = -1, levels_after_torus = -1;
+#endif
+    std::thread first([&]() {
+      eight_beside = std::make_unique<Forms>(eight);
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+      levels_after_eight = omp_get_max_active_levels();
+#endif
+    });
+    std::thread second([&]() {
+      torus_beside = std::make_unique<Forms>(torus);
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+      levels_after_torus = omp_get_max_active_levels();
+#endif
+    });
+    first.join();
+    second.join();
+    CHECK(same_bits(*eight_beside, eight_alone, eight));
+    CHECK(same_bits(*torus_beside, torus_alone, torus));
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+    // Each thread's OpenMP setting is its own again, and this one's untouched.
+    const int fresh = std::async(std::launch::async, [] { return omp_get_max_active_levels(); }).get();
+    CHECK(levels_after_eight == fresh);
+    CHECK(levels_after_torus == fresh);
+    CHECK(omp_get_max_active_levels() == levels);
+#endif
+  }
+}
+
+TEST_CASE("Under a Sequential_scope everything runs on the calling thread, with the same bits", "[forms][threads]")
+{
+  // The boot (genus 12) is large enough for every second thread of the pipeline.
+  typedef GCP::Holomorphic_one_forms<Surface_mesh> Forms;
+  Surface_mesh boot = read_data("boot.obj");
+  const Forms threaded(boot);
+  REQUIRE(threaded.is_valid());
+  CHECK(threaded.timings().concurrent_topology);
+  CHECK(!GCP::Sequential_scope::is_active());
+  {
+    const GCP::Sequential_scope sequential;
+    CHECK(GCP::Sequential_scope::is_active());
+    // Another thread is not affected.
+    CHECK(!std::async(std::launch::async, [] { return GCP::Sequential_scope::is_active(); }).get());
+    const Forms alone(boot);
+    CHECK(!alone.timings().concurrent_topology);
+    CHECK(same_bits(alone, threaded, boot));
+    const std::thread::id caller = std::this_thread::get_id();
+    std::future<std::thread::id> task = GCP::internal::start_beside([] { return std::this_thread::get_id(); });
+    CHECK(GCP::internal::is_deferred(task));
+    CHECK(task.get() == caller);
+  }
+  CHECK(!GCP::Sequential_scope::is_active());
+}
 
 TEST_CASE("Per-face wedge and star-wedge match the smooth formulas", "[forms]")
 {

@@ -15,6 +15,7 @@
 #include <CGAL/Global_conformal_parameterization/Surface_topology.h>
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
+#include <CGAL/Global_conformal_parameterization/Sequential_scope.h>
 #include <CGAL/Global_conformal_parameterization/Chart_domain.h>
 #include <CGAL/Global_conformal_parameterization/Branched_map.h>
 #include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>

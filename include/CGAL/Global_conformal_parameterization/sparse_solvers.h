@@ -21,10 +21,12 @@
 #include <dlfcn.h>
 #endif
 
+#include <CGAL/Global_conformal_parameterization/Sequential_scope.h>
 #include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
 #include <CGAL/Global_conformal_parameterization/internal/second_thread.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
@@ -79,7 +81,11 @@ inline void* advised_malloc(std::size_t bytes)
 
 inline void* advised_calloc(std::size_t count, std::size_t size)
 {
-  if(size != 0 && count <= std::size_t(-1) / size && count * size >= huge_aligned_bytes)
+  // An overflowing count * size gets nullptr here, as calloc's contract says,
+  // rather than from calloc itself: AddressSanitizer aborts such a call.
+  if(size != 0 && count > std::size_t(-1) / size)
+    return nullptr;
+  if(count * size >= huge_aligned_bytes)
   {
     void* block = advised_malloc(count * size);
     if(block != nullptr)
@@ -102,7 +108,8 @@ inline bool suitesparse_allocations_advised()
 }
 
 // Installs the wrappers once, only over the C library's own functions (an
-// allocator the application installed is left alone).
+// allocator the application installed is left alone); only when the
+// application allows it (Process_wide_settings::suitesparse_allocator).
 inline void advise_suitesparse_allocations()
 {
   static std::once_flag once;
@@ -124,7 +131,9 @@ inline void advise_suitesparse_allocations()
 // Holds a process-wide integer setting at one value while at least one scope
 // lives: the first scope in saves the current value and sets its own, the
 // last one out restores the saved value (concurrent scopes are counted under
-// a mutex). `Setting` gives `static bool available()`, `static int get()` and
+// a mutex). Only for settings that are process-wide indeed (OpenBLAS's
+// thread count): a per-thread one would be restored on the wrong thread.
+// `Setting` gives `static bool available()`, `static int get()` and
 // `static void set(int)`; where it is not available, or when constructed not
 // `engaged`, a scope does nothing.
 template <class Setting>
@@ -169,26 +178,6 @@ private:
   bool active_ = false;
 };
 
-// The OpenMP runtime's max-active-levels (GCP_HAS_OPENMP_RUNTIME: its API links).
-struct Openmp_max_active_levels
-{
-  static bool available()
-  {
-#if defined(GCP_HAS_OPENMP_RUNTIME)
-    return true;
-#else
-    return false;
-#endif
-  }
-#if defined(GCP_HAS_OPENMP_RUNTIME)
-  static int get() { return omp_get_max_active_levels(); }
-  static void set(int levels) { omp_set_max_active_levels(levels); }
-#else
-  static int get() { return 1; }
-  static void set(int) {}
-#endif
-};
-
 // CHOLMOD 3 (SuiteSparse 5, Debian 12) clears, fills and assembles every large
 // supernode of the numeric factorization in OpenMP loops with a team size
 // fixed at compile time (4), whatever the number of cores, while its BLAS runs
@@ -196,12 +185,40 @@ struct Openmp_max_active_levels
 // oversubscribe the cores: with the loops run serially (BLAS keeping its
 // threads) the numeric factorization took 20-40% less time (torus 1M
 // 2052 -> 1587 ms, soccer ball 119 -> 95 ms, best of 6 alternating runs).
-// While a scope lives, max-active-levels is 0, so that every parallel region
-// runs on its calling thread (libgomp: process-wide).
-class Serial_openmp_scope : public Process_setting_scope<Openmp_max_active_levels>
+// While a scope lives, the calling thread's max-active-levels is 0, so that
+// the parallel regions it starts run on it alone; the scope restores the
+// thread's own value. Since OpenMP 5.1 the setting belongs to the data
+// environment (libgomp, GCC 12: to each thread, measured: a thread started
+// meanwhile sees 1, and a value set on another thread does not reach this
+// one), so no other thread is affected. GCP_HAS_OPENMP_RUNTIME: its API links.
+class Serial_openmp_scope
 {
 public:
-  explicit Serial_openmp_scope(bool engaged = true) : Process_setting_scope<Openmp_max_active_levels>(0, engaged) {}
+  explicit Serial_openmp_scope(bool engaged = true)
+  {
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+    if(!engaged)
+      return;
+    saved_ = omp_get_max_active_levels();
+    omp_set_max_active_levels(0);
+    active_ = true;
+#else
+    (void)engaged;
+#endif
+  }
+  ~Serial_openmp_scope()
+  {
+#if defined(GCP_HAS_OPENMP_RUNTIME)
+    if(active_)
+      omp_set_max_active_levels(saved_);
+#endif
+  }
+  Serial_openmp_scope(const Serial_openmp_scope&) = delete;
+  Serial_openmp_scope& operator=(const Serial_openmp_scope&) = delete;
+
+private:
+  int saved_ = 0;
+  bool active_ = false;
 };
 
 // OpenBLAS's number of threads, found at run time among the loaded libraries
@@ -259,6 +276,70 @@ inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index 
 /// \endcond
 
 /// \ingroup PkgGlobalConformalParameterizationForms
+/// The process-wide settings that `Cholmod_supernodal_llt` changes when, and
+/// only when, the application allows it
+/// (`Cholmod_supernodal_llt::set_process_wide_settings()`): a library is a guest
+/// in its user's process. Both are off by default; gcparam and the benchmarks,
+/// which own their process, turn both on. Nothing else process-wide is changed
+/// by the package (CHOLMOD's OpenMP switch is the calling thread's own, see
+/// `Cholmod_supernodal_llt`).
+struct Process_wide_settings
+{
+  /// SuiteSparse's allocation functions (its global `SuiteSparse_config`, used
+  /// by every CHOLMOD call of the process): replaced, once and for the rest of
+  /// the process, by functions that put the blocks of at least 1 MiB on whole
+  /// 2 MiB pages advised for transparent huge pages (Linux; elsewhere plain
+  /// `std::malloc` / `std::calloc`), unless the application has installed its own
+  /// allocator. Every block comes from `std::aligned_alloc`, `std::malloc` or
+  /// `std::calloc`, so `std::free` and `std::realloc` still take it. On the
+  /// benchmark machine the factorization of a 1M-face torus went from 3.4 to 2.4 s.
+  bool suitesparse_allocator = false;
+  /// OpenBLAS's number of threads (`openblas_set_num_threads()`, process-wide):
+  /// 1 for the duration of a factorization or solve whose factorization counts
+  /// fewer than `Cholmod_supernodal_llt::single_blas_thread_below_flops()`
+  /// operations, and of the two-thread solves, then the previous count. Other
+  /// threads calling OpenBLAS meanwhile run on one thread too.
+  bool openblas_threads = false;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+struct Default_process_wide_settings
+{
+  std::atomic<bool> suitesparse_allocator{false}, openblas_threads{false};
+  static Default_process_wide_settings& get()
+  {
+    static Default_process_wide_settings shared;
+    return shared;
+  }
+};
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// The process-wide settings that every `Cholmod_supernodal_llt` constructed
+/// from now on may change, including those the package's functions construct
+/// themselves: the application's choice, once, typically in `main()` (gcparam
+/// and the benchmarks allow both). Default: none.
+inline void set_default_process_wide_settings(const Process_wide_settings& settings)
+{
+  internal::Default_process_wide_settings& d = internal::Default_process_wide_settings::get();
+  d.suitesparse_allocator = settings.suitesparse_allocator;
+  d.openblas_threads = settings.openblas_threads;
+}
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// The settings of the last `set_default_process_wide_settings()` (none before).
+inline Process_wide_settings default_process_wide_settings()
+{
+  const internal::Default_process_wide_settings& d = internal::Default_process_wide_settings::get();
+  Process_wide_settings settings;
+  settings.suitesparse_allocator = d.suitesparse_allocator;
+  settings.openblas_threads = d.openblas_threads;
+  return settings;
+}
+
+/// \ingroup PkgGlobalConformalParameterizationForms
 /// CHOLMOD's supernodal \f$LL^T\f$ with the AMD ordering and solves written
 /// in place: `solve_in_place(B, X)` solves into the caller's storage (no
 /// solution matrix allocated and copied per call, as `solve()` does) and
@@ -269,42 +350,37 @@ inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index 
 /// meshes cost as much as the numeric factorization and never won
 /// (`bash scripts/benchmark.sh`: 5.8 s against 3.8 s for the factorization at 1M faces).
 ///
-/// Constructing one installs, once per process, allocation functions in
-/// SuiteSparse's global `SuiteSparse_config` (malloc and calloc) that put
-/// the blocks of at least 1 MiB on whole 2 MiB pages advised for transparent
-/// huge pages (Linux; elsewhere they are plain `std::malloc` / `std::calloc`),
-/// unless the application has installed its own allocator. Every block
-/// comes from `std::aligned_alloc`, `std::malloc` or `std::calloc`, so
-/// `std::free` and `std::realloc` still take it. On the benchmark machine a
-/// first write to a 4 KiB page costs about 10 us: the factorization of a
-/// 1M-face torus went from 3.4 to 2.4 s.
+/// It changes no process-wide setting unless the application allows it
+/// (`set_process_wide_settings()`, `Process_wide_settings`): SuiteSparse's
+/// allocator for huge pages and OpenBLAS's thread count are off by default.
 ///
 /// CHOLMOD's own OpenMP loops (clearing, filling and assembling supernodes)
 /// run serially during `factorize()` and `compute()` by default, while its
 /// BLAS keeps its threads: CHOLMOD 3 gives those loops a fixed team of 4
 /// threads, which on the 2-core benchmark machine competed with BLAS for the
 /// cores (the numeric factorization took 20-40% less time serially, at
-/// 58k-1M faces). The switch is the OpenMP runtime's max-active-levels, set to
-/// 0 for the duration of the call and then restored: it is process-wide, so
-/// parallel regions of other threads started meanwhile also run serially.
-/// `set_serial_openmp_loops(false)` keeps CHOLMOD's teams. The results are
-/// the same either way. Without the OpenMP runtime's API at build time
-/// (macro `GCP_HAS_OPENMP_RUNTIME`, set by the CMake package when it links)
+/// 58k-1M faces). The switch is the OpenMP runtime's max-active-levels of the
+/// calling thread, set to 0 for the duration of the call and then restored
+/// on that thread: since OpenMP 5.1 it belongs to the thread's data
+/// environment (GCC 12's libgomp: to each thread), so other threads are not
+/// affected. `set_serial_openmp_loops(false)` keeps CHOLMOD's teams. The
+/// results are the same either way. Without the OpenMP runtime's API at build
+/// time (macro `GCP_HAS_OPENMP_RUNTIME`, set by the CMake package when it links)
 /// the setting has no effect.
 ///
-/// When the symbolic analysis counts fewer than
-/// `single_blas_thread_below_flops()` floating-point operations for the
-/// factorization (default \f$5 \cdot 10^9\f$: on the benchmark's meshes,
+/// With `Process_wide_settings::openblas_threads` allowed, when the symbolic
+/// analysis counts fewer than `single_blas_thread_below_flops()`
+/// floating-point operations for the factorization (default \f$5 \cdot 10^9\f$: on the benchmark's meshes,
 /// between the 4.0 of botijo at 329k faces and the 8.0 of the eight at 393k),
 /// `factorize()`, `compute()` and `solve_in_place()` run OpenBLAS on the calling thread
 /// (`openblas_set_num_threads(1)` for the duration of the call, then the
-/// previous count; process-wide, like the OpenMP setting). After a threaded
+/// previous count). After a threaded
 /// call OpenBLAS's idle workers spin for about 0.1 s, which on a small
 /// problem is as long as the stages that follow the solves, and keeps a core
 /// from them, while the factorization gains little or nothing from the
 /// threads: the count of operations, known once the analysis is done, tells
 /// the two apart better than the size of the matrix (the measurements are in
-/// the manual's Performance section). `set_single_blas_thread_below_flops(0)` leaves BLAS alone. Only OpenBLAS is
+/// the manual's Performance section). Only OpenBLAS is
 /// recognized (its functions are looked up among the loaded libraries); any
 /// other BLAS keeps its threads. OpenBLAS built on OpenMP also passes the
 /// count to `omp_set_num_threads()` (so does the restore, with OpenBLAS's
@@ -314,8 +390,10 @@ inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index 
 /// `solve_in_place()` of at least `two_thread_solve_columns()` columns
 /// (default 16) solves the first half of them on the calling thread and the
 /// second half on a second thread at the same time, each with its own
-/// CHOLMOD workspace and `cholmod_common`, and OpenBLAS on one thread
-/// whatever the size of the matrix. The factor is read once per half, but
+/// CHOLMOD workspace and `cholmod_common`, with OpenBLAS on one thread: where
+/// OpenBLAS is loaded, only with `Process_wide_settings::openblas_threads`
+/// allowed (two threaded solves at once would oversubscribe the cores), and
+/// never under a `Sequential_scope`. The factor is read once per half, but
 /// both cores work through the whole solve, where OpenBLAS's threads only
 /// share the kernels of the larger supernodes. The solutions agree with
 /// those of one solve of all the columns to round-off (OpenBLAS's kernels
@@ -326,15 +404,21 @@ inline cholmod_dense cholmod_view(double* data, Eigen::Index rows, Eigen::Index 
 /// ms (OpenBLAS threaded in the one-thread solve); with 10 columns or fewer
 /// two halves were not faster, hence the default.
 /// `set_two_thread_solve_columns(0)` keeps every solve on the calling thread.
+///
+/// Under a `Sequential_scope` every call runs on the calling thread: CHOLMOD's
+/// OpenMP loops serially whatever `serial_openmp_loops()` says, and no second
+/// solve thread; OpenBLAS keeps its threads unless `openblas_threads` is allowed.
 class Cholmod_supernodal_llt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> >
 {
   typedef Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > Base;
 
 public:
   /// Creates the solver with the AMD ordering.
+  /// The solver may change the process-wide settings of
+  /// `default_process_wide_settings()` (none unless the application said so).
   Cholmod_supernodal_llt()
   {
-    internal::advise_suitesparse_allocations();
+    set_process_wide_settings(default_process_wide_settings());
     cholmod().nmethods = 1;
     cholmod().method[0].ordering = CHOLMOD_AMD;
     cholmod_start(&second_common_);
@@ -352,6 +436,17 @@ public:
     cholmod_finish(&second_common_);
   }
 
+  /// The process-wide settings this solver may change (default: none).
+  const Process_wide_settings& process_wide_settings() const { return process_wide_settings_; }
+  /// Allows this solver to change the process-wide settings of `settings`;
+  /// SuiteSparse's allocator, when allowed, is installed now.
+  void set_process_wide_settings(const Process_wide_settings& settings)
+  {
+    process_wide_settings_ = settings;
+    if(settings.suitesparse_allocator)
+      internal::advise_suitesparse_allocations();
+  }
+
   /// Whether `factorize()` and `compute()` run CHOLMOD's OpenMP loops serially (default `true`).
   bool serial_openmp_loops() const { return serial_openmp_loops_; }
   /// Sets whether `factorize()` and `compute()` run CHOLMOD's OpenMP loops serially.
@@ -359,7 +454,8 @@ public:
 
   /// The operation count of the factorization (CHOLMOD's estimate after the
   /// symbolic analysis) below which `factorize()`, `compute()` and
-  /// `solve_in_place()` run OpenBLAS on one thread (default \f$5 \cdot 10^9\f$).
+  /// `solve_in_place()` run OpenBLAS on one thread (default \f$5 \cdot 10^9\f$),
+  /// if `Process_wide_settings::openblas_threads` is allowed.
   double single_blas_thread_below_flops() const { return single_blas_thread_below_flops_; }
   /// Sets the operation count below which BLAS runs on one thread (0: never).
   void set_single_blas_thread_below_flops(double flops) { single_blas_thread_below_flops_ = flops; }
@@ -383,8 +479,9 @@ public:
   /// matrix with its pattern.
   void factorize(const MatrixType& matrix)
   {
-    const internal::Serial_openmp_scope serial(serial_openmp_loops_);
-    const internal::Single_blas_thread_scope single_blas(analysis_flops_ < single_blas_thread_below_flops_);
+    const internal::Serial_openmp_scope serial(serial_openmp_loops_ || Sequential_scope::is_active());
+    const internal::Single_blas_thread_scope single_blas(process_wide_settings_.openblas_threads &&
+                                                         analysis_flops_ < single_blas_thread_below_flops_);
     Base::factorize(matrix);
   }
 
@@ -439,10 +536,12 @@ public:
       return false;
     const Eigen::Index columns = B.cols();
     const bool contiguous = B.outerStride() == B.rows() && X.outerStride() == X.rows(); // column-major blocks
-    const bool two_halves =
-      contiguous && two_thread_solve_columns_ > 0 && std::size_t(columns) >= two_thread_solve_columns_;
-    const internal::Single_blas_thread_scope single_blas(two_halves ||
-                                                         analysis_flops_ < single_blas_thread_below_flops_);
+    const bool blas_threads_allowed = process_wide_settings_.openblas_threads;
+    const bool two_halves = contiguous && two_thread_solve_columns_ > 0 &&
+                            std::size_t(columns) >= two_thread_solve_columns_ && !Sequential_scope::is_active() &&
+                            (blas_threads_allowed || !internal::Openblas_threads::available());
+    const internal::Single_blas_thread_scope single_blas(
+      blas_threads_allowed && (two_halves || analysis_flops_ < single_blas_thread_below_flops_));
     if(!contiguous)
     {
       X = solve(B);
@@ -511,6 +610,7 @@ private:
     }
   }
 
+  Process_wide_settings process_wide_settings_;
   bool serial_openmp_loops_ = true;
   double single_blas_thread_below_flops_ = 5e9;
   double analysis_flops_ = 0.;

@@ -4,6 +4,8 @@
 #ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_SECOND_THREAD_H
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_SECOND_THREAD_H
 
+#include <CGAL/Global_conformal_parameterization/Sequential_scope.h>
+
 #include <chrono>
 #include <future>
 #include <system_error>
@@ -19,10 +21,13 @@ namespace internal {
 // processes or on the address space, which the thread's stack must fit in),
 // the task runs when its result is asked for instead: the same result, only
 // later, and no exception leaves the library. `task` is copied to the thread,
-// so it should capture by reference.
+// so it should capture by reference. Under a `Sequential_scope` the task
+// runs in get() as well.
 template <class Task>
 std::future<std::invoke_result_t<Task&> > start_beside(Task task)
 {
+  if(Sequential_scope::is_active())
+    return std::async(std::launch::deferred, std::move(task));
   try
   {
     return std::async(std::launch::async, task);
