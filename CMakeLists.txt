@@ -121,3 +121,13 @@ endif()
 if(GCP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
+
+# Reference manual: the 'doc' target (Doxygen warnings are errors).
+if(GCP_BUILD_DOC)
+  find_package(Doxygen)
+  if(DOXYGEN_FOUND)
+    add_subdirectory(doc)
+  else()
+    message(STATUS "Doxygen not found: no 'doc' target")
+  endif()
+endif()
