@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds everything and the documentation (Doxygen
 # warnings are errors), and runs the whole test suite; then the sanitizer
-# stage: the unit tests and gcparam built again with AddressSanitizer and
-# UndefinedBehaviorSanitizer (build-sanitize/, GCP_SANITIZE), and the unit
-# tests, gcparam's cases and the fuzz corpus run there (any sanitizer report
-# fails). GCP_SKIP_SANITIZER_STAGE=1 leaves the stage out.
+# stage: gcparam built again with AddressSanitizer and
+# UndefinedBehaviorSanitizer (build-sanitize/, GCP_SANITIZE), and gcparam's
+# cases and the fuzz corpus run there (any sanitizer report fails).
+# GCP_SKIP_SANITIZER_STAGE=1 leaves the stage out. The unit tests are left
+# out of this stage to keep CI under 45 minutes on 2 cores: built with the
+# sanitizers they took more than 17 minutes (test_forms.cpp alone more than
+# 8); GCP_SANITIZE_UNIT_TESTS=1 builds and runs them too.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -17,9 +20,13 @@ ctest --test-dir build --output-on-failure
 
 if [[ "${GCP_SKIP_SANITIZER_STAGE:-0}" != 1 ]]; then
   start=$(date +%s)
+  unit_tests=OFF
+  [[ "${GCP_SANITIZE_UNIT_TESTS:-0}" == 1 ]] && unit_tests=ON
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGCP_SANITIZE=ON \
-    -DGCP_BUILD_BENCHMARKS=OFF -DGCP_BUILD_DOC=OFF
-  cmake --build build-sanitize --target gcp_tests gcparam -j"$(nproc)"
+    -DGCP_BUILD_TESTS=$unit_tests -DGCP_BUILD_BENCHMARKS=OFF -DGCP_BUILD_DOC=OFF
+  targets=(gcparam)
+  [[ $unit_tests == ON ]] && targets+=(gcp_tests)
+  cmake --build build-sanitize --target "${targets[@]}" -j"$(nproc)"
   ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)"
   echo "test.sh: the sanitizer stage took $(( $(date +%s) - start )) s"
 fi
