@@ -600,9 +600,7 @@ int main(int argc, char** argv)
 #if defined(GCP_HAS_CHOLMOD)
   // The benchmark owns its process: CHOLMOD as gcparam runs it (huge pages,
   // OpenBLAS on one thread for small factorizations).
-  GCP::Process_wide_settings process_wide;
-  process_wide.suitesparse_allocator = process_wide.openblas_threads = true;
-  GCP::set_default_process_wide_settings(process_wide);
+  GCP::set_default_process_wide_settings(GCP::Process_wide_settings::all());
 #endif
   int repeat = 3;
   bool speed = true, cgal = true;

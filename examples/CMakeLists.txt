@@ -158,12 +158,6 @@ foreach(input ${fuzz_inputs})
   gcparam_case(fuzz_${id} RC documented INPUT "${input}" ARGS --uv "${out}/fuzz_${id}.obj")
   gcparam_case(fuzz_repair_${id} RC documented INPUT "${input}" ARGS --repair)
 endforeach()
-# Known finding, not fixed yet: on a face of nearly zero area (not exactly
-# degenerate, so validation keeps it) the map succeeds with an infinite
-# quasi-conformal distortion (qc_max, qc_mean: null in the report). The cases
-# fail loudly once it is fixed: remove this line then.
-set_tests_properties(gcparam_fuzz_torus_zero_area_face_off gcparam_fuzz_repair_torus_zero_area_face_off
-                     PROPERTIES WILL_FAIL TRUE)
 
 # The shared real meshes, when present.
 set(real "${GCP_SHARED_DATA_DIR}/real")

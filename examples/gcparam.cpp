@@ -521,7 +521,9 @@ int run_atlas(const Forms& forms, const Eigen::VectorXcd& coefficients, const Op
   nlohmann::json& out = report["atlas"];
   out["status"] = GCP::get_error_message(atlas.code);
   out["time_ms"] = atlas_ms;
-  out["search"] = {{"forms_tried", atlas.search.forms_tried}, {"saddle_connections", atlas.search.saddle_connections},
+  out["search"] = {{"forms_tried", atlas.search.forms_tried}, {"flat_triangles", atlas.search.flat_triangles},
+                   {"flat_vertices_left", atlas.search.flat_vertices_left},
+                   {"saddle_connections", atlas.search.saddle_connections},
                    {"separator_pairs", atlas.search.separator_pairs}, {"pairs_tried", atlas.search.pairs_tried},
                    {"search_length", atlas.search.search_length}};
   if(atlas.code != GCP::OK)
@@ -987,9 +989,7 @@ int main(int argc, char** argv)
 #if defined(GCP_HAS_CHOLMOD)
   // gcparam owns its process: CHOLMOD may use huge pages and run OpenBLAS on
   // one thread for small factorizations (GCP::Process_wide_settings).
-  GCP::Process_wide_settings process_wide;
-  process_wide.suitesparse_allocator = process_wide.openblas_threads = true;
-  GCP::set_default_process_wide_settings(process_wide);
+  GCP::set_default_process_wide_settings(GCP::Process_wide_settings::all());
 #endif
   Options options;
   CLI::App app{"Global conformal parameterization of a triangle or polygon mesh (Gu & Yau 2003)"};

@@ -526,6 +526,10 @@ void check_atlas(const Surface_mesh& input, const GCP::Conformal_atlas<Surface_m
   REQUIRE(int(atlas.charts.size()) == genus);
   CHECK(int(atlas.separators.size()) == genus - 1);
   CHECK(atlas.transition_residual < 1e-9);
+  // The triangulation where the saddle connections are listed has the
+  // 2g - 2 zeros and the flat vertices left as its vertices (Euler).
+  if(genus > 1)
+    CHECK(atlas.search.flat_triangles == std::size_t(8 * genus - 8) + 2 * atlas.search.flat_vertices_left);
   check_branched_map(input, atlas.map, true, genus);
   const Branched& map = atlas.map;
   REQUIRE(map.triangle_charts.size() == map.triangles.size());
@@ -627,12 +631,12 @@ void check_atlas(const Surface_mesh& input, const GCP::Conformal_atlas<Surface_m
 }
 
 // The closed meshes of genus 2 to 12 of data/ and ../shared/data/meshes
-// whose atlas is found today; botijo.obj and boot.obj, whose atlas is not,
-// are in the hidden test "[.][known_failure]".
+// whose atlas is found today; boot.obj, whose atlas is not, is in the
+// hidden test "[.][known_failure]".
 std::vector<std::string> closed_higher_genus_meshes()
 {
   std::vector<std::string> paths{std::string(GCP_DATA_DIR) + "/eight.off", std::string(GCP_DATA_DIR) + "/double-torus.obj"};
-  for(const std::string name : {"3holes.off", "fertility.off"})
+  for(const std::string name : {"3holes.off", "fertility.off", "botijo.obj"})
     if(!shared_mesh(name).empty())
       paths.push_back(shared_mesh(name));
   return paths;
@@ -783,14 +787,13 @@ TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of ge
 // and most uniform form fold near input face 13888 where no disk of faces
 // can be mapped again (its border has no kernel, nor any chord splitting it
 // into parts that have), and no set of g - 1 disjoint handle separators is
-// found on botijo.obj (genus 5) and boot.obj (genus 12) within the default
-// budget.
-TEST_CASE("Known failures: the atlas of botijo and boot, the branched maps of boot, eight-hole and bunny-holes",
+// found on boot.obj (genus 12) within the default budget.
+TEST_CASE("Known failures: the atlas of boot, the branched maps of boot, eight-hole and bunny-holes",
           "[.][known_failure]")
 {
-  // The bordered meshes' most uniform forms; boot's maps and atlas, botijo's atlas.
+  // The bordered meshes' most uniform forms; boot's maps and atlas.
   std::vector<std::string> paths{std::string(GCP_DATA_DIR) + "/eight-hole.off", std::string(GCP_DATA_DIR) + "/boot.obj"};
-  for(const std::string name : {"bunny-holes.off", "botijo.obj"})
+  for(const std::string name : {"bunny-holes.off"})
     if(!shared_mesh(name).empty())
       paths.push_back(shared_mesh(name));
   for(const std::string& path : paths)
@@ -885,9 +888,9 @@ TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")
   GCP::Holomorphic_one_forms<Surface_mesh> torus_forms(torus);
   CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
   CHECK(torus_forms.branched_map(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
-  GCP::Atlas_options no_rays;
-  no_rays.rays_per_zero = 0;
-  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_rays).code == GCP::ERROR_WRONG_PARAMETER);
+  GCP::Atlas_options no_search;
+  no_search.search_doublings = -1;
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_search).code == GCP::ERROR_WRONG_PARAMETER);
   GCP::Atlas_options no_forms;
   no_forms.forms_to_try = 0;
   CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_forms).code == GCP::ERROR_WRONG_PARAMETER);

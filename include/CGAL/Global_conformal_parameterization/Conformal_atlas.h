@@ -23,15 +23,14 @@ namespace Global_conformal_parameterization {
 /// search is deterministic: the same mesh and form give the same atlas.
 struct Atlas_options
 {
-  /// Fewest rays shot from each zero, on each of its sheets, to find the
-  /// saddle connections that reach other zeros; more are shot on fine meshes,
-  /// so that a ray passes within about a face of every vertex within reach.
-  int rays_per_zero = 360;
-  /// Longest saddle connection considered, in units of the square root of the
-  /// flat area of the map (doubled in a second search when the first finds no atlas).
+  /// Longest saddle connection considered first, in units of the square root
+  /// of the flat area of the map.
   double search_length = 1.;
+  /// How many times the search starts again twice as far when it finds no
+  /// atlas (0 to 10): with the default, up to 8 times `search_length`.
+  int search_doublings = 3;
   /// Pairs of saddle connections tried per separator (g - 1 of them) in the
-  /// depth-first search, shortest first.
+  /// depth-first search of each search length.
   std::size_t candidates_per_separator = 400;
   /// Forms tried, the given one first: when a form has no atlas within the
   /// budget above (or a zero of higher order), the search goes on with forms
@@ -84,7 +83,14 @@ struct Handle_separator
 struct Atlas_search
 {
   std::size_t forms_tried = 0;        ///< Forms tried, the given one included.
-  std::size_t saddle_connections = 0; ///< Saddle connections found from every zero.
+  /// Triangles of the flat metric triangulated again with the zeros as its
+  /// only vertices, where the saddle connections are listed: 8g - 8, and two
+  /// more for each of the `flat_vertices_left`.
+  std::size_t flat_triangles = 0;
+  /// Vertices of cone angle \f$2\pi\f$ that could not be taken out of that
+  /// triangulation (harmless: the listing passes them by).
+  std::size_t flat_vertices_left = 0;
+  std::size_t saddle_connections = 0; ///< Saddle connections listed between the zeros (each once).
   std::size_t separator_pairs = 0;    ///< Null-homologous pairs among them: the candidate separators.
   std::size_t pairs_tried = 0;        ///< Pairs tried in the depth-first search.
   double search_length = 0.;          ///< The reach of the last search, in units of the square root of the flat area.

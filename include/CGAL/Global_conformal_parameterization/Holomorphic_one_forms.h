@@ -455,7 +455,7 @@ public:
                                                 const Atlas_options& options = Atlas_options()) const
   {
     Conformal_atlas<TriangleMesh> result;
-    const bool good_options = options.rays_per_zero >= 1 && options.rays_per_zero <= (1 << 20) &&
+    const bool good_options = options.search_doublings >= 0 && options.search_doublings <= 10 &&
                               options.search_length > 0. && std::isfinite(options.search_length) &&
                               options.candidates_per_separator >= 1 && options.forms_to_try >= 1;
     Eigen::VectorXcd form;
@@ -488,6 +488,8 @@ public:
         failure = atlas.failure;
       }
       result.search.forms_tried = t + 1;
+      result.search.flat_triangles = atlas.report.flat_triangles;
+      result.search.flat_vertices_left = atlas.report.flat_vertices_left;
       result.search.saddle_connections = atlas.report.saddle_connections;
       result.search.separator_pairs = atlas.report.pairs;
       result.search.pairs_tried = atlas.report.tried;

@@ -300,6 +300,14 @@ struct Process_wide_settings
   /// operations, and of the two-thread solves, then the previous count. Other
   /// threads calling OpenBLAS meanwhile run on one thread too.
   bool openblas_threads = false;
+  /// Every setting allowed: for an application that owns its process (the
+  /// package's executables), to run CHOLMOD as fast as it can.
+  static Process_wide_settings all()
+  {
+    Process_wide_settings settings;
+    settings.suitesparse_allocator = settings.openblas_threads = true;
+    return settings;
+  }
 };
 
 /// \cond SKIP_IN_MANUAL

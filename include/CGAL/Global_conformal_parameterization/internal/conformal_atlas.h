@@ -7,7 +7,7 @@
 #include <CGAL/Global_conformal_parameterization/Chart_domain.h>
 #include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/internal/Topology_data.h>
-#include <CGAL/Global_conformal_parameterization/internal/large_arrays.h>
+#include <CGAL/Global_conformal_parameterization/internal/flat_triangulation.h>
 #include <CGAL/Global_conformal_parameterization/internal/refined_map.h>
 
 #include <Eigen/Core>
@@ -16,8 +16,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <deque>
-#include <map>
 #include <string>
 #include <tuple>
 #include <unordered_map>
@@ -36,16 +34,18 @@
 // with slits (each part has positive area, so none is a sphere), each of
 // which maps once onto the parallelogram of its periods.
 //
-// The search: rays from every zero on each sheet, in directions spaced so
-// that a ray passes within about a face of any vertex up to the search
-// length, note the zeros they pass; each such candidate is traced exactly
-// (its corridor of crossed edges, then the straight segment to the zero's
-// developed position checked against every crossed edge with exact
-// predicates); its twin on the other sheet is traced the same way; the pair
-// is kept when the integrals of the integer cocycles along the closed curve
-// are all zero (integers, rounded from sums of barycentric differences).
-// Pairs are tried shortest first in a depth-first search that backtracks,
-// a pair being refused if it crosses an accepted one. The separators are
+// The search: the flat metric is triangulated again with the zeros as its
+// only vertices (flat_triangulation.h: 8g - 8 triangles whatever the mesh),
+// where unfolding lists every saddle connection up to the search length;
+// two with the same ends and holonomy are the same segment on both sheets of
+// the first zero, and only these are traced on the map (the corridor of
+// crossed edges, then the straight segment to the zero's developed position
+// checked against every crossed edge with exact predicates); the pair is
+// kept when the integrals of the integer cocycles along the closed curve are
+// all zero (integers, rounded from sums of barycentric differences).
+// Pairs that share a zero or meet (exactly, face by face) are in conflict;
+// a depth-first search pairs the most constrained zero first, shortest
+// pairs first, and backtracks. The separators are
 // then cut exactly (faces split along the segments), so that each chart
 // covers its parallelogram once and meets the others by translations.
 
@@ -157,7 +157,9 @@ struct Separator_data
 struct Atlas_search_report
 {
   std::size_t zeros = 0;
-  std::size_t saddle_connections = 0; // validated, from every zero
+  std::size_t flat_triangles = 0;     // of the triangulation with the zeros as its only vertices
+  std::size_t flat_vertices_left = 0; // in it, not zeros
+  std::size_t saddle_connections = 0; // listed on it, each once
   std::size_t pairs = 0;              // null-homologous pairs (separator candidates)
   std::size_t tried = 0;              // pairs tried in the depth-first search
   std::size_t found = 0;              // most separators held at once
@@ -353,53 +355,6 @@ private:
     return STOPPED;
   }
 
-  // Each face in one cache line for the rays: its corners' images, its
-  // twins, and where its entries in the table of zeros near faces begin
-  // (no_index if it has none).
-  struct alignas(64) Face_record
-  {
-    Complex uv[3];
-    int twin[3];
-    int near;
-  };
-
-  // Walks a ray from corner `start` in direction d (unit) for `reach`,
-  // calling enter(face, shift) in every face entered; the same decisions as
-  // walk(), on the face records. Stops at a vertex exactly on the ray.
-  template <class Enter>
-  void ray(const std::vector<Face_record>& faces, int start, Complex d, double reach, Enter enter) const
-  {
-    const Face_record* f = &faces[std::size_t(Indexed_mesh::face_of(start))];
-    const int i = start % 3;
-    const Complex a = f->uv[i], b = a + reach * d;
-    if(!(orientation_sign(a, b, f->uv[(i + 1) % 3]) < 0 && orientation_sign(a, b, f->uv[(i + 2) % 3]) > 0))
-      return;
-    int exit = (i + 1) % 3; // within f: from corner exit (right) to corner exit + 1 (left)
-    Complex shift(0., 0.);
-    for(std::size_t guard = 0; guard < faces.size() * 4 + 8; ++guard)
-    {
-      const Complex p = f->uv[exit] + shift, q = f->uv[(exit + 1) % 3] + shift;
-      const double sp = cross2(d, p - a), sq = cross2(d, q - a);
-      const Complex crossing = p + (sp / (sp - sq)) * (q - p);
-      if(std::real((crossing - a) * std::conj(d)) >= reach)
-        return;
-      const int t = f->twin[exit];
-      if(t == no_index)
-        return;
-      const Face_record* g = &faces[std::size_t(Indexed_mesh::face_of(t))];
-      const int j = t % 3; // t runs from corner j (the left end, q) to j + 1 (the right end, p) of g
-      // shift -= transition(exit): the mean of the two ends' jumps.
-      shift -= 0.5 * ((g->uv[j] - f->uv[(exit + 1) % 3]) + (g->uv[(j + 1) % 3] - f->uv[exit]));
-      enter(Indexed_mesh::face_of(t), shift);
-      const Complex w = g->uv[(j + 2) % 3] + shift;
-      const int ow = orientation_sign(a, b, w);
-      if(ow == 0)
-        return;
-      exit = ow > 0 ? (j + 1) % 3 : (j + 2) % 3;
-      f = g;
-    }
-  }
-
   // The saddle connection from the vertex of corner `start` to `to`, near
   // the segment s: the corridor the line towards s crosses until `to` is
   // across, then the segment to `to`'s developed position, checked exactly
@@ -490,365 +445,243 @@ private:
   // ---------------------------------------------------------------------
   // The search.
 
-  // The corners around zero v, counterclockwise, with the sheet position
-  // (cumulative angle) where each starts.
-  void sheets(int v, std::vector<int>& corners, std::vector<double>& position) const
-  {
-    map_.corners_around(v, corners);
-    position.assign(corners.size() + 1, 0.);
-    for(std::size_t i = 0; i < corners.size(); ++i)
-      position[i + 1] = position[i] + corner_angle(corners[i]);
-  }
-
-  // The zeros near each face (within `rings` rings of faces of their
-  // star), each with its position in the face's frame: a ray notes the
-  // zeros near the faces it crosses, so rays may be as far apart as the
-  // rings are wide. Compressed rows: face f's are entries begin[f] .. begin[f+1].
-  void zeros_near_faces(int rings, std::vector<int>& begin, std::vector<std::pair<int, Complex> >& entries) const
-  {
-    std::vector<std::pair<int, std::pair<int, Complex> > > found; // (face, (zero, position))
-    std::vector<int> corners;
-    std::unordered_map<int, Complex> shift; // face -> translation from its frame to the zero's first face's
-    for(int zero : zeros_)
-    {
-      map_.corners_around(zero, corners);
-      const int root = Indexed_mesh::face_of(corners.front());
-      const Complex at = map_.uv(corners.front());
-      // The star, developed around the zero: corner k + 1 is across prev(corner k).
-      shift.clear();
-      shift.emplace(root, Complex(0., 0.));
-      std::vector<int> layer(1, root);
-      for(std::size_t k = 1; k < corners.size(); ++k)
-      {
-        const int from = Indexed_mesh::face_of(corners[k - 1]), f = Indexed_mesh::face_of(corners[k]);
-        shift.emplace(f, shift[from] - map_.transition(Indexed_mesh::prev(corners[k - 1])));
-        layer.push_back(f);
-      }
-      for(int ring = 0; ring < rings; ++ring)
-      {
-        std::vector<int> next;
-        for(int f : layer)
-          for(int h = 3 * f; h < 3 * f + 3; ++h)
-          {
-            const int t = map_.twin(h);
-            if(t == no_index || shift.count(Indexed_mesh::face_of(t)))
-              continue;
-            shift.emplace(Indexed_mesh::face_of(t), shift[f] - map_.transition(h));
-            next.push_back(Indexed_mesh::face_of(t));
-          }
-        layer.insert(layer.end(), next.begin(), next.end());
-      }
-      for(const auto& fs : shift)
-        found.emplace_back(fs.first, std::make_pair(zero, at - fs.second));
-    }
-    std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) {
-      return x.first < y.first || (x.first == y.first && x.second.first < y.second.first);
-    });
-    begin.assign(map_.number_of_faces() + 1, 0);
-    entries.clear();
-    for(const auto& e : found)
-    {
-      ++begin[std::size_t(e.first) + 1];
-      entries.push_back(e.second);
-    }
-    for(std::size_t f = 0; f < map_.number_of_faces(); ++f)
-      begin[f + 1] += begin[f];
-  }
-
-  // Validated saddle connections from the zeros `from` to the zeros `to`
-  // (flags per zero of zeros_), by rays.
-  void saddle_connections(double reach, const std::vector<char>& from, const std::vector<char>& to,
-                          std::vector<Saddle_connection>& out) const
-  {
-    const double pi = 3.14159265358979323846;
-    const int rings = 3;
-    std::vector<int> near_begin;
-    std::vector<std::pair<int, Complex> > near;
-    zeros_near_faces(rings, near_begin, near);
-    // Directions spaced so that a ray passes within the rings of every
-    // zero up to `reach` (typical edge sqrt(2 area / F)).
-    const double edge = std::sqrt(2. * flat_area_ / double(map_.number_of_faces()));
-    const int rays = std::max(options_.rays_per_zero, std::min(1 << 14, int(std::ceil(2. * pi * reach / (rings * edge)))));
-    std::vector<Face_record> faces;
-    reserve_large(faces, map_.number_of_faces());
-    for(std::size_t f = 0; f < map_.number_of_faces(); ++f)
-    {
-      Face_record r;
-      for(int k = 0; k < 3; ++k)
-      {
-        r.uv[k] = map_.uv(int(3 * f) + k);
-        r.twin[k] = map_.twin(int(3 * f) + k);
-      }
-      r.near = near_begin[f] < near_begin[f + 1] ? int(f) : no_index;
-      faces.push_back(r);
-    }
-    std::vector<int> corners;
-    std::vector<double> position;
-    std::map<std::tuple<int, int, int, std::size_t>, char> seen; // (start, to, last crossed, count)
-    std::map<std::pair<int, int>, std::vector<Complex> > traced; // (corner, zero) -> segments traced
-    std::vector<char> is_target(map_.number_of_vertices(), 0);
-    for(std::size_t z = 0; z < zeros_.size(); ++z)
-      is_target[std::size_t(zeros_[z])] = to[z];
-    for(std::size_t z = 0; z < zeros_.size(); ++z)
-    {
-      if(!from[z])
-        continue;
-      const int zero = zeros_[z];
-      sheets(zero, corners, position);
-      for(std::size_t i = 0; i < corners.size(); ++i)
-      {
-        const int h = corners[i];
-        const Complex a = map_.uv(h), e = map_.uv(Indexed_mesh::next(h)) - a;
-        const double first = std::arg(e), width = corner_angle(h);
-        // Ray k has direction 2 pi (k + offset) / rays; the irrational
-        // offset keeps rays off the edges through the zero.
-        const double offset = 0.3819660112501051;
-        const double k0 = std::ceil(first * rays / (2. * pi) - offset);
-        for(double k = k0; (k + offset) * 2. * pi / rays < first + width; k += 1.)
-        {
-          const Complex d = std::polar(1., (k + offset) * 2. * pi / rays);
-          std::vector<std::pair<int, Complex> > candidates;
-          ray(faces, h, d, reach, [&](int f, Complex shift) {
-            if(faces[std::size_t(f)].near == no_index)
-              return;
-            for(int n = near_begin[std::size_t(f)]; n < near_begin[std::size_t(f) + 1]; ++n)
-              if(near[std::size_t(n)].first != zero && is_target[std::size_t(near[std::size_t(n)].first)] &&
-                 std::none_of(candidates.begin(), candidates.end(),
-                              [&](const std::pair<int, Complex>& c) { return c.first == near[std::size_t(n)].first; }))
-                candidates.emplace_back(near[std::size_t(n)].first, near[std::size_t(n)].second + shift - a);
-          });
-          for(const auto& c : candidates)
-          {
-            // Neighbouring rays find the same zero through the same corridor
-            // (the same segment, up to round-off): each is traced once.
-            std::vector<Complex>& done = traced[std::make_pair(h, c.first)];
-            if(std::any_of(done.begin(), done.end(), [&](Complex s) { return std::abs(s - c.second) <= 1e-7 * std::abs(s); }))
-              continue;
-            done.push_back(c.second);
-            // The corner of this sheet holding direction c.second.
-            Saddle_connection sc;
-            for(int j = -1; j <= 1; ++j)
-            {
-              const int hj = corners[(i + corners.size() + std::size_t(j + 1) - 1) % corners.size()];
-              if(trace(hj, c.first, c.second, sc))
-              {
-                const auto key = std::make_tuple(sc.start, sc.to, sc.crossed.empty() ? no_index : sc.crossed.back(),
-                                                 sc.crossed.size());
-                if(seen.emplace(key, 1).second)
-                  out.push_back(sc);
-                break;
-              }
-            }
-          }
-        }
-      }
-    }
-  }
-
   struct Pair
   {
     Saddle_connection halves[2];
     double length;
+    std::size_t zeros[2]; // indices into zeros_ of the first and second zero
   };
-
-  // Null-homologous pairs: for each saddle connection, the segment with the
-  // same holonomy on the other sheet of its first zero.
-  std::vector<Pair> separator_candidates(const std::vector<Saddle_connection>& connections) const
-  {
-    std::vector<Pair> pairs;
-    std::map<std::tuple<int, int, int, int, long long>, char> seen; // (smaller zero, larger, its two corners, direction)
-    std::vector<int> corners;
-    std::vector<double> position;
-    std::vector<long long> n;
-    for(const Saddle_connection& sc : connections)
-    {
-      sheets(sc.from, corners, position);
-      const std::size_t i = std::size_t(std::find(corners.begin(), corners.end(), sc.start) - corners.begin());
-      // The other sheet: half the total angle away.
-      const double half = 0.5 * position.back();
-      const double at = position[i] + std::arg(sc.holonomy / (map_.uv(Indexed_mesh::next(sc.start)) - map_.uv(sc.start)));
-      const double other = std::fmod(at + half, position.back());
-      std::size_t j = 0;
-      while(j + 1 < corners.size() && position[j + 1] <= other)
-        ++j;
-      Saddle_connection twin;
-      bool found = false;
-      for(int dj = -1; dj <= 1 && !found; ++dj)
-      {
-        const int h = corners[(j + corners.size() + std::size_t(dj + 1) - 1) % corners.size()];
-        found = h != sc.start && trace(h, sc.to, sc.holonomy, twin);
-      }
-      if(!found)
-        continue;
-      std::vector<double> loop(sc.homology.size());
-      for(std::size_t k = 0; k < loop.size(); ++k)
-        loop[k] = sc.homology[k] - twin.homology[k];
-      if(!Cocycle_integrals::round(loop, n) || std::any_of(n.begin(), n.end(), [](long long x) { return x != 0; }))
-        continue;
-      // The key from the smaller zero: its corners (the starts or the ends)
-      // and the direction (a duplicate where that is rounded differently is
-      // harmless: it touches the pair it repeats).
-      const bool forward = sc.from < sc.to;
-      int c1 = forward ? sc.start : end_corner(sc), c2 = forward ? twin.start : end_corner(twin);
-      if(c1 > c2)
-        std::swap(c1, c2);
-      const long long direction = std::llround(1e6 * std::arg(forward ? sc.holonomy : -sc.holonomy));
-      if(!seen.emplace(std::make_tuple(std::min(sc.from, sc.to), std::max(sc.from, sc.to), c1, c2, direction), 1).second)
-        continue;
-      Pair p;
-      p.halves[0] = sc;
-      p.halves[1] = twin;
-      p.length = 0.5 * (sc.length() + twin.length());
-      pairs.push_back(p);
-    }
-    std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.length < b.length; });
-    return pairs;
-  }
-
-  // The pieces of a saddle connection in the faces' frames, for crossing tests.
-  void add_chords(const Saddle_connection& sc, int id)
-  {
-    for_each_piece(sc, [&](int f, const std::array<double, 3>&, const std::array<double, 3>&, Complex x, Complex y) {
-      chords_[f].push_back(std::make_tuple(id, x, y));
-    });
-  }
-
-  void remove_chords(int id)
-  {
-    for(auto it = chords_.begin(); it != chords_.end();)
-    {
-      auto& v = it->second;
-      v.erase(std::remove_if(v.begin(), v.end(), [id](const std::tuple<int, Complex, Complex>& c) { return std::get<0>(c) == id; }),
-              v.end());
-      it = v.empty() ? chords_.erase(it) : std::next(it);
-    }
-  }
-
-  // Whether a saddle connection meets an accepted one (touching counts).
-  bool crosses_accepted(const Saddle_connection& sc) const
-  {
-    bool crosses = false;
-    for_each_piece(sc, [&](int f, const std::array<double, 3>&, const std::array<double, 3>&, Complex x, Complex y) {
-      const auto found = chords_.find(f);
-      if(found == chords_.end() || crosses)
-        return;
-      for(const auto& c : found->second)
-      {
-        const Complex p = std::get<1>(c), q = std::get<2>(c);
-        const int o1 = orientation_sign(x, y, p), o2 = orientation_sign(x, y, q);
-        const int o3 = orientation_sign(p, q, x), o4 = orientation_sign(p, q, y);
-        crosses = crosses || (o1 * o2 <= 0 && o3 * o4 <= 0);
-      }
-    });
-    return crosses;
-  }
 
   std::size_t zero_index(int v) const
   {
     return std::size_t(std::find(zeros_.begin(), zeros_.end(), v) - zeros_.begin());
   }
 
-  // Depth-first search for `remaining` more separators among `pairs`
-  // (shortest first), from the accepted ones; each try costs one unit of
-  // `budget`. The deepest set of separators held is kept in deepest_.
-  bool depth_first(const std::vector<const Pair*>& pairs, int remaining, std::vector<char>& used, std::size_t& budget,
-                   Atlas_search_report& report)
+  // The saddle connections from zero v to `to` with holonomy s (up to
+  // round-off), traced on the map from every corner of v that holds the
+  // direction of s: one per sheet of v (on each sheet, the first corner
+  // that traces it).
+  void trace_on_each_sheet(int v, int to, Complex s, std::vector<Saddle_connection>& out) const
+  {
+    std::vector<int> corners;
+    std::vector<double> position; // where each corner starts, as an angle around v
+    map_.corners_around(v, corners);
+    position.assign(corners.size() + 1, 0.);
+    for(std::size_t i = 0; i < corners.size(); ++i)
+      position[i + 1] = position[i] + corner_angle(corners[i]);
+    const double total = position.back();
+    std::vector<double> sheet; // the angles of the connections found
+    out.clear();
+    for(std::size_t i = 0; i < corners.size(); ++i)
+    {
+      const int h = corners[i];
+      const Complex a = map_.uv(h), e1 = map_.uv(Indexed_mesh::next(h)) - a, e2 = map_.uv(Indexed_mesh::prev(h)) - a;
+      const double slack = 1e-9 * std::abs(s);
+      if(cross2(e1, s) < -slack * std::abs(e1) || cross2(s, e2) < -slack * std::abs(e2))
+        continue;
+      const double at = position[i] + std::max(0., std::arg(s / e1));
+      if(std::any_of(sheet.begin(), sheet.end(), [&](double x) {
+           const double d = std::fmod(std::abs(x - at), total);
+           return std::min(d, total - d) < 1.;
+         }))
+        continue;
+      Saddle_connection sc;
+      if(trace(h, to, s, sc))
+      {
+        out.push_back(sc);
+        sheet.push_back(at);
+      }
+    }
+  }
+
+  // The null-homologous pairs of saddle connections between zeros flagged
+  // in `free`, up to `reach`, shortest first: the flat triangulation lists
+  // the saddle connections; two with the same ends and holonomy (the same
+  // segment on both sheets of the first zero) are traced on the map, and
+  // kept when the integer cocycles integrate to zero along their closed curve.
+  std::vector<Pair> separator_candidates(const Flat_triangulation& flat, double reach, const std::vector<char>& free,
+                                         Atlas_search_report& report) const
+  {
+    typedef Flat_triangulation::Connection Connection;
+    const double tolerance = 1e-9 * std::sqrt(flat_area_);
+    std::vector<Pair> pairs;
+    std::vector<Connection> found;
+    std::vector<Saddle_connection> traced;
+    std::vector<long long> n;
+    for(std::size_t z = 0; z < zeros_.size(); ++z)
+    {
+      if(!free[z])
+        continue;
+      found.clear();
+      flat.saddle_connections(zeros_[z], reach, [&](const Connection& c) {
+        const std::size_t w = zero_index(c.to);
+        if(w > z && free[w])
+          found.push_back(c);
+      });
+      report.saddle_connections += found.size();
+      std::sort(found.begin(), found.end(), [](const Connection& a, const Connection& b) {
+        return a.to < b.to || (a.to == b.to && a.holonomy.real() < b.holonomy.real());
+      });
+      for(std::size_t i = 0; i < found.size(); ++i)
+        for(std::size_t j = i + 1; j < found.size() && found[j].to == found[i].to &&
+                                   found[j].holonomy.real() - found[i].holonomy.real() <= tolerance;
+            ++j)
+        {
+          if(std::abs(found[j].holonomy - found[i].holonomy) > tolerance)
+            continue;
+          trace_on_each_sheet(zeros_[z], found[i].to, found[i].holonomy, traced);
+          if(traced.size() != 2)
+            continue;
+          std::vector<double> loop(integrals_.size());
+          for(std::size_t k = 0; k < loop.size(); ++k)
+            loop[k] = traced[0].homology[k] - traced[1].homology[k];
+          if(!Cocycle_integrals::round(loop, n) || std::any_of(n.begin(), n.end(), [](long long x) { return x != 0; }))
+            continue;
+          Pair p;
+          p.halves[0] = traced[0];
+          p.halves[1] = traced[1];
+          p.length = 0.5 * (traced[0].length() + traced[1].length());
+          p.zeros[0] = z;
+          p.zeros[1] = zero_index(found[i].to);
+          pairs.push_back(p);
+        }
+    }
+    std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.length < b.length; });
+    return pairs;
+  }
+
+  // Which pairs cannot both be separators (row-major, pairs.size() squared):
+  // those with a common zero, and those whose segments meet (touching
+  // counts), decided exactly in each face crossed by both.
+  std::vector<char> conflicts(const std::vector<Pair>& pairs) const
+  {
+    const std::size_t m = pairs.size();
+    std::vector<char> conflict(m * m, 0);
+    for(std::size_t p = 0; p < m; ++p)
+      for(std::size_t q = 0; q < m; ++q)
+        conflict[p * m + q] = p == q || pairs[p].zeros[0] == pairs[q].zeros[0] || pairs[p].zeros[0] == pairs[q].zeros[1] ||
+                              pairs[p].zeros[1] == pairs[q].zeros[0] || pairs[p].zeros[1] == pairs[q].zeros[1];
+    std::unordered_map<int, std::vector<std::tuple<std::size_t, Complex, Complex> > > chords; // face -> pieces
+    for(std::size_t p = 0; p < m; ++p)
+      for(const Saddle_connection& half : pairs[p].halves)
+        for_each_piece(half, [&](int f, const std::array<double, 3>&, const std::array<double, 3>&, Complex x, Complex y) {
+          chords[f].emplace_back(p, x, y);
+        });
+    for(const auto& in_face : chords)
+    {
+      const auto& c = in_face.second;
+      for(std::size_t i = 0; i < c.size(); ++i)
+        for(std::size_t j = i + 1; j < c.size(); ++j)
+        {
+          const std::size_t p = std::get<0>(c[i]), q = std::get<0>(c[j]);
+          if(conflict[p * m + q])
+            continue;
+          const Complex x = std::get<1>(c[i]), y = std::get<2>(c[i]), u = std::get<1>(c[j]), v = std::get<2>(c[j]);
+          if(orientation_sign(x, y, u) * orientation_sign(x, y, v) <= 0 &&
+             orientation_sign(u, v, x) * orientation_sign(u, v, y) <= 0)
+            conflict[p * m + q] = conflict[q * m + p] = 1;
+        }
+    }
+    return conflict;
+  }
+
+  // Depth-first search for `remaining` more separators among the pairs
+  // `open` (shortest first, none in conflict with those held): the free zero
+  // with the fewest open pairs is paired first, each way in turn, so that a
+  // zero left without a pair ends the branch at once. Each try costs one
+  // unit of `budget`; the deepest set held is kept in `deepest`.
+  bool depth_first(const std::vector<Pair>& pairs, const std::vector<char>& conflict, const std::vector<std::size_t>& open,
+                   std::vector<char>& used, int remaining, std::size_t& budget, std::vector<std::size_t>& held,
+                   std::vector<std::size_t>& deepest, Atlas_search_report& report) const
   {
     if(remaining == 0)
       return true;
-    for(const Pair* p : pairs)
+    std::vector<std::size_t> count(zeros_.size(), 0);
+    for(std::size_t p : open)
     {
-      const std::size_t ia = zero_index(p->halves[0].from), ib = zero_index(p->halves[0].to);
-      if(used[ia] || used[ib] || crosses_accepted(p->halves[0]) || crosses_accepted(p->halves[1]))
+      ++count[pairs[p].zeros[0]];
+      ++count[pairs[p].zeros[1]];
+    }
+    std::size_t zero = zeros_.size();
+    for(std::size_t z = 0; z < zeros_.size(); ++z)
+      if(!used[z] && (zero == zeros_.size() || count[z] < count[zero]))
+        zero = z;
+    if(count[zero] == 0)
+      return false;
+    const std::size_t m = pairs.size();
+    for(std::size_t p : open)
+    {
+      if(pairs[p].zeros[0] != zero && pairs[p].zeros[1] != zero)
         continue;
       if(budget == 0)
         return false;
       --budget;
       ++report.tried;
-      const int id = int(accepted_.size());
-      accepted_.push_back(p);
-      add_chords(p->halves[0], id);
-      add_chords(p->halves[1], id);
-      used[ia] = used[ib] = 1;
-      if(accepted_.size() > deepest_.size())
-        deepest_ = accepted_;
-      report.found = std::max(report.found, accepted_.size());
-      if(depth_first(pairs, remaining - 1, used, budget, report))
+      held.push_back(p);
+      if(held.size() > deepest.size())
+        deepest = held;
+      report.found = std::max(report.found, held.size());
+      std::vector<std::size_t> rest;
+      for(std::size_t q : open)
+        if(!conflict[p * m + q])
+          rest.push_back(q);
+      used[pairs[p].zeros[0]] = used[pairs[p].zeros[1]] = 1;
+      if(depth_first(pairs, conflict, rest, used, remaining - 1, budget, held, deepest, report))
         return true;
-      used[ia] = used[ib] = 0;
-      remove_chords(id);
-      accepted_.pop_back();
+      used[pairs[p].zeros[0]] = used[pairs[p].zeros[1]] = 0;
+      held.pop_back();
     }
     return false;
   }
 
-  // Pairs from saddle connections, stored for the search (pointers stay valid).
-  std::vector<const Pair*> store(std::vector<Pair> pairs)
-  {
-    std::vector<const Pair*> out;
-    for(Pair& p : pairs)
-    {
-      pair_store_.push_back(std::move(p));
-      out.push_back(&pair_store_.back());
-    }
-    return out;
-  }
-
-  // The search: all zeros to the search length, then twice as far; if that
-  // leaves some zeros unpaired, the deepest set of separators found is kept
-  // and the remaining zeros alone are searched two and four times farther.
+  // The search: every zero to the search length, then twice, four and
+  // eight times as far (up to Atlas_options::search_doublings), each with
+  // the budget of tries of Atlas_options::candidates_per_separator per
+  // separator, on the flat triangulation of the map with the zeros as its
+  // only vertices.
   bool find_separators(Atlas_data& atlas)
   {
     const int g = topo_.genus;
     const double unit = std::sqrt(flat_area_);
     Atlas_search_report& r = atlas.report;
-    std::size_t budget = options_.candidates_per_separator * std::size_t(g - 1);
-    const std::vector<char> all(zeros_.size(), 1);
-    std::vector<const Pair*> pairs;
-    double reach = options_.search_length;
-    for(int attempt = 0; attempt < 2; ++attempt, reach *= 2.)
+    std::vector<char> is_zero(map_.number_of_vertices(), 0);
+    for(int z : zeros_)
+      is_zero[std::size_t(z)] = 1;
+    const Flat_triangulation flat(map_, is_zero);
+    if(!flat.closed())
     {
-      std::vector<Saddle_connection> connections;
-      saddle_connections(reach * unit, all, all, connections);
-      pairs = store(separator_candidates(connections));
-      r.saddle_connections += connections.size();
+      atlas.failure = "the map has a border";
+      return false;
+    }
+    r.flat_triangles = flat.number_of_faces();
+    r.flat_vertices_left = flat.flat_vertices_left();
+    const std::vector<char> all(zeros_.size(), 1);
+    double reach = options_.search_length;
+    for(int attempt = 0; attempt <= options_.search_doublings; ++attempt, reach *= 2.)
+    {
+      r.saddle_connections = 0;
+      std::vector<Pair> pairs = separator_candidates(flat, reach * unit, all, r);
+      if(pairs.size() > max_pairs)
+        pairs.resize(max_pairs);
       r.pairs = pairs.size();
       r.search_length = reach;
+      const std::vector<char> conflict = conflicts(pairs);
+      std::vector<std::size_t> open(pairs.size()), held, deepest;
+      for(std::size_t p = 0; p < open.size(); ++p)
+        open[p] = p;
       std::vector<char> used(zeros_.size(), 0);
-      accepted_.clear();
-      chords_.clear();
-      if(depth_first(pairs, g - 1, used, budget, r))
-        return true;
-    }
-    // From the deepest partial set: the zeros it leaves, farther.
-    for(int attempt = 0; attempt < 2 && !deepest_.empty(); ++attempt, reach *= 2.)
-    {
-      accepted_.clear();
-      chords_.clear();
-      std::vector<char> used(zeros_.size(), 0);
-      for(const Pair* p : deepest_)
+      std::size_t budget = options_.candidates_per_separator * std::size_t(g - 1);
+      if(depth_first(pairs, conflict, open, used, g - 1, budget, held, deepest, r))
       {
-        add_chords(p->halves[0], int(accepted_.size()));
-        add_chords(p->halves[1], int(accepted_.size()));
-        accepted_.push_back(p);
-        used[zero_index(p->halves[0].from)] = used[zero_index(p->halves[0].to)] = 1;
-      }
-      std::vector<char> free(zeros_.size(), 0);
-      for(std::size_t z = 0; z < zeros_.size(); ++z)
-        free[z] = !used[z];
-      std::vector<Saddle_connection> connections;
-      saddle_connections(reach * unit, free, free, connections);
-      std::vector<const Pair*> more = store(separator_candidates(connections));
-      r.saddle_connections += connections.size();
-      r.pairs += more.size();
-      r.search_length = reach;
-      if(depth_first(more, g - 1 - int(accepted_.size()), used, budget, r))
+        for(std::size_t p : held)
+          accepted_.push_back(pairs[p]);
         return true;
+      }
     }
     atlas.failure = "no " + std::to_string(g - 1) + " disjoint handle separators among " + std::to_string(r.pairs) +
                     " null-homologous pairs of saddle connections (from " + std::to_string(r.saddle_connections) +
-                    " saddle connections, up to " + std::to_string(r.search_length) +
-                    " times the square root of the flat area from the zeros left unpaired; " + std::to_string(r.tried) +
+                    " saddle connections up to " + std::to_string(r.search_length) +
+                    " times the square root of the flat area; " + std::to_string(r.tried) +
                     " pairs tried, at most " + std::to_string(r.found) + " held at once)";
     return false;
   }
@@ -862,7 +695,7 @@ private:
     for(std::size_t i = 0; i < accepted_.size(); ++i)
       for(int half = 0; half < 2; ++half)
       {
-        const Saddle_connection& sc = accepted_[i]->halves[half];
+        const Saddle_connection& sc = accepted_[i].halves[half];
         const int k = int(2 * i) + half;
         std::vector<int> path(1, sc.from);
         int entry = sc.from;
@@ -888,8 +721,8 @@ private:
     for(std::size_t i = 0; i < accepted_.size(); ++i)
     {
       Separator_data s;
-      s.halves[0] = accepted_[i]->halves[0];
-      s.halves[1] = accepted_[i]->halves[1];
+      s.halves[0] = accepted_[i].halves[0];
+      s.halves[1] = accepted_[i].halves[1];
       const std::vector<int>& first = paths[2 * i];
       const std::vector<int>& second = paths[2 * i + 1];
       s.vertices = first;
@@ -1148,9 +981,9 @@ private:
   Cocycle_integrals integrals_;
   double flat_area_ = 0.;
   std::vector<int> zeros_;
-  std::deque<Pair> pair_store_;
-  std::vector<const Pair*> accepted_, deepest_;
-  std::unordered_map<int, std::vector<std::tuple<int, Complex, Complex> > > chords_; // face -> accepted pieces
+  std::vector<Pair> accepted_;      // the separators found
+  // The shortest pairs kept for the search (their conflicts are a square table).
+  static constexpr std::size_t max_pairs = 3000;
   std::vector<char> blocked_;       // per halfedge of the cut map: on a separator
 };
 

@@ -220,8 +220,10 @@ public:
       const double det = j00 * j11 - j01 * j10;
       const double frobenius2 = j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11;
       const double disc = std::sqrt(std::max(frobenius2 * frobenius2 - 4. * det * det, 0.));
-      const double s1 = std::sqrt(0.5 * (frobenius2 + disc)), s2 = std::sqrt(std::max(0.5 * (frobenius2 - disc), 0.));
-      const double qc = s2 > 0. ? s1 / s2 : std::numeric_limits<double>::infinity();
+      // s1 s2 = |det|: s2 from it, not from frobenius2 - disc, which cancels
+      // to 0 on a nearly degenerate triangle (a huge Jacobian of small det).
+      const double s1 = std::sqrt(0.5 * (frobenius2 + disc));
+      const double qc = det != 0. ? s1 * s1 / std::abs(det) : std::numeric_limits<double>::infinity();
       qc_sum_ += qc;
       d_.qc_max = std::max(d_.qc_max, qc);
       if(det < 0.)
