@@ -298,12 +298,11 @@ private:
 
   // Walks the straight line from the vertex of corner `start` (at
   // a = uv(start)) towards b (in the frame of face(start)), for at most
-  // `length`, calling enter(face, shift) in every face entered (shift takes
-  // the face's frame to the start's). Stops at `target` when it is the
-  // vertex across the edge just crossed (then *end is its developed
-  // position), or at any vertex exactly on the line.
-  template <class Enter>
-  Walk_end walk(int start, Complex b, double length, int target, Enter enter, std::vector<Step>* steps,
+  // `length`, noting the edges it crosses in `steps`. Stops at `target`
+  // when it is the vertex across the edge just crossed and developed within
+  // `near` of b (then *end is its developed position: a long line passes
+  // near the same zero more than once), or at any vertex exactly on the line.
+  Walk_end walk(int start, Complex b, double length, int target, double near, std::vector<Step>& steps,
                 Complex* end) const
   {
     const Complex a = map_.uv(start);
@@ -313,7 +312,7 @@ private:
     if(ox == 0 || oy == 0)
     {
       const int v = ox == 0 ? x : y;
-      if(v == target && std::real(((ox == 0 ? px : py) - a) * std::conj(b - a)) > 0.)
+      if(v == target && std::abs((ox == 0 ? px : py) - b) <= near)
       {
         *end = ox == 0 ? px : py;
         return TARGET_REACHED;
@@ -332,17 +331,14 @@ private:
       const Complex crossing = p + (sp / (sp - sq)) * (q - p);
       if(std::real((crossing - a) * std::conj(d)) >= length)
         return LENGTH_REACHED;
-      if(steps)
-        steps->push_back(Step{exit, p, q});
+      steps.push_back(Step{exit, p, q});
       const int t = map_.twin(exit);
       if(t == no_index)
         return STOPPED;
       shift -= map_.transition(exit);
-      if(!enter(Indexed_mesh::face_of(t), shift))
-        return STOPPED;
       const int w = map_.source(Indexed_mesh::prev(t));
       const Complex pw = map_.uv(Indexed_mesh::prev(t)) + shift;
-      if(w == target)
+      if(w == target && std::abs(pw - b) <= near)
       {
         *end = pw;
         return TARGET_REACHED;
@@ -364,8 +360,7 @@ private:
     std::vector<Step> steps;
     Complex end;
     const Complex a = map_.uv(start);
-    if(walk(start, a + s, std::abs(s) * (1. + 1e-6) + 1e-300, to, [](int, Complex) { return true; }, &steps, &end) !=
-       TARGET_REACHED)
+    if(walk(start, a + s, std::abs(s) * (1. + 1e-6) + 1e-300, to, 1e-6 * std::abs(s), steps, &end) != TARGET_REACHED)
       return false;
     // The exact check, on the segment from a to the end.
     const Complex b = end;
