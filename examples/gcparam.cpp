@@ -1011,7 +1011,7 @@ int main(int argc, char** argv)
                  "Forms the atlas search tries, the given one first (default 13)")
     ->check(CLI::Range(1, 1000));
   app.add_option("--atlas-search-length", options.atlas_options.search_length,
-                 "Reach of the atlas search, in square roots of the flat area (default 1)")
+                 "First reach of the atlas search, in square roots of the flat area (default 1; then doubled 3 times)")
     ->check(CLI::Range(1e-6, 1e3));
   std::vector<std::string> geometry_image;
   app.add_option("--geometry-image", geometry_image,

@@ -14,6 +14,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Polyhedron_3.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -778,6 +779,38 @@ TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of ge
     }
     CHECK(std::abs(area - global_area) < 1e-9 * global_area);
   }
+}
+
+// The separators belong to the surface, not to its mesh: fertility.off
+// Loop-subdivided once (four times the faces, a slightly smoother surface)
+// has its atlas with the same separator lengths, in units of the square
+// root of the flat area, within 5% (measured: within 1.7%).
+TEST_CASE("The atlas of a Loop-subdivided mesh: the same separators", "[atlas]")
+{
+  if(shared_mesh("fertility.off").empty())
+    return;
+  std::vector<double> lengths[2];
+  for(int level = 0; level < 2; ++level)
+  {
+    INFO("Loop subdivision steps: " << level);
+    Surface_mesh sm;
+    REQUIRE(read_mesh(shared_mesh("fertility.off"), sm));
+    if(level > 0)
+      CGAL::Subdivision_method_3::Loop_subdivision(sm, CGAL::parameters::number_of_iterations(level));
+    GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+    REQUIRE(forms.is_valid());
+    const auto atlas = forms.conformal_atlas(forms.most_uniform_form());
+    check_atlas(sm, atlas, forms.genus());
+    double area = 0.;
+    for(const auto& chart : atlas.charts)
+      area += chart.flat_area;
+    for(const auto& s : atlas.separators)
+      lengths[level].push_back(std::abs(s.segment) / std::sqrt(area));
+    std::sort(lengths[level].begin(), lengths[level].end());
+  }
+  REQUIRE(lengths[0].size() == lengths[1].size());
+  for(std::size_t k = 0; k < lengths[0].size(); ++k)
+    CHECK(std::abs(lengths[1][k] - lengths[0][k]) < 0.05 * lengths[0][k]);
 }
 
 // Targets of issue 21 not met today (hidden: run with
