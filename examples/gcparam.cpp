@@ -521,7 +521,9 @@ int run_atlas(const Forms& forms, const Eigen::VectorXcd& coefficients, const Op
   nlohmann::json& out = report["atlas"];
   out["status"] = GCP::get_error_message(atlas.code);
   out["time_ms"] = atlas_ms;
-  out["search"] = {{"forms_tried", atlas.search.forms_tried}, {"saddle_connections", atlas.search.saddle_connections},
+  out["search"] = {{"forms_tried", atlas.search.forms_tried}, {"flat_triangles", atlas.search.flat_triangles},
+                   {"flat_vertices_left", atlas.search.flat_vertices_left},
+                   {"saddle_connections", atlas.search.saddle_connections},
                    {"separator_pairs", atlas.search.separator_pairs}, {"pairs_tried", atlas.search.pairs_tried},
                    {"search_length", atlas.search.search_length}};
   if(atlas.code != GCP::OK)
@@ -987,9 +989,7 @@ int main(int argc, char** argv)
 #if defined(GCP_HAS_CHOLMOD)
   // gcparam owns its process: CHOLMOD may use huge pages and run OpenBLAS on
   // one thread for small factorizations (GCP::Process_wide_settings).
-  GCP::Process_wide_settings process_wide;
-  process_wide.suitesparse_allocator = process_wide.openblas_threads = true;
-  GCP::set_default_process_wide_settings(process_wide);
+  GCP::set_default_process_wide_settings(GCP::Process_wide_settings::all());
 #endif
   Options options;
   CLI::App app{"Global conformal parameterization of a triangle or polygon mesh (Gu & Yau 2003)"};
@@ -1011,7 +1011,7 @@ int main(int argc, char** argv)
                  "Forms the atlas search tries, the given one first (default 13)")
     ->check(CLI::Range(1, 1000));
   app.add_option("--atlas-search-length", options.atlas_options.search_length,
-                 "Reach of the atlas search, in square roots of the flat area (default 1)")
+                 "First reach of the atlas search, in square roots of the flat area (default 1; then doubled 3 times)")
     ->check(CLI::Range(1e-6, 1e3));
   std::vector<std::string> geometry_image;
   app.add_option("--geometry-image", geometry_image,
