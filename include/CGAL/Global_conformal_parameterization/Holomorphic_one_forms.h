@@ -469,8 +469,8 @@ public:
     {
       result.code = ERROR_WRONG_PARAMETER;
       result.message = is_bordered() ? "the conformal atlas is defined for closed meshes"
-                                     : "Atlas_options out of range (rays >= 1, search length > 0, candidates >= 1, "
-                                       "forms >= 1)";
+                                     : "Atlas_options out of range (search length > 0, search doublings 0 to 10, "
+                                       "candidates >= 1, forms >= 1)";
       return result;
     }
     const std::size_t forms = genus() == 1 ? 1 : options.forms_to_try;
