@@ -1,6 +1,10 @@
 # Global_conformal_parameterization: a header-only CGAL-style package.
 cmake_minimum_required(VERSION 3.16)
-project(Global_conformal_parameterization VERSION 0.1.0 LANGUAGES CXX)
+# The version is that of include/CGAL/Global_conformal_parameterization/version.h.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/CGAL/Global_conformal_parameterization/version.h" _gcp_version_line
+     REGEX "#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_VERSION_STR ")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" _gcp_version "${_gcp_version_line}")
+project(Global_conformal_parameterization VERSION ${_gcp_version} LANGUAGES CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -45,7 +49,7 @@ find_package(Boost 1.66 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Optional sparse Cholesky solver (SuiteSparse CHOLMOD). Defines the target
-# Global_conformal_parameterization::CHOLMOD, which carries GCP_HAS_CHOLMOD=1.
+# Global_conformal_parameterization::CHOLMOD, which carries CGAL_GCP_HAS_CHOLMOD=1.
 include(GCPFindCHOLMOD)
 option(GCP_WITH_CHOLMOD "Use SuiteSparse CHOLMOD in the tests, examples and benchmarks" ${GCP_CHOLMOD_FOUND})
 if(GCP_WITH_CHOLMOD AND NOT GCP_CHOLMOD_FOUND)
@@ -66,7 +70,7 @@ target_include_directories(Global_conformal_parameterization INTERFACE
 target_compile_features(Global_conformal_parameterization INTERFACE cxx_std_17)
 target_link_libraries(Global_conformal_parameterization INTERFACE CGAL::CGAL Eigen3::Eigen Threads::Threads)
 # Inside this build tree every consumer (tests, examples, benchmarks) gets
-# CHOLMOD and GCP_HAS_CHOLMOD=1 when enabled. The installed target does not
+# CHOLMOD and CGAL_GCP_HAS_CHOLMOD=1 when enabled. The installed target does not
 # force it on users: they link Global_conformal_parameterization::CHOLMOD.
 if(GCP_WITH_CHOLMOD)
   target_link_libraries(Global_conformal_parameterization INTERFACE

@@ -39,7 +39,7 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
-#if defined(GCP_HAS_CHOLMOD)
+#if defined(CGAL_GCP_HAS_CHOLMOD)
 #include <Eigen/CholmodSupport>
 #endif
 
@@ -269,7 +269,7 @@ Floor_problem floor_problem(const GCP::internal::Topology_data& topology)
   return problem;
 }
 
-#if defined(GCP_HAS_CHOLMOD)
+#if defined(CGAL_GCP_HAS_CHOLMOD)
 // The library's CHOLMOD supernodal LLT: its huge-page advice and in-place
 // solves are the fastest way we know to call CHOLMOD.
 typedef GCP::Cholmod_supernodal_llt Floor_factorization;
@@ -395,7 +395,7 @@ bool run_pipeline(const Mesh& mesh, const Solver& solver, Corner_uv_map uv, Pipe
   GCP::Map_distortion distortion; // measured as part of the integration, as users get it
   const GCP::Error_code integrated = forms.integrate(coefficients, uv, distortion);
   run.integration_ms = ms_since(integration_start);
-  if(integrated != GCP::OK)
+  if(integrated != GCP::Error_code::OK)
   {
     error = GCP::get_error_message(integrated);
     return false;
@@ -848,7 +848,7 @@ std::string solver_comparison(const std::vector<Case>& cases, const Settings& se
         measure_solver(c, cg, out); }, r);
       results.emplace_back("CG (Eigen, tol 1e-12)", r);
     }
-#if defined(GCP_HAS_CHOLMOD)
+#if defined(CGAL_GCP_HAS_CHOLMOD)
     {
       Solver_result r;
       run_forked<Solver_result>(settings.fork, [&](Solver_result& out) {
@@ -976,7 +976,7 @@ Eigen::MatrixXcd intrinsic_delaunay_periods(const GCP::internal::Topology_data& 
   GCP::Default_solver_traits solver;
   if(!GCP::internal::transport_homology(delaunay, t, flipped) ||
      GCP::internal::compute_holomorphic_basis(flipped, solver, 0, false, [] { return true; }, false, basis, message) !=
-       GCP::OK)
+       GCP::Error_code::OK)
     return Eigen::MatrixXcd();
   return basis.period_matrix;
 }
@@ -1111,7 +1111,7 @@ std::vector<std::string> split_commas(const std::string& s)
 
 int main(int argc, char** argv)
 {
-#if defined(GCP_HAS_CHOLMOD)
+#if defined(CGAL_GCP_HAS_CHOLMOD)
   // The benchmark owns its process: CHOLMOD as gcparam runs it (huge pages,
   // OpenBLAS on one thread for small factorizations).
   GCP::set_default_process_wide_settings(GCP::Process_wide_settings::all());

@@ -323,7 +323,7 @@ std::string distortion_columns(const Map_measures& q, double ms, int runs)
 // What the library says besides the map: code, and a mismatch of its own flip count with ours.
 std::string library_note(const GCP::Genus_zero_map_result& r, const Map_measures& q)
 {
-  std::string note = r.code == GCP::OK ? std::string(GCP::genus_zero_method_name(r.method))
+  std::string note = r.code == GCP::Error_code::OK ? std::string(GCP::genus_zero_method_name(r.method))
                                        : std::string(GCP::get_error_message(r.code)) + ": " + r.message;
   if(r.angle_optimized)
     note += ", " + std::to_string(r.optimization_steps) + " Newton steps";
@@ -345,7 +345,7 @@ double time_sphere_map(Mesh& mesh, const Topology& topology, int runs, GCP::Genu
   auto sphere_map = mesh.add_property_map<vertex_descriptor, Point_3>("v:sphere", Point_3(0., 0., 0.)).first;
   const double ms = best_time_ms(runs, [&]() {
     result = GCP::conformal_map_to_sphere(mesh, sphere_map);
-    return result.code == GCP::OK;
+    return result.code == GCP::Error_code::OK;
   });
   Vertex_images image(num_vertices(mesh));
   for(vertex_descriptor v : vertices(mesh))
@@ -408,7 +408,7 @@ void benchmark_disk(const std::string& name, Mesh& mesh, const Topology& topolog
   const int runs = runs_for(num_faces(mesh), repeat);
   const double ms = best_time_ms(runs, [&]() {
     result = GCP::conformal_map_to_disk(mesh, Mesh::null_vertex(), uv);
-    return result.code == GCP::OK;
+    return result.code == GCP::Error_code::OK;
   });
   // Every corner of a vertex has the same point: the vertex's image.
   Vertex_images image(num_vertices(mesh));
@@ -597,7 +597,7 @@ int usage()
 
 int main(int argc, char** argv)
 {
-#if defined(GCP_HAS_CHOLMOD)
+#if defined(CGAL_GCP_HAS_CHOLMOD)
   // The benchmark owns its process: CHOLMOD as gcparam runs it (huge pages,
   // OpenBLAS on one thread for small factorizations).
   GCP::set_default_process_wide_settings(GCP::Process_wide_settings::all());

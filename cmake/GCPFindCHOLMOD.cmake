@@ -3,8 +3,9 @@
 #
 #   Global_conformal_parameterization::CHOLMOD  an INTERFACE IMPORTED target
 #       carrying the include directory of cholmod.h, the libraries to link,
-#       and the compile definition GCP_HAS_CHOLMOD=1 (and, when the OpenMP
-#       runtime's API links, that runtime and GCP_HAS_OPENMP_RUNTIME=1);
+#       and the compile definition CGAL_GCP_HAS_CHOLMOD=1 (and, when the OpenMP
+#       runtime's API links, that runtime and CGAL_GCP_HAS_OPENMP_RUNTIME=1;
+#       the same with GCP_ for the names before 0.14);
 #   GCP_CHOLMOD_FOUND                            TRUE or FALSE.
 #
 # A shared libcholmod normally brings its own dependencies (AMD, COLAMD,
@@ -128,7 +129,8 @@ endif()
 # is the one the compiler's OpenMP support names (libgomp with GCC, the one
 # Debian's CHOLMOD uses); if a program calling omp_set_max_active_levels()
 # does not link, the loops keep CHOLMOD's teams.
-set(_gcp_cholmod_definitions "GCP_HAS_CHOLMOD=1")
+# The GCP_HAS_ names are those of versions before 0.14, kept for one version.
+set(_gcp_cholmod_definitions "CGAL_GCP_HAS_CHOLMOD=1" "GCP_HAS_CHOLMOD=1")
 set(_gcp_cholmod_includes "${GCP_CHOLMOD_INCLUDE_DIR}")
 find_package(OpenMP QUIET COMPONENTS CXX)
 if(OpenMP_CXX_FOUND)
@@ -151,7 +153,7 @@ int main()
   if(GCP_OPENMP_RUNTIME_LINKS_${_gcp_openmp_key})
     list(APPEND _gcp_cholmod_libs ${OpenMP_CXX_LIBRARIES})
     list(APPEND _gcp_cholmod_includes ${OpenMP_CXX_INCLUDE_DIRS})
-    list(APPEND _gcp_cholmod_definitions "GCP_HAS_OPENMP_RUNTIME=1")
+    list(APPEND _gcp_cholmod_definitions "CGAL_GCP_HAS_OPENMP_RUNTIME=1" "GCP_HAS_OPENMP_RUNTIME=1")
   endif()
   unset(_gcp_openmp_key)
 endif()

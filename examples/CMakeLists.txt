@@ -6,9 +6,15 @@ add_executable(gcparam gcparam.cpp)
 target_link_libraries(gcparam PRIVATE Global_conformal_parameterization CLI11::CLI11 nlohmann_json::nlohmann_json
                       PNG::PNG)
 
-add_executable(period_matrix period_matrix.cpp)
-target_link_libraries(period_matrix PRIVATE Global_conformal_parameterization)
-target_compile_definitions(period_matrix PRIVATE GCP_DATA_DIR="${GCP_DATA_DIR}")
+# One short program per task (the manual includes each), run by ctest on a
+# bundled mesh (below); each exits with 1 if its result is not what it shows.
+set(GCP_TASK_EXAMPLES period_matrix uv_map_to_obj custom_point_map choose_solver genus_zero_maps
+                      atlas_geometry_image error_handling seam_mesh_parameterization)
+foreach(example ${GCP_TASK_EXAMPLES})
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE Global_conformal_parameterization)
+  target_compile_definitions(${example} PRIVATE GCP_DATA_DIR="${GCP_DATA_DIR}")
+endforeach()
 
 # Every example runs on a bundled mesh.
 add_test(NAME example_gcparam_genus2
@@ -133,6 +139,10 @@ foreach(bad "--form;a,b" "--form;," "--form;1e999,0" "--form;1 2" "--form;0,0" "
   gcparam_case(usage${id} RC 2 INPUT "${GCP_DATA_DIR}/torus.obj" ARGS ${bad})
 endforeach()
 
+# The wall clock of the computation, and apart that of the file output.
+gcparam_case(timings_total INPUT "${GCP_DATA_DIR}/eight.off" ARGS --uv "${out}/eight_timed.obj"
+             CHECKS status=Success timings_ms.total~. timings_ms.file_output~. timings_ms.factorization~.)
+
 # The same input gives the same report (but for its timings) and the same UV
 # file, run after run.
 add_test(NAME gcparam_same_report_twice
@@ -183,7 +193,9 @@ if(EXISTS "${real}/igl_horse_quad.obj")
   endforeach()
 endif()
 if(NOT GCP_SANITIZE) # the sanitizer build makes only gcparam
-  add_test(NAME example_period_matrix COMMAND period_matrix)
+  foreach(example ${GCP_TASK_EXAMPLES})
+    add_test(NAME example_${example} COMMAND ${example} WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  endforeach()
 endif()
 
 gcp_set_sanitizer_environment()

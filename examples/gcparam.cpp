@@ -223,6 +223,33 @@ void close_output(std::ofstream& out, const std::string& path)
 typedef Mesh::Property_map<halfedge_descriptor, Point_2> UV_map;
 typedef Mesh::Property_map<Mesh::Face_index, int> Chart_map;
 
+double elapsed_ms(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The report's timings_ms object (created empty if absent).
+nlohmann::json& report_timings(nlohmann::json& report)
+{
+  nlohmann::json& timings = report["timings_ms"];
+  if(!timings.is_object())
+    timings = nlohmann::json::object();
+  return timings;
+}
+
+// Runs `output` (the writing of files or pictures, returning false on
+// failure) and adds its wall clock to the report's timings_ms.file_output,
+// which timings_ms.total leaves out.
+template <class Output>
+bool timed_output(nlohmann::json& report, Output output)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const bool written = output();
+  nlohmann::json& timings = report_timings(report);
+  timings["file_output"] = timings.value("file_output", 0.) + elapsed_ms(start);
+  return written;
+}
+
 // The comment lines that say how the mesh was made from the input, unless
 // --auto-holes has replaced it by a punched copy.
 void write_mesh_comment(std::ostream& out, const Options& options)
@@ -284,7 +311,7 @@ bool draw(const Mesh& mesh, const UV_map& uv, const Chart_map* charts, const std
   if(!options.render.empty())
   {
     const GCP::Render_result r = GCP::render_textured_mesh(mesh, uv, zeros, render_options, image);
-    if(r.code != GCP::OK)
+    if(r.code != GCP::Error_code::OK)
     {
       std::cerr << "gcparam: --render: " << r.message << "\n";
       return false;
@@ -306,7 +333,7 @@ bool draw(const Mesh& mesh, const UV_map& uv, const Chart_map* charts, const std
       charts ? GCP::render_uv_layout(mesh, uv, *charts, overlay, render_options, image)
              : GCP::render_uv_layout(mesh, uv, CGAL::Constant_property_map<Mesh::Face_index, int>(0), overlay,
                                      render_options, image);
-    if(r.code != GCP::OK)
+    if(r.code != GCP::Error_code::OK)
     {
       std::cerr << "gcparam: --render-uv: " << r.message << "\n";
       return false;
@@ -412,15 +439,16 @@ int run_genus_zero(Mesh& mesh, const Options& options, const Solver& solver, boo
   {
     auto sphere = mesh.add_property_map<Mesh::Vertex_index, Point_3>("v:sphere").first;
     result = GCP::conformal_map_to_sphere(mesh, sphere, map_options, CGAL::parameters::sparse_linear_solver(solver));
-    if(result.code == GCP::OK && !options.uv.empty())
+    if(result.code == GCP::Error_code::OK && !options.uv.empty())
     {
       Mesh mapped = mesh;
       for(auto v : vertices(mapped))
         mapped.point(v) = sphere[v];
-      write_mapped_mesh(options, mapped);
+      timed_output(report, [&] { write_mapped_mesh(options, mapped); return true; });
       std::cout << "sphere map written to " << options.uv << "\n";
     }
-    if(result.code == GCP::OK && !draw(mesh, longitude_latitude(mesh, sphere), nullptr, {}, {}, options))
+    if(result.code == GCP::Error_code::OK &&
+       !timed_output(report, [&] { return draw(mesh, longitude_latitude(mesh, sphere), nullptr, {}, {}, options); }))
       return Exit::invalid_input;
   }
   else
@@ -428,12 +456,12 @@ int run_genus_zero(Mesh& mesh, const Options& options, const Solver& solver, boo
     auto uv = mesh.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
     result = GCP::conformal_map_to_disk(mesh, boost::graph_traits<Mesh>::null_vertex(), uv, map_options,
                                         CGAL::parameters::sparse_linear_solver(solver));
-    if(result.code == GCP::OK && !options.uv.empty())
+    if(result.code == GCP::Error_code::OK && !options.uv.empty())
     {
-      write_uv_obj(options, mesh, uv);
+      timed_output(report, [&] { write_uv_obj(options, mesh, uv); return true; });
       std::cout << "UV map written to " << options.uv << "\n";
     }
-    if(result.code == GCP::OK && !draw(mesh, uv, nullptr, {}, {}, options))
+    if(result.code == GCP::Error_code::OK && !timed_output(report, [&] { return draw(mesh, uv, nullptr, {}, {}, options); }))
       return Exit::invalid_input;
   }
   report["genus_zero"] = {{"construction", GCP::genus_zero_method_name(result.method)},
@@ -446,7 +474,7 @@ int run_genus_zero(Mesh& mesh, const Options& options, const Solver& solver, boo
     report["genus_zero"]["centre_image"] = {result.centre_image.real(), result.centre_image.imag()};
   report["distortion"] = distortion_json(result.distortion);
   report["normalization_residual"] = result.normalization_residual;
-  if(result.code != GCP::OK)
+  if(result.code != GCP::Error_code::OK)
   {
     std::cerr << "gcparam: " << GCP::get_error_message(result.code) << ": " << result.message << "\n";
     report["status"] = GCP::get_error_message(result.code);
@@ -475,25 +503,9 @@ int run_genus_zero(Mesh& mesh, const Options& options, const Solver& solver, boo
 Mesh refined_mesh(const GCP::Branched_map<Mesh>& map, UV_map& uv, Chart_map& charts)
 {
   Mesh refined;
-  for(const std::array<double, 3>& p : map.points)
-    refined.add_vertex(Point_3(p[0], p[1], p[2]));
   uv = refined.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
   charts = refined.add_property_map<Mesh::Face_index, int>("f:chart", 0).first;
-  for(std::size_t t = 0; t < map.triangles.size(); ++t)
-  {
-    const std::array<std::size_t, 3>& c = map.triangles[t];
-    const Mesh::Face_index f = refined.add_face(Mesh::Vertex_index(Mesh::size_type(c[0])),
-                                                Mesh::Vertex_index(Mesh::size_type(c[1])),
-                                                Mesh::Vertex_index(Mesh::size_type(c[2])));
-    if(f == Mesh::null_face())
-      continue; // cannot happen for a valid map: its triangles form a manifold
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, refined), refined))
-      for(int k = 0; k < 3; ++k)
-        if(std::size_t(target(h, refined)) == c[std::size_t(k)])
-          uv[h] = Point_2(map.corner_uv[t][std::size_t(k)].real(), map.corner_uv[t][std::size_t(k)].imag());
-    if(!map.triangle_charts.empty())
-      charts[f] = map.triangle_charts[t];
-  }
+  GCP::branched_map_to_mesh(map, refined, uv, CGAL::parameters::face_patch_map(charts));
   return refined;
 }
 
@@ -517,7 +529,7 @@ int run_atlas(const Forms& forms, const Eigen::VectorXcd& coefficients, const Op
 {
   const auto start = std::chrono::steady_clock::now();
   const auto atlas = forms.conformal_atlas(coefficients, options.atlas_options);
-  const double atlas_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double atlas_ms = elapsed_ms(start);
   nlohmann::json& out = report["atlas"];
   out["status"] = GCP::get_error_message(atlas.code);
   out["time_ms"] = atlas_ms;
@@ -526,7 +538,7 @@ int run_atlas(const Forms& forms, const Eigen::VectorXcd& coefficients, const Op
                    {"saddle_connections", atlas.search.saddle_connections},
                    {"separator_pairs", atlas.search.separator_pairs}, {"pairs_tried", atlas.search.pairs_tried},
                    {"search_length", atlas.search.search_length}};
-  if(atlas.code != GCP::OK)
+  if(atlas.code != GCP::Error_code::OK)
   {
     out["message"] = atlas.message;
     std::cerr << "gcparam: atlas: " << atlas.message << "\n";
@@ -563,7 +575,7 @@ int run_atlas(const Forms& forms, const Eigen::VectorXcd& coefficients, const Op
   Mesh mesh = refined_mesh(atlas.map, uv, charts);
   if(!options.uv.empty())
   {
-    write_uv_obj(options, mesh, uv, &charts);
+    timed_output(report, [&] { write_uv_obj(options, mesh, uv, &charts); return true; });
     std::cout << "atlas UVs written to " << options.uv << " (" << atlas.map.number_of_triangles()
               << " triangles: the input refined at the zeros and along the separators)\n";
   }
@@ -576,7 +588,7 @@ int run_atlas(const Forms& forms, const Eigen::VectorXcd& coefficients, const Op
     ends.push_back(Mesh::Vertex_index(Mesh::size_type(separator.first_zero)));
     ends.push_back(Mesh::Vertex_index(Mesh::size_type(separator.second_zero)));
   }
-  if(!draw(mesh, uv, &charts, domains, ends, options))
+  if(!timed_output(report, [&] { return draw(mesh, uv, &charts, domains, ends, options); }))
     return 1;
   if(options.geometry_image_size == 0)
     return 0;
@@ -585,18 +597,20 @@ int run_atlas(const Forms& forms, const Eigen::VectorXcd& coefficients, const Op
   {
     const GCP::Geometry_image image =
       GCP::sample_geometry_image(mesh, uv, charts, int(k), atlas.charts[k].domain, options.geometry_image_size);
-    if(image.code != GCP::OK)
+    if(image.code != GCP::Error_code::OK)
     {
       std::cerr << "gcparam: geometry image of chart " << k << ": " << image.message << "\n";
       return 1;
     }
     const std::string prefix = options.geometry_image_prefix + "_chart" + std::to_string(k);
     Mesh rebuilt;
-    const bool written = GCP::write_pfm(prefix + "_positions.pfm", image, GCP::Geometry_image_channel::POSITIONS) &&
-                         GCP::write_pfm(prefix + "_normals.pfm", image, GCP::Geometry_image_channel::NORMALS) &&
-                         GCP::write_pfm(prefix + "_mask.pfm", image, GCP::Geometry_image_channel::MASK) &&
-                         GCP::geometry_image_to_mesh(image, rebuilt) == GCP::OK &&
-                         CGAL::IO::write_polygon_mesh(prefix + ".off", rebuilt, CGAL::parameters::stream_precision(17));
+    const bool written =
+      GCP::geometry_image_to_mesh(image, rebuilt) == GCP::Error_code::OK && timed_output(report, [&] {
+        return GCP::write_pfm(prefix + "_positions.pfm", image, GCP::Geometry_image_channel::POSITIONS) &&
+               GCP::write_pfm(prefix + "_normals.pfm", image, GCP::Geometry_image_channel::NORMALS) &&
+               GCP::write_pfm(prefix + "_mask.pfm", image, GCP::Geometry_image_channel::MASK) &&
+               CGAL::IO::write_polygon_mesh(prefix + ".off", rebuilt, CGAL::parameters::stream_precision(17));
+      });
     if(!written)
     {
       std::cerr << "gcparam: cannot write the geometry image files " << prefix << "_*\n";
@@ -624,7 +638,7 @@ bool punch_holes_automatically(Mesh& mesh, const Options& options, const Solver&
   Mesh punched;
   const auto start = std::chrono::steady_clock::now();
   const auto r = GCP::modify_topology(mesh, punched, modification, CGAL::parameters::sparse_linear_solver(solver));
-  if(r.code != GCP::OK)
+  if(r.code != GCP::Error_code::OK)
   {
     std::cerr << "gcparam: " << GCP::get_error_message(r.code) << ": " << r.message << "\n";
     report["topology_modification"] = {{"status", GCP::get_error_message(r.code)}, {"message", r.message}};
@@ -644,7 +658,7 @@ bool punch_holes_automatically(Mesh& mesh, const Options& options, const Solver&
   for(const auto& p : r.seeds)
     j["seeds"].push_back({p.x(), p.y(), p.z()});
   j["rejected_non_uniformity"] = r.rejected_non_uniformity; // NaN is written as null
-  j["time_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  j["time_ms"] = elapsed_ms(start);
   std::cout << "topology modification: " << r.holes_punched() << " holes (" << GCP::topology_modification_stop_name(r.stop)
             << "), non-uniformity " << r.non_uniformity.front() << " -> " << r.non_uniformity.back() << "\n";
   mesh = std::move(punched);
@@ -671,7 +685,7 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   report["double_cover"] = {{"used", forms.is_bordered()}, {"genus", forms.period_genus()}};
   if(!forms.is_valid())
   {
-    if(forms.error_code() == GCP::ERROR_NO_HOLOMORPHIC_FORMS)
+    if(forms.error_code() == GCP::Error_code::ERROR_NO_HOLOMORPHIC_FORMS)
     {
       note_ignored_options(options.holomorphic_form_options, forms.topology().is_closed() ? "a sphere" : "a disk",
                            report);
@@ -745,17 +759,17 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   UV_map plain_uv = mesh.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
   GCP::Map_distortion plain;
   const GCP::Error_code integrated = forms.integrate(coefficients, plain_uv, plain);
-  if(integrated != GCP::OK)
+  if(integrated != GCP::Error_code::OK)
   {
     std::cerr << "gcparam: --form: " << GCP::get_error_message(integrated) << "\n";
     report["status"] = GCP::get_error_message(integrated);
     return 1;
   }
-  const double integration_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double integration_ms = elapsed_ms(start);
   // The map written and drawn: the same, branched at the zeros, with no fold.
   const auto branched_start = std::chrono::steady_clock::now();
   const GCP::Branched_map<Mesh> branched = forms.branched_map(coefficients);
-  const double branched_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - branched_start).count();
+  const double branched_ms = elapsed_ms(branched_start);
   report["form"] = options.form;
   report["plain_map_distortion"] = distortion_json(plain);
   report["branched_map"] = branched_map_json(branched);
@@ -793,13 +807,13 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   report["stretching_factor_minima"] = minima;
   report["residuals"]["mirror_symmetry"] = r.mirror_symmetry;
   const GCP::Stage_timings t = forms.timings();
-  report["timings_ms"] = {{"validation", t.validation_ms}, {"topology", t.topology_ms},
+  report_timings(report).update({{"validation", t.validation_ms}, {"topology", t.topology_ms},
                           {"homology", t.homology_ms}, {"homology_concurrent", t.concurrent_topology},
                           {"assembly", t.assembly_ms}, {"assembly_concurrent", t.concurrent_assembly},
                           {"factorization", t.factorization_ms},
                           {"symbolic_factorization", t.symbolic_factorization_ms},
                           {"homology_wait", t.homology_wait_ms}, {"solves", t.solves_ms}, {"periods", t.periods_ms},
-                          {"integration", integration_ms}, {"branched_map", branched_ms}};
+                          {"integration", integration_ms}, {"branched_map", branched_ms}});
 
   std::cout.precision(10);
   if(forms.is_bordered())
@@ -817,7 +831,7 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   std::cout << "map of form " << options.form << ": mean angle error " << plain.angle_mean_deg << " deg, max "
             << plain.angle_max_deg << " deg, mean sigma1/sigma2 " << plain.qc_mean << ", folded faces "
             << plain.flipped_faces << "\n";
-  if(branched.code == GCP::OK)
+  if(branched.code == GCP::Error_code::OK)
     std::cout << "branched at its zeros: " << branched.branch_points.size() << " branch points, "
               << branched.split_faces << " input faces split into " << branched.number_of_triangles()
               << " triangles in all, flipped faces " << branched.distortion.flipped_faces << ", mean angle error "
@@ -839,7 +853,7 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
     }
     return run_atlas(forms, coefficients, options, report);
   }
-  if(branched.code != GCP::OK)
+  if(branched.code != GCP::Error_code::OK)
   {
     std::cerr << "gcparam: " << GCP::get_error_message(branched.code) << ": " << branched.message << "\n";
     report["status"] = GCP::get_error_message(branched.code);
@@ -851,18 +865,18 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   const Mesh refined = refined_mesh(branched, uv, unused_charts);
   if(!options.uv.empty())
   {
-    write_uv_obj(options, refined, uv);
+    timed_output(report, [&] { write_uv_obj(options, refined, uv); return true; });
     std::cout << "UV map written to " << options.uv << " (" << branched.number_of_triangles()
               << " triangles: the input refined at the zeros)\n";
   }
   std::vector<Mesh::Vertex_index> branch_vertices;
   for(const auto& b : branched.branch_points)
     branch_vertices.push_back(Mesh::Vertex_index(Mesh::size_type(b.vertex)));
-  return draw(refined, uv, nullptr, {}, branch_vertices, options) ? 0 : 1;
+  return timed_output(report, [&] { return draw(refined, uv, nullptr, {}, branch_vertices, options); }) ? 0 : 1;
 }
 
 // Maps one mesh, with the solver of --solver.
-int run_mesh(Mesh& mesh, const Options& options, nlohmann::json& report)
+int run_mesh_with_solver(Mesh& mesh, const Options& options, nlohmann::json& report)
 {
   if(options.solver == "ldlt")
     return run_forms(mesh, options, GCP::LDLT_solver_traits(), report);
@@ -872,11 +886,22 @@ int run_mesh(Mesh& mesh, const Options& options, nlohmann::json& report)
     cg.solver().setTolerance(1e-12);
     return run_forms(mesh, options, cg, report);
   }
-#if defined(GCP_HAS_CHOLMOD)
+#if defined(CGAL_GCP_HAS_CHOLMOD)
   return run_forms(mesh, options, GCP::Cholmod_solver_traits(), report);
 #else
   return Exit::usage; // refused by check_options()
 #endif
+}
+
+// Maps one mesh; timings_ms.total is the wall clock of it all, from the
+// validation to the last map, the file output excluded.
+int run_mesh(Mesh& mesh, const Options& options, nlohmann::json& report)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const int status = run_mesh_with_solver(mesh, options, report);
+  nlohmann::json& timings = report_timings(report);
+  timings["total"] = elapsed_ms(start) - timings.value("file_output", 0.);
+  return status;
 }
 
 // An output file of component k when several are mapped: out.obj -> out_component2.obj.
@@ -962,7 +987,7 @@ bool check_options(Options& options, const CLI::App& app, const std::vector<std:
     error = "--needle-ratio needs 0 (no needle removed) or a finite ratio of at least 1";
     return false;
   }
-#if !defined(GCP_HAS_CHOLMOD)
+#if !defined(CGAL_GCP_HAS_CHOLMOD)
   if(options.solver == "cholmod")
   {
     error = "this build has no CHOLMOD (install libsuitesparse-dev and reconfigure), use --solver ldlt or cg";
@@ -986,7 +1011,7 @@ void write_report_file(const std::string& path, const nlohmann::json& report)
 
 int main(int argc, char** argv)
 {
-#if defined(GCP_HAS_CHOLMOD)
+#if defined(CGAL_GCP_HAS_CHOLMOD)
   // gcparam owns its process: CHOLMOD may use huge pages and run OpenBLAS on
   // one thread for small factorizations (GCP::Process_wide_settings).
   GCP::set_default_process_wide_settings(GCP::Process_wide_settings::all());

@@ -191,11 +191,11 @@ inline std::string repair_hint(GCP::Error_code code, const Input_options& option
   if(options.repair) return std::string();
   switch(code)
   {
-    case GCP::ERROR_DISCONNECTED:
+    case GCP::Error_code::ERROR_DISCONNECTED:
       return "--components largest maps the largest component, --components all each one";
-    case GCP::ERROR_NON_MANIFOLD_EDGE: case GCP::ERROR_NON_MANIFOLD_VERTEX:
-    case GCP::ERROR_INCONSISTENT_ORIENTATION: case GCP::ERROR_DEGENERATE_FACE:
-    case GCP::ERROR_NON_TRIANGLE_FACE:
+    case GCP::Error_code::ERROR_NON_MANIFOLD_EDGE: case GCP::Error_code::ERROR_NON_MANIFOLD_VERTEX:
+    case GCP::Error_code::ERROR_INCONSISTENT_ORIENTATION: case GCP::Error_code::ERROR_DEGENERATE_FACE:
+    case GCP::Error_code::ERROR_NON_TRIANGLE_FACE:
       return "--repair repairs this (see gcparam --help)";
     default:
       return std::string();
@@ -204,7 +204,7 @@ inline std::string repair_hint(GCP::Error_code code, const Input_options& option
 
 inline int exit_status(GCP::Error_code code)
 {
-  return (code == GCP::ERROR_FILE_NOT_FOUND || code == GCP::ERROR_FILE_NOT_READABLE) ? Exit::io : Exit::invalid_input;
+  return (code == GCP::Error_code::ERROR_FILE_NOT_FOUND || code == GCP::Error_code::ERROR_FILE_NOT_READABLE) ? Exit::io : Exit::invalid_input;
 }
 
 // Reads and prepares the input: fills `meshes` (one, or one per component

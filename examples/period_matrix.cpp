@@ -42,7 +42,7 @@ int main(int argc, char** argv)
   Eigen::VectorXcd first = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
   first[0] = 1.;
   GCP::Map_distortion distortion;
-  if(forms.integrate(first, uv, distortion) != GCP::OK)
+  if(forms.integrate(first, uv, distortion) != GCP::Error_code::OK)
     return 1;
   std::cout << "mean angle error " << distortion.angle_mean_deg << " degrees\n";
   return 0;

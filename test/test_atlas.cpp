@@ -80,7 +80,7 @@ void make_periodic_chart(Chart& c)
   GCP::Holomorphic_one_forms<Surface_mesh> forms(c.mesh);
   REQUIRE(forms.is_valid());
   REQUIRE(forms.genus() == 1);
-  REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), c.uv) == GCP::OK);
+  REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), c.uv) == GCP::Error_code::OK);
   c.domain.first_side = 1.;
   c.domain.second_side = forms.period_matrix()(0, 0);
   c.domain.periodic = true;
@@ -108,7 +108,7 @@ double longest_edge(const Surface_mesh& sm)
 void check_rebuilt_torus(const GCP::Geometry_image& image)
 {
   Surface_mesh rebuilt;
-  REQUIRE(GCP::geometry_image_to_mesh(image, rebuilt) == GCP::OK);
+  REQUIRE(GCP::geometry_image_to_mesh(image, rebuilt) == GCP::Error_code::OK);
   CHECK(GCP::validate_triangle_mesh(rebuilt).is_valid());
   GCP::Surface_topology<Surface_mesh> topology(rebuilt);
   REQUIRE(topology.is_valid());
@@ -170,7 +170,7 @@ TEST_CASE("Torus of revolution: coverage, samples on the surface, closed rebuilt
   {
     INFO("N = " << n);
     const GCP::Geometry_image image = c.sample(n);
-    REQUIRE(image.code == GCP::OK);
+    REQUIRE(image.code == GCP::Error_code::OK);
     REQUIRE(image.size == n);
     CHECK(image.number_of_valid_pixels == n * n);
     CHECK_FALSE(image.reversed_orientation);
@@ -194,7 +194,7 @@ TEST_CASE("Torus of revolution: coverage, samples on the surface, closed rebuilt
 
     check_rebuilt_torus(image);
     const GCP::Geometry_image_errors e = c.errors(image);
-    REQUIRE(e.code == GCP::OK);
+    REQUIRE(e.code == GCP::Error_code::OK);
     INFO("Hausdorff " << e.hausdorff << " mean normal angle " << e.mean_normal_angle);
     CHECK(e.valid_pixels == n * n);
     CHECK(e.rebuilt_vertices == n * n);
@@ -217,7 +217,7 @@ TEST_CASE("Swapped domain sides: clockwise chart, same rebuilt surface", "[geome
   const GCP::Geometry_image_errors e = c.errors(image);
   std::swap(c.domain.first_side, c.domain.second_side);
   const GCP::Geometry_image swapped = c.sample(32);
-  REQUIRE(swapped.code == GCP::OK);
+  REQUIRE(swapped.code == GCP::Error_code::OK);
   CHECK(swapped.reversed_orientation);
   // The swapped image is the transpose of the other one.
   for(std::size_t j = 0; j < 32; ++j)
@@ -225,7 +225,7 @@ TEST_CASE("Swapped domain sides: clockwise chart, same rebuilt surface", "[geome
       REQUIRE(swapped.positions[swapped.index(i, j)] == image.positions[image.index(j, i)]);
   check_rebuilt_torus(swapped);
   const GCP::Geometry_image_errors s = c.errors(swapped);
-  REQUIRE(s.code == GCP::OK);
+  REQUIRE(s.code == GCP::Error_code::OK);
   // Reversed triangles would have normals at 180 degrees.
   CHECK_THAT(s.mean_normal_angle, WithinRel(e.mean_normal_angle, 1e-9));
   CHECK_THAT(s.hausdorff, WithinRel(e.hausdorff, 1e-9));
@@ -243,11 +243,11 @@ TEST_CASE("Non-rectangular lattices: twisted elliptic torus and the kitten", "[g
   for(std::size_t n : {16, 32})
   {
     const GCP::Geometry_image image = twisted.sample(n);
-    REQUIRE(image.code == GCP::OK);
+    REQUIRE(image.code == GCP::Error_code::OK);
     CHECK(image.number_of_valid_pixels == n * n);
     check_rebuilt_torus(image);
     const GCP::Geometry_image_errors e = twisted.errors(image);
-    REQUIRE(e.code == GCP::OK);
+    REQUIRE(e.code == GCP::Error_code::OK);
     CHECK(e.hausdorff < previous);
     previous = e.hausdorff;
   }
@@ -256,7 +256,7 @@ TEST_CASE("Non-rectangular lattices: twisted elliptic torus and the kitten", "[g
   REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/kitten.off", kitten.mesh));
   make_periodic_chart(kitten);
   const GCP::Geometry_image image = kitten.sample(32);
-  REQUIRE(image.code == GCP::OK);
+  REQUIRE(image.code == GCP::Error_code::OK);
   CHECK(image.number_of_valid_pixels == 32 * 32);
   check_rebuilt_torus(image);
 }
@@ -268,7 +268,7 @@ TEST_CASE("PFM files read back identically, bottom row first", "[geometry_image]
   make_periodic_chart(c);
   const std::size_t n = 16;
   GCP::Geometry_image image = c.sample(n);
-  REQUIRE(image.code == GCP::OK);
+  REQUIRE(image.code == GCP::Error_code::OK);
   image.valid[image.index(3, 5)] = 0; // to see it in the mask
   const std::string base = (std::filesystem::temp_directory_path() / "gcp_geometry_image_").string();
   for(GCP::Geometry_image_channel channel :
@@ -313,7 +313,7 @@ TEST_CASE("Planar annulus on a bounding box: mask, exact samples, bordered rebui
   c.domain.second_side = {0., 2.};
   c.domain.periodic = false;
   const GCP::Geometry_image image = c.sample(n);
-  REQUIRE(image.code == GCP::OK);
+  REQUIRE(image.code == GCP::Error_code::OK);
   // The mesh is the annulus between two inscribed polygons of n_angular sides.
   const double inner_apothem = r1 * std::cos(pi / double(n_angular)), outer_apothem = r2 * std::cos(pi / double(n_angular));
   std::size_t valid = 0;
@@ -341,13 +341,13 @@ TEST_CASE("Planar annulus on a bounding box: mask, exact samples, bordered rebui
   CHECK(image.number_of_valid_pixels == valid);
 
   Surface_mesh rebuilt;
-  REQUIRE(GCP::geometry_image_to_mesh(image, rebuilt) == GCP::OK);
+  REQUIRE(GCP::geometry_image_to_mesh(image, rebuilt) == GCP::Error_code::OK);
   GCP::Surface_topology<Surface_mesh> topology(rebuilt);
   REQUIRE(topology.is_valid());
   CHECK(topology.genus() == 0);
   CHECK(topology.number_of_boundary_loops() == 2);
   const GCP::Geometry_image_errors e = c.errors(image);
-  REQUIRE(e.code == GCP::OK);
+  REQUIRE(e.code == GCP::Error_code::OK);
   CHECK(e.max_normal_angle < 1e-9);          // planar
   CHECK(e.image_to_input < 1e-12);           // the rebuilt mesh lies on the annulus...
   CHECK(e.input_to_image > 0.5 / double(n)); // ...but misses the partly covered border quads
@@ -363,33 +363,33 @@ TEST_CASE("Geometry images: bad input gives an error code", "[geometry_image]")
   {
     INFO("N = " << n);
     const GCP::Geometry_image image = c.sample(n);
-    CHECK(image.code == GCP::ERROR_WRONG_PARAMETER);
+    CHECK(image.code == GCP::Error_code::ERROR_WRONG_PARAMETER);
     CHECK_FALSE(image.message.empty());
     // A failed image is refused downstream.
     Surface_mesh out;
-    CHECK(GCP::geometry_image_to_mesh(image, out) == GCP::ERROR_WRONG_PARAMETER);
-    CHECK(c.errors(image).code == GCP::ERROR_WRONG_PARAMETER);
+    CHECK(GCP::geometry_image_to_mesh(image, out) == GCP::Error_code::ERROR_WRONG_PARAMETER);
+    CHECK(c.errors(image).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
     CHECK_FALSE(GCP::write_pfm("unused.pfm", image, GCP::Geometry_image_channel::POSITIONS));
   }
-  CHECK(GCP::sample_geometry_image(c.mesh, c.uv, c.chart, 7, c.domain, 16).code == GCP::ERROR_WRONG_PARAMETER);
-  CHECK(c.errors(c.sample(16)).code == GCP::OK);
-  CHECK(GCP::geometry_image_errors(c.mesh, c.chart, 7, c.sample(16)).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::sample_geometry_image(c.mesh, c.uv, c.chart, 7, c.domain, 16).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
+  CHECK(c.errors(c.sample(16)).code == GCP::Error_code::OK);
+  CHECK(GCP::geometry_image_errors(c.mesh, c.chart, 7, c.sample(16)).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
 
   const auto sample_with = [&c](const GCP::Chart_domain& domain) {
     return GCP::sample_geometry_image(c.mesh, c.uv, c.chart, 0, domain, 16).code;
   };
   GCP::Chart_domain degenerate = c.domain;
   degenerate.second_side = 2. * c.domain.first_side; // parallel sides
-  CHECK(sample_with(degenerate) == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(sample_with(degenerate) == GCP::Error_code::ERROR_WRONG_PARAMETER);
   degenerate.second_side = {std::nan(""), 1.};
-  CHECK(sample_with(degenerate) == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(sample_with(degenerate) == GCP::Error_code::ERROR_WRONG_PARAMETER);
   GCP::Chart_domain small_periods = c.domain; // periods far smaller than the faces
   small_periods.first_side *= 1e-3;
   small_periods.second_side *= 1e-3;
-  CHECK(sample_with(small_periods) == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(sample_with(small_periods) == GCP::Error_code::ERROR_WRONG_PARAMETER);
 
   put(c.uv, halfedge(*faces(c.mesh).begin(), c.mesh), Point_2(std::nan(""), 0.));
-  CHECK(c.sample(16).code == GCP::ERROR_NON_FINITE_COORDINATE);
+  CHECK(c.sample(16).code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
 }
 
 // ---------------------------------------------------------------------------
@@ -437,25 +437,11 @@ struct Refined_mesh
   Chart_map chart;
   explicit Refined_mesh(const Branched& map)
   {
-    for(const std::array<double, 3>& p : map.points)
-      mesh.add_vertex(Point_3(p[0], p[1], p[2]));
     uv = mesh.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
     chart = mesh.add_property_map<Surface_mesh::Face_index, int>("f:chart", 0).first;
-    for(std::size_t t = 0; t < map.triangles.size(); ++t)
-    {
-      const auto& c = map.triangles[t];
-      const auto f = mesh.add_face(Surface_mesh::Vertex_index(Surface_mesh::size_type(c[0])),
-                                   Surface_mesh::Vertex_index(Surface_mesh::size_type(c[1])),
-                                   Surface_mesh::Vertex_index(Surface_mesh::size_type(c[2])));
-      REQUIRE(f != Surface_mesh::null_face());
-      REQUIRE(std::size_t(f) == t);
-      for(auto h : halfedges_around_face(halfedge(f, mesh), mesh))
-        for(int k = 0; k < 3; ++k)
-          if(std::size_t(target(h, mesh)) == c[std::size_t(k)])
-            put(uv, h, Point_2(map.corner_uv[t][std::size_t(k)].real(), map.corner_uv[t][std::size_t(k)].imag()));
-      if(!map.triangle_charts.empty())
-        put(chart, f, map.triangle_charts[t]);
-    }
+    REQUIRE(GCP::branched_map_to_mesh(map, mesh, uv, CGAL::parameters::face_patch_map(chart)) == GCP::Error_code::OK);
+    REQUIRE(num_vertices(mesh) == map.number_of_vertices());
+    REQUIRE(num_faces(mesh) == map.number_of_triangles());
   }
 };
 
@@ -467,7 +453,7 @@ struct Refined_mesh
 void check_branched_map(const Surface_mesh& input, const Branched& map, bool closed, int genus)
 {
   INFO(map.message);
-  REQUIRE(map.code == GCP::OK);
+  REQUIRE(map.code == GCP::Error_code::OK);
   REQUIRE(map.input_vertices.size() == input.number_of_vertices());
   REQUIRE(map.points.size() == map.input_vertices.size() + map.new_vertices.size());
   std::size_t flipped = 0;
@@ -523,7 +509,7 @@ void check_branched_map(const Surface_mesh& input, const Branched& map, bool clo
 void check_atlas(const Surface_mesh& input, const GCP::Conformal_atlas<Surface_mesh>& atlas, int genus)
 {
   INFO(atlas.message);
-  REQUIRE(atlas.code == GCP::OK);
+  REQUIRE(atlas.code == GCP::Error_code::OK);
   REQUIRE(int(atlas.charts.size()) == genus);
   CHECK(int(atlas.separators.size()) == genus - 1);
   CHECK(atlas.transition_residual < 1e-9);
@@ -691,7 +677,7 @@ TEST_CASE("Branched maps: no fold on any closed or bordered mesh of data/, zeros
       // zeros inside faces are new vertices.
       UV_map plain = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:plain").first;
       GCP::Map_distortion d;
-      REQUIRE(forms.integrate(c, plain, d) == GCP::OK);
+      REQUIRE(forms.integrate(c, plain, d) == GCP::Error_code::OK);
       CHECK(map.folded_faces >= d.flipped_faces);
       if(map.folded_faces > 0)
         CHECK(map.split_faces > 0);
@@ -769,7 +755,7 @@ TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of ge
     CHECK(slits == 2 * (forms.genus() - 1));
     // The charts' flat areas add up to the area of the map of the form of the atlas.
     UV_map global = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:global_uv").first;
-    REQUIRE(forms.integrate(atlas.coefficients, global) == GCP::OK);
+    REQUIRE(forms.integrate(atlas.coefficients, global) == GCP::Error_code::OK);
     double global_area = 0.;
     for(auto f : faces(sm))
     {
@@ -837,10 +823,10 @@ TEST_CASE("Known failures: the atlas of boot, the branched maps of boot, eight-h
     GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
     REQUIRE(forms.is_valid());
     const Eigen::VectorXcd c = forms.most_uniform_form();
-    CHECK(forms.branched_map(c).code == GCP::OK);
+    CHECK(forms.branched_map(c).code == GCP::Error_code::OK);
     if(forms.is_bordered())
       continue;
-    CHECK(forms.branched_map(first_basis_form(forms.number_of_forms())).code == GCP::OK);
+    CHECK(forms.branched_map(first_basis_form(forms.number_of_forms())).code == GCP::Error_code::OK);
     check_atlas(sm, forms.conformal_atlas(c), forms.genus());
   }
 }
@@ -868,9 +854,9 @@ TEST_CASE("The same atlas on Surface_mesh and Polyhedron_3, with or without the 
     const auto x = a.conformal_atlas(form);
     const auto y = b.conformal_atlas(form);
     const auto z = c.conformal_atlas(form);
-    REQUIRE(x.code == GCP::OK);
-    REQUIRE(y.code == GCP::OK);
-    REQUIRE(z.code == GCP::OK);
+    REQUIRE(x.code == GCP::Error_code::OK);
+    REQUIRE(y.code == GCP::Error_code::OK);
+    REQUIRE(z.code == GCP::Error_code::OK);
     CHECK(x.map.triangles == y.map.triangles);
     CHECK(x.map.triangles == z.map.triangles);
     CHECK(x.map.corner_uv == y.map.corner_uv);
@@ -894,13 +880,13 @@ TEST_CASE("A chart of a genus-2 atlas resamples into a geometry image", "[atlas]
   REQUIRE(read_mesh(std::string(GCP_DATA_DIR) + "/eight.off", sm));
   GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
   const auto atlas = forms.conformal_atlas(forms.most_uniform_form());
-  REQUIRE(atlas.code == GCP::OK);
+  REQUIRE(atlas.code == GCP::Error_code::OK);
   Refined_mesh refined(atlas.map);
   for(int k = 0; k < 2; ++k)
   {
     const GCP::Geometry_image image = GCP::sample_geometry_image(refined.mesh, refined.uv, refined.chart, k,
                                                                  atlas.charts[std::size_t(k)].domain, 32);
-    REQUIRE(image.code == GCP::OK);
+    REQUIRE(image.code == GCP::Error_code::OK);
     // The charts cover their parallelograms: every pixel is valid.
     CHECK(image.number_of_valid_pixels == 32 * 32);
   }
@@ -913,24 +899,24 @@ TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")
   GCP::Holomorphic_one_forms<Surface_mesh> forms(bordered);
   REQUIRE(forms.is_valid());
   const auto atlas = forms.conformal_atlas(Eigen::VectorXcd::Ones(Eigen::Index(forms.number_of_forms())));
-  CHECK(atlas.code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(atlas.code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   CHECK(!atlas.message.empty());
 
   Surface_mesh torus;
   REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 8, torus));
   GCP::Holomorphic_one_forms<Surface_mesh> torus_forms(torus);
-  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
-  CHECK(torus_forms.branched_map(Eigen::VectorXcd::Ones(2)).code == GCP::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(2)).code == GCP::Error_code::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
+  CHECK(torus_forms.branched_map(Eigen::VectorXcd::Ones(2)).code == GCP::Error_code::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
   GCP::Atlas_options no_search;
   no_search.search_doublings = -1;
-  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_search).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_search).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   GCP::Atlas_options no_forms;
   no_forms.forms_to_try = 0;
-  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_forms).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Ones(1), no_forms).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   Eigen::VectorXcd not_finite = Eigen::VectorXcd::Ones(1);
   not_finite[0] = std::numeric_limits<double>::quiet_NaN();
-  CHECK(torus_forms.conformal_atlas(not_finite).code == GCP::ERROR_INVALID_COEFFICIENTS);
-  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Zero(1)).code == GCP::ERROR_INVALID_COEFFICIENTS);
+  CHECK(torus_forms.conformal_atlas(not_finite).code == GCP::Error_code::ERROR_INVALID_COEFFICIENTS);
+  CHECK(torus_forms.conformal_atlas(Eigen::VectorXcd::Zero(1)).code == GCP::Error_code::ERROR_INVALID_COEFFICIENTS);
 
   // A search too short to meet a second zero: the message says what was tried.
   Surface_mesh eight;
@@ -940,7 +926,7 @@ TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")
   short_search.search_length = 1e-6;
   short_search.forms_to_try = 3;
   const auto failed = eight_forms.conformal_atlas(eight_forms.most_uniform_form(), short_search);
-  CHECK(failed.code == GCP::ERROR_ATLAS_FAILED);
+  CHECK(failed.code == GCP::Error_code::ERROR_ATLAS_FAILED);
   CHECK(failed.search.forms_tried == 3);
   CHECK(failed.map.triangles.empty());
   INFO(failed.message);

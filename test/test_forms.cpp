@@ -233,7 +233,7 @@ Eigen::MatrixXd harmonic_edge_values(const GCP::Holomorphic_one_forms<Surface_me
   for(Eigen::Index k = 0; k < H.cols(); ++k)
   {
     std::map<Surface_mesh::Edge_index, double> values;
-    REQUIRE(forms.harmonic_form(std::size_t(k), boost::make_assoc_property_map(values)) == GCP::OK);
+    REQUIRE(forms.harmonic_form(std::size_t(k), boost::make_assoc_property_map(values)) == GCP::Error_code::OK);
     for(std::size_t e = 0; e < d.edges.size(); ++e)
       H(Eigen::Index(e), k) = d.edge_orientation[e] * values[d.edges[e]];
   }
@@ -341,7 +341,7 @@ TEST_CASE("Real closed meshes of genus 1 to 12: invariants and residuals", "[for
         c[Eigen::Index(k)] = 1.;
         int total = 0, negative = 0;
         std::vector<GCP::Holomorphic_one_forms<Surface_mesh>::Zero_point> zeros;
-        REQUIRE(forms.zeros(c, zeros) == GCP::OK);
+        REQUIRE(forms.zeros(c, zeros) == GCP::Error_code::OK);
         for(const auto& zero : zeros)
         {
           total += zero.multiplicity;
@@ -563,7 +563,7 @@ TEST_CASE("LDLT, conjugate gradients and CHOLMOD agree", "[forms]")
   GCP::Holomorphic_one_forms<Surface_mesh, Column_by_column_LDLT> by_column(sm);
   REQUIRE(by_column.is_valid());
   CHECK((ldlt.period_matrix() - by_column.period_matrix()).cwiseAbs().maxCoeff() < 1e-12);
-#if defined(GCP_HAS_CHOLMOD)
+#if defined(CGAL_GCP_HAS_CHOLMOD)
   GCP::Holomorphic_one_forms<Surface_mesh, GCP::Cholmod_solver_traits> cholmod(sm);
   REQUIRE(cholmod.is_valid());
   CHECK((ldlt.period_matrix() - cholmod.period_matrix()).cwiseAbs().maxCoeff() < 1e-8);
@@ -648,7 +648,7 @@ TEST_CASE("Any model of the solver concept gives the default solver's period mat
   const Surface_mesh half = read_data("half-torus.obj");
   const GCP::Global_conformal_map_result lu =
     GCP::compute_period_matrix(half, CGAL::parameters::sparse_linear_solver(Sparse_lu_traits()));
-  CHECK(lu.code == GCP::OK);
+  CHECK(lu.code == GCP::Error_code::OK);
 }
 
 namespace {
@@ -718,44 +718,44 @@ TEST_CASE("Misuse: every query refuses wrong coefficients with its own code", "[
         if(size != n)
         {
           INFO(size << " coefficients for " << n << " forms");
-          check_refused(forms, sm, Eigen::VectorXcd::Ones(size), GCP::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
+          check_refused(forms, sm, Eigen::VectorXcd::Ones(size), GCP::Error_code::ERROR_WRONG_NUMBER_OF_COEFFICIENTS);
         }
       Eigen::VectorXcd c = Eigen::VectorXcd::Ones(n);
       c[n - 1] = Complex(nan, 0.);
-      check_refused(forms, sm, c, GCP::ERROR_INVALID_COEFFICIENTS);
+      check_refused(forms, sm, c, GCP::Error_code::ERROR_INVALID_COEFFICIENTS);
       c[n - 1] = Complex(1., inf);
-      check_refused(forms, sm, c, GCP::ERROR_INVALID_COEFFICIENTS);
-      check_refused(forms, sm, Eigen::VectorXcd::Zero(n), GCP::ERROR_INVALID_COEFFICIENTS);
+      check_refused(forms, sm, c, GCP::Error_code::ERROR_INVALID_COEFFICIENTS);
+      check_refused(forms, sm, Eigen::VectorXcd::Zero(n), GCP::Error_code::ERROR_INVALID_COEFFICIENTS);
 
       // The same coefficients, well formed, are accepted by every query.
       const Eigen::VectorXcd good = Eigen::VectorXcd::Ones(n);
-      CHECK(forms.check_coefficients(good) == GCP::OK);
+      CHECK(forms.check_coefficients(good) == GCP::Error_code::OK);
       auto uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), sm);
       GCP::Map_distortion distortion;
-      CHECK(forms.integrate(good, uv, distortion) == GCP::OK);
+      CHECK(forms.integrate(good, uv, distortion) == GCP::Error_code::OK);
       CHECK(std::isfinite(distortion.angle_mean_deg));
       std::vector<Forms::Zero_point> zeros;
-      CHECK(forms.zeros(good, zeros) == GCP::OK);
+      CHECK(forms.zeros(good, zeros) == GCP::Error_code::OK);
       double value = -1.;
-      CHECK(forms.non_uniformity(good, value) == GCP::OK);
+      CHECK(forms.non_uniformity(good, value) == GCP::Error_code::OK);
       CHECK(std::isfinite(value));
       std::vector<GCP::Boundary_image> images;
-      CHECK(forms.boundary_images(good, images) == GCP::OK);
+      CHECK(forms.boundary_images(good, images) == GCP::Error_code::OK);
       CHECK(images.size() == forms.topology().number_of_boundary_loops());
 
       // Other arguments out of range.
       std::map<Surface_mesh::Edge_index, double> real_form;
       const std::size_t harmonic = forms.is_bordered() ? forms.number_of_forms() : std::size_t(2 * forms.genus());
-      CHECK(forms.harmonic_form(harmonic, boost::make_assoc_property_map(real_form)) == GCP::ERROR_WRONG_PARAMETER);
+      CHECK(forms.harmonic_form(harmonic, boost::make_assoc_property_map(real_form)) == GCP::Error_code::ERROR_WRONG_PARAMETER);
       CHECK(real_form.empty());
-      CHECK(forms.harmonic_form(harmonic - 1, boost::make_assoc_property_map(real_form)) == GCP::OK);
+      CHECK(forms.harmonic_form(harmonic - 1, boost::make_assoc_property_map(real_form)) == GCP::Error_code::OK);
       CHECK(forms.most_uniform_form(0).size() == 0);
       CHECK(forms.lattice_minima(0).empty());
       CHECK(forms.topology().generator(forms.topology().number_of_generators()).empty());
       CHECK(std::isnan(forms.topology().generator_length(forms.topology().number_of_generators())));
       std::map<Surface_mesh::Edge_index, int> cocycle;
       CHECK(forms.topology().cocycle(forms.topology().number_of_generators(), boost::make_assoc_property_map(cocycle)) ==
-            GCP::ERROR_WRONG_PARAMETER);
+            GCP::Error_code::ERROR_WRONG_PARAMETER);
       CHECK(cocycle.empty());
     }
   }
@@ -824,14 +824,14 @@ TEST_CASE("global_conformal_map on bordered meshes: the first symmetric form", "
       REQUIRE(forms.is_bordered());
       auto uv = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
       const GCP::Global_conformal_map_result map = GCP::global_conformal_map(sm, uv);
-      REQUIRE(map.code == GCP::OK);
+      REQUIRE(map.code == GCP::Error_code::OK);
       CHECK((map.period_matrix - forms.period_matrix()).cwiseAbs().maxCoeff() == 0.);
       // The same map as integrate() of the first basis form.
       Eigen::VectorXcd first = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
       first[0] = 1.;
       auto expected = get(CGAL::dynamic_halfedge_property_t<Point_2>(), sm);
       GCP::Map_distortion distortion;
-      REQUIRE(forms.integrate(first, expected, distortion) == GCP::OK);
+      REQUIRE(forms.integrate(first, expected, distortion) == GCP::Error_code::OK);
       std::size_t different = 0, not_finite = 0;
       for(auto f : faces(sm))
         for(auto h : CGAL::halfedges_around_face(halfedge(f, sm), sm))
@@ -847,7 +847,7 @@ TEST_CASE("global_conformal_map on bordered meshes: the first symmetric form", "
   }
 }
 
-#if defined(GCP_HAS_CHOLMOD)
+#if defined(CGAL_GCP_HAS_CHOLMOD)
 // A 5-point Laplacian on a grid of `rows` x `columns` vertices (vertex
 // i * columns + j at row i, column j), shifted by `diagonal` - 4 to be definite.
 Eigen::SparseMatrix<double> shifted_grid_laplacian(int rows, int columns, double diagonal = 4.01)
@@ -1002,7 +1002,7 @@ TEST_CASE("CHOLMOD's OpenMP loops run serially and give the same factor", "[form
   // On a 70 x 70 grid the top supernodes are large enough for CHOLMOD's OpenMP loops.
   const Eigen::SparseMatrix<double> A = shifted_grid_laplacian(70, 70);
   const Eigen::MatrixXd B = wavy_right_hand_sides(A.rows(), 3);
-#if defined(GCP_HAS_OPENMP_RUNTIME)
+#if defined(CGAL_GCP_HAS_OPENMP_RUNTIME)
   const int levels = omp_get_max_active_levels();
   {
     GCP::internal::Serial_openmp_scope outer;
@@ -1019,7 +1019,7 @@ TEST_CASE("CHOLMOD's OpenMP loops run serially and give the same factor", "[form
   CHECK(serial.serial_openmp_loops());
   teams.set_serial_openmp_loops(false);
   factor_both(A, serial, teams);
-#if defined(GCP_HAS_OPENMP_RUNTIME)
+#if defined(CGAL_GCP_HAS_OPENMP_RUNTIME)
   CHECK(omp_get_max_active_levels() == levels); // restored after the factorization
 #endif
   const Eigen::MatrixXd x_serial = serial.solve(B), x_teams = teams.solve(B);
@@ -1154,24 +1154,24 @@ TEST_CASE("Two Holomorphic_one_forms on two threads give the bits of one after t
   const Forms eight_alone(eight), torus_alone(torus);
   REQUIRE(eight_alone.is_valid());
   REQUIRE(torus_alone.is_valid());
-#if defined(GCP_HAS_OPENMP_RUNTIME)
+#if defined(CGAL_GCP_HAS_OPENMP_RUNTIME)
   const int levels = omp_get_max_active_levels();
 #endif
   for(int round = 0; round < 4; ++round)
   {
     std::unique_ptr<Forms> eight_beside, torus_beside;
-#if defined(GCP_HAS_OPENMP_RUNTIME)
+#if defined(CGAL_GCP_HAS_OPENMP_RUNTIME)
     int levels_after_eight = -1, levels_after_torus = -1;
 #endif
     std::thread first([&]() {
       eight_beside = std::make_unique<Forms>(eight);
-#if defined(GCP_HAS_OPENMP_RUNTIME)
+#if defined(CGAL_GCP_HAS_OPENMP_RUNTIME)
       levels_after_eight = omp_get_max_active_levels();
 #endif
     });
     std::thread second([&]() {
       torus_beside = std::make_unique<Forms>(torus);
-#if defined(GCP_HAS_OPENMP_RUNTIME)
+#if defined(CGAL_GCP_HAS_OPENMP_RUNTIME)
       levels_after_torus = omp_get_max_active_levels();
 #endif
     });
@@ -1179,7 +1179,7 @@ TEST_CASE("Two Holomorphic_one_forms on two threads give the bits of one after t
     second.join();
     CHECK(same_bits(*eight_beside, eight_alone, eight));
     CHECK(same_bits(*torus_beside, torus_alone, torus));
-#if defined(GCP_HAS_OPENMP_RUNTIME)
+#if defined(CGAL_GCP_HAS_OPENMP_RUNTIME)
     // Each thread's OpenMP setting is its own again, and this one's untouched.
     const int fresh = std::async(std::launch::async, [] { return omp_get_max_active_levels(); }).get();
     CHECK(levels_after_eight == fresh);
@@ -1318,7 +1318,7 @@ TEST_CASE("Conformal map of the torus: angle error and seams", "[forms]")
     REQUIRE(forms.is_valid());
     auto uv = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
     GCP::Map_distortion d;
-    REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), uv, d) == GCP::OK);
+    REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), uv, d) == GCP::Error_code::OK);
     INFO(num_faces(sm) << " faces: mean angle error " << d.angle_mean_deg << " deg");
     CHECK(d.angle_mean_deg <= (n == 128 ? 0.7 : 0.35));
     CHECK(d.flipped_faces == 0);
@@ -1327,7 +1327,7 @@ TEST_CASE("Conformal map of the torus: angle error and seams", "[forms]")
     // parts as the walk places the faces: whichever measured which part, the
     // sums are merged in the same order.
     GCP::Map_distortion again;
-    REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), uv, again) == GCP::OK);
+    REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), uv, again) == GCP::Error_code::OK);
     CHECK(again.angle_mean_deg == d.angle_mean_deg);
     CHECK(again.angle_max_deg == d.angle_max_deg);
     CHECK(again.qc_mean == d.qc_mean);
@@ -1375,14 +1375,14 @@ TEST_CASE("Spheres and disks have no holomorphic form: a clear code", "[forms]")
 {
   const Surface_mesh sphere = read_data("sphere.obj");
   GCP::Holomorphic_one_forms<Surface_mesh> none(sphere);
-  CHECK(none.error_code() == GCP::ERROR_NO_HOLOMORPHIC_FORMS);
+  CHECK(none.error_code() == GCP::Error_code::ERROR_NO_HOLOMORPHIC_FORMS);
   CHECK(!none.error_message().empty());
   CHECK(none.topology().is_valid());
 
   Surface_mesh disk;
   REQUIRE(GCP::make_planar_disk(1., 8, disk));
   GCP::Holomorphic_one_forms<Surface_mesh> disk_forms(disk);
-  CHECK(disk_forms.error_code() == GCP::ERROR_NO_HOLOMORPHIC_FORMS);
+  CHECK(disk_forms.error_code() == GCP::Error_code::ERROR_NO_HOLOMORPHIC_FORMS);
 }
 
 namespace {
@@ -1418,7 +1418,7 @@ void check_horizontal_boundaries(const Surface_mesh& sm, std::size_t expected_lo
     Eigen::VectorXcd c = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
     c[Eigen::Index(k)] = 1.;
     std::vector<GCP::Boundary_image> images;
-    REQUIRE(forms.boundary_images(c, images) == GCP::OK);
+    REQUIRE(forms.boundary_images(c, images) == GCP::Error_code::OK);
     REQUIRE(images.size() == b);
     for(const GCP::Boundary_image& image : images)
     {
@@ -1469,7 +1469,7 @@ TEST_CASE("Double cover of the cases a naive gluing breaks on", "[forms][bordere
     CHECK(forms.residuals().im_period_min_eigenvalue > 0.);
     CHECK(forms.residuals().mirror_symmetry < 1e-10);
     std::vector<GCP::Boundary_image> images;
-    REQUIRE(forms.boundary_images(Eigen::VectorXcd::Ones(1), images) == GCP::OK);
+    REQUIRE(forms.boundary_images(Eigen::VectorXcd::Ones(1), images) == GCP::Error_code::OK);
     REQUIRE(images.size() == 2);
     CHECK(images[0].edges == around);
     for(const GCP::Boundary_image& image : images)
@@ -1490,7 +1490,7 @@ TEST_CASE("Bordered meshes: boundaries map to horizontal segments", "[forms][bor
     // Two seeds on opposite sides of the torus.
     const std::vector<Surface_mesh::Vertex_index> seeds{Surface_mesh::Vertex_index(0),
                                                         Surface_mesh::Vertex_index(24 * 24 + 12)};
-    REQUIRE(GCP::punch_holes(torus, seeds, 0.2, punched).code == GCP::OK);
+    REQUIRE(GCP::punch_holes(torus, seeds, 0.2, punched).code == GCP::Error_code::OK);
     check_horizontal_boundaries(punched, 2);
   }
   SECTION("disk with two holes: a parallel slit domain")
@@ -1533,19 +1533,19 @@ TEST_CASE("One-shot functions match the stateful class", "[forms]")
   REQUIRE(forms.is_valid());
   const GCP::Global_conformal_map_result periods =
     GCP::compute_period_matrix(sm, CGAL::parameters::sparse_linear_solver(GCP::LDLT_solver_traits()));
-  REQUIRE(periods.code == GCP::OK);
+  REQUIRE(periods.code == GCP::Error_code::OK);
   CHECK(periods.period_matrix == forms.period_matrix());
 
   Surface_mesh copy = sm;
   auto uv = copy.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
   const GCP::Global_conformal_map_result map = GCP::global_conformal_map(copy, uv);
-  REQUIRE(map.code == GCP::OK);
+  REQUIRE(map.code == GCP::Error_code::OK);
   CHECK((map.period_matrix - forms.period_matrix()).cwiseAbs().maxCoeff() < 1e-8);
   CHECK(map.distortion.angle_mean_deg > 0.);
   CHECK(map.distortion.angle_mean_deg < 20.);
 
   const GCP::Global_conformal_map_result refused = GCP::compute_period_matrix(read_data("sphere.obj"));
-  CHECK(refused.code == GCP::ERROR_NO_HOLOMORPHIC_FORMS);
+  CHECK(refused.code == GCP::Error_code::ERROR_NO_HOLOMORPHIC_FORMS);
 }
 
 TEST_CASE("The most uniform form is no worse than every basis form", "[forms][uniformity]")
@@ -1560,7 +1560,7 @@ TEST_CASE("The most uniform form is no worse than every basis form", "[forms][un
       const Eigen::Index n = Eigen::Index(forms.number_of_forms());
       const auto non_uniformity = [&](const Eigen::VectorXcd& c) {
         double value = std::numeric_limits<double>::quiet_NaN();
-        REQUIRE(forms.non_uniformity(c, value) == GCP::OK);
+        REQUIRE(forms.non_uniformity(c, value) == GCP::Error_code::OK);
         return value;
       };
       double best_basis = std::numeric_limits<double>::infinity();

@@ -212,7 +212,7 @@ GCP::Genus_zero_map_result map_and_check_sphere(const Surface_mesh& sm,
   auto sphere = get(CGAL::dynamic_vertex_property_t<Point_3>(), sm);
   const GCP::Genus_zero_map_result r = GCP::conformal_map_to_sphere(sm, sphere, options);
   INFO(r.message);
-  REQUIRE(r.code == GCP::OK);
+  REQUIRE(r.code == GCP::Error_code::OK);
   CHECK(r.distortion.flipped_faces == 0);
   require_one_to_one_on_sphere(sm, sphere);
   return r;
@@ -225,7 +225,7 @@ GCP::Genus_zero_map_result map_and_check_disk(const Surface_mesh& sm,
   const GCP::Genus_zero_map_result r =
     GCP::conformal_map_to_disk(sm, boost::graph_traits<Surface_mesh>::null_vertex(), uv, options);
   INFO(r.message);
-  REQUIRE(r.code == GCP::OK);
+  REQUIRE(r.code == GCP::Error_code::OK);
   CHECK(r.distortion.flipped_faces == 0);
   require_one_to_one_on_disk(sm, uv);
   return r;
@@ -239,23 +239,23 @@ TEST_CASE("Misuse: genus-0 options and centres out of range", "[genus0][misuse]"
   auto sphere = get(CGAL::dynamic_vertex_property_t<Point_3>(), octa);
   GCP::Genus_zero_map_options negative;
   negative.max_optimization_steps = -1;
-  CHECK(GCP::conformal_map_to_sphere(octa, sphere, negative).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::conformal_map_to_sphere(octa, sphere, negative).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   GCP::Genus_zero_map_options not_a_number;
   not_a_number.optimization_tolerance = std::numeric_limits<double>::quiet_NaN();
-  CHECK(GCP::conformal_map_to_sphere(octa, sphere, not_a_number).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::conformal_map_to_sphere(octa, sphere, not_a_number).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   Surface_mesh disk;
   REQUIRE(GCP::make_planar_disk(1., 4, disk));
   auto uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), disk);
   CHECK(GCP::conformal_map_to_disk(disk, boost::graph_traits<Surface_mesh>::null_vertex(), uv, negative).code ==
-        GCP::ERROR_WRONG_PARAMETER);
+        GCP::Error_code::ERROR_WRONG_PARAMETER);
   // A centre that is not a vertex of the mesh; the wrong topology.
   CHECK(GCP::conformal_map_to_disk(disk, Surface_mesh::Vertex_index(num_vertices(disk) + 3), uv).code ==
-        GCP::ERROR_WRONG_PARAMETER);
+        GCP::Error_code::ERROR_WRONG_PARAMETER);
   auto octa_uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), octa);
   CHECK(GCP::conformal_map_to_disk(octa, boost::graph_traits<Surface_mesh>::null_vertex(), octa_uv).code ==
-        GCP::ERROR_WRONG_PARAMETER);
+        GCP::Error_code::ERROR_WRONG_PARAMETER);
   auto disk_sphere = get(CGAL::dynamic_vertex_property_t<Point_3>(), disk);
-  CHECK(GCP::conformal_map_to_sphere(disk, disk_sphere).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::conformal_map_to_sphere(disk, disk_sphere).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
 }
 
 TEST_CASE("Sphere maps of the smallest closed meshes", "[genus0]")
@@ -291,7 +291,7 @@ TEST_CASE("A Polyhedron_3 gets a one-to-one sphere map", "[genus0]")
   CGAL::copy_face_graph(sm, octa);
   auto sphere = get(CGAL::dynamic_vertex_property_t<Point_3>(), octa);
   const GCP::Genus_zero_map_result r = GCP::conformal_map_to_sphere(octa, sphere);
-  REQUIRE(r.code == GCP::OK);
+  REQUIRE(r.code == GCP::Error_code::OK);
   require_one_to_one_on_sphere(octa, sphere);
 }
 
@@ -400,7 +400,7 @@ TEST_CASE("Disk map of a round disk: close to a rotation, better under refinemen
     REQUIRE(GCP::make_planar_disk(1., rings, sm));
     auto uv = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
     const GCP::Genus_zero_map_result r = GCP::conformal_map_to_disk(sm, *vertices(sm).begin(), uv);
-    REQUIRE(r.code == GCP::OK);
+    REQUIRE(r.code == GCP::Error_code::OK);
     require_one_to_one_on_disk(sm, uv);
     Complex rotation = 0.;
     for(auto h : halfedges(sm))
@@ -431,10 +431,10 @@ TEST_CASE("Genus-0 maps refuse what they cannot map", "[genus0]")
   Surface_mesh torus;
   REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 8, torus));
   auto sphere = get(CGAL::dynamic_vertex_property_t<Point_3>(), torus);
-  CHECK(GCP::conformal_map_to_sphere(torus, sphere).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::conformal_map_to_sphere(torus, sphere).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   auto uv = get(CGAL::dynamic_halfedge_property_t<Point_2>(), torus);
   CHECK(GCP::conformal_map_to_disk(torus, boost::graph_traits<Surface_mesh>::null_vertex(), uv).code ==
-        GCP::ERROR_WRONG_PARAMETER);
+        GCP::Error_code::ERROR_WRONG_PARAMETER);
 
   // A boundary vertex cannot be the centre.
   Surface_mesh disk;
@@ -444,7 +444,7 @@ TEST_CASE("Genus-0 maps refuse what they cannot map", "[genus0]")
   for(auto v : vertices(disk))
     if(is_border(v, disk))
       boundary_vertex = v;
-  CHECK(GCP::conformal_map_to_disk(disk, boundary_vertex, disk_uv).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::conformal_map_to_disk(disk, boundary_vertex, disk_uv).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
 }
 
 TEST_CASE("The step bound finds the first time a triangle flattens", "[genus0][optimizer]")

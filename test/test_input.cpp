@@ -135,7 +135,7 @@ GCP::Soup_preparation_report prepare(const Points& points, const Polygons& polyg
   {
     const GCP::Validation_report v = GCP::validate_polygon_soup(soup.points, soup.triangles);
     INFO(v.message);
-    CHECK(v.code == GCP::OK);
+    CHECK(v.code == GCP::Error_code::OK);
     CHECK(v.number_of_components == 1);
     REQUIRE(soup.input_points.size() == soup.points.size());
     REQUIRE(soup.input_faces.size() == soup.triangles.size());
@@ -215,53 +215,53 @@ TEST_CASE("read_polygon_soup_file: each kind of problem has its code and names t
 {
   SECTION("missing")
   {
-    read_fails(scratch("x", "") + "-does-not-exist.off", GCP::ERROR_FILE_NOT_FOUND);
+    read_fails(scratch("x", "") + "-does-not-exist.off", GCP::Error_code::ERROR_FILE_NOT_FOUND);
   }
   SECTION("a directory")
   {
     const std::string dir = (fs::temp_directory_path() / "gcp_test_input" / "folder.off").string();
     fs::create_directories(dir);
-    CHECK_THAT(read_fails(dir, GCP::ERROR_FILE_NOT_READABLE), Contains("directory"));
+    CHECK_THAT(read_fails(dir, GCP::Error_code::ERROR_FILE_NOT_READABLE), Contains("directory"));
   }
   SECTION("empty, or only white space")
   {
-    CHECK_THAT(read_fails(scratch("empty.off", ""), GCP::ERROR_EMPTY_FILE), Contains("0 bytes"));
-    read_fails(scratch("blank.obj", " \n\t\r\n"), GCP::ERROR_EMPTY_FILE);
+    CHECK_THAT(read_fails(scratch("empty.off", ""), GCP::Error_code::ERROR_EMPTY_FILE), Contains("0 bytes"));
+    read_fails(scratch("blank.obj", " \n\t\r\n"), GCP::Error_code::ERROR_EMPTY_FILE);
   }
   SECTION("unknown extension, with a guess from the contents")
   {
     const std::string off = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
-    CHECK_THAT(read_fails(scratch("mesh.txt", off), GCP::ERROR_UNKNOWN_FILE_FORMAT),
+    CHECK_THAT(read_fails(scratch("mesh.txt", off), GCP::Error_code::ERROR_UNKNOWN_FILE_FORMAT),
                Contains("'.txt'") && Contains("look like OFF"));
-    CHECK_THAT(read_fails(scratch("mesh", off), GCP::ERROR_UNKNOWN_FILE_FORMAT), Contains("no extension"));
+    CHECK_THAT(read_fails(scratch("mesh", off), GCP::Error_code::ERROR_UNKNOWN_FILE_FORMAT), Contains("no extension"));
   }
   SECTION("a feature that is not read")
   {
     read_fails(scratch("four.off", "nOFF 4\n3 1 0\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n"),
-               GCP::ERROR_UNSUPPORTED_FILE_FEATURE);
+               GCP::Error_code::ERROR_UNSUPPORTED_FILE_FEATURE);
     read_fails(scratch("colour.off", "COFF BINARY\n" + big_endian_32(0) + big_endian_32(0) + big_endian_32(0)),
-               GCP::ERROR_UNSUPPORTED_FILE_FEATURE);
+               GCP::Error_code::ERROR_UNSUPPORTED_FILE_FEATURE);
   }
   SECTION("syntax errors and truncated files, with the line")
   {
-    CHECK_THAT(read_fails(scratch("word.off", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n"), GCP::ERROR_MALFORMED_FILE),
+    CHECK_THAT(read_fails(scratch("word.off", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n"), GCP::Error_code::ERROR_MALFORMED_FILE),
                Contains("line 4") && Contains("'zero'"));
-    CHECK_THAT(read_fails(scratch("short.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), GCP::ERROR_MALFORMED_FILE),
+    CHECK_THAT(read_fails(scratch("short.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), GCP::Error_code::ERROR_MALFORMED_FILE),
                Contains("ends after 1 of the 2 faces"));
-    CHECK_THAT(read_fails(scratch("header.off", "OFB\n3 1 0\n"), GCP::ERROR_MALFORMED_FILE), Contains("OFF keyword"));
-    CHECK_THAT(read_fails(scratch("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"), GCP::ERROR_MALFORMED_FILE),
+    CHECK_THAT(read_fails(scratch("header.off", "OFB\n3 1 0\n"), GCP::Error_code::ERROR_MALFORMED_FILE), Contains("OFF keyword"));
+    CHECK_THAT(read_fails(scratch("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"), GCP::Error_code::ERROR_MALFORMED_FILE),
                Contains("line 4") && Contains("from 1"));
-    read_fails(scratch("header.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"), GCP::ERROR_MALFORMED_FILE);
-    read_fails(scratch("garbage.obj", std::string("\x7f\x01\x02garbage\xff\xfe", 12)), GCP::ERROR_MALFORMED_FILE);
+    read_fails(scratch("header.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"), GCP::Error_code::ERROR_MALFORMED_FILE);
+    read_fails(scratch("garbage.obj", std::string("\x7f\x01\x02garbage\xff\xfe", 12)), GCP::Error_code::ERROR_MALFORMED_FILE);
   }
   SECTION("indices out of range")
   {
-    CHECK_THAT(read_fails(scratch("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"), GCP::ERROR_INVALID_VERTEX_INDEX),
+    CHECK_THAT(read_fails(scratch("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"), GCP::Error_code::ERROR_INVALID_VERTEX_INDEX),
                Contains("vertex 3") && Contains("0 to 2"));
-    read_fails(scratch("negative.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n"), GCP::ERROR_INVALID_VERTEX_INDEX);
-    CHECK_THAT(read_fails(scratch("back.obj", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\n"), GCP::ERROR_INVALID_VERTEX_INDEX),
+    read_fails(scratch("negative.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n"), GCP::Error_code::ERROR_INVALID_VERTEX_INDEX);
+    CHECK_THAT(read_fails(scratch("back.obj", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\n"), GCP::Error_code::ERROR_INVALID_VERTEX_INDEX),
                Contains("only 2 were defined"));
-    read_fails(scratch("beyond.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), GCP::ERROR_INVALID_VERTEX_INDEX);
+    read_fails(scratch("beyond.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), GCP::Error_code::ERROR_INVALID_VERTEX_INDEX);
   }
 }
 
@@ -270,25 +270,25 @@ TEST_CASE("read_polygon_soup_file: each kind of problem has its code and names t
 // bytes of the file first.
 TEST_CASE("read_polygon_soup_file: counts larger than the file are refused before any allocation", "[input][read]")
 {
-  CHECK_THAT(read_fails(scratch("huge.off", "OFF\n999999999 999999999 0\n0 0 0\n"), GCP::ERROR_MALFORMED_FILE),
+  CHECK_THAT(read_fails(scratch("huge.off", "OFF\n999999999 999999999 0\n0 0 0\n"), GCP::Error_code::ERROR_MALFORMED_FILE),
              Contains("declares 999999999 vertices") && Contains("line 2"));
   CHECK_THAT(read_fails(scratch("huge_faces.off", "OFF\n3 999999999 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
-                        GCP::ERROR_MALFORMED_FILE), Contains("999999999 faces"));
-  read_fails(scratch("negative_count.off", "OFF\n-5 3 0\n0 0 0\n"), GCP::ERROR_MALFORMED_FILE);
-  read_fails(scratch("huge_polygon.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n"), GCP::ERROR_MALFORMED_FILE);
+                        GCP::Error_code::ERROR_MALFORMED_FILE), Contains("999999999 faces"));
+  read_fails(scratch("negative_count.off", "OFF\n-5 3 0\n0 0 0\n"), GCP::Error_code::ERROR_MALFORMED_FILE);
+  read_fails(scratch("huge_polygon.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n"), GCP::Error_code::ERROR_MALFORMED_FILE);
   read_fails(scratch("huge_binary.off", "OFF BINARY\n" + big_endian_32(2000000000) + big_endian_32(2000000000) +
-                                        big_endian_32(0) + std::string(100, '\0')), GCP::ERROR_MALFORMED_FILE);
+                                        big_endian_32(0) + std::string(100, '\0')), GCP::Error_code::ERROR_MALFORMED_FILE);
   read_fails(scratch("negative_binary.off", "OFF BINARY\n" + big_endian_32(0xffffffffu) + big_endian_32(0xffffffffu) +
-                                            big_endian_32(0)), GCP::ERROR_MALFORMED_FILE);
+                                            big_endian_32(0)), GCP::Error_code::ERROR_MALFORMED_FILE);
   const std::string ply_header = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
                                  "property float y\nproperty float z\nelement face 1\n"
                                  "property list uint int vertex_indices\nend_header\n";
   CHECK_THAT(read_fails(scratch("huge_list.ply", ply_header + std::string(36, '\0') + bytes_of(std::uint32_t(4000000000u)) +
-                                                 std::string(12, '\0')), GCP::ERROR_MALFORMED_FILE),
+                                                 std::string(12, '\0')), GCP::Error_code::ERROR_MALFORMED_FILE),
              Contains("list of 4000000000"));
   read_fails(scratch("huge_element.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\n"
                                          "property float y\nproperty float z\nend_header\n0 0 0\n"),
-             GCP::ERROR_MALFORMED_FILE);
+             GCP::Error_code::ERROR_MALFORMED_FILE);
 }
 
 TEST_CASE("read_polygon_soup_file: OFF as Geomview defines it", "[input][read][off]")
@@ -442,7 +442,7 @@ TEST_CASE("read_polygon_soup_file: the shared real meshes that CGAL's readers re
   REQUIRE(igea.is_valid());
   CHECK(points.size() == 134345);
   CHECK(polygons.size() == 268686);
-  CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::OK);
+  CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::Error_code::OK);
 
   // CGAL 5.5's reader fails: a face's indices span several lines.
   Points cgal_points;
@@ -479,7 +479,7 @@ TEST_CASE("prepare_polygon_soup: a quad mesh", "[input][prepare]")
   CHECK(euler_characteristic(soups[0]) == 0); // still a torus
   // Without the triangulation, the validation names the first quad and says how.
   const GCP::Validation_report v = GCP::validate_polygon_soup(points, polygons);
-  CHECK(v.code == GCP::ERROR_NON_TRIANGLE_FACE);
+  CHECK(v.code == GCP::Error_code::ERROR_NON_TRIANGLE_FACE);
   CHECK_THAT(v.message, Contains("face 0 has 4 vertices") && Contains("prepare_polygon_soup()"));
 }
 
@@ -532,7 +532,7 @@ TEST_CASE("prepare_polygon_soup: points used by no face", "[input][prepare]")
   points.insert(points.begin() + 100, Point(6, 6, 6));
   for(auto& p : polygons) for(std::size_t& i : p) if(i >= 100) ++i;
   points.push_back(Point(std::numeric_limits<double>::quiet_NaN(), 0, 0));
-  CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::ERROR_NON_FINITE_COORDINATE);
+  CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
   std::vector<Soup> soups;
   const GCP::Soup_preparation_report r = prepare(points, polygons, soups);
   REQUIRE(r.is_valid());
@@ -556,7 +556,7 @@ TEST_CASE("prepare_polygon_soup: the defective data files, without and with repa
   SECTION("fan3.obj: three triangles on one edge")
   {
     const GCP::Soup_preparation_report r =
-      refused_then_prepared("fan3.obj", GCP::ERROR_NON_MANIFOLD_EDGE, points, polygons, soups, repair());
+      refused_then_prepared("fan3.obj", GCP::Error_code::ERROR_NON_MANIFOLD_EDGE, points, polygons, soups, repair());
     CHECK(r.non_manifold_edges == 1);
     CHECK(r.duplicated_points == 4); // the edge's two points, twice
     CHECK(r.component_sizes == std::vector<std::size_t>({1, 1, 1}));
@@ -567,7 +567,7 @@ TEST_CASE("prepare_polygon_soup: the defective data files, without and with repa
   SECTION("hourglass_ico.obj: two closed surfaces pinched at a vertex")
   {
     const GCP::Soup_preparation_report r = refused_then_prepared(
-      "hourglass_ico.obj", GCP::ERROR_NON_MANIFOLD_VERTEX, points, polygons, soups, repair(GCP::Component_selection::ALL));
+      "hourglass_ico.obj", GCP::Error_code::ERROR_NON_MANIFOLD_VERTEX, points, polygons, soups, repair(GCP::Component_selection::ALL));
     CHECK(r.non_manifold_vertices == 1);
     CHECK(r.duplicated_points == 1);
     CHECK(r.flipped_faces == 0);
@@ -585,16 +585,16 @@ TEST_CASE("prepare_polygon_soup: the defective data files, without and with repa
   {
     read_ok(data_file("moebius.obj"), points, polygons);
     const GCP::Soup_preparation_report plain = prepare(points, polygons, soups);
-    CHECK(plain.code == GCP::ERROR_NON_ORIENTABLE);
+    CHECK(plain.code == GCP::Error_code::ERROR_NON_ORIENTABLE);
     CHECK(plain.triangulated_faces == 224);
     const GCP::Soup_preparation_report r = prepare(points, polygons, soups, repair());
-    CHECK(r.code == GCP::ERROR_NON_ORIENTABLE);
+    CHECK(r.code == GCP::Error_code::ERROR_NON_ORIENTABLE);
     CHECK_THAT(r.message, Contains("not orientable") && Contains("no repair"));
   }
   SECTION("degtri_four.off: a collinear triangle")
   {
     const GCP::Soup_preparation_report r =
-      refused_then_prepared("degtri_four.off", GCP::ERROR_DEGENERATE_FACE, points, polygons, soups, repair());
+      refused_then_prepared("degtri_four.off", GCP::Error_code::ERROR_DEGENERATE_FACE, points, polygons, soups, repair());
     CHECK(r.degenerate_faces == 1);
     CHECK(r.degenerate_faces_left == 0);
     CHECK(r.faces_removed_with_degenerate_faces == 1);
@@ -605,7 +605,7 @@ TEST_CASE("prepare_polygon_soup: the defective data files, without and with repa
   {
     read_ok(data_file("teapot.obj"), points, polygons);
     const GCP::Soup_preparation_report plain = prepare(points, polygons, soups);
-    CHECK(plain.code == GCP::ERROR_DISCONNECTED);
+    CHECK(plain.code == GCP::Error_code::ERROR_DISCONNECTED);
     CHECK_THAT(plain.message, Contains("5 connected components"));
     GCP::Soup_preparation_options largest;
     largest.components = GCP::Component_selection::LARGEST;
@@ -629,7 +629,7 @@ TEST_CASE("prepare_polygon_soup: the defective data files, without and with repa
   SECTION("inverted_triangles.obj: 10408 faces flipped against their neighbours")
   {
     const GCP::Soup_preparation_report r = refused_then_prepared(
-      "inverted_triangles.obj", GCP::ERROR_INCONSISTENT_ORIENTATION, points, polygons, soups, repair());
+      "inverted_triangles.obj", GCP::Error_code::ERROR_INCONSISTENT_ORIENTATION, points, polygons, soups, repair());
     CHECK_THAT(GCP::validate_polygon_soup(points, polygons).message, Contains("flipping 10408 of the 24685 faces"));
     CHECK(r.flipped_faces == 10408);
     REQUIRE(soups.size() == 1);
@@ -684,7 +684,7 @@ TEST_CASE("prepare_polygon_soup: the shared real meshes", "[input][prepare][real
     merge.merge_tolerance = 0.;
     const GCP::Soup_preparation_report r = prepare(points, polygons, soups, merge);
     CHECK(r.merged_points == 243);
-    CHECK(r.code == GCP::ERROR_NON_MANIFOLD_VERTEX); // the merged seam pinches a vertex
+    CHECK(r.code == GCP::Error_code::ERROR_NON_MANIFOLD_VERTEX); // the merged seam pinches a vertex
     merge.repair = true;
     const GCP::Soup_preparation_report repaired = prepare(points, polygons, soups, merge);
     REQUIRE(repaired.is_valid());
@@ -700,7 +700,7 @@ TEST_CASE("prepare_polygon_soup: merging points", "[input][prepare][merge]")
                          Point(1, 0, 0), Point(0, 1, 0), Point(1, 1, 0)};
   const Polygons polygons = {{0, 1, 2}, {3, 5, 4}};
   std::vector<Soup> soups;
-  CHECK(prepare(points, polygons, soups).code == GCP::ERROR_DISCONNECTED);
+  CHECK(prepare(points, polygons, soups).code == GCP::Error_code::ERROR_DISCONNECTED);
   GCP::Soup_preparation_options merge;
   merge.merge_tolerance = 0.;
   const GCP::Soup_preparation_report r = prepare(points, polygons, soups, merge);
@@ -765,7 +765,7 @@ TEST_CASE("prepare_polygon_soup: polygons that are not simple, and faces of fewe
 
   const Polygons with_an_edge = {{0, 1}, {0, 1, 2}};
   const GCP::Soup_preparation_report edge = prepare(points, with_an_edge, soups);
-  CHECK(edge.code == GCP::ERROR_NON_TRIANGLE_FACE);
+  CHECK(edge.code == GCP::Error_code::ERROR_NON_TRIANGLE_FACE);
   CHECK_THAT(edge.message, Contains("face 0 has 2 vertices"));
   const GCP::Soup_preparation_report removed = prepare(points, with_an_edge, soups, repair());
   REQUIRE(removed.is_valid());

@@ -51,7 +51,7 @@ struct Parameterized_torus
     GCP::Holomorphic_one_forms<Surface_mesh> forms(mesh);
     REQUIRE(forms.is_valid());
     uv = mesh.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
-    REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), uv) == GCP::OK);
+    REQUIRE(forms.integrate(Eigen::VectorXcd::Ones(1), uv) == GCP::Error_code::OK);
   }
 };
 
@@ -178,7 +178,7 @@ TEST_CASE("Textured torus: fitted with its margins, both checker colors, determi
   GCP::Rgb_image image;
   const GCP::Render_result result =
     GCP::render_textured_mesh(t.mesh, t.uv, std::vector<vertex_descriptor>(), options, image);
-  REQUIRE(result.code == GCP::OK);
+  REQUIRE(result.code == GCP::Error_code::OK);
   REQUIRE(image.width == 400);
   REQUIRE(image.height == 300);
   REQUIRE(image.pixels.size() == 3 * 400 * 300);
@@ -202,7 +202,7 @@ TEST_CASE("Textured torus: fitted with its margins, both checker colors, determi
   CHECK(double(checker[1]) > 0.2 * double(object.count));
 
   GCP::Rgb_image again;
-  REQUIRE(GCP::render_textured_mesh(t.mesh, t.uv, std::vector<vertex_descriptor>(), options, again).code == GCP::OK);
+  REQUIRE(GCP::render_textured_mesh(t.mesh, t.uv, std::vector<vertex_descriptor>(), options, again).code == GCP::Error_code::OK);
   CHECK(again.pixels == image.pixels);
 }
 
@@ -216,7 +216,7 @@ TEST_CASE("Textured torus seen from above: projection, visible and hidden marker
   GCP::Rgb_image plain;
   const GCP::Render_result result =
     GCP::render_textured_mesh(t.mesh, t.uv, std::vector<vertex_descriptor>(), options, plain);
-  REQUIRE(result.code == GCP::OK);
+  REQUIRE(result.code == GCP::Error_code::OK);
   CHECK(result.camera.right == std::array<double, 3>{{1., 0., 0.}});
   CHECK(result.camera.towards_eye == std::array<double, 3>{{0., 0., 1.}});
   CHECK(red_pixels(plain).count == 0);
@@ -241,7 +241,7 @@ TEST_CASE("Textured torus seen from above: projection, visible and hidden marker
   GCP::Rgb_image marked;
   const GCP::Render_result visible = GCP::render_textured_mesh(t.mesh, t.uv, std::vector<vertex_descriptor>{top},
                                                                options, marked);
-  REQUIRE(visible.code == GCP::OK);
+  REQUIRE(visible.code == GCP::Error_code::OK);
   CHECK(visible.drawn_markers == 1);
   const Red_pixels red = red_pixels(marked);
   const double disk = 3.14159265358979 * options.marker_radius * options.marker_radius;
@@ -254,7 +254,7 @@ TEST_CASE("Textured torus seen from above: projection, visible and hidden marker
   GCP::Rgb_image hidden;
   const GCP::Render_result behind = GCP::render_textured_mesh(t.mesh, t.uv, std::vector<vertex_descriptor>{bottom},
                                                               options, hidden);
-  REQUIRE(behind.code == GCP::OK);
+  REQUIRE(behind.code == GCP::Error_code::OK);
   CHECK(behind.drawn_markers == 0);
   CHECK(hidden.pixels == plain.pixels);
 }
@@ -271,9 +271,9 @@ TEST_CASE("Genus 2 and bordered data meshes: both pictures, zeros marked", "[pic
     Eigen::VectorXcd coefficients = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
     coefficients[0] = 1.;
     Uv_map uv = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
-    REQUIRE(forms.integrate(coefficients, uv) == GCP::OK);
+    REQUIRE(forms.integrate(coefficients, uv) == GCP::Error_code::OK);
     std::vector<GCP::Holomorphic_one_forms<Surface_mesh>::Zero_point> zero_points;
-    REQUIRE(forms.zeros(coefficients, zero_points) == GCP::OK);
+    REQUIRE(forms.zeros(coefficients, zero_points) == GCP::Error_code::OK);
     std::vector<vertex_descriptor> zeros;
     for(const auto& zero : zero_points)
       zeros.push_back(zero.vertex);
@@ -283,7 +283,7 @@ TEST_CASE("Genus 2 and bordered data meshes: both pictures, zeros marked", "[pic
     options.height = 240;
     GCP::Rgb_image image;
     const GCP::Render_result plain = GCP::render_textured_mesh(sm, uv, std::vector<vertex_descriptor>(), options, image);
-    REQUIRE(plain.code == GCP::OK);
+    REQUIRE(plain.code == GCP::Error_code::OK);
     CHECK(plain.faces_without_uv == 0);
     const Object_pixels object = object_pixels(image, options);
     check_fitted(object, options, 1.);
@@ -294,13 +294,13 @@ TEST_CASE("Genus 2 and bordered data meshes: both pictures, zeros marked", "[pic
     CHECK(double(checker[1]) > 0.05 * double(object.count));
 
     const GCP::Render_result marked = GCP::render_textured_mesh(sm, uv, zeros, options, image);
-    REQUIRE(marked.code == GCP::OK);
+    REQUIRE(marked.code == GCP::Error_code::OK);
     CHECK(marked.drawn_markers <= zeros.size());
     CHECK((red_pixels(image).count > 0) == (marked.drawn_markers > 0));
 
     // The outline reaches 1.25 pixels beyond the fitted box.
     const GCP::Render_result layout = GCP::render_uv_layout(sm, uv, options, image);
-    REQUIRE(layout.code == GCP::OK);
+    REQUIRE(layout.code == GCP::Error_code::OK);
     check_fitted(object_pixels(image, options), options, 4.);
   }
 }
@@ -315,8 +315,8 @@ TEST_CASE("Pictures reject bad input with an error code", "[pictures]")
 
   Surface_mesh empty;
   auto empty_uv = empty.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
-  CHECK(GCP::render_textured_mesh(empty, empty_uv, none, options, image).code == GCP::ERROR_EMPTY_MESH);
-  CHECK(GCP::render_uv_layout(empty, empty_uv, options, image).code == GCP::ERROR_EMPTY_MESH);
+  CHECK(GCP::render_textured_mesh(empty, empty_uv, none, options, image).code == GCP::Error_code::ERROR_EMPTY_MESH);
+  CHECK(GCP::render_uv_layout(empty, empty_uv, options, image).code == GCP::Error_code::ERROR_EMPTY_MESH);
   CHECK(image.pixels.empty());
 
   for(int size : {0, -5, 100000})
@@ -324,23 +324,23 @@ TEST_CASE("Pictures reject bad input with an error code", "[pictures]")
     GCP::Render_options bad = options;
     bad.width = size;
     const GCP::Render_result r = GCP::render_textured_mesh(t.mesh, t.uv, none, bad, image);
-    CHECK(r.code == GCP::ERROR_WRONG_PARAMETER);
+    CHECK(r.code == GCP::Error_code::ERROR_WRONG_PARAMETER);
     CHECK(!r.message.empty());
-    CHECK(GCP::render_uv_layout(t.mesh, t.uv, bad, image).code == GCP::ERROR_WRONG_PARAMETER);
+    CHECK(GCP::render_uv_layout(t.mesh, t.uv, bad, image).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   }
   GCP::Render_options zero = options;
   zero.width = zero.height = 0;
-  CHECK(GCP::render_textured_mesh(t.mesh, t.uv, none, zero, image).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::render_textured_mesh(t.mesh, t.uv, none, zero, image).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   CHECK(image.width == 0);
   CHECK(image.pixels.empty());
 
   GCP::Render_options parallel = options;
   parallel.view_direction = {{0., 0., 1.}};
   parallel.up = {{0., 0., -2.}};
-  CHECK(GCP::render_textured_mesh(t.mesh, t.uv, none, parallel, image).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::render_textured_mesh(t.mesh, t.uv, none, parallel, image).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   GCP::Render_options nan_view = options;
   nan_view.view_direction[1] = std::numeric_limits<double>::quiet_NaN();
-  CHECK(GCP::render_textured_mesh(t.mesh, t.uv, none, nan_view, image).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::render_textured_mesh(t.mesh, t.uv, none, nan_view, image).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
 
   // A NaN point is an error; a NaN UV leaves its face untextured (textured
   // picture) or out (layout).
@@ -349,15 +349,15 @@ TEST_CASE("Pictures reject bad input with an error code", "[pictures]")
   const double nan = std::numeric_limits<double>::quiet_NaN();
   copy_uv[halfedge(*faces(copy).begin(), copy)] = Point_2(nan, 0.);
   const GCP::Render_result untextured = GCP::render_textured_mesh(copy, copy_uv, none, options, image);
-  CHECK(untextured.code == GCP::OK);
+  CHECK(untextured.code == GCP::Error_code::OK);
   CHECK(untextured.faces_without_uv == 1);
   CHECK(GCP::render_uv_layout(copy, copy_uv, options, image).faces_without_uv == 1);
   for(auto h : halfedges(copy))
     copy_uv[h] = Point_2(nan, nan);
-  CHECK(GCP::render_uv_layout(copy, copy_uv, options, image).code == GCP::ERROR_NON_FINITE_COORDINATE);
+  CHECK(GCP::render_uv_layout(copy, copy_uv, options, image).code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
   copy.point(*vertices(copy).begin()) = Point_3(0., nan, 0.);
   const GCP::Render_result non_finite = GCP::render_textured_mesh(copy, copy_uv, none, options, image);
-  CHECK(non_finite.code == GCP::ERROR_NON_FINITE_COORDINATE);
+  CHECK(non_finite.code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
   CHECK(!non_finite.message.empty());
 
   // Finite coordinates so large that the fit overflows are refused too.
@@ -365,15 +365,15 @@ TEST_CASE("Pictures reject bad input with an error code", "[pictures]")
   Uv_map huge_uv = huge.property_map<Surface_mesh::Halfedge_index, Point_2>("h:uv").first;
   huge.point(*vertices(huge).begin()) = Point_3(1e308, 1e308, 1e308);
   huge.point(*std::next(vertices(huge).begin())) = Point_3(-1e308, -1e308, -1e308);
-  CHECK(GCP::render_textured_mesh(huge, huge_uv, none, options, image).code == GCP::ERROR_NON_FINITE_COORDINATE);
+  CHECK(GCP::render_textured_mesh(huge, huge_uv, none, options, image).code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
   huge_uv[halfedge(*faces(huge).begin(), huge)] = Point_2(1e308, 0.);
   huge_uv[opposite(halfedge(*faces(huge).begin(), huge), huge)] = Point_2(-1e308, 0.);
-  CHECK(GCP::render_uv_layout(huge, huge_uv, options, image).code == GCP::ERROR_NON_FINITE_COORDINATE);
+  CHECK(GCP::render_uv_layout(huge, huge_uv, options, image).code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
 
   GCP::Uv_layout_overlay overlay;
   overlay.markers.push_back(std::complex<double>(nan, 0.));
   CHECK(GCP::render_uv_layout(t.mesh, t.uv, CGAL::Constant_property_map<Surface_mesh::Face_index, int>(0), overlay,
-                              options, image).code == GCP::ERROR_NON_FINITE_COORDINATE);
+                              options, image).code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
 }
 
 TEST_CASE("UV layout of the torus: fitted, covers the area of its triangles, overlay on top", "[pictures]")
@@ -384,7 +384,7 @@ TEST_CASE("UV layout of the torus: fitted, covers the area of its triangles, ove
   options.height = 500;
   GCP::Rgb_image image;
   const GCP::Render_result result = GCP::render_uv_layout(t.mesh, t.uv, options, image);
-  REQUIRE(result.code == GCP::OK);
+  REQUIRE(result.code == GCP::Error_code::OK);
 
   // The box of the UVs and the area of the UV triangles.
   double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -434,7 +434,7 @@ TEST_CASE("UV layout of the torus: fitted, covers the area of its triangles, ove
   bare.draw_edges = false;
   bare.outline_width = 0.;
   GCP::Rgb_image fill;
-  REQUIRE(GCP::render_uv_layout(t.mesh, t.uv, bare, fill).code == GCP::OK);
+  REQUIRE(GCP::render_uv_layout(t.mesh, t.uv, bare, fill).code == GCP::Error_code::OK);
   const double filled = covered_fraction(fill);
   const double band = perimeter * scale / box_pixels; // one pixel along the perimeter, as a fraction of the box
   INFO("box of " << box_pixels << " pixels, perimeter " << perimeter * scale << " pixels, expected fraction "
@@ -461,7 +461,7 @@ TEST_CASE("UV layout of the torus: fitted, covers the area of its triangles, ove
   GCP::Render_options plain = options;
   plain.draw_edges = false;
   const GCP::Render_result with_overlay = GCP::render_uv_layout(t.mesh, t.uv, chart, overlay, plain, decorated);
-  REQUIRE(with_overlay.code == GCP::OK);
+  REQUIRE(with_overlay.code == GCP::Error_code::OK);
   CHECK_THAT(with_overlay.camera.scale, WithinRel(scale / 1.5, 1e-12));
   std::size_t in_chart[2] = {0, 0};
   for(int row = 0; row < options.height; ++row)
@@ -489,7 +489,7 @@ TEST_CASE("write_png fails cleanly on an unwritable path and round-trips pixels"
   options.width = 160;
   options.height = 120;
   GCP::Rgb_image image;
-  REQUIRE(GCP::render_textured_mesh(t.mesh, t.uv, std::vector<vertex_descriptor>(), options, image).code == GCP::OK);
+  REQUIRE(GCP::render_textured_mesh(t.mesh, t.uv, std::vector<vertex_descriptor>(), options, image).code == GCP::Error_code::OK);
 
   std::string error;
   CHECK(!GCP::write_png("/nonexistent-directory/picture.png", image, error));
@@ -600,6 +600,6 @@ TEST_CASE("Misuse: a marker that is not a vertex of the mesh", "[pictures][misus
   GCP::Rgb_image image;
   const std::vector<vertex_descriptor> markers{vertex_descriptor(num_vertices(t.mesh) + 1)};
   const GCP::Render_result r = GCP::render_textured_mesh(t.mesh, t.uv, markers, GCP::Render_options(), image);
-  CHECK(r.code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(r.code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   CHECK(image.pixels.empty());
 }

@@ -202,7 +202,7 @@ void check_cut_graph_is_a_disk(const Surface_mesh& input)
   REQUIRE(topology.is_valid());
   Seam seam_mesh(sm, seam_edges, seam_vertices);
   std::size_t added = 0;
-  REQUIRE(GCP::add_cut_graph_seams(topology, seam_mesh, added) == GCP::OK);
+  REQUIRE(GCP::add_cut_graph_seams(topology, seam_mesh, added) == GCP::Error_code::OK);
   auto cut = get(CGAL::dynamic_edge_property_t<bool>(), sm);
   CHECK(added == topology.cut_graph(cut));
   CHECK(seam_mesh.number_of_seam_edges() == added);
@@ -218,7 +218,7 @@ void check_cut_graph_is_a_disk(const Surface_mesh& input)
   }
   // A second call would mark the seams twice: refused (a disk has none: nothing to mark again).
   std::size_t again = 0;
-  CHECK(GCP::add_cut_graph_seams(topology, seam_mesh, again) == (added > 0 ? GCP::ERROR_WRONG_PARAMETER : GCP::OK));
+  CHECK(GCP::add_cut_graph_seams(topology, seam_mesh, again) == (added > 0 ? GCP::Error_code::ERROR_WRONG_PARAMETER : GCP::Error_code::OK));
   CHECK(again == 0);
 
   // The counts Seam_mesh reports are those of its halfedge structure.
@@ -413,7 +413,7 @@ TEST_CASE("Invalid input and parameters are reported, not asserted", "[topology]
 {
   Surface_mesh empty;
   GCP::Surface_topology<Surface_mesh> none(empty);
-  CHECK(none.error_code() == GCP::ERROR_EMPTY_MESH);
+  CHECK(none.error_code() == GCP::Error_code::ERROR_EMPTY_MESH);
   CHECK(!none.error_message().empty());
 
   Surface_mesh sm;
@@ -421,7 +421,7 @@ TEST_CASE("Invalid input and parameters are reported, not asserted", "[topology]
   GCP::Topology_options far;
   far.base_vertex = num_vertices(sm);
   GCP::Surface_topology<Surface_mesh> out_of_range(sm, far);
-  CHECK(out_of_range.error_code() == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(out_of_range.error_code() == GCP::Error_code::ERROR_WRONG_PARAMETER);
 }
 
 TEST_CASE("Punching holes adds one boundary loop per hole and keeps the genus", "[topology]")
@@ -451,7 +451,7 @@ TEST_CASE("Punching holes adds one boundary loop per hole and keeps the genus", 
       const std::size_t faces_before = faces(sm).size(), vertices_before = vertices(sm).size();
       Surface_mesh punched;
       const GCP::Hole_punching_result r = GCP::punch_holes(sm, seeds, 0., punched);
-      REQUIRE(r.code == GCP::OK);
+      REQUIRE(r.code == GCP::Error_code::OK);
       CHECK(faces(sm).size() == faces_before); // the input is untouched
       CHECK(vertices(sm).size() == vertices_before);
       CHECK(r.removed_faces > 0);
@@ -465,7 +465,7 @@ TEST_CASE("Punching holes adds one boundary loop per hole and keeps the genus", 
       const double edge = std::sqrt(CGAL::squared_distance(sm.point(seeds[0]), sm.point(source(halfedge(seeds[0], sm), sm))));
       Surface_mesh wider;
       const GCP::Hole_punching_result w = GCP::punch_holes(sm, seeds, 2.5 * edge, wider);
-      REQUIRE(w.code == GCP::OK);
+      REQUIRE(w.code == GCP::Error_code::OK);
       CHECK(w.removed_faces > r.removed_faces);
       GCP::Surface_topology<Surface_mesh> wider_topology(wider);
       CHECK(wider_topology.number_of_boundary_loops() == 3);
@@ -475,17 +475,17 @@ TEST_CASE("Punching holes adds one boundary loop per hole and keeps the genus", 
   Surface_mesh sm, out;
   REQUIRE(GCP::make_torus_of_revolution(2., 1., 16, 8, sm));
   std::vector<Surface_mesh::Vertex_index> none;
-  CHECK(GCP::punch_holes(sm, none, -1., out).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::punch_holes(sm, none, -1., out).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   // Misuse: a seed of another mesh (here an index past the end), the input as output.
   const std::vector<Surface_mesh::Vertex_index> foreign{*vertices(sm).begin(),
                                                         Surface_mesh::Vertex_index(num_vertices(sm) + 5)};
   const GCP::Hole_punching_result r = GCP::punch_holes(sm, foreign, 0., out);
-  CHECK(r.code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(r.code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   CHECK(r.message.find("seed 1") != std::string::npos);
   const std::size_t faces_before = num_faces(sm);
-  CHECK(GCP::punch_holes(sm, none, 0., sm).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::punch_holes(sm, none, 0., sm).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   CHECK(num_faces(sm) == faces_before);
-  CHECK(GCP::modify_topology(sm, sm).code == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::modify_topology(sm, sm).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   CHECK(num_faces(sm) == faces_before);
 }
 
@@ -503,17 +503,17 @@ TEST_CASE("Misuse: add_cut_graph_seams refuses another mesh and an invalid topol
   const GCP::Surface_topology<Surface_mesh> topology(sm);
   REQUIRE(topology.is_valid());
   std::size_t added = 7;
-  CHECK(GCP::add_cut_graph_seams(topology, seam_of_other, added) == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::add_cut_graph_seams(topology, seam_of_other, added) == GCP::Error_code::ERROR_WRONG_PARAMETER);
   CHECK(added == 7);
   CHECK(seam_of_other.number_of_seam_edges() == 0);
   GCP::Topology_options bad;
   bad.base_vertex = num_vertices(sm);
   const GCP::Surface_topology<Surface_mesh> invalid(sm, bad);
-  REQUIRE(invalid.error_code() == GCP::ERROR_WRONG_PARAMETER);
+  REQUIRE(invalid.error_code() == GCP::Error_code::ERROR_WRONG_PARAMETER);
   Seam_edges seam_edges = sm.add_property_map<Surface_mesh::Edge_index, bool>("e:seam", false).first;
   Seam_vertices seam_vertices = sm.add_property_map<Surface_mesh::Vertex_index, bool>("v:seam", false).first;
   Seam seam_mesh(sm, seam_edges, seam_vertices);
-  CHECK(GCP::add_cut_graph_seams(invalid, seam_mesh, added) == GCP::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::add_cut_graph_seams(invalid, seam_mesh, added) == GCP::Error_code::ERROR_WRONG_PARAMETER);
   CHECK(seam_mesh.number_of_seam_edges() == 0);
   auto cut = get(CGAL::dynamic_edge_property_t<bool>(), sm);
   CHECK(invalid.cut_graph(cut) == 0);
@@ -529,7 +529,7 @@ TEST_CASE("Automatic topology modification makes the map of spot more uniform", 
   options.max_holes = 3;
   Surface_mesh out;
   const auto r = GCP::modify_topology(sm, out, options);
-  REQUIRE(r.code == GCP::OK);
+  REQUIRE(r.code == GCP::Error_code::OK);
 
   // The input is untouched.
   REQUIRE(vertices(sm).size() == points_before.size());
@@ -548,13 +548,13 @@ TEST_CASE("Automatic topology modification makes the map of spot more uniform", 
   // large for spot, small for a round sphere.
   auto sphere = get(CGAL::dynamic_vertex_property_t<Kernel::Point_3>(), sm);
   const GCP::Genus_zero_map_result spot_map = GCP::conformal_map_to_sphere(sm, sphere);
-  REQUIRE(spot_map.code == GCP::OK);
+  REQUIRE(spot_map.code == GCP::Error_code::OK);
   CHECK_THAT(spot_map.distortion.log_area_scale_std, Catch::Matchers::WithinRel(r.non_uniformity.front(), 1e-4));
   CHECK(spot_map.distortion.area_scale_min < spot_map.distortion.area_scale_max);
   const Surface_mesh round = read_mesh<Surface_mesh>("sphere.obj");
   auto round_image = get(CGAL::dynamic_vertex_property_t<Kernel::Point_3>(), round);
   const GCP::Genus_zero_map_result round_map = GCP::conformal_map_to_sphere(round, round_image);
-  REQUIRE(round_map.code == GCP::OK);
+  REQUIRE(round_map.code == GCP::Error_code::OK);
   CHECK(round_map.distortion.log_area_scale_std < 0.05);
   CHECK(spot_map.distortion.log_area_scale_std > 1.);
   for(std::size_t k = 1; k < r.non_uniformity.size(); ++k)
@@ -592,14 +592,14 @@ TEST_CASE("Automatic topology modification makes the map of spot more uniform", 
   REQUIRE(forms.is_valid());
   auto uv = get(CGAL::dynamic_halfedge_property_t<Kernel::Point_2>(), out);
   GCP::Map_distortion d;
-  REQUIRE(forms.integrate(forms.most_uniform_form(options.form_evaluations), uv, d) == GCP::OK);
+  REQUIRE(forms.integrate(forms.most_uniform_form(options.form_evaluations), uv, d) == GCP::Error_code::OK);
   CHECK_THAT(d.log_area_scale_std, Catch::Matchers::WithinRel(r.non_uniformity.back(), 1e-9));
 
   // Polyhedron_3 punches the same holes.
   const Polyhedron poly = read_mesh<Polyhedron>("spot.obj");
   Polyhedron poly_out;
   const auto p = GCP::modify_topology(poly, poly_out, options);
-  REQUIRE(p.code == GCP::OK);
+  REQUIRE(p.code == GCP::Error_code::OK);
   REQUIRE(p.seeds.size() == r.seeds.size());
   for(std::size_t k = 0; k < p.seeds.size(); ++k)
     CHECK(p.seeds[k] == r.seeds[k]);
@@ -616,7 +616,7 @@ TEST_CASE("Automatic topology modification stops without a gain, and rejects bad
   Surface_mesh out;
   GCP::Topology_modification_options options;
   auto r = GCP::modify_topology(sphere, out, options);
-  REQUIRE(r.code == GCP::OK);
+  REQUIRE(r.code == GCP::Error_code::OK);
   CHECK(r.stop == GCP::Topology_modification_stop::NO_IMPROVEMENT);
   CHECK(r.holes_punched() == 0);
   CHECK(r.rejected_non_uniformity > r.non_uniformity.front());
@@ -626,7 +626,7 @@ TEST_CASE("Automatic topology modification stops without a gain, and rejects bad
   // A closed genus-0 mesh needs two holes for a step.
   options.max_holes = 1;
   r = GCP::modify_topology(sphere, out, options);
-  CHECK(r.code == GCP::OK);
+  CHECK(r.code == GCP::Error_code::OK);
   CHECK(r.stop == GCP::Topology_modification_stop::MAX_HOLES);
   CHECK(r.holes_punched() == 0);
   CHECK(r.non_uniformity.size() == 1);
@@ -637,7 +637,7 @@ TEST_CASE("Automatic topology modification stops without a gain, and rejects bad
   options.max_holes = 1;
   options.relative_radius = 0.1;
   r = GCP::modify_topology(tube, out, options);
-  CHECK(r.code == GCP::OK);
+  CHECK(r.code == GCP::Error_code::OK);
   CHECK(r.stop == GCP::Topology_modification_stop::HOLE_NOT_A_DISK);
   CHECK(r.holes_punched() == 0);
   CHECK(faces(out).size() == faces(tube).size());
@@ -651,12 +651,12 @@ TEST_CASE("Automatic topology modification stops without a gain, and rejects bad
     if(bad == 2) options.relative_radius = std::numeric_limits<double>::quiet_NaN();
     if(bad == 3) options.separation = 0.5;
     r = GCP::modify_topology(sphere, out, options);
-    CHECK(r.code == GCP::ERROR_WRONG_PARAMETER);
+    CHECK(r.code == GCP::Error_code::ERROR_WRONG_PARAMETER);
     CHECK(r.stop == GCP::Topology_modification_stop::FAILED);
     CHECK(!r.message.empty());
     CHECK(faces(out).empty());
   }
   const Surface_mesh degenerate = read_mesh<Surface_mesh>("degtri_four.off");
-  CHECK(GCP::modify_topology(degenerate, out).code == GCP::ERROR_DEGENERATE_FACE);
-  CHECK(GCP::modify_topology(Surface_mesh(), out).code == GCP::ERROR_EMPTY_MESH);
+  CHECK(GCP::modify_topology(degenerate, out).code == GCP::Error_code::ERROR_DEGENERATE_FACE);
+  CHECK(GCP::modify_topology(Surface_mesh(), out).code == GCP::Error_code::ERROR_EMPTY_MESH);
 }

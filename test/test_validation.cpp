@@ -126,7 +126,7 @@ TEST_CASE("validate_polygon_soup: valid data files", "[validation][soup][data]")
     read_soup(name, points, polygons);
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(name << ": " << report.message);
-    CHECK(report.code == GCP::OK);
+    CHECK(report.code == GCP::Error_code::OK);
     CHECK(report.is_valid());
     CHECK(report.message.empty());
     CHECK(report.number_of_components == 1);
@@ -143,7 +143,7 @@ TEST_CASE("validate_polygon_soup: defective data files", "[validation][soup][dat
     read_soup("hourglass_ico.obj", points, polygons);
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_NON_MANIFOLD_VERTEX);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_MANIFOLD_VERTEX);
     CHECK_FALSE(report.is_valid());
     // The shared vertex is the one with 10 faces (5 in each icosphere).
     std::vector<std::size_t> faces_at(points.size(), 0);
@@ -157,19 +157,19 @@ TEST_CASE("validate_polygon_soup: defective data files", "[validation][soup][dat
     flip(polygons[0]);
     const GCP::Validation_report flipped = GCP::validate_polygon_soup(points, polygons);
     INFO(flipped.message);
-    CHECK(flipped.code == GCP::ERROR_INCONSISTENT_ORIENTATION);
+    CHECK(flipped.code == GCP::Error_code::ERROR_INCONSISTENT_ORIENTATION);
 
     // Non-manifold vertices are checked before connectedness.
     flip(polygons[0]);
     points.push_back(Point(10, 10, 10));
-    CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::ERROR_NON_MANIFOLD_VERTEX);
+    CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::Error_code::ERROR_NON_MANIFOLD_VERTEX);
   }
   SECTION("fan3.obj: three triangles on one edge")
   {
     read_soup("fan3.obj", points, polygons);
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_NON_MANIFOLD_EDGE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_MANIFOLD_EDGE);
     CHECK_THAT(report.message, Contains("shared by 3 faces") && Contains("faces 0, 1, 2"));
   }
   SECTION("moebius.obj: quads")
@@ -177,7 +177,7 @@ TEST_CASE("validate_polygon_soup: defective data files", "[validation][soup][dat
     read_soup("moebius.obj", points, polygons);
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_NON_TRIANGLE_FACE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_TRIANGLE_FACE);
     CHECK_THAT(report.message, Contains("face 0 has 4 vertices"));
   }
   SECTION("degtri_four.off: a collinear triangle")
@@ -185,7 +185,7 @@ TEST_CASE("validate_polygon_soup: defective data files", "[validation][soup][dat
     read_soup("degtri_four.off", points, polygons);
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_DEGENERATE_FACE);
+    CHECK(report.code == GCP::Error_code::ERROR_DEGENERATE_FACE);
     // Find the collinear face independently, and check that the message names it.
     std::size_t degenerate = polygons.size();
     for(std::size_t f = 0; f < polygons.size() && degenerate == polygons.size(); ++f)
@@ -199,7 +199,7 @@ TEST_CASE("validate_polygon_soup: defective data files", "[validation][soup][dat
     read_soup("teapot.obj", points, polygons);
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_DISCONNECTED);
+    CHECK(report.code == GCP::Error_code::ERROR_DISCONNECTED);
     CHECK(report.number_of_components == 5);
     CHECK_THAT(report.message, Contains("5 connected components"));
   }
@@ -208,7 +208,7 @@ TEST_CASE("validate_polygon_soup: defective data files", "[validation][soup][dat
     read_soup("inverted_triangles.obj", points, polygons);
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_INCONSISTENT_ORIENTATION);
+    CHECK(report.code == GCP::Error_code::ERROR_INCONSISTENT_ORIENTATION);
     CHECK_THAT(report.message, Contains("flipping") && Contains("orientable"));
     CHECK(report.number_of_components == 1);
   }
@@ -226,35 +226,35 @@ TEST_CASE("validate_polygon_soup: valid generated soups", "[validation][soup]")
 
   GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
   INFO(report.message);
-  CHECK(report.code == GCP::OK);
+  CHECK(report.code == GCP::Error_code::OK);
   CHECK(report.number_of_components == 1);
 
   // Explicit traits, and fixed-size polygons.
   report = GCP::validate_polygon_soup(points, polygons, CGAL::parameters::geom_traits(K()));
-  CHECK(report.code == GCP::OK);
+  CHECK(report.code == GCP::Error_code::OK);
   std::vector<std::array<std::size_t, 3> > triangles;
   for(const auto& p : polygons) triangles.push_back({{p[0], p[1], p[2]}});
-  CHECK(GCP::validate_polygon_soup(points, triangles).code == GCP::OK);
+  CHECK(GCP::validate_polygon_soup(points, triangles).code == GCP::Error_code::OK);
 
   // Nearly, but not exactly, collinear: predicates are exact, no tolerance.
   const Points thin = { Point(0, 0, 0), Point(1, 0, 0), Point(0.5, 1e-300, 0) };
   const Polygons one = { {0, 1, 2} };
   report = GCP::validate_polygon_soup(thin, one);
   INFO(report.message);
-  CHECK(report.code == GCP::OK);
+  CHECK(report.code == GCP::Error_code::OK);
 }
 
 TEST_CASE("validate_polygon_soup: empty", "[validation][soup]")
 {
   const Polygons no_polygon;
   GCP::Validation_report report = GCP::validate_polygon_soup(Points(), no_polygon);
-  CHECK(report.code == GCP::ERROR_EMPTY_MESH);
+  CHECK(report.code == GCP::Error_code::ERROR_EMPTY_MESH);
   CHECK_FALSE(report.message.empty());
 
   // Empty comes first, even with a non-finite point.
   const Points points = { Point(0, 0, 0), Point(nan_value, 0, 0) };
   report = GCP::validate_polygon_soup(points, no_polygon);
-  CHECK(report.code == GCP::ERROR_EMPTY_MESH);
+  CHECK(report.code == GCP::Error_code::ERROR_EMPTY_MESH);
   CHECK_THAT(report.message, Contains("2 points"));
 }
 
@@ -265,7 +265,7 @@ TEST_CASE("validate_polygon_soup: index out of range", "[validation][soup]")
   Polygons polygons = { {0, 1, 2}, {0, 1, 4} };
   GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
   INFO(report.message);
-  CHECK(report.code == GCP::ERROR_INVALID_VERTEX_INDEX);
+  CHECK(report.code == GCP::Error_code::ERROR_INVALID_VERTEX_INDEX);
   CHECK_THAT(report.message, Contains("face 1 refers to point 4") && Contains("0 to 3"));
 
   // Checked before non-triangle faces (face 0 is a quad) and before non-finite points.
@@ -273,18 +273,18 @@ TEST_CASE("validate_polygon_soup: index out of range", "[validation][soup]")
   Points bad_points = points;
   bad_points[0] = Point(nan_value, 0, 0);
   report = GCP::validate_polygon_soup(bad_points, polygons);
-  CHECK(report.code == GCP::ERROR_INVALID_VERTEX_INDEX);
+  CHECK(report.code == GCP::Error_code::ERROR_INVALID_VERTEX_INDEX);
   CHECK_THAT(report.message, Contains("face 1 refers to point 7"));
 
   // A negative index, with a signed index type.
   const std::vector<std::vector<int> > signed_polygons = { {0, 1, 2}, {0, 2, 3}, {-1, 1, 2} };
   report = GCP::validate_polygon_soup(points, signed_polygons);
-  CHECK(report.code == GCP::ERROR_INVALID_VERTEX_INDEX);
+  CHECK(report.code == GCP::Error_code::ERROR_INVALID_VERTEX_INDEX);
   CHECK_THAT(report.message, Contains("face 2 refers to point -1"));
 
   // No point at all.
   report = GCP::validate_polygon_soup(Points(), Polygons{ {0, 1, 2} });
-  CHECK(report.code == GCP::ERROR_INVALID_VERTEX_INDEX);
+  CHECK(report.code == GCP::Error_code::ERROR_INVALID_VERTEX_INDEX);
   CHECK_THAT(report.message, Contains("face 0 refers to point 0"));
 }
 
@@ -299,7 +299,7 @@ TEST_CASE("validate_polygon_soup: non-finite coordinates", "[validation][soup]")
     points[3] = Point(0, nan_value, 0);
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_NON_FINITE_COORDINATE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
     CHECK_THAT(report.message, Contains("point 3 has a non-finite coordinate"));
   }
   SECTION("infinity, in an unused point")
@@ -307,14 +307,14 @@ TEST_CASE("validate_polygon_soup: non-finite coordinates", "[validation][soup]")
     points.push_back(Point(0, 0, -inf_value));
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_NON_FINITE_COORDINATE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
     CHECK_THAT(report.message, Contains("point 6 has a non-finite coordinate") && Contains("inf"));
   }
   SECTION("checked before non-triangle faces")
   {
     points[1] = Point(inf_value, 0, 0);
     polygons.push_back({0, 1, 2, 3});
-    CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::ERROR_NON_FINITE_COORDINATE);
+    CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
   }
 }
 
@@ -330,14 +330,14 @@ TEST_CASE("validate_polygon_soup: non-triangle faces", "[validation][soup]")
     polygons[2] = {1, 3, 4, 0};
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_NON_TRIANGLE_FACE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_TRIANGLE_FACE);
     CHECK_THAT(report.message, Contains("face 2 has 4 vertices (vertices 1, 3, 4, 0)"));
   }
   SECTION("a segment")
   {
     polygons.push_back({0, 1});
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
-    CHECK(report.code == GCP::ERROR_NON_TRIANGLE_FACE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_TRIANGLE_FACE);
     CHECK_THAT(report.message, Contains("face 8 has 2 vertices"));
   }
   SECTION("checked before degenerate faces")
@@ -345,7 +345,7 @@ TEST_CASE("validate_polygon_soup: non-triangle faces", "[validation][soup]")
     polygons[0] = {0, 0, 4};
     polygons[5] = {1, 2, 5, 3};
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
-    CHECK(report.code == GCP::ERROR_NON_TRIANGLE_FACE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_TRIANGLE_FACE);
     CHECK_THAT(report.message, Contains("face 5"));
   }
 }
@@ -361,7 +361,7 @@ TEST_CASE("validate_polygon_soup: degenerate faces", "[validation][soup]")
     polygons[4] = {2, 5, 2};
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_DEGENERATE_FACE);
+    CHECK(report.code == GCP::Error_code::ERROR_DEGENERATE_FACE);
     CHECK_THAT(report.message, Contains("face 4 (vertices 2, 5, 2) is degenerate") &&
                                Contains("vertex 2 twice"));
   }
@@ -371,7 +371,7 @@ TEST_CASE("validate_polygon_soup: degenerate faces", "[validation][soup]")
     polygons.push_back({0, 6, 2});
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_DEGENERATE_FACE);
+    CHECK(report.code == GCP::Error_code::ERROR_DEGENERATE_FACE);
     CHECK_THAT(report.message, Contains("face 8 (vertices 0, 6, 2) is degenerate: its three vertices are collinear"));
   }
   SECTION("two points at the same position")
@@ -380,7 +380,7 @@ TEST_CASE("validate_polygon_soup: degenerate faces", "[validation][soup]")
     polygons.push_back({0, 4, 6});
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_DEGENERATE_FACE);
+    CHECK(report.code == GCP::Error_code::ERROR_DEGENERATE_FACE);
     CHECK_THAT(report.message, Contains("face 8 (vertices 0, 4, 6)") &&
                                Contains("vertices 4 and 6 are at the same position"));
   }
@@ -388,7 +388,7 @@ TEST_CASE("validate_polygon_soup: degenerate faces", "[validation][soup]")
   {
     polygons.push_back({0, 2, 5});           // a third face on edge (0, 2)
     polygons.push_back({0, 1, 0});           // and a degenerate one
-    CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::ERROR_DEGENERATE_FACE);
+    CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::Error_code::ERROR_DEGENERATE_FACE);
   }
 }
 
@@ -400,7 +400,7 @@ TEST_CASE("validate_polygon_soup: non-manifold edge", "[validation][soup]")
   const Polygons polygons = { {0, 1, 2}, {0, 1, 3}, {1, 0, 4} };
   const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
   INFO(report.message);
-  CHECK(report.code == GCP::ERROR_NON_MANIFOLD_EDGE);
+  CHECK(report.code == GCP::Error_code::ERROR_NON_MANIFOLD_EDGE);
   CHECK_THAT(report.message, Contains("edge (0, 1)") && Contains("shared by 3 faces (faces 0, 1, 2)"));
 }
 
@@ -414,7 +414,7 @@ TEST_CASE("validate_polygon_soup: orientation", "[validation][soup]")
     REQUIRE(polygons.size() == 24);
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_NON_ORIENTABLE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_ORIENTABLE);
     CHECK_THAT(report.message, Contains("not orientable") && Contains("24 faces"));
     CHECK(report.number_of_components == 1);
   }
@@ -432,7 +432,7 @@ TEST_CASE("validate_polygon_soup: orientation", "[validation][soup]")
     for(const auto& t : strip) polygons.push_back({o + t[0], o + t[1], o + t[2]});
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_NON_ORIENTABLE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_ORIENTABLE);
     CHECK_THAT(report.message, Contains("18 faces"));
     CHECK(report.number_of_components == 2);
   }
@@ -444,7 +444,7 @@ TEST_CASE("validate_polygon_soup: orientation", "[validation][soup]")
     flip(polygons[5]);
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_INCONSISTENT_ORIENTATION);
+    CHECK(report.code == GCP::Error_code::ERROR_INCONSISTENT_ORIENTATION);
     CHECK_THAT(report.message, Contains("flipping 1 of the 8 faces"));
     CHECK_THAT(report.message, Contains("faces 5 and") || Contains(" and 5 traverse"));
     CHECK_THAT(report.message, Contains("3 edges are traversed twice"));
@@ -457,7 +457,7 @@ TEST_CASE("validate_polygon_soup: orientation", "[validation][soup]")
     for(std::size_t f = 0; f < 6; ++f) flip(polygons[f]);
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_INCONSISTENT_ORIENTATION);
+    CHECK(report.code == GCP::Error_code::ERROR_INCONSISTENT_ORIENTATION);
     CHECK_THAT(report.message, Contains("flipping 2 of the 8 faces"));
   }
   SECTION("all faces flipped is still consistent")
@@ -466,7 +466,7 @@ TEST_CASE("validate_polygon_soup: orientation", "[validation][soup]")
     Polygons polygons;
     octahedron(points, polygons);
     for(auto& p : polygons) flip(p);
-    CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::OK);
+    CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::Error_code::OK);
   }
   SECTION("checked before connectedness")
   {
@@ -477,7 +477,7 @@ TEST_CASE("validate_polygon_soup: orientation", "[validation][soup]")
     points.push_back(Point(5, 5, 5));
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_INCONSISTENT_ORIENTATION);
+    CHECK(report.code == GCP::Error_code::ERROR_INCONSISTENT_ORIENTATION);
     CHECK(report.number_of_components == 2);
     // The traversal starts at the flipped face 0: still one face to flip, not 7.
     CHECK_THAT(report.message, Contains("flipping 1 of the 8 faces"));
@@ -492,7 +492,7 @@ TEST_CASE("validate_polygon_soup: non-manifold vertex", "[validation][soup]")
   const Polygons polygons = { {0, 1, 2}, {0, 3, 4} };
   const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
   INFO(report.message);
-  CHECK(report.code == GCP::ERROR_NON_MANIFOLD_VERTEX);
+  CHECK(report.code == GCP::Error_code::ERROR_NON_MANIFOLD_VERTEX);
   CHECK_THAT(report.message, Contains("vertex 0 is non-manifold") &&
                              Contains("its 2 faces form 2 separate fans"));
 }
@@ -508,7 +508,7 @@ TEST_CASE("validate_polygon_soup: non-manifold vertex between a closed and an op
   polygons.push_back({4, 6, 7});
   GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
   INFO(report.message);
-  CHECK(report.code == GCP::ERROR_NON_MANIFOLD_VERTEX);
+  CHECK(report.code == GCP::Error_code::ERROR_NON_MANIFOLD_VERTEX);
   CHECK_THAT(report.message, Contains("vertex 4 is non-manifold: its 5 faces form 2 separate fans") &&
                              Contains("faces 0 and 8"));
 
@@ -521,7 +521,7 @@ TEST_CASE("validate_polygon_soup: non-manifold vertex between a closed and an op
   polygons.push_back({2, 10, 11});
   report = GCP::validate_polygon_soup(points, polygons);
   INFO(report.message);
-  CHECK(report.code == GCP::ERROR_NON_MANIFOLD_VERTEX);
+  CHECK(report.code == GCP::Error_code::ERROR_NON_MANIFOLD_VERTEX);
   CHECK_THAT(report.message, Contains("vertex 2 is non-manifold: its 5 faces form 2 separate fans"));
   polygons.pop_back();
   report = GCP::validate_polygon_soup(points, polygons);
@@ -553,9 +553,9 @@ TEST_CASE("validate_polygon_soup: 64-bit storage gives the same answers", "[vali
   Polygons degenerate = polygons; degenerate[1] = {1, 1, 4};
   soups.emplace_back(points, degenerate);                  // degenerate
 
-  const GCP::Error_code expected[] = { GCP::OK, GCP::ERROR_INCONSISTENT_ORIENTATION, GCP::ERROR_NON_ORIENTABLE,
-                                       GCP::ERROR_NON_MANIFOLD_EDGE, GCP::ERROR_NON_MANIFOLD_VERTEX,
-                                       GCP::ERROR_DISCONNECTED, GCP::ERROR_DEGENERATE_FACE };
+  const GCP::Error_code expected[] = { GCP::Error_code::OK, GCP::Error_code::ERROR_INCONSISTENT_ORIENTATION, GCP::Error_code::ERROR_NON_ORIENTABLE,
+                                       GCP::Error_code::ERROR_NON_MANIFOLD_EDGE, GCP::Error_code::ERROR_NON_MANIFOLD_VERTEX,
+                                       GCP::Error_code::ERROR_DISCONNECTED, GCP::Error_code::ERROR_DEGENERATE_FACE };
   for(std::size_t i = 0; i < soups.size(); ++i)
   {
     const GCP::Validation_report r32 = GCP::validate_polygon_soup(soups[i].first, soups[i].second);
@@ -579,7 +579,7 @@ TEST_CASE("validate_polygon_soup: disconnected", "[validation][soup]")
     const Polygons polygons = { {0, 1, 2}, {3, 4, 5} };
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_DISCONNECTED);
+    CHECK(report.code == GCP::Error_code::ERROR_DISCONNECTED);
     CHECK(report.number_of_components == 2);
     CHECK_THAT(report.message, Contains("2 connected components") && Contains("largest first: 1, 1"));
   }
@@ -589,7 +589,7 @@ TEST_CASE("validate_polygon_soup: disconnected", "[validation][soup]")
     const Polygons polygons = { {0, 1, 3} };
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_DISCONNECTED);
+    CHECK(report.code == GCP::Error_code::ERROR_DISCONNECTED);
     CHECK(report.number_of_components == 2);
     CHECK_THAT(report.message, Contains("1 point used by no face (the first is point 2)"));
   }
@@ -606,7 +606,7 @@ TEST_CASE("validate_polygon_soup: disconnected", "[validation][soup]")
     for(const auto& p : octa_polygons) polygons.push_back({o + p[0], o + p[1], o + p[2]});
     const GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_DISCONNECTED);
+    CHECK(report.code == GCP::Error_code::ERROR_DISCONNECTED);
     CHECK(report.number_of_components == 2);
     CHECK_THAT(report.message, Contains("largest first: 8, 4)"));
   }
@@ -629,13 +629,13 @@ TEST_CASE("validate_polygon_soup: a large grid", "[validation][soup]")
     }
   GCP::Validation_report report = GCP::validate_polygon_soup(points, polygons);
   INFO(report.message);
-  CHECK(report.code == GCP::OK);
+  CHECK(report.code == GCP::Error_code::OK);
   CHECK(report.number_of_components == 1);
 
   // Flip one face in the middle: the message names it.
   flip(polygons[40123]);
   report = GCP::validate_polygon_soup(points, polygons);
-  CHECK(report.code == GCP::ERROR_INCONSISTENT_ORIENTATION);
+  CHECK(report.code == GCP::Error_code::ERROR_INCONSISTENT_ORIENTATION);
   CHECK_THAT(report.message, Contains("40123") && Contains("flipping 1 of the 80000 faces"));
 }
 
@@ -718,14 +718,14 @@ TEMPLATE_TEST_CASE("validate_triangle_mesh", "[validation][mesh]", Surface_mesh,
     const Mesh mesh = mesh_from_soup<Mesh>(points, polygons);
     GCP::Validation_report report = validate_unchanged(mesh);
     INFO(report.message);
-    CHECK(report.code == GCP::OK);
+    CHECK(report.code == GCP::Error_code::OK);
     CHECK(report.is_valid());
     CHECK(report.message.empty());
     CHECK(report.number_of_components == 1);
 
     report = validate_unchanged(mesh, CGAL::parameters::vertex_point_map(get(CGAL::vertex_point, mesh))
                                                       .geom_traits(K()));
-    CHECK(report.code == GCP::OK);
+    CHECK(report.code == GCP::Error_code::OK);
   }
   SECTION("valid data file with boundary")
   {
@@ -735,21 +735,21 @@ TEMPLATE_TEST_CASE("validate_triangle_mesh", "[validation][mesh]", Surface_mesh,
     const Mesh mesh = mesh_from_soup<Mesh>(points, polygons);
     const GCP::Validation_report report = validate_unchanged(mesh);
     INFO(report.message);
-    CHECK(report.code == GCP::OK);
+    CHECK(report.code == GCP::Error_code::OK);
     CHECK(report.number_of_components == 1);
   }
   SECTION("empty")
   {
     Mesh mesh;
     GCP::Validation_report report = validate_unchanged(mesh);
-    CHECK(report.code == GCP::ERROR_EMPTY_MESH);
+    CHECK(report.code == GCP::Error_code::ERROR_EMPTY_MESH);
     CHECK_FALSE(report.message.empty());
 
     // Vertices but no face.
     auto v = add_vertex(mesh);
     put(get(CGAL::vertex_point, mesh), v, Point(1, 2, 3));
     report = validate_unchanged(mesh);
-    CHECK(report.code == GCP::ERROR_EMPTY_MESH);
+    CHECK(report.code == GCP::Error_code::ERROR_EMPTY_MESH);
     CHECK_THAT(report.message, Contains("1 vertices"));
   }
   SECTION("a quad face")
@@ -761,13 +761,13 @@ TEMPLATE_TEST_CASE("validate_triangle_mesh", "[validation][mesh]", Surface_mesh,
     Mesh mesh = mesh_from_soup<Mesh>(points, polygons);
     GCP::Validation_report report = validate_unchanged(mesh);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_NON_TRIANGLE_FACE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_TRIANGLE_FACE);
     CHECK_THAT(report.message, Contains("face 4 has 4 vertices"));
 
     // Checked before non-finite coordinates.
     put(get(CGAL::vertex_point, mesh), nth_vertex(mesh, 1), Point(nan_value, 0, 0));
     report = validate_unchanged(mesh);
-    CHECK(report.code == GCP::ERROR_NON_TRIANGLE_FACE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_TRIANGLE_FACE);
   }
   SECTION("a NaN coordinate")
   {
@@ -778,12 +778,12 @@ TEMPLATE_TEST_CASE("validate_triangle_mesh", "[validation][mesh]", Surface_mesh,
     put(get(CGAL::vertex_point, mesh), nth_vertex(mesh, 2), Point(0, 0, nan_value));
     GCP::Validation_report report = validate_unchanged(mesh);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_NON_FINITE_COORDINATE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
     CHECK_THAT(report.message, Contains("vertex 2 has a non-finite coordinate"));
 
     put(get(CGAL::vertex_point, mesh), nth_vertex(mesh, 2), Point(0, inf_value, 0));
     report = validate_unchanged(mesh);
-    CHECK(report.code == GCP::ERROR_NON_FINITE_COORDINATE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
     CHECK_THAT(report.message, Contains("vertex 2"));
   }
   SECTION("a collinear face")
@@ -795,13 +795,13 @@ TEMPLATE_TEST_CASE("validate_triangle_mesh", "[validation][mesh]", Surface_mesh,
     Mesh mesh = mesh_from_soup<Mesh>(points, polygons);
     GCP::Validation_report report = validate_unchanged(mesh);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_DEGENERATE_FACE);
+    CHECK(report.code == GCP::Error_code::ERROR_DEGENERATE_FACE);
     CHECK_THAT(report.message, Contains("face 1 (vertices") && Contains("collinear"));
 
     // Non-finite coordinates are checked before degenerate faces.
     put(get(CGAL::vertex_point, mesh), nth_vertex(mesh, 3), Point(nan_value, 1, 1));
     report = validate_unchanged(mesh);
-    CHECK(report.code == GCP::ERROR_NON_FINITE_COORDINATE);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_FINITE_COORDINATE);
     CHECK_THAT(report.message, Contains("vertex 3"));
   }
   SECTION("the vertex_point_map named parameter is used")
@@ -810,12 +810,12 @@ TEMPLATE_TEST_CASE("validate_triangle_mesh", "[validation][mesh]", Surface_mesh,
     Polygons polygons;
     add_tetrahedron(points, polygons, 0);
     const Mesh mesh = mesh_from_soup<Mesh>(points, polygons);
-    CHECK(validate_unchanged(mesh).code == GCP::OK);
+    CHECK(validate_unchanged(mesh).code == GCP::Error_code::OK);
     const Projected_point_map<Mesh> projected{ &mesh };
     const GCP::Validation_report report =
       validate_unchanged(mesh, CGAL::parameters::vertex_point_map(projected));
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_DEGENERATE_FACE);
+    CHECK(report.code == GCP::Error_code::ERROR_DEGENERATE_FACE);
     CHECK_THAT(report.message, Contains("face 0"));
   }
   SECTION("two disjoint tetrahedra")
@@ -827,7 +827,7 @@ TEMPLATE_TEST_CASE("validate_triangle_mesh", "[validation][mesh]", Surface_mesh,
     const Mesh mesh = mesh_from_soup<Mesh>(points, polygons);
     const GCP::Validation_report report = validate_unchanged(mesh);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_DISCONNECTED);
+    CHECK(report.code == GCP::Error_code::ERROR_DISCONNECTED);
     CHECK(report.number_of_components == 2);
     CHECK_THAT(report.message, Contains("2 connected components") && Contains("largest first: 4, 4"));
   }
@@ -842,7 +842,7 @@ TEMPLATE_TEST_CASE("validate_triangle_mesh", "[validation][mesh]", Surface_mesh,
     REQUIRE(halfedge(v, mesh) == boost::graph_traits<Mesh>::null_halfedge());
     const GCP::Validation_report report = validate_unchanged(mesh);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_DISCONNECTED);
+    CHECK(report.code == GCP::Error_code::ERROR_DISCONNECTED);
     CHECK(report.number_of_components == 2);
     CHECK_THAT(report.message, Contains("1 vertex used by no face (the first is vertex 4)"));
   }
@@ -870,7 +870,7 @@ TEMPLATE_TEST_CASE("validate_triangle_mesh", "[validation][mesh]", Surface_mesh,
 
     const GCP::Validation_report report = validate_unchanged(mesh);
     INFO(report.message);
-    CHECK(report.code == GCP::ERROR_NON_MANIFOLD_VERTEX);
+    CHECK(report.code == GCP::Error_code::ERROR_NON_MANIFOLD_VERTEX);
     CHECK_THAT(report.message, Contains("vertex 0 is non-manifold") && Contains("reaches 3 of the 6"));
     CHECK(report.number_of_components == 0); // stopped before the components
   }
@@ -891,10 +891,10 @@ TEST_CASE("validate_polygon_soup and validate_triangle_mesh: sizes double precis
       p = Point(p.x() * scale, p.y() * scale, p.z() * scale);
     const GCP::Validation_report soup = GCP::validate_polygon_soup(points, polygons);
     INFO(soup.message);
-    CHECK(soup.code == GCP::ERROR_COORDINATE_OUT_OF_RANGE);
+    CHECK(soup.code == GCP::Error_code::ERROR_COORDINATE_OUT_OF_RANGE);
     CHECK_THAT(soup.message, Contains("scale the mesh"));
     const Surface_mesh mesh = mesh_from_soup<Surface_mesh>(points, polygons);
-    CHECK(GCP::validate_triangle_mesh(mesh).code == GCP::ERROR_COORDINATE_OUT_OF_RANGE);
+    CHECK(GCP::validate_triangle_mesh(mesh).code == GCP::Error_code::ERROR_COORDINATE_OUT_OF_RANGE);
   }
   for(double scale : {1e-55, 1e55})
   {
@@ -903,6 +903,6 @@ TEST_CASE("validate_polygon_soup and validate_triangle_mesh: sizes double precis
     octahedron(points, polygons);
     for(Point& p : points)
       p = Point(p.x() * scale, p.y() * scale, p.z() * scale);
-    CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::OK);
+    CHECK(GCP::validate_polygon_soup(points, polygons).code == GCP::Error_code::OK);
   }
 }

@@ -8,6 +8,7 @@
 /// Umbrella header: includes every public header of the package but
 /// `IO/write_png.h`, which needs libpng.
 
+#include <CGAL/Global_conformal_parameterization/version.h>
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
 #include <CGAL/Global_conformal_parameterization/validate.h>
 #include <CGAL/Global_conformal_parameterization/IO/read_polygon_soup_file.h>

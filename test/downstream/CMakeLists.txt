@@ -4,10 +4,13 @@
 cmake_minimum_required(VERSION 3.16)
 project(gcp_downstream LANGUAGES CXX)
 
-find_package(Global_conformal_parameterization REQUIRED)
+# The version asked for is checked against the installed package's (the
+# version header's); main.cpp checks the header's macros.
+find_package(Global_conformal_parameterization 0.14 REQUIRED)
 
 add_executable(app main.cpp)
 target_link_libraries(app PRIVATE Global_conformal_parameterization::Global_conformal_parameterization)
+target_compile_definitions(app PRIVATE PACKAGE_VERSION="${Global_conformal_parameterization_VERSION}")
 
 # The optional solver target, when the installed package found CHOLMOD here.
 if(TARGET Global_conformal_parameterization::CHOLMOD)

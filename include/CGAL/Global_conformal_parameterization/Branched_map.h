@@ -7,12 +7,18 @@
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+
 #include <boost/graph/graph_traits.hpp>
 
 #include <array>
 #include <complex>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -54,7 +60,7 @@ struct Branched_map
     int multiplicity = 0;   ///< The map turns `multiplicity + 1` times around it (the order of the zero).
   };
 
-  Error_code code = OK;  ///< `OK`, or why there is no map (the arrays are then empty).
+  Error_code code = Error_code::OK;  ///< `Error_code::OK`, or why there is no map (the arrays are then empty).
   std::string message;   ///< Details of a failure.
 
   std::vector<vertex_descriptor> input_vertices;         ///< The first vertices: those of the input, in the order of `vertices(tm)`.
@@ -80,6 +86,70 @@ struct Branched_map
   /// Number of triangles.
   std::size_t number_of_triangles() const { return triangles.size(); }
 };
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+/// \brief adds the triangles of a branched map (or of a conformal atlas's
+/// map) to a mesh, with their corner images: the mesh on which the map, cut
+/// into charts, is linear on every face, for `write_textured_obj()`,
+/// `sample_geometry_image()` or any function reading per-corner UVs.
+///
+/// Vertex i of `map` becomes the i-th vertex added and triangle t the t-th
+/// face added, with the corners of `triangles[t]` in their order; so, on an
+/// empty `Surface_mesh`, vertex and face indices are those of `map`.
+///
+/// \tparam TriangleMesh the input mesh type of `map`.
+/// \tparam PolygonMesh a model of `MutableFaceGraph`.
+/// \tparam HalfedgeUVMap a writable property map from the halfedges of
+///         `PolygonMesh` to a 2D point type constructible from two doubles.
+/// \param map a branched map with `map.code == Error_code::OK`.
+/// \param out the mesh the triangles are added to.
+/// \param uv_map receives, for each halfedge h of each new face, the image
+///        of the corner at `target(h)`.
+/// \param np optional named parameters:
+///   - `vertex_point_map` of `out` (default `get(CGAL::vertex_point, out)`),
+///     whose points are constructed from three doubles;
+///   - `face_patch_map`: a writable property map from the faces of `out` to
+///     `int`, which receives the chart of each face (in an atlas's map).
+/// \return `Error_code::OK`; `map.code` (nothing added) when the map is not valid;
+///         `Error_code::ERROR_NON_MANIFOLD_EDGE` if `out` refused a triangle (a valid map
+///         added to an empty mesh is a manifold: this does not happen).
+template <class TriangleMesh, class PolygonMesh, class HalfedgeUVMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Error_code branched_map_to_mesh(const Branched_map<TriangleMesh>& map, PolygonMesh& out, HalfedgeUVMap uv_map,
+                                const NamedParameters& np = CGAL::parameters::default_values())
+{
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
+  typedef typename boost::property_traits<HalfedgeUVMap>::value_type Point_2;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  if(map.code != Error_code::OK)
+    return map.code;
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, out));
+  typedef typename boost::property_traits<std::remove_const_t<decltype(vpm)> >::value_type Point_3;
+  constexpr bool with_charts = !parameters::is_default_parameter<NamedParameters, internal_np::face_patch_t>::value;
+  std::vector<vertex_descriptor> vertex(map.points.size());
+  for(std::size_t i = 0; i < map.points.size(); ++i)
+  {
+    vertex[i] = add_vertex(out);
+    put(vpm, vertex[i], Point_3(map.points[i][0], map.points[i][1], map.points[i][2]));
+  }
+  for(std::size_t t = 0; t < map.triangles.size(); ++t)
+  {
+    const std::array<std::size_t, 3>& c = map.triangles[t];
+    const std::array<vertex_descriptor, 3> corners{{vertex[c[0]], vertex[c[1]], vertex[c[2]]}};
+    const face_descriptor f = CGAL::Euler::add_face(corners, out);
+    if(f == boost::graph_traits<PolygonMesh>::null_face())
+      return Error_code::ERROR_NON_MANIFOLD_EDGE;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, out), out))
+      for(std::size_t k = 0; k < 3; ++k)
+        if(target(h, out) == corners[k])
+          put(uv_map, h, Point_2(map.corner_uv[t][k].real(), map.corner_uv[t][k].imag()));
+    if constexpr(with_charts)
+      put(get_parameter(np, internal_np::face_patch), f, map.triangle_charts.empty() ? 0 : map.triangle_charts[t]);
+  }
+  return Error_code::OK;
+}
 
 } // namespace Global_conformal_parameterization
 } // namespace CGAL

@@ -104,7 +104,7 @@ struct Atlas_search
 template <class TriangleMesh>
 struct Conformal_atlas
 {
-  Error_code code = OK;       ///< `OK`, or why no atlas was built.
+  Error_code code = Error_code::OK;       ///< `Error_code::OK`, or why no atlas was built.
   std::string message;        ///< Details of a failure: what was tried.
   std::vector<Atlas_chart> charts;                ///< One per handle (g charts).
   std::vector<Handle_separator> separators;       ///< g - 1 separators.

@@ -4,6 +4,8 @@
 #ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_ERROR_CODE_H
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_ERROR_CODE_H
 
+#include <CGAL/Global_conformal_parameterization/version.h>
+
 namespace CGAL {
 namespace Global_conformal_parameterization {
 
@@ -12,7 +14,11 @@ namespace Global_conformal_parameterization {
 /// Errors a caller can cause. Every function of the package that can fail on
 /// its input returns one of these codes (never asserts on input), together
 /// with a message that names the offending element.
-enum Error_code
+///
+/// A scoped enumeration (since 0.14): written `Error_code::OK`, its names
+/// cannot clash with those of CGAL's Surface_mesh_parameterization
+/// (`OK`, `ERROR_EMPTY_MESH`, ... with other values) under using directives.
+enum class Error_code : int
 {
   OK,                              ///< Success.
   ERROR_EMPTY_MESH,                ///< The input has no face.
@@ -45,41 +51,51 @@ enum Error_code
 
 /// \ingroup PkgGlobalConformalParameterizationEnums
 /// \brief returns a short English description of an `Error_code`.
-/// \param error_code a value of `Error_code` (any other integer gives "Unknown error").
-/// \return a static, null-terminated string.
-inline const char* get_error_message(int error_code)
+/// \param error_code a value of `Error_code`.
+/// \return a static, null-terminated string ("Unknown error" for a value
+///         that names no enumerator).
+inline const char* get_error_message(Error_code error_code)
 {
   switch(error_code)
   {
-    case OK: return "Success";
-    case ERROR_EMPTY_MESH: return "The input mesh is empty";
-    case ERROR_NON_TRIANGLE_FACE: return "The input has a face that is not a triangle";
-    case ERROR_INVALID_VERTEX_INDEX: return "A face refers to a vertex that does not exist";
-    case ERROR_NON_FINITE_COORDINATE: return "A vertex has a NaN or infinite coordinate";
-    case ERROR_DEGENERATE_FACE: return "A face is degenerate (collinear or repeated vertices)";
-    case ERROR_NON_MANIFOLD_EDGE: return "An edge is shared by more than two faces";
-    case ERROR_NON_MANIFOLD_VERTEX: return "A vertex is non-manifold (its faces form more than one fan)";
-    case ERROR_INCONSISTENT_ORIENTATION: return "The faces are not consistently oriented";
-    case ERROR_NON_ORIENTABLE: return "The surface is not orientable";
-    case ERROR_DISCONNECTED: return "The mesh has more than one connected component";
-    case ERROR_NO_HOLOMORPHIC_FORMS: return "A sphere or a disk has no holomorphic one-form";
-    case ERROR_CANNOT_SOLVE_LINEAR_SYSTEM: return "The sparse linear solver failed";
-    case ERROR_TOPOLOGY_CHECK_FAILED: return "An exact topological check failed";
-    case ERROR_WRONG_PARAMETER: return "A parameter is out of range";
-    case ERROR_ATLAS_FAILED: return "No conformal atlas was found for this form";
-    case ERROR_FILE_NOT_FOUND: return "The file does not exist";
-    case ERROR_FILE_NOT_READABLE: return "The file cannot be read";
-    case ERROR_UNKNOWN_FILE_FORMAT: return "The file's format is not known";
-    case ERROR_EMPTY_FILE: return "The file is empty";
-    case ERROR_UNSUPPORTED_FILE_FEATURE: return "The file uses a feature that is not read";
-    case ERROR_MALFORMED_FILE: return "The file is malformed";
-    case ERROR_MAP_NOT_BIJECTIVE: return "No one-to-one map was found";
-    case ERROR_COORDINATE_OUT_OF_RANGE: return "The mesh's coordinates are out of range";
-    case ERROR_FOLDED_MAP: return "The map of the form folds and could not be mapped again without a fold";
-    case ERROR_WRONG_NUMBER_OF_COEFFICIENTS: return "The number of coefficients is not the number of basis forms";
-    case ERROR_INVALID_COEFFICIENTS: return "The coefficients are all zero, not finite, or give a form that overflows";
-    default: return "Unknown error";
+    case Error_code::OK: return "Success";
+    case Error_code::ERROR_EMPTY_MESH: return "The input mesh is empty";
+    case Error_code::ERROR_NON_TRIANGLE_FACE: return "The input has a face that is not a triangle";
+    case Error_code::ERROR_INVALID_VERTEX_INDEX: return "A face refers to a vertex that does not exist";
+    case Error_code::ERROR_NON_FINITE_COORDINATE: return "A vertex has a NaN or infinite coordinate";
+    case Error_code::ERROR_DEGENERATE_FACE: return "A face is degenerate (collinear or repeated vertices)";
+    case Error_code::ERROR_NON_MANIFOLD_EDGE: return "An edge is shared by more than two faces";
+    case Error_code::ERROR_NON_MANIFOLD_VERTEX: return "A vertex is non-manifold (its faces form more than one fan)";
+    case Error_code::ERROR_INCONSISTENT_ORIENTATION: return "The faces are not consistently oriented";
+    case Error_code::ERROR_NON_ORIENTABLE: return "The surface is not orientable";
+    case Error_code::ERROR_DISCONNECTED: return "The mesh has more than one connected component";
+    case Error_code::ERROR_NO_HOLOMORPHIC_FORMS: return "A sphere or a disk has no holomorphic one-form";
+    case Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM: return "The sparse linear solver failed";
+    case Error_code::ERROR_TOPOLOGY_CHECK_FAILED: return "An exact topological check failed";
+    case Error_code::ERROR_WRONG_PARAMETER: return "A parameter is out of range";
+    case Error_code::ERROR_ATLAS_FAILED: return "No conformal atlas was found for this form";
+    case Error_code::ERROR_FILE_NOT_FOUND: return "The file does not exist";
+    case Error_code::ERROR_FILE_NOT_READABLE: return "The file cannot be read";
+    case Error_code::ERROR_UNKNOWN_FILE_FORMAT: return "The file's format is not known";
+    case Error_code::ERROR_EMPTY_FILE: return "The file is empty";
+    case Error_code::ERROR_UNSUPPORTED_FILE_FEATURE: return "The file uses a feature that is not read";
+    case Error_code::ERROR_MALFORMED_FILE: return "The file is malformed";
+    case Error_code::ERROR_MAP_NOT_BIJECTIVE: return "No one-to-one map was found";
+    case Error_code::ERROR_COORDINATE_OUT_OF_RANGE: return "The mesh's coordinates are out of range";
+    case Error_code::ERROR_FOLDED_MAP: return "The map of the form folds and could not be mapped again without a fold";
+    case Error_code::ERROR_WRONG_NUMBER_OF_COEFFICIENTS: return "The number of coefficients is not the number of basis forms";
+    case Error_code::ERROR_INVALID_COEFFICIENTS: return "The coefficients are all zero, not finite, or give a form that overflows";
   }
+  return "Unknown error";
+}
+
+/// \ingroup PkgGlobalConformalParameterizationEnums
+/// \brief returns the description of an `Error_code` stored as an integer.
+/// \param error_code any integer (one that names no enumerator gives "Unknown error").
+/// \return a static, null-terminated string.
+inline const char* get_error_message(int error_code)
+{
+  return get_error_message(static_cast<Error_code>(error_code));
 }
 
 } // namespace Global_conformal_parameterization

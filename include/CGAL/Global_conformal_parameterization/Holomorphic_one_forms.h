@@ -87,7 +87,7 @@ struct Holomorphic_options
 /// not a disk): the forms kept are those whose real part is mirror-symmetric,
 /// restricted to the mesh; they map every boundary edge to a horizontal segment.
 /// Spheres and disks have no such form: see `conformal_map_to_sphere()` and
-/// `conformal_map_to_disk()`; they get `ERROR_NO_HOLOMORPHIC_FORMS`.
+/// `conformal_map_to_disk()`; they get `Error_code::ERROR_NO_HOLOMORPHIC_FORMS`.
 ///
 /// The constructor validates the mesh, computes its exact topology, factors
 /// the cotangent Laplacian once, and solves 2g times:
@@ -104,8 +104,8 @@ struct Holomorphic_options
 ///
 /// <b>Errors and invalid objects.</b> Every query that takes coefficients
 /// checks them first (`check_coefficients()`) and returns an `Error_code`,
-/// writing nothing on failure: `ERROR_WRONG_NUMBER_OF_COEFFICIENTS` unless
-/// there are `number_of_forms()` of them, `ERROR_INVALID_COEFFICIENTS` when
+/// writing nothing on failure: `Error_code::ERROR_WRONG_NUMBER_OF_COEFFICIENTS` unless
+/// there are `number_of_forms()` of them, `Error_code::ERROR_INVALID_COEFFICIENTS` when
 /// they are all zero, one is not finite, or the form overflows. When the
 /// constructor failed (`!is_valid()`: a sphere, a disk, an invalid mesh, a
 /// failed factorization), the status calls (`error_code()`,
@@ -182,7 +182,7 @@ public:
     }
     if(topology_.is_closed())
     {
-      code_ = ERROR_NO_HOLOMORPHIC_FORMS;
+      code_ = Error_code::ERROR_NO_HOLOMORPHIC_FORMS;
       message_ = "the mesh is a closed surface of genus 0, which has no holomorphic one-form; "
                  "map it to the sphere instead";
       return;
@@ -197,20 +197,20 @@ public:
     cover_topology_ms_ = internal::elapsed_ms(start);
     if(!cover_topology_.failure.empty())
     {
-      code_ = ERROR_TOPOLOGY_CHECK_FAILED;
+      code_ = Error_code::ERROR_TOPOLOGY_CHECK_FAILED;
       message_ = "exact check failed on the double cover: " + cover_topology_.failure;
       return;
     }
     if(cover_topology_.genus == 0)
     {
-      code_ = ERROR_NO_HOLOMORPHIC_FORMS;
+      code_ = Error_code::ERROR_NO_HOLOMORPHIC_FORMS;
       message_ = "the mesh is a topological disk, whose double cover is a sphere: it has no holomorphic "
                  "one-form with horizontal boundary; map it to the unit disk instead";
       return;
     }
     code_ = internal::compute_holomorphic_basis(cover_topology_, solver_, 0, options.exact_complex_structure,
                                                 [] { return true; }, false, basis_, message_);
-    if(code_ != OK)
+    if(code_ != Error_code::OK)
       return;
     const internal::Symmetric_forms symmetric =
       internal::symmetric_forms(cover_, cover_topology_, internal::harmonic_forms(basis_, cover_topology_),
@@ -223,12 +223,12 @@ public:
   /// \name Status
   /// @{
 
-  /// `OK`, or why nothing was computed.
+  /// `Error_code::OK`, or why nothing was computed.
   Error_code error_code() const { return code_; }
   /// Empty on success; otherwise what went wrong.
   const std::string& error_message() const { return message_; }
   /// `true` on success.
-  bool is_valid() const { return code_ == OK; }
+  bool is_valid() const { return code_ == Error_code::OK; }
   /// Time spent in each stage.
   Stage_timings timings() const
   {
@@ -262,18 +262,18 @@ public:
 
   /// Checks coefficients before any query that takes them (each query does).
   /// \param coefficients the coefficients \f$c_j\f$ of a form \f$\sum_j c_j \Phi_j\f$.
-  /// \return `OK`; `error_code()` when `!is_valid()`; `ERROR_WRONG_NUMBER_OF_COEFFICIENTS`
-  ///         unless there are `number_of_forms()` coefficients; `ERROR_INVALID_COEFFICIENTS`
+  /// \return `Error_code::OK`; `error_code()` when `!is_valid()`; `Error_code::ERROR_WRONG_NUMBER_OF_COEFFICIENTS`
+  ///         unless there are `number_of_forms()` coefficients; `Error_code::ERROR_INVALID_COEFFICIENTS`
   ///         when they are all zero or one is NaN or infinite.
   Error_code check_coefficients(const Eigen::VectorXcd& coefficients) const
   {
     if(!is_valid())
       return code_;
     if(std::size_t(coefficients.size()) != number_of_forms())
-      return ERROR_WRONG_NUMBER_OF_COEFFICIENTS;
+      return Error_code::ERROR_WRONG_NUMBER_OF_COEFFICIENTS;
     if(!coefficients.allFinite() || coefficients.cwiseAbs().maxCoeff() == 0.) // not empty: number_of_forms() >= 1
-      return ERROR_INVALID_COEFFICIENTS;
-    return OK;
+      return Error_code::ERROR_INVALID_COEFFICIENTS;
+    return Error_code::OK;
   }
   /// @}
 
@@ -286,7 +286,7 @@ public:
   /// field whose periods on the generators of the mesh are \f$\delta_{jk}\f$.
   /// \param k the form index.
   /// \param form_map a writable property map from edges to `double`.
-  /// \return `OK`, `error_code()` when `!is_valid()`, or `ERROR_WRONG_PARAMETER`
+  /// \return `Error_code::OK`, `error_code()` when `!is_valid()`, or `Error_code::ERROR_WRONG_PARAMETER`
   ///         when k is out of range (nothing is written then).
   template <class EdgeDoubleMap>
   Error_code harmonic_form(std::size_t k, EdgeDoubleMap form_map) const
@@ -294,7 +294,7 @@ public:
     if(!is_valid())
       return code_;
     if(k >= (is_bordered() ? number_of_forms() : std::size_t(basis_.gram.rows())))
-      return ERROR_WRONG_PARAMETER;
+      return Error_code::ERROR_WRONG_PARAMETER;
     const auto& d = topology_.descriptors();
     for(std::size_t e = 0; e < d.edges.size(); ++e)
     {
@@ -302,24 +302,24 @@ public:
                                          : internal::harmonic_value(basis_, topology_.data(), Eigen::Index(k), e);
       put(form_map, d.edges[e], d.edge_orientation[e] * value);
     }
-    return OK;
+    return Error_code::OK;
   }
 
   /// Writes the holomorphic form \f$\sum_j c_j \Phi_j\f$ into an edge map of `std::complex<double>`.
   /// \param coefficients `number_of_forms()` complex coefficients.
   /// \param form_map a writable property map from edges to `std::complex<double>`.
-  /// \return `OK`, or the error of `check_coefficients()`, or `ERROR_INVALID_COEFFICIENTS` when the form overflows (nothing is written then).
+  /// \return `Error_code::OK`, or the error of `check_coefficients()`, or `Error_code::ERROR_INVALID_COEFFICIENTS` when the form overflows (nothing is written then).
   template <class EdgeComplexMap>
   Error_code holomorphic_form(const Eigen::VectorXcd& coefficients, EdgeComplexMap form_map) const
   {
     Eigen::VectorXcd form;
     const Error_code code = checked_combination(coefficients, form);
-    if(code != OK)
+    if(code != Error_code::OK)
       return code;
     const auto& d = topology_.descriptors();
     for(std::size_t e = 0; e < d.edges.size(); ++e)
       put(form_map, d.edges[e], double(d.edge_orientation[e]) * form[Eigen::Index(e)]);
-    return OK;
+    return Error_code::OK;
   }
 
   /// Gram matrix \f$G_{ij} = \omega_i^T \star_1 \omega_j\f$ of the harmonic basis (2g x 2g).
@@ -369,18 +369,18 @@ public:
   /// \param coefficients `number_of_forms()` complex coefficients.
   /// \param uv_map the output map.
   /// \param distortion the distortion of the map (unchanged on failure).
-  /// \return `OK`, or the error of `check_coefficients()`, or `ERROR_INVALID_COEFFICIENTS` when the form overflows (nothing is written then).
+  /// \return `Error_code::OK`, or the error of `check_coefficients()`, or `Error_code::ERROR_INVALID_COEFFICIENTS` when the form overflows (nothing is written then).
   template <class HalfedgeUVMap>
   Error_code integrate(const Eigen::VectorXcd& coefficients, HalfedgeUVMap uv_map, Map_distortion& distortion) const
   {
     Eigen::VectorXcd form;
     const Error_code code = checked_combination(coefficients, form);
-    if(code != OK)
+    if(code != Error_code::OK)
       return code;
     distortion = internal::integrate_and_measure(
       topology_.data().mesh, topology_.data().cut, form,
       [&](const std::vector<std::complex<double> >& uv) { write_corners(uv, uv_map); });
-    return OK;
+    return Error_code::OK;
   }
 
   /// `integrate()` without the distortion.
@@ -389,7 +389,7 @@ public:
   {
     Eigen::VectorXcd form;
     const Error_code code = checked_combination(coefficients, form);
-    if(code == OK)
+    if(code == Error_code::OK)
       write_corners(internal::integrate_over_fundamental_domain(topology_.data().mesh, topology_.data().cut, form),
                     uv_map);
     return code;
@@ -404,14 +404,14 @@ public:
   /// Outside those disks the map is that of `integrate()`. On a bordered mesh
   /// the folds must be away from the border.
   /// \param coefficients `number_of_forms()` complex coefficients.
-  /// \return the map, or an error code (`ERROR_FOLDED_MAP` when a fold cannot
+  /// \return the map, or an error code (`Error_code::ERROR_FOLDED_MAP` when a fold cannot
   ///         be mapped again within a few rings of faces) and a message.
   Branched_map<TriangleMesh> branched_map(const Eigen::VectorXcd& coefficients) const
   {
     Branched_map<TriangleMesh> result;
     Eigen::VectorXcd form;
     result.code = checked_combination(coefficients, form);
-    if(result.code != OK)
+    if(result.code != Error_code::OK)
     {
       result.message = coefficient_message(result.code, coefficients);
       return result;
@@ -419,7 +419,7 @@ public:
     internal::Refined_map map = unfolded_map(coefficients, result.folded_faces, result.message);
     if(!result.message.empty())
     {
-      result.code = ERROR_FOLDED_MAP;
+      result.code = Error_code::ERROR_FOLDED_MAP;
       return result;
     }
     fill_branched_map(map, map.uvs(), nullptr, result);
@@ -433,9 +433,11 @@ public:
   /// handle separators are found, each a pair of saddle connections (straight
   /// segments of the flat metric \f$|\phi|^2\f$ between two zeros) with the
   /// same image whose union is null-homologous, and the map is cut exactly
-  /// along them. Saddle connections come from rays shot from every zero on
-  /// each of its sheets; the null-homologous pairs are tried shortest first in
-  /// a depth-first search with backtracking, a pair being refused where it
+  /// along them. The saddle connections are listed on the flat metric
+  /// triangulated again with the zeros as its only vertices, by unfolding
+  /// wedges of directions from each zero; the null-homologous pairs are traced
+  /// on the mesh and tried in a depth-first search with backtracking, the zero
+  /// with the fewest candidates left first, a pair being refused where it
   /// meets an accepted one. Each of the g parts is then developed, its period
   /// lattice read off its loops with exact intersection numbers (rank 2 and
   /// intersection \f$\pm 1\f$, or the atlas fails), and every triangle is
@@ -460,14 +462,14 @@ public:
                               options.candidates_per_separator >= 1 && options.forms_to_try >= 1;
     Eigen::VectorXcd form;
     result.code = checked_combination(coefficients, form);
-    if(result.code != OK)
+    if(result.code != Error_code::OK)
     {
       result.message = coefficient_message(result.code, coefficients);
       return result;
     }
     if(is_bordered() || !good_options)
     {
-      result.code = ERROR_WRONG_PARAMETER;
+      result.code = Error_code::ERROR_WRONG_PARAMETER;
       result.message = is_bordered() ? "the conformal atlas is defined for closed meshes"
                                      : "Atlas_options out of range (search length > 0, search doublings 0 to 10, "
                                        "candidates >= 1, forms >= 1)";
@@ -516,7 +518,7 @@ public:
       result.transition_residual = atlas.transition_residual;
       return result;
     }
-    result.code = ERROR_ATLAS_FAILED;
+    result.code = Error_code::ERROR_ATLAS_FAILED;
     result.message = "no conformal atlas for " +
                      (forms == 1 ? std::string("this form") : "this form nor the " + std::to_string(forms - 1) +
                                                                  " forms tried near it") + " (" + tried + ")";
@@ -533,12 +535,12 @@ public:
   /// so a region shrunk ten times weighs as much as one enlarged ten times.
   /// \param coefficients `number_of_forms()` complex coefficients.
   /// \param value the non-uniformity (unchanged on failure).
-  /// \return `OK`, or the error of `check_coefficients()`, or `ERROR_INVALID_COEFFICIENTS` when the form overflows.
+  /// \return `Error_code::OK`, or the error of `check_coefficients()`, or `Error_code::ERROR_INVALID_COEFFICIENTS` when the form overflows.
   Error_code non_uniformity(const Eigen::VectorXcd& coefficients, double& value) const
   {
     Eigen::VectorXcd form;
     const Error_code code = checked_combination(coefficients, form);
-    if(code == OK)
+    if(code == Error_code::OK)
       value = uniformity().operator()(coefficients);
     return code;
   }
@@ -552,7 +554,7 @@ public:
   /// \param evaluations evaluation budget per start, at least 1.
   /// \return `number_of_forms()` coefficients; an empty vector when `!is_valid()` or
   ///         `evaluations` < 1 (which the queries taking coefficients refuse with
-  ///         `ERROR_WRONG_NUMBER_OF_COEFFICIENTS`, or `error_code()`).
+  ///         `Error_code::ERROR_WRONG_NUMBER_OF_COEFFICIENTS`, or `error_code()`).
   Eigen::VectorXcd most_uniform_form(int evaluations = 400) const
   {
     if(!is_valid() || evaluations < 1)
@@ -573,19 +575,19 @@ public:
   /// reported with a negative multiplicity.
   /// \param coefficients `number_of_forms()` complex coefficients.
   /// \param zero_points the zeros (replaced on success, unchanged on failure).
-  /// \return `OK`, or the error of `check_coefficients()`, or `ERROR_INVALID_COEFFICIENTS` when the form overflows.
+  /// \return `Error_code::OK`, or the error of `check_coefficients()`, or `Error_code::ERROR_INVALID_COEFFICIENTS` when the form overflows.
   Error_code zeros(const Eigen::VectorXcd& coefficients, std::vector<Zero_point>& zero_points) const
   {
     Eigen::VectorXcd form;
     const Error_code code = checked_combination(coefficients, form);
-    if(code != OK)
+    if(code != Error_code::OK)
       return code;
     const std::vector<int> index = internal::vertex_indices(topology_.data().mesh, form);
     zero_points.clear();
     for(std::size_t v = 0; v < index.size(); ++v)
       if(index[v] != 0)
         zero_points.push_back(Zero_point{topology_.descriptors().vertices[v], -index[v]});
-    return OK;
+    return Error_code::OK;
   }
 
   /// The vertices where the stretching factor of Gu and Yau (eq. 24),
@@ -594,18 +596,18 @@ public:
   /// compare with `zeros()`.
   /// \param coefficients `number_of_forms()` complex coefficients.
   /// \param minima the vertices (replaced on success, unchanged on failure).
-  /// \return `OK`, or the error of `check_coefficients()`, or `ERROR_INVALID_COEFFICIENTS` when the form overflows.
+  /// \return `Error_code::OK`, or the error of `check_coefficients()`, or `Error_code::ERROR_INVALID_COEFFICIENTS` when the form overflows.
   Error_code stretching_factor_minima(const Eigen::VectorXcd& coefficients, std::vector<vertex_descriptor>& minima) const
   {
     Eigen::VectorXcd form;
     const Error_code code = checked_combination(coefficients, form);
-    if(code != OK)
+    if(code != Error_code::OK)
       return code;
     const internal::Indexed_mesh& m = topology_.data().mesh;
     minima.clear();
     for(int v : internal::strict_local_minima(m, internal::stretching_factor(m, form)))
       minima.push_back(topology_.descriptors().vertices[v]);
-    return OK;
+    return Error_code::OK;
   }
   /// @}
 
@@ -614,12 +616,12 @@ public:
   /// edge maps to a horizontal segment: `vertical_deviation` is then round-off.
   /// \param coefficients `number_of_forms()` complex coefficients.
   /// \param images one per boundary loop (replaced on success, unchanged on failure).
-  /// \return `OK`, or the error of `check_coefficients()`, or `ERROR_INVALID_COEFFICIENTS` when the form overflows.
+  /// \return `Error_code::OK`, or the error of `check_coefficients()`, or `Error_code::ERROR_INVALID_COEFFICIENTS` when the form overflows.
   Error_code boundary_images(const Eigen::VectorXcd& coefficients, std::vector<Boundary_image>& images) const
   {
     Eigen::VectorXcd form;
     const Error_code code = checked_combination(coefficients, form);
-    if(code == OK)
+    if(code == Error_code::OK)
       images = internal::boundary_images(topology_.data().mesh, internal::integrate_over_fundamental_domain(
                                                                   topology_.data().mesh, topology_.data().cut, form));
     return code;
@@ -648,7 +650,7 @@ private:
     internal::Topology_data flipped;
     if(!internal::transport_homology(delaunay, topology_.data(), flipped))
     {
-      code_ = ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+      code_ = Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
       message_ = "an edge of the intrinsic Delaunay triangulation crosses a homology cut more than 127 times; "
                  "use the cotangent Laplacian";
       return;
@@ -663,26 +665,26 @@ private:
   }
 
   // The edge values of sum_j c_j Phi_j after check_coefficients(), and
-  // ERROR_INVALID_COEFFICIENTS when they overflow; `form` is unchanged on failure.
+  // Error_code::ERROR_INVALID_COEFFICIENTS when they overflow; `form` is unchanged on failure.
   Error_code checked_combination(const Eigen::VectorXcd& coefficients, Eigen::VectorXcd& form) const
   {
     const Error_code code = check_coefficients(coefficients);
-    if(code != OK)
+    if(code != Error_code::OK)
       return code;
     Eigen::VectorXcd values = combination(coefficients);
     if(!values.allFinite())
-      return ERROR_INVALID_COEFFICIENTS;
+      return Error_code::ERROR_INVALID_COEFFICIENTS;
     form.swap(values);
-    return OK;
+    return Error_code::OK;
   }
 
   // The message of a failed check of coefficients, naming the numbers.
   std::string coefficient_message(Error_code code, const Eigen::VectorXcd& coefficients) const
   {
-    if(code == ERROR_WRONG_NUMBER_OF_COEFFICIENTS)
+    if(code == Error_code::ERROR_WRONG_NUMBER_OF_COEFFICIENTS)
       return std::to_string(coefficients.size()) + " coefficients given, " + std::to_string(number_of_forms()) +
              " expected (number_of_forms())";
-    if(code == ERROR_INVALID_COEFFICIENTS)
+    if(code == Error_code::ERROR_INVALID_COEFFICIENTS)
       return "the coefficients must be finite, not all zero, and give a finite form";
     return message_;
   }
@@ -834,7 +836,7 @@ private:
   const TriangleMesh& tm_;
   Surface_topology<TriangleMesh> topology_;
   Solver_traits solver_;
-  Error_code code_ = OK;
+  Error_code code_ = Error_code::OK;
   std::string message_;
   internal::Holomorphic_basis basis_;   // of the mesh, or of its double cover
   Eigen::MatrixXcd forms_;              // bordered: E x number_of_forms(), the symmetric forms

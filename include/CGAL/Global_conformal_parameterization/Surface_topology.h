@@ -139,7 +139,7 @@ public:
     internal::build_indexed_mesh(tm, vpm, data_.mesh, descriptors_);
     if(options.base_vertex >= data_.mesh.number_of_vertices)
     {
-      code_ = ERROR_WRONG_PARAMETER;
+      code_ = Error_code::ERROR_WRONG_PARAMETER;
       message_ = "base vertex " + std::to_string(options.base_vertex) + " is out of range (the mesh has " +
                  std::to_string(data_.mesh.number_of_vertices) + " vertices)";
       return;
@@ -162,7 +162,7 @@ public:
     timings_.topology_ms += timings_.homology_ms;
     if(!data_.failure.empty())
     {
-      code_ = ERROR_TOPOLOGY_CHECK_FAILED;
+      code_ = Error_code::ERROR_TOPOLOGY_CHECK_FAILED;
       message_ = "exact check failed: " + data_.failure;
     }
   }
@@ -171,12 +171,12 @@ public:
   /// \name Status
   /// @{
 
-  /// `OK`, or why the input was rejected.
+  /// `Error_code::OK`, or why the input was rejected.
   Error_code error_code() const { return code_; }
   /// Empty on success; otherwise a message naming the offending element.
   const std::string& error_message() const { return message_; }
   /// `true` if the input was valid and everything was computed.
-  bool is_valid() const { return code_ == OK; }
+  bool is_valid() const { return code_ == Error_code::OK; }
   /// Time spent in validation and in the topology (the other stages are 0).
   const Stage_timings& timings() const { return timings_; }
   /// @}
@@ -237,7 +237,7 @@ public:
   /// \tparam EdgeIntMap a writable property map from `edge_descriptor` to an integer type.
   /// \param k the generator index.
   /// \param cocycle_map the output map.
-  /// \return `OK`; `error_code()` when `!is_valid()`; `ERROR_WRONG_PARAMETER` when
+  /// \return `Error_code::OK`; `error_code()` when `!is_valid()`; `Error_code::ERROR_WRONG_PARAMETER` when
   ///         k >= `number_of_generators()` (nothing is written then).
   template <class EdgeIntMap>
   Error_code cocycle(std::size_t k, EdgeIntMap cocycle_map) const
@@ -245,10 +245,10 @@ public:
     if(!is_valid())
       return code_;
     if(k >= data_.cocycles.size())
-      return ERROR_WRONG_PARAMETER;
+      return Error_code::ERROR_WRONG_PARAMETER;
     for(std::size_t e = 0; e < data_.mesh.number_of_edges; ++e)
       put(cocycle_map, descriptors_.edges[e], descriptors_.edge_orientation[e] * data_.cocycles[k][e]);
-    return OK;
+    return Error_code::OK;
   }
 
   /// Exact intersection form \f$K_{ij} = \int \zeta_i \wedge \zeta_j\f$ of the
@@ -321,7 +321,7 @@ private:
 
   const TriangleMesh& tm_;
   Topology_options options_;
-  Error_code code_ = OK;
+  Error_code code_ = Error_code::OK;
   std::string message_;
   Stage_timings timings_;
   internal::Topology_data data_;

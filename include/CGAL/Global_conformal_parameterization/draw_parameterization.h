@@ -144,7 +144,7 @@ struct Orthographic_camera
 /// What `render_textured_mesh()` or `render_uv_layout()` did.
 struct Render_result
 {
-  Error_code code = OK;              ///< `OK`, or why nothing was drawn (the image is then empty).
+  Error_code code = Error_code::OK;              ///< `Error_code::OK`, or why nothing was drawn (the image is then empty).
   std::string message;               ///< Details of a failure.
   /// Faces whose three corner UVs are not all finite: drawn in
   /// `Render_options::untextured_color` by `render_textured_mesh()`, left out
@@ -270,7 +270,7 @@ inline std::array<Vec3, 3> principal_axes(std::array<Vec3, 3> a)
 inline bool check_options(const Render_options& o, Render_result& result)
 {
   const auto fail = [&result](const std::string& message) {
-    result.code = ERROR_WRONG_PARAMETER;
+    result.code = Error_code::ERROR_WRONG_PARAMETER;
     result.message = message;
     return false;
   };
@@ -321,7 +321,7 @@ inline bool fit_camera(const Box_2& box, const Render_options& o, Orthographic_c
   if(!(camera.scale > 0.) || !std::isfinite(camera.column_offset) || !std::isfinite(camera.row_offset) ||
      !is_finite(camera.right) || !is_finite(camera.up) || !is_finite(camera.towards_eye))
   {
-    result.code = ERROR_NON_FINITE_COORDINATE;
+    result.code = Error_code::ERROR_NON_FINITE_COORDINATE;
     result.message = "the coordinates are too large to be drawn (they overflow)";
     return false;
   }
@@ -454,7 +454,7 @@ bool check_faces(const TriangleMesh& tm, Render_result& result)
 {
   if(faces(tm).begin() == faces(tm).end())
   {
-    result.code = ERROR_EMPTY_MESH;
+    result.code = Error_code::ERROR_EMPTY_MESH;
     result.message = "the mesh has no face";
     return false;
   }
@@ -464,7 +464,7 @@ bool check_faces(const TriangleMesh& tm, Render_result& result)
     const auto h = halfedge(f, tm);
     if(next(next(next(h, tm), tm), tm) != h || next(h, tm) == h || next(next(h, tm), tm) == h)
     {
-      result.code = ERROR_NON_TRIANGLE_FACE;
+      result.code = Error_code::ERROR_NON_TRIANGLE_FACE;
       result.message = "face " + std::to_string(f_index) + " is not a triangle";
       return false;
     }
@@ -488,7 +488,7 @@ bool read_mesh(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap index,
     const Vec3 q = {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
     if(!is_finite(q))
     {
-      result.code = ERROR_NON_FINITE_COORDINATE;
+      result.code = Error_code::ERROR_NON_FINITE_COORDINATE;
       result.message = "vertex " + std::to_string(points.size()) + " has a non-finite coordinate";
       return false;
     }
@@ -553,7 +553,7 @@ inline bool choose_axes(const std::vector<Vec3>& points, const Render_options& o
     right = cross3(o.up, eye);
     if(dot3(right, right) < 1e-12 * dot3(o.up, o.up) || !normalize(right))
     {
-      result.code = ERROR_WRONG_PARAMETER;
+      result.code = Error_code::ERROR_WRONG_PARAMETER;
       result.message = "the up vector is parallel to the view direction";
       return false;
     }
@@ -600,9 +600,9 @@ inline bool choose_axes(const std::vector<Vec3>& points, const Render_options& o
 /// \param options image size, colors, view; see `Render_options`.
 /// \param image the output (emptied on failure).
 /// \param np optional named parameters: `vertex_point_map` (default `get(CGAL::vertex_point, tm)`).
-/// \return `OK`, or `ERROR_WRONG_PARAMETER` (options out of range, or a marker
-///         that is not a vertex of `tm`), `ERROR_EMPTY_MESH`, `ERROR_NON_TRIANGLE_FACE`,
-///         `ERROR_NON_FINITE_COORDINATE` (a point); faces with non-finite UVs are
+/// \return `Error_code::OK`, or `Error_code::ERROR_WRONG_PARAMETER` (options out of range, or a marker
+///         that is not a vertex of `tm`), `Error_code::ERROR_EMPTY_MESH`, `Error_code::ERROR_NON_TRIANGLE_FACE`,
+///         `Error_code::ERROR_NON_FINITE_COORDINATE` (a point); faces with non-finite UVs are
 ///         counted and drawn untextured.
 template <class TriangleMesh, class HalfedgeUVMap, class VertexRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -618,7 +618,7 @@ Render_result render_textured_mesh(const TriangleMesh& tm, HalfedgeUVMap uv, con
   result.message = internal::foreign_vertex_message(tm, markers, "marker");
   if(!result.message.empty())
   {
-    result.code = ERROR_WRONG_PARAMETER;
+    result.code = Error_code::ERROR_WRONG_PARAMETER;
     return result;
   }
   const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
@@ -764,8 +764,8 @@ Render_result render_textured_mesh(const TriangleMesh& tm, HalfedgeUVMap uv, con
 /// \param overlay markers and parallelograms to draw over the layout.
 /// \param options image size, margin, background, markers; see `Render_options`.
 /// \param image the output (emptied on failure).
-/// \return `OK`, or `ERROR_WRONG_PARAMETER` (options out of range),
-///         `ERROR_EMPTY_MESH`, `ERROR_NON_TRIANGLE_FACE`, `ERROR_NON_FINITE_COORDINATE`
+/// \return `Error_code::OK`, or `Error_code::ERROR_WRONG_PARAMETER` (options out of range),
+///         `Error_code::ERROR_EMPTY_MESH`, `Error_code::ERROR_NON_TRIANGLE_FACE`, `Error_code::ERROR_NON_FINITE_COORDINATE`
 ///         (no face with finite UVs, or a non-finite overlay); faces with
 ///         non-finite UVs are counted and left out.
 template <class TriangleMesh, class HalfedgeUVMap, class FaceChartMap>
@@ -782,14 +782,14 @@ Render_result render_uv_layout(const TriangleMesh& tm, HalfedgeUVMap uv, FaceCha
   for(const Chart_domain& d : overlay.domains)
     if(!std::isfinite(std::abs(d.origin) + std::abs(d.first_side) + std::abs(d.second_side)))
     {
-      result.code = ERROR_NON_FINITE_COORDINATE;
+      result.code = Error_code::ERROR_NON_FINITE_COORDINATE;
       result.message = "a domain of the overlay has a non-finite coordinate";
       return result;
     }
   for(const std::complex<double>& z : overlay.markers)
     if(!std::isfinite(std::abs(z)))
     {
-      result.code = ERROR_NON_FINITE_COORDINATE;
+      result.code = Error_code::ERROR_NON_FINITE_COORDINATE;
       result.message = "a marker of the overlay has a non-finite coordinate";
       return result;
     }
@@ -809,7 +809,7 @@ Render_result render_uv_layout(const TriangleMesh& tm, HalfedgeUVMap uv, FaceCha
   result.faces_without_uv = std::size_t(std::distance(faces(tm).begin(), faces(tm).end())) - textured_faces;
   if(textured_faces == 0)
   {
-    result.code = ERROR_NON_FINITE_COORDINATE;
+    result.code = Error_code::ERROR_NON_FINITE_COORDINATE;
     result.message = "no face has finite UVs";
     return result;
   }

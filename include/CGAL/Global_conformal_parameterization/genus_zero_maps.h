@@ -38,10 +38,10 @@ struct Genus_zero_map_options
 {
   /// When to minimize the angle distortion of the map.
   Angle_optimization angle_optimization = Angle_optimization::WHEN_NEEDED;
-  /// Largest number of Newton steps of the minimization (>= 0; `ERROR_WRONG_PARAMETER` otherwise).
+  /// Largest number of Newton steps of the minimization (>= 0; `Error_code::ERROR_WRONG_PARAMETER` otherwise).
   int max_optimization_steps = 100;
   /// The minimization stops when a step lowers the energy by less than this
-  /// fraction of it (finite, >= 0; `ERROR_WRONG_PARAMETER` otherwise).
+  /// fraction of it (finite, >= 0; `Error_code::ERROR_WRONG_PARAMETER` otherwise).
   double optimization_tolerance = 1e-7;
 };
 
@@ -69,7 +69,7 @@ inline const char* genus_zero_method_name(Genus_zero_method method)
 /// \ingroup PkgGlobalConformalParameterizationGenusZero
 /// What `conformal_map_to_sphere()` and `conformal_map_to_disk()` return.
 ///
-/// With `code == OK` the map is one-to-one: every face image (the chord
+/// With `code == Error_code::OK` the map is one-to-one: every face image (the chord
 /// triangle on the sphere, the triangle in the disk) turns the right way,
 /// decided with exact predicates on the coordinates written into the
 /// output map, the sphere is covered once, the boundary of a disk is on the
@@ -79,11 +79,11 @@ inline const char* genus_zero_method_name(Genus_zero_method method)
 /// right way.
 struct Genus_zero_map_result
 {
-  Error_code code = OK;            ///< `OK`, or why no one-to-one map was found.
-  std::string message;             ///< Details of a failure, or a warning (collapsed faces) with `OK`.
+  Error_code code = Error_code::OK;            ///< `Error_code::OK`, or why no one-to-one map was found.
+  std::string message;             ///< Details of a failure, or a warning (collapsed faces) with `Error_code::OK`.
   /// Angle error and area scale of the map (for the sphere: of the chord
   /// triangles); `flipped_faces` counts exactly the faces that turn the wrong way
-  /// (0 when `code == OK`).
+  /// (0 when `code == Error_code::OK`).
   Map_distortion distortion;
   /// Faces whose image has its longest edge below \f$2^{-40}\f$ (about
   /// \f$10^{-12}\f$, in units of the sphere's or the disk's radius): their
@@ -309,7 +309,7 @@ void map_to_sphere(const Indexed_mesh& m, SolverTraits& solver, const Genus_zero
   }
   if(!found)
   {
-    result.code = ERROR_MAP_NOT_BIJECTIVE;
+    result.code = Error_code::ERROR_MAP_NOT_BIJECTIVE;
     result.message = "neither the linear conformal map, untangled, nor the positive-weight maps (one-to-one in exact "
                      "arithmetic; tried 3 pole faces) are one-to-one in double precision";
     if(!points.empty())
@@ -511,7 +511,7 @@ void map_to_disk(const Indexed_mesh& m, int centre, SolverTraits& solver, const 
   }
   if(!valid)
   {
-    result.code = x.empty() ? ERROR_CANNOT_SOLVE_LINEAR_SYSTEM : ERROR_MAP_NOT_BIJECTIVE;
+    result.code = x.empty() ? Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM : Error_code::ERROR_MAP_NOT_BIJECTIVE;
     result.message = x.empty() ? "the factorization of the positive-weight Laplacian failed"
                                : "neither the linear conformal map, untangled, nor the positive-weight map (one-to-one "
                                  "in exact arithmetic) are one-to-one in double precision";
@@ -544,7 +544,7 @@ inline bool check_genus_zero_options(const Genus_zero_map_options& options, Genu
   if(options.max_optimization_steps >= 0 && options.optimization_tolerance >= 0. &&
      std::isfinite(options.optimization_tolerance))
     return true;
-  result.code = ERROR_WRONG_PARAMETER;
+  result.code = Error_code::ERROR_WRONG_PARAMETER;
   result.message = options.max_optimization_steps < 0 ? "Genus_zero_map_options::max_optimization_steps is negative"
                                                       : "Genus_zero_map_options::optimization_tolerance must be a "
                                                         "finite number >= 0";
@@ -574,10 +574,10 @@ inline bool check_genus_zero_options(const Genus_zero_map_options& options, Genu
 /// minimize.
 /// \param tm the mesh (closed, genus 0); not modified.
 /// \param sphere_map a writable property map from vertices to a 3D point type, filled with points of the unit sphere
-///        (also when the result is `ERROR_MAP_NOT_BIJECTIVE`, for inspection).
+///        (also when the result is `Error_code::ERROR_MAP_NOT_BIJECTIVE`, for inspection).
 /// \param options when and how long to minimize the angle distortion.
 /// \param np optional named parameters: `vertex_point_map`, `geom_traits`, `sparse_linear_solver`.
-/// \return the code (`OK` only for a one-to-one map), the distortion, how the map was made, and the centring residual.
+/// \return the code (`Error_code::OK` only for a one-to-one map), the distortion, how the map was made, and the centring residual.
 template <class TriangleMesh, class VertexPointMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Genus_zero_map_result conformal_map_to_sphere(const TriangleMesh& tm, VertexPointMap sphere_map,
@@ -591,7 +591,7 @@ Genus_zero_map_result conformal_map_to_sphere(const TriangleMesh& tm, VertexPoin
   Surface_topology<TriangleMesh> topology(tm, Topology_options(), np);
   if(!topology.is_valid() || !topology.is_closed() || topology.genus() != 0)
   {
-    result.code = !topology.is_valid() ? topology.error_code() : ERROR_WRONG_PARAMETER;
+    result.code = !topology.is_valid() ? topology.error_code() : Error_code::ERROR_WRONG_PARAMETER;
     result.message = !topology.is_valid() ? topology.error_message()
                                           : "the sphere map needs a closed mesh of genus 0";
     return result;
@@ -639,7 +639,7 @@ Genus_zero_map_result conformal_map_to_sphere(const TriangleMesh& tm, VertexPoin
 ///        the corner at `target(h)` in `face(h)` (all corners of a vertex get the same point).
 /// \param options when and how long to minimize the angle distortion.
 /// \param np optional named parameters: `vertex_point_map`, `geom_traits`, `sparse_linear_solver`.
-/// \return the code (`OK` only for a one-to-one map), the distortion, how the map was made, and the largest
+/// \return the code (`Error_code::OK` only for a one-to-one map), the distortion, how the map was made, and the largest
 ///         distance of a boundary image to the unit circle.
 template <class TriangleMesh, class HalfedgeUVMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -655,7 +655,7 @@ Genus_zero_map_result conformal_map_to_disk(const TriangleMesh& tm,
   Surface_topology<TriangleMesh> topology(tm, Topology_options(), np);
   if(!topology.is_valid() || topology.genus() != 0 || topology.number_of_boundary_loops() != 1)
   {
-    result.code = !topology.is_valid() ? topology.error_code() : ERROR_WRONG_PARAMETER;
+    result.code = !topology.is_valid() ? topology.error_code() : Error_code::ERROR_WRONG_PARAMETER;
     result.message = !topology.is_valid() ? topology.error_message()
                                           : "the disk map needs a topological disk (genus 0, one boundary loop)";
     return result;
@@ -673,7 +673,7 @@ Genus_zero_map_result conformal_map_to_disk(const TriangleMesh& tm,
         c = int(v);
     if(c == internal::no_index || on_border[std::size_t(c)])
     {
-      result.code = ERROR_WRONG_PARAMETER;
+      result.code = Error_code::ERROR_WRONG_PARAMETER;
       result.message = "the centre must be an interior vertex of the mesh (or null_vertex(), to let the function "
                        "choose)";
       return result;

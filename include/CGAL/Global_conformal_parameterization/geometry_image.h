@@ -44,7 +44,7 @@ struct Geometry_image
   /// Largest accepted `size` (the arrays then hold 16.7 million pixels).
   static constexpr std::size_t max_size = 4096;
 
-  Error_code code = OK;  ///< `OK`, or why the image is empty.
+  Error_code code = Error_code::OK;  ///< `Error_code::OK`, or why the image is empty.
   std::string message;   ///< Details of a failure.
   std::size_t size = 0;  ///< N, the number of pixels along each side.
   Chart_domain domain;   ///< The sampled domain (its `periodic` flag decides how the mesh is rebuilt).
@@ -96,7 +96,7 @@ enum class Geometry_image_channel
 /// normal and the input normal stored in `Geometry_image::normals` at that pixel.
 struct Geometry_image_errors
 {
-  Error_code code = OK;        ///< `OK`, or why nothing was measured.
+  Error_code code = Error_code::OK;        ///< `Error_code::OK`, or why nothing was measured.
   std::string message;         ///< Details of a failure.
   double bounding_box_diagonal = 0.; ///< Length of the diagonal of the input's bounding box.
   double image_to_input = 0.;  ///< Largest distance from the rebuilt mesh to the chart, relative.
@@ -137,10 +137,10 @@ struct Geometry_image_errors
 /// \param size N, at least 2 (at least 3 when periodic, so that the
 ///        wrap-around grid is a simplicial torus) and at most `Geometry_image::max_size`.
 /// \param np optional named parameter `vertex_point_map` (default `get(CGAL::vertex_point, tm)`).
-/// \return the image; its `code` is `ERROR_WRONG_PARAMETER` for a bad size, a
+/// \return the image; its `code` is `Error_code::ERROR_WRONG_PARAMETER` for a bad size, a
 ///         degenerate domain, a chart without faces, or a face of a periodic
-///         chart that spans a whole period; `ERROR_NON_FINITE_COORDINATE` for a
-///         NaN or infinite point or UV; `ERROR_NON_TRIANGLE_FACE`.
+///         chart that spans a whole period; `Error_code::ERROR_NON_FINITE_COORDINATE` for a
+///         NaN or infinite point or UV; `Error_code::ERROR_NON_TRIANGLE_FACE`.
 template <class TriangleMesh, class HalfedgeUVMap, class FaceChartMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Geometry_image sample_geometry_image(const TriangleMesh& tm, HalfedgeUVMap uv_map, FaceChartMap chart_map,
@@ -152,7 +152,7 @@ Geometry_image sample_geometry_image(const TriangleMesh& tm, HalfedgeUVMap uv_ma
   const std::size_t min_size = domain.periodic ? 3 : 2;
   if(size < min_size || size > Geometry_image::max_size)
   {
-    image.code = ERROR_WRONG_PARAMETER;
+    image.code = Error_code::ERROR_WRONG_PARAMETER;
     image.message = "the image size " + std::to_string(size) + " is not in [" + std::to_string(min_size) + ", " +
                     std::to_string(Geometry_image::max_size) + "]";
     return image;
@@ -162,14 +162,14 @@ Geometry_image sample_geometry_image(const TriangleMesh& tm, HalfedgeUVMap uv_ma
   if(!std::isfinite(std::abs(domain.origin)) || !std::isfinite(area) || !std::isfinite(sides) ||
      !(std::abs(area) > 1e-12 * sides))
   {
-    image.code = ERROR_WRONG_PARAMETER;
+    image.code = Error_code::ERROR_WRONG_PARAMETER;
     image.message = "the chart domain is degenerate (its sides are parallel, zero or not finite)";
     return image;
   }
   const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                                 get_const_property_map(CGAL::vertex_point, tm));
   const internal::Chart_triangles<TriangleMesh> mesh = internal::extract_chart_triangles(tm, vpm, chart_map, chart);
-  if(mesh.code != OK)
+  if(mesh.code != Error_code::OK)
   {
     image.code = mesh.code;
     image.message = mesh.message;
@@ -189,7 +189,7 @@ Geometry_image sample_geometry_image(const TriangleMesh& tm, HalfedgeUVMap uv_ma
                          st_faces[f][k][0], st_faces[f][k][1]);
       if(!std::isfinite(st_faces[f][k][0]) || !std::isfinite(st_faces[f][k][1]))
       {
-        image.code = ERROR_NON_FINITE_COORDINATE;
+        image.code = Error_code::ERROR_NON_FINITE_COORDINATE;
         image.message = "a corner of face " + std::to_string(mesh.face_index[f]) + " has a non-finite UV";
         return image;
       }
@@ -201,7 +201,7 @@ Geometry_image sample_geometry_image(const TriangleMesh& tm, HalfedgeUVMap uv_ma
         const double lo = (std::min)({q[0][c], q[1][c], q[2][c]}), hi = (std::max)({q[0][c], q[1][c], q[2][c]});
         if(hi - lo >= 1.)
         {
-          image.code = ERROR_WRONG_PARAMETER;
+          image.code = Error_code::ERROR_WRONG_PARAMETER;
           image.message = "face " + std::to_string(mesh.face_index[f]) +
                           " spans a whole period of the domain: the domain's sides are not the chart's periods";
           return image;
@@ -254,7 +254,7 @@ inline std::vector<Index_triangle> grid_triangles(const Geometry_image& image)
 inline bool is_well_formed(const Geometry_image& image)
 {
   const std::size_t n2 = image.size * image.size;
-  return image.code == OK && image.size >= (image.domain.periodic ? 3u : 2u) &&
+  return image.code == Error_code::OK && image.size >= (image.domain.periodic ? 3u : 2u) &&
          image.size <= Geometry_image::max_size &&
          image.positions.size() == n2 && image.normals.size() == n2 && image.valid.size() == n2;
 }
@@ -275,19 +275,19 @@ inline bool is_well_formed(const Geometry_image& image)
 /// the orientation of the input's faces.
 /// \tparam PolygonMesh a model of `MutableFaceGraph` with an internal vertex
 ///         point property map whose point type is a 3D point of a CGAL kernel.
-/// \param image a geometry image with `code == OK`.
+/// \param image a geometry image with `code == Error_code::OK`.
 /// \param out the output mesh (cleared first).
-/// \return `OK`; `ERROR_WRONG_PARAMETER` if `image` is not a successful image;
-///         `ERROR_EMPTY_MESH` if no quad has four valid pixels.
+/// \return `Error_code::OK`; `Error_code::ERROR_WRONG_PARAMETER` if `image` is not a successful image;
+///         `Error_code::ERROR_EMPTY_MESH` if no quad has four valid pixels.
 template <class PolygonMesh>
 Error_code geometry_image_to_mesh(const Geometry_image& image, PolygonMesh& out)
 {
   CGAL::clear(out);
   if(!internal::is_well_formed(image))
-    return ERROR_WRONG_PARAMETER;
+    return Error_code::ERROR_WRONG_PARAMETER;
   const std::vector<internal::Index_triangle> triangles = internal::grid_triangles(image);
   if(triangles.empty())
-    return ERROR_EMPTY_MESH;
+    return Error_code::ERROR_EMPTY_MESH;
   // Renumber the pixels that the triangles use.
   std::vector<std::size_t> vertex_of_pixel(image.positions.size(), internal::no_pixel_face);
   std::vector<internal::Mesh_point<PolygonMesh> > points;
@@ -310,7 +310,7 @@ Error_code geometry_image_to_mesh(const Geometry_image& image, PolygonMesh& out)
   // The soup is consistently oriented; this only duplicates pinched vertices.
   CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons);
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, out);
-  return OK;
+  return Error_code::OK;
 }
 
 /// \ingroup PkgGlobalConformalParameterizationAtlas
@@ -325,8 +325,8 @@ Error_code geometry_image_to_mesh(const Geometry_image& image, PolygonMesh& out)
 /// \param chart the sampled chart.
 /// \param image the image, from `sample_geometry_image()` with the same mesh and chart.
 /// \param np optional named parameter `vertex_point_map` (default `get(CGAL::vertex_point, tm)`).
-/// \return the errors; `code` is `ERROR_WRONG_PARAMETER` for an unsuccessful
-///         image or a chart without faces, `ERROR_EMPTY_MESH` if the rebuilt
+/// \return the errors; `code` is `Error_code::ERROR_WRONG_PARAMETER` for an unsuccessful
+///         image or a chart without faces, `Error_code::ERROR_EMPTY_MESH` if the rebuilt
 ///         mesh has no non-degenerate triangle, or a code of the input mesh's
 ///         checks (as in `sample_geometry_image()`).
 template <class TriangleMesh, class FaceChartMap,
@@ -338,14 +338,14 @@ Geometry_image_errors geometry_image_errors(const TriangleMesh& tm, FaceChartMap
   Geometry_image_errors errors;
   if(!internal::is_well_formed(image))
   {
-    errors.code = ERROR_WRONG_PARAMETER;
+    errors.code = Error_code::ERROR_WRONG_PARAMETER;
     errors.message = "the geometry image is not a successful result of sample_geometry_image()";
     return errors;
   }
   const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                                 get_const_property_map(CGAL::vertex_point, tm));
   const internal::Chart_triangles<TriangleMesh> mesh = internal::extract_chart_triangles(tm, vpm, chart_map, chart);
-  if(mesh.code != OK)
+  if(mesh.code != Error_code::OK)
   {
     errors.code = mesh.code;
     errors.message = mesh.message;
@@ -365,7 +365,7 @@ Geometry_image_errors geometry_image_errors(const TriangleMesh& tm, FaceChartMap
   const double backward = internal::one_sided_distance(mesh.points, mesh.triangles, image.positions, triangles);
   if(forward < 0. || backward < 0.)
   {
-    errors.code = ERROR_EMPTY_MESH;
+    errors.code = Error_code::ERROR_EMPTY_MESH;
     errors.message = std::string(forward < 0. ? "the chart" : "the mesh rebuilt from the geometry image") +
                      " has no non-degenerate triangle";
     return errors;
@@ -405,7 +405,7 @@ Geometry_image_errors geometry_image_errors(const TriangleMesh& tm, FaceChartMap
 /// picture shows the domain as it lies in the plane. Invalid pixels are written
 /// as 0 (see the `MASK` channel).
 /// \param filename the output file.
-/// \param image a geometry image with `code == OK`.
+/// \param image a geometry image with `code == Error_code::OK`.
 /// \param channel positions, normals or the validity mask.
 /// \return `true` if the file was written; `false` for an unsuccessful image or an I/O error.
 inline bool write_pfm(const std::string& filename, const Geometry_image& image, Geometry_image_channel channel)

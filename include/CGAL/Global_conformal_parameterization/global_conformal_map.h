@@ -20,7 +20,7 @@ namespace Global_conformal_parameterization {
 /// What the one-shot functions return.
 struct Global_conformal_map_result
 {
-  Error_code code = OK;           ///< `OK`, or why nothing was computed.
+  Error_code code = Error_code::OK;           ///< `Error_code::OK`, or why nothing was computed.
   std::string message;            ///< Details of a failure.
   Eigen::MatrixXcd period_matrix; ///< g x g period matrix on the canonical cycles.
   Form_residuals residuals;       ///< Consistency checks of the forms.
@@ -92,7 +92,7 @@ Global_conformal_map_result global_conformal_map(const TriangleMesh& tm, Halfedg
     Eigen::VectorXcd first = Eigen::VectorXcd::Zero(Eigen::Index(forms.number_of_forms()));
     first[0] = 1.;
     result.code = forms.integrate(first, uv_map, result.distortion);
-    if(result.code != OK)
+    if(result.code != Error_code::OK)
       result.message = get_error_message(result.code);
   }
   return result;

@@ -110,7 +110,7 @@ struct Topology_modification_options
 template <class Point_3>
 struct Topology_modification_result
 {
-  Error_code code = OK; ///< `OK`, or why the input or a map was rejected.
+  Error_code code = Error_code::OK; ///< `Error_code::OK`, or why the input or a map was rejected.
   std::string message;  ///< Details of a failure.
   /// Why the loop ended.
   Topology_modification_stop stop = Topology_modification_stop::MAX_HOLES;
@@ -169,7 +169,7 @@ std::array<double, 3> difference_2(const Point_2& p, const Point_2& q)
 template <class TriangleMesh>
 struct Measured_mesh
 {
-  Error_code code = OK;
+  Error_code code = Error_code::OK;
   std::string message;
   Map_method method = Map_method::SPHERE;
   double non_uniformity = 0.;
@@ -261,9 +261,9 @@ Measured_mesh<TriangleMesh> measure_mesh(const TriangleMesh& tm, const Solver& s
         const Eigen::VectorXcd c = forms.most_uniform_form(form_evaluations);
         std::vector<typename Holomorphic_one_forms<TriangleMesh, Solver>::Zero_point> zeros;
         result.code = forms.integrate(c, uv);
-        if(result.code == OK)
+        if(result.code == Error_code::OK)
           result.code = forms.zeros(c, zeros);
-        if(result.code != OK)
+        if(result.code != Error_code::OK)
           result.message = get_error_message(result.code);
         for(const auto& zero : zeros)
           avoided.push_back(zero.vertex);
@@ -279,7 +279,7 @@ Measured_mesh<TriangleMesh> measure_mesh(const TriangleMesh& tm, const Solver& s
                                        difference_2(get(uv, next(next(h, tm), tm)), a)));
     }
   }
-  if(result.code != OK)
+  if(result.code != Error_code::OK)
     return result;
 
   // Star factors and the non-uniformity.
@@ -359,14 +359,14 @@ Measured_mesh<TriangleMesh> measure_mesh(const TriangleMesh& tm, const Solver& s
 ///         default constructible, with an internal `vertex_point` property.
 /// \param tm the input mesh (any valid mesh; not modified).
 /// \param out the output mesh: a copy of `tm` with the kept holes (cleared
-///        first, left empty on failure). Must not be `tm` (`ERROR_WRONG_PARAMETER`, `tm` untouched).
+///        first, left empty on failure). Must not be `tm` (`Error_code::ERROR_WRONG_PARAMETER`, `tm` untouched).
 /// \param options the number of holes, their size and their separation.
 /// \param np optional named parameters: `vertex_point_map` of `tm` and
 ///        `sparse_linear_solver` (a model of `SparseLinearAlgebraWithFactorTraits_d`,
 ///        default `Default_solver_traits`).
 /// \return the non-uniformity of the input and after each kept step, the
 ///         seeds, and why the loop stopped; on failure the code of the
-///         validation of `tm`, `ERROR_WRONG_PARAMETER` for options out of
+///         validation of `tm`, `Error_code::ERROR_WRONG_PARAMETER` for options out of
 ///         range, or the error of a map.
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Topology_modification_result<typename boost::property_traits<
@@ -387,11 +387,11 @@ modify_topology(const TriangleMesh& tm, TriangleMesh& out,
     return result;
   };
   if(&out == &tm)
-    return fail(ERROR_WRONG_PARAMETER, "the output mesh must not be the input mesh");
+    return fail(Error_code::ERROR_WRONG_PARAMETER, "the output mesh must not be the input mesh");
   CGAL::clear(out);
   if(options.max_holes < 0 || !(options.relative_radius >= 0.) || !std::isfinite(options.relative_radius) ||
      !(options.separation >= 1.) || !std::isfinite(options.separation) || options.form_evaluations < 1)
-    return fail(ERROR_WRONG_PARAMETER, "need max_holes >= 0, a finite relative_radius >= 0, a finite separation "
+    return fail(Error_code::ERROR_WRONG_PARAMETER, "need max_holes >= 0, a finite relative_radius >= 0, a finite separation "
                                        ">= 1 and form_evaluations >= 1");
   const Validation_report report = validate_triangle_mesh(tm, np);
   if(!report.is_valid())
@@ -418,7 +418,7 @@ modify_topology(const TriangleMesh& tm, TriangleMesh& out,
 
   internal::Measured_mesh<TriangleMesh> measured =
     internal::measure_mesh(meshes[0], solver, options.form_evaluations, margin);
-  if(measured.code != OK)
+  if(measured.code != Error_code::OK)
     return fail(measured.code, measured.message);
   result.non_uniformity.push_back(measured.non_uniformity);
   result.methods.push_back(measured.method);
@@ -449,15 +449,15 @@ modify_topology(const TriangleMesh& tm, TriangleMesh& out,
       const Hole_punching_result punched =
         punch_holes(from, std::vector<typename GT::vertex_descriptor>{step.seed}, result.radius, to);
       internal::Measured_mesh<TriangleMesh> next;
-      if(punched.code == OK)
+      if(punched.code == Error_code::OK)
         next = internal::measure_mesh(to, solver, options.form_evaluations, margin);
-      if(punched.code != OK || next.genus != step.genus || next.boundary_loops != step.boundary_loops + 1)
+      if(punched.code != Error_code::OK || next.genus != step.genus || next.boundary_loops != step.boundary_loops + 1)
       {
         result.stop = Topology_modification_stop::HOLE_NOT_A_DISK;
         complete = false;
         break;
       }
-      if(next.code != OK)
+      if(next.code != Error_code::OK)
         return fail(next.code, next.message);
       if(holes == 2 && k == 0)
         result.intermediate_disk_non_uniformity = next.non_uniformity;

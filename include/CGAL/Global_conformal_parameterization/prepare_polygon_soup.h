@@ -56,7 +56,7 @@ namespace Global_conformal_parameterization {
 /// vertex) is a point of each.
 enum class Component_selection
 {
-  ONLY_ONE, ///< A soup of more than one component is an error (`ERROR_DISCONNECTED`), as in `validate_polygon_soup()`.
+  ONLY_ONE, ///< A soup of more than one component is an error (`Error_code::ERROR_DISCONNECTED`), as in `validate_polygon_soup()`.
   LARGEST,  ///< The component with the most triangles (the first one in face order on a tie).
   ALL       ///< Every component, largest first, each validated and returned on its own.
 };
@@ -76,7 +76,7 @@ struct Soup_preparation_options
 
   /// Repair, in this order: remove the faces that repeat a vertex; orient
   /// the soup consistently where it is orientable (a non-orientable part
-  /// stays `ERROR_NON_ORIENTABLE`), keeping the orientation of most faces of
+  /// stays `Error_code::ERROR_NON_ORIENTABLE`), keeping the orientation of most faces of
   /// each component; split non-manifold edges and vertices into copies; remove
   /// exactly degenerate and needle triangles by edge collapses and flips. See
   /// `prepare_polygon_soup()` for the CGAL functions used.
@@ -115,10 +115,10 @@ struct Prepared_soup
 /// triangles after the triangulation, unless they say otherwise.
 struct Soup_preparation_report
 {
-  /// `OK` when every soup returned is valid; otherwise the problem that
+  /// `Error_code::OK` when every soup returned is valid; otherwise the problem that
   /// stopped the preparation.
-  Error_code code = OK;
-  /// Empty when `code` is `OK`; otherwise names the offending elements, by
+  Error_code code = Error_code::OK;
+  /// Empty when `code` is `Error_code::OK`; otherwise names the offending elements, by
   /// their index in the input (a triangle by the input polygon it was cut
   /// from).
   std::string message;
@@ -157,8 +157,8 @@ struct Soup_preparation_report
   std::vector<std::size_t> component_sizes;
 
   /// \brief tells whether the preparation succeeded.
-  /// \return `true` if and only if `code` is `OK`.
-  bool is_valid() const { return code == OK; }
+  /// \return `true` if and only if `code` is `Error_code::OK`.
+  bool is_valid() const { return code == Error_code::OK; }
 };
 
 namespace internal {
@@ -367,8 +367,8 @@ private:
 /// It does what a user would otherwise do by hand with CGAL before calling
 /// this package, and reports every change with counts:
 ///  1. The soup's indices and coordinates are checked as by
-///     `validate_polygon_soup()` (`ERROR_EMPTY_MESH`, `ERROR_INVALID_VERTEX_INDEX`,
-///     `ERROR_NON_FINITE_COORDINATE`), for the points that polygons use.
+///     `validate_polygon_soup()` (`Error_code::ERROR_EMPTY_MESH`, `Error_code::ERROR_INVALID_VERTEX_INDEX`,
+///     `Error_code::ERROR_NON_FINITE_COORDINATE`), for the points that polygons use.
 ///  2. Every polygon of more than three vertices is triangulated with
 ///     `CGAL::Polygon_mesh_processing::triangulate_faces()`: a quad along the
 ///     diagonal whose two triangles' normals agree best, a larger polygon by a
@@ -376,14 +376,14 @@ private:
 ///     which keeps the shape of a non-convex polygon. Where that projection
 ///     is not a simple polygon, `CGAL::Polygon_mesh_processing::triangulate_hole_polyline()`
 ///     triangulates it instead, or a fan where that fails (counted in `non_simple_faces`).
-///     A polygon of fewer than three vertices is `ERROR_NON_TRIANGLE_FACE`
+///     A polygon of fewer than three vertices is `Error_code::ERROR_NON_TRIANGLE_FACE`
 ///     (removed with `repair`).
 ///  3. Points used by no polygon are left out: they are neither an error nor
 ///     a component.
 ///  4. With `merge_tolerance >= 0`: close points are merged (a `CGAL::Kd_tree`
 ///     finds them).
 ///  5. With `repair`: triangles repeating a vertex are removed; orientability
-///     is checked (`ERROR_NON_ORIENTABLE` names two conflicting faces);
+///     is checked (`Error_code::ERROR_NON_ORIENTABLE` names two conflicting faces);
 ///     `CGAL::Polygon_mesh_processing::orient_polygon_soup()` orients the soup
 ///     and copies the points of non-manifold edges and vertices so that the
 ///     soup becomes a manifold; then each component whose faces it mostly
@@ -396,7 +396,7 @@ private:
 ///     the needles, both by edge collapses and flips, which keep the
 ///     topology.
 ///  6. Components: with `ONLY_ONE`, the soup is validated whole and more than
-///     one component is `ERROR_DISCONNECTED`; otherwise the components are
+///     one component is `Error_code::ERROR_DISCONNECTED`; otherwise the components are
 ///     found and the largest one, or all, are kept.
 ///  7. Every soup returned is validated with the checks of
 ///     `validate_polygon_soup()`; the first problem left is returned, and
@@ -477,7 +477,7 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
         {
           std::ostringstream out;
           out << "face " << f << " has " << size << " vertices; a face needs three";
-          return fail(ERROR_NON_TRIANGLE_FACE, out.str());
+          return fail(Error_code::ERROR_NON_TRIANGLE_FACE, out.str());
         }
         ++report.faces_repeating_a_vertex;
       }
@@ -583,12 +583,12 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
     soup.triangles.resize(kept);
     soup.labels.resize(kept);
     if(soup.triangles.empty())
-      return fail(ERROR_EMPTY_MESH, "no face is left once the faces that repeat a vertex are removed");
+      return fail(Error_code::ERROR_EMPTY_MESH, "no face is left once the faces that repeat a vertex are removed");
 
     report.steps.push_back("orient");
     std::string message;
     if(P::find_non_orientable_part(soup, message))
-      return fail(ERROR_NON_ORIENTABLE, message);
+      return fail(Error_code::ERROR_NON_ORIENTABLE, message);
     std::vector<char> reversed(soup.triangles.size(), 0);
     std::set<std::pair<std::size_t, std::size_t> > non_manifold_edges;
     const std::size_t points_before = soup.points.size();
@@ -617,7 +617,7 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
       report.flipped_faces = std::size_t(std::count(reversed.begin(), reversed.end(), 1));
     }
     if(!PMP::is_polygon_soup_a_polygon_mesh(soup.triangles))
-      return fail(ERROR_TOPOLOGY_CHECK_FAILED,
+      return fail(Error_code::ERROR_TOPOLOGY_CHECK_FAILED,
                   "CGAL's orient_polygon_soup() did not make the soup a manifold (please report the input)");
 
     // Degenerate triangles and needles, on a halfedge mesh whose vertex i
@@ -673,7 +673,7 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
       PMP::remove_degenerate_faces(mesh);
       PMP::remove_isolated_vertices(mesh);
       if(!CGAL::is_valid_polygon_mesh(mesh))
-        return fail(ERROR_TOPOLOGY_CHECK_FAILED,
+        return fail(Error_code::ERROR_TOPOLOGY_CHECK_FAILED,
                     "CGAL's remove_degenerate_faces() left an invalid mesh (please report the input)");
     }
     report.degenerate_faces_left = count_degenerate();
@@ -737,7 +737,7 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
     for(const auto& m : members)
       report.component_sizes.push_back(m.size());
     if(members.empty())
-      return fail(ERROR_EMPTY_MESH, "no face is left after the repair");
+      return fail(Error_code::ERROR_EMPTY_MESH, "no face is left after the repair");
     if(options.components == Component_selection::LARGEST)
       members.resize(1);
     for(std::size_t c = 0; c < members.size(); ++c)

@@ -76,7 +76,7 @@ void distance_along_edges(const TriangleMesh& tm, VertexPointMap vpm, const Vert
 /// What `punch_holes()` did.
 struct Hole_punching_result
 {
-  Error_code code = OK;           ///< `OK`, or why the punched copy is not a valid mesh (it is still written).
+  Error_code code = Error_code::OK;           ///< `Error_code::OK`, or why the punched copy is not a valid mesh (it is still written).
   std::string message;            ///< Details of a failure.
   std::size_t removed_faces = 0;  ///< Number of faces removed.
 };
@@ -98,7 +98,7 @@ struct Hole_punching_result
 /// \param out the output mesh (cleared first), another object than `tm`.
 /// \param np optional named parameters: `vertex_point_map` of `tm` (default `get(CGAL::vertex_point, tm)`).
 /// \return the number of removed faces and the validation of `out`;
-///         `ERROR_WRONG_PARAMETER` (and `out` untouched) for a radius that is
+///         `Error_code::ERROR_WRONG_PARAMETER` (and `out` untouched) for a radius that is
 ///         negative or not finite, a seed that is not a vertex of `tm`, or `out` being `tm`.
 template <class TriangleMesh, class VertexRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -111,20 +111,20 @@ Hole_punching_result punch_holes(const TriangleMesh& tm, const VertexRange& seed
   Hole_punching_result result;
   if(!(radius >= 0.) || !std::isfinite(radius))
   {
-    result.code = ERROR_WRONG_PARAMETER;
+    result.code = Error_code::ERROR_WRONG_PARAMETER;
     result.message = "the radius must be finite and >= 0";
     return result;
   }
   if(&out == &tm)
   {
-    result.code = ERROR_WRONG_PARAMETER;
+    result.code = Error_code::ERROR_WRONG_PARAMETER;
     result.message = "the output mesh must not be the input mesh";
     return result;
   }
   result.message = internal::foreign_vertex_message(tm, seeds, "seed");
   if(!result.message.empty())
   {
-    result.code = ERROR_WRONG_PARAMETER;
+    result.code = Error_code::ERROR_WRONG_PARAMETER;
     return result;
   }
   const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),

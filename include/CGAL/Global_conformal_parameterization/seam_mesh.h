@@ -34,9 +34,9 @@ namespace Global_conformal_parameterization {
 ///        this before any query of it: `Seam_mesh` keeps its number of
 ///        vertices from the first `num_vertices()`.
 /// \param seam_edges set to the number of seam edges added, on success.
-/// \return `OK`; `topology.error_code()` when `!topology.is_valid()`;
-///         `ERROR_WRONG_PARAMETER` (nothing marked) when `seam_mesh` is over
-///         another mesh or already has seams; `ERROR_TOPOLOGY_CHECK_FAILED` if
+/// \return `Error_code::OK`; `topology.error_code()` when `!topology.is_valid()`;
+///         `Error_code::ERROR_WRONG_PARAMETER` (nothing marked) when `seam_mesh` is over
+///         another mesh or already has seams; `Error_code::ERROR_TOPOLOGY_CHECK_FAILED` if
 ///         `add_seam()` refused a cut edge (a bug: please report the mesh).
 template <class TriangleMesh, class SeamMesh>
 Error_code add_cut_graph_seams(const Surface_topology<TriangleMesh>& topology, SeamMesh& seam_mesh,
@@ -47,7 +47,7 @@ Error_code add_cut_graph_seams(const Surface_topology<TriangleMesh>& topology, S
     return topology.error_code();
   const TriangleMesh& tm = topology.mesh();
   if(&seam_mesh.mesh() != &tm || seam_mesh.number_of_seam_edges() != 0)
-    return ERROR_WRONG_PARAMETER;
+    return Error_code::ERROR_WRONG_PARAMETER;
   auto cut = get(CGAL::dynamic_edge_property_t<bool>(), tm);
   topology.cut_graph(cut);
   std::size_t added = 0;
@@ -56,11 +56,11 @@ Error_code add_cut_graph_seams(const Surface_topology<TriangleMesh>& topology, S
     if(!get(cut, e))
       continue;
     if(!seam_mesh.add_seam(source(e, tm), target(e, tm)))
-      return ERROR_TOPOLOGY_CHECK_FAILED;
+      return Error_code::ERROR_TOPOLOGY_CHECK_FAILED;
     ++added;
   }
   seam_edges = added;
-  return OK;
+  return Error_code::OK;
 }
 
 } // namespace Global_conformal_parameterization

@@ -8,13 +8,22 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+// The configuration macros of versions before 0.14, still read for one
+// version: GCP_HAS_CHOLMOD and GCP_HAS_OPENMP_RUNTIME.
+#if defined(GCP_HAS_CHOLMOD) && !defined(CGAL_GCP_HAS_CHOLMOD)
+#define CGAL_GCP_HAS_CHOLMOD 1
+#endif
+#if defined(GCP_HAS_OPENMP_RUNTIME) && !defined(CGAL_GCP_HAS_OPENMP_RUNTIME)
+#define CGAL_GCP_HAS_OPENMP_RUNTIME 1
+#endif
+
 #include <Eigen/Dense>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
-#if defined(GCP_HAS_CHOLMOD)
+#if defined(CGAL_GCP_HAS_CHOLMOD)
 #include <Eigen/CholmodSupport>
 #endif
-#if defined(GCP_HAS_OPENMP_RUNTIME)
+#if defined(CGAL_GCP_HAS_OPENMP_RUNTIME)
 #include <omp.h>
 #endif
 #if defined(__unix__) || defined(__APPLE__)
@@ -47,7 +56,7 @@ typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<doub
 /// that agree with the direct solvers to about 1e-10.
 typedef CGAL::Eigen_solver_traits<Eigen::ConjugateGradient<Eigen::SparseMatrix<double> > > CG_solver_traits;
 
-#if defined(GCP_HAS_CHOLMOD) || defined(DOXYGEN_RUNNING)
+#if defined(CGAL_GCP_HAS_CHOLMOD) || defined(DOXYGEN_RUNNING)
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 // SuiteSparse allocates through the function pointers of its global
@@ -190,13 +199,13 @@ private:
 // thread's own value. Since OpenMP 5.1 the setting belongs to the data
 // environment (libgomp, GCC 12: to each thread, measured: a thread started
 // meanwhile sees 1, and a value set on another thread does not reach this
-// one), so no other thread is affected. GCP_HAS_OPENMP_RUNTIME: its API links.
+// one), so no other thread is affected. CGAL_GCP_HAS_OPENMP_RUNTIME: its API links.
 class Serial_openmp_scope
 {
 public:
   explicit Serial_openmp_scope(bool engaged = true)
   {
-#if defined(GCP_HAS_OPENMP_RUNTIME)
+#if defined(CGAL_GCP_HAS_OPENMP_RUNTIME)
     if(!engaged)
       return;
     saved_ = omp_get_max_active_levels();
@@ -208,7 +217,7 @@ public:
   }
   ~Serial_openmp_scope()
   {
-#if defined(GCP_HAS_OPENMP_RUNTIME)
+#if defined(CGAL_GCP_HAS_OPENMP_RUNTIME)
     if(active_)
       omp_set_max_active_levels(saved_);
 #endif
@@ -373,7 +382,7 @@ inline Process_wide_settings default_process_wide_settings()
 /// environment (GCC 12's libgomp: to each thread), so other threads are not
 /// affected. `set_serial_openmp_loops(false)` keeps CHOLMOD's teams. The
 /// results are the same either way. Without the OpenMP runtime's API at build
-/// time (macro `GCP_HAS_OPENMP_RUNTIME`, set by the CMake package when it links)
+/// time (macro `CGAL_GCP_HAS_OPENMP_RUNTIME`, set by the CMake package when it links)
 /// the setting has no effect.
 ///
 /// With `Process_wide_settings::openblas_threads` allowed, when the symbolic
@@ -630,7 +639,7 @@ private:
 
 /// \ingroup PkgGlobalConformalParameterizationForms
 /// SuiteSparse CHOLMOD supernodal Cholesky (`Cholmod_supernodal_llt`, AMD
-/// ordering); defined when the macro `GCP_HAS_CHOLMOD` is (the CMake package
+/// ordering); defined when the macro `CGAL_GCP_HAS_CHOLMOD` is (the CMake package
 /// does it when CHOLMOD is found).
 typedef CGAL::Eigen_solver_traits<Cholmod_supernodal_llt> Cholmod_solver_traits;
 /// \ingroup PkgGlobalConformalParameterizationForms

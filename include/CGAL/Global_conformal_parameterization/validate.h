@@ -50,26 +50,26 @@ namespace Global_conformal_parameterization {
 /// with `validate_polygon_soup()` and `validate_triangle_mesh()`.
 struct Validation_report
 {
-  /// `OK` when the input is valid, otherwise the first problem found.
-  Error_code code = OK;
+  /// `Error_code::OK` when the input is valid, otherwise the first problem found.
+  Error_code code = Error_code::OK;
 
   /// A human-readable description of the problem that names the offending
   /// element(s) by index, for example
   /// "face 12 (vertices 3, 7, 9) is degenerate: its three vertices are collinear".
-  /// Empty when `code` is `OK`.
+  /// Empty when `code` is `Error_code::OK`.
   std::string message;
 
   /// The number of connected components found: the groups of faces connected
   /// through shared edges, plus one for each vertex used by no face. (Once no
   /// vertex is non-manifold, these are the connected components of the
   /// surface.) It is filled when the validation went as far as computing them
-  /// (always when `code` is `OK` or `ERROR_DISCONNECTED`, see the documented
+  /// (always when `code` is `Error_code::OK` or `Error_code::ERROR_DISCONNECTED`, see the documented
   /// check orders), and is 0 otherwise.
   std::size_t number_of_components = 0;
 
   /// \brief tells whether the input passed every check.
-  /// \return `true` if and only if `code` is `OK`.
-  bool is_valid() const { return code == OK; }
+  /// \return `true` if and only if `code` is `Error_code::OK`.
+  bool is_valid() const { return code == Error_code::OK; }
 };
 
 namespace internal {
@@ -344,7 +344,7 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
     std::string message = degeneracy_message(label(f), ids, points[t[0]], points[t[1]], points[t[2]], gt);
     if(!message.empty())
     {
-      report.code = ERROR_DEGENERATE_FACE;
+      report.code = Error_code::ERROR_DEGENERATE_FACE;
       report.message = message;
       return;
     }
@@ -389,7 +389,7 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
       used[records[i].first] = 1;
       if(j - i > 2)
       {
-        report.code = ERROR_NON_MANIFOLD_EDGE;
+        report.code = Error_code::ERROR_NON_MANIFOLD_EDGE;
         std::vector<std::size_t> faces;
         for(std::size_t k = i; k < j; ++k) faces.push_back(label(records[k].second / 3));
         std::ostringstream out;
@@ -437,7 +437,7 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
     const std::size_t p = partner[conflict];
     const std::size_t f = conflict / 3, g = p / 3;
     const std::size_t s = source(conflict), t = target(conflict);
-    report.code = ERROR_NON_ORIENTABLE;
+    report.code = Error_code::ERROR_NON_ORIENTABLE;
     std::ostringstream out;
     out << "the surface is not orientable: the " << component_sizes[component[f]]
         << counted << " of the component of face " << label(f)
@@ -451,7 +451,7 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
   if(same_direction_edges != 0)
   {
     const std::size_t r = first_same_direction, p = partner[r];
-    report.code = ERROR_INCONSISTENT_ORIENTATION;
+    report.code = Error_code::ERROR_INCONSISTENT_ORIENTATION;
     std::ostringstream out;
     out << "the faces are not consistently oriented: faces " << label((std::min)(r / 3, p / 3)) << " and "
         << label((std::max)(r / 3, p / 3)) << " traverse their common edge (" << source(r) << ", "
@@ -520,7 +520,7 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
         ++fan_count;
         mark_fan(c0);
       }
-      report.code = ERROR_NON_MANIFOLD_VERTEX;
+      report.code = Error_code::ERROR_NON_MANIFOLD_VERTEX;
       std::ostringstream out;
       out << "vertex " << pinched << " is non-manifold: its " << corners << counted << " form "
           << fan_count << " separate fans (faces " << label(pinched_first_face) << " and "
@@ -533,7 +533,7 @@ void check_triangle_soup(const PointIterator points, const std::size_t nv,
   // 9. Connected components.
   if(report.number_of_components > 1)
   {
-    report.code = ERROR_DISCONNECTED;
+    report.code = Error_code::ERROR_DISCONNECTED;
     report.message = disconnected_message(component_sizes, isolated, first_isolated, "point", "points", counted);
   }
 }
@@ -548,7 +548,7 @@ std::size_t check_soup_elements(const PointIterator points_begin, const std::siz
   // 1. Empty.
   if(std::begin(polygons) == std::end(polygons))
   {
-    report.code = ERROR_EMPTY_MESH;
+    report.code = Error_code::ERROR_EMPTY_MESH;
     std::ostringstream out;
     out << "the polygon soup has no polygon (it has " << nv << " points)";
     report.message = out.str();
@@ -564,7 +564,7 @@ std::size_t check_soup_elements(const PointIterator points_begin, const std::siz
       std::size_t i = 0;
       if(!to_size_t(index, i) || i >= nv)
       {
-        report.code = ERROR_INVALID_VERTEX_INDEX;
+        report.code = Error_code::ERROR_INVALID_VERTEX_INDEX;
         std::ostringstream out;
         out << "face " << nf << " refers to point " << index << ", but the valid point indices are 0 to "
             << (nv == 0 ? std::string("none (there is no point)") : std::to_string(nv - 1));
@@ -588,7 +588,7 @@ std::size_t check_soup_elements(const PointIterator points_begin, const std::siz
     std::array<double, 3> xyz;
     if(has_non_finite_coordinate(points_begin[i], gt, xyz))
     {
-      report.code = ERROR_NON_FINITE_COORDINATE;
+      report.code = Error_code::ERROR_NON_FINITE_COORDINATE;
       report.message = non_finite_message("point", i, xyz);
       return 0;
     }
@@ -597,7 +597,7 @@ std::size_t check_soup_elements(const PointIterator points_begin, const std::siz
   report.message = extent.out_of_range_message();
   if(!report.message.empty())
   {
-    report.code = ERROR_COORDINATE_OUT_OF_RANGE;
+    report.code = Error_code::ERROR_COORDINATE_OUT_OF_RANGE;
     return 0;
   }
 
@@ -627,36 +627,39 @@ void check_triangles(const PointIterator points_begin, const std::size_t nv, con
 /// edge- and vertex-manifold triangle surface, so that it can be turned into
 /// a halfedge mesh with nothing repaired on the way.
 ///
-/// Use it on the output of `CGAL::IO::read_polygon_soup()`, before building a
-/// halfedge mesh: `CGAL::IO::read_polygon_mesh()` silently repairs
-/// non-manifold vertices and orientation, and a halfedge data structure cannot
-/// even hold a non-manifold edge or a non-orientable surface.
+/// Use it on the output of `CGAL::IO::read_polygon_soup()` (or of
+/// `read_polygon_soup_file()`), before building a halfedge mesh: a halfedge
+/// data structure cannot even hold a non-manifold edge or a non-orientable
+/// surface, `CGAL::IO::read_polygon_mesh()` only returns `false` on such a
+/// file (CGAL 5.5), without saying why, and
+/// `CGAL::Polygon_mesh_processing::IO::read_polygon_mesh()` repairs
+/// orientation and non-manifold vertices without saying what it changed.
 ///
 /// The checks run in the following order, and the first failing one is
 /// reported:
-///  1. `ERROR_EMPTY_MESH`: there is no polygon.
-///  2. `ERROR_INVALID_VERTEX_INDEX`: a polygon refers to a point that does not
+///  1. `Error_code::ERROR_EMPTY_MESH`: there is no polygon.
+///  2. `Error_code::ERROR_INVALID_VERTEX_INDEX`: a polygon refers to a point that does not
 ///     exist (negative index, or not smaller than the number of points).
-///  3. `ERROR_NON_FINITE_COORDINATE`: a point (used or not) has a NaN or
-///     infinite coordinate; `ERROR_COORDINATE_OUT_OF_RANGE`: the points'
+///  3. `Error_code::ERROR_NON_FINITE_COORDINATE`: a point (used or not) has a NaN or
+///     infinite coordinate; `Error_code::ERROR_COORDINATE_OUT_OF_RANGE`: the points'
 ///     bounding box is less than \f$2^{-200}\f$ across, or a coordinate
 ///     exceeds \f$2^{200}\f$ in magnitude (about 6e-61 and 1.6e60), where
 ///     squared lengths and areas overflow or underflow.
-///  4. `ERROR_NON_TRIANGLE_FACE`: a polygon does not have exactly three vertices.
-///  5. `ERROR_DEGENERATE_FACE`: a triangle repeats an index, or its three points
+///  4. `Error_code::ERROR_NON_TRIANGLE_FACE`: a polygon does not have exactly three vertices.
+///  5. `Error_code::ERROR_DEGENERATE_FACE`: a triangle repeats an index, or its three points
 ///     are collinear (two equal points included), as decided exactly by the
 ///     traits' `Collinear_3`, with no tolerance.
-///  6. `ERROR_NON_MANIFOLD_EDGE`: an undirected edge belongs to more than two
+///  6. `Error_code::ERROR_NON_MANIFOLD_EDGE`: an undirected edge belongs to more than two
 ///     triangles.
 ///  7. Orientation, if two triangles traverse their common edge in the same
 ///     direction: the faces are flipped in a breadth-first traversal of the face
 ///     adjacency to decide whether the surface is orientable. If it is,
-///     `ERROR_INCONSISTENT_ORIENTATION` (the message says how many faces would
-///     need flipping); if not, `ERROR_NON_ORIENTABLE`.
-///  8. `ERROR_NON_MANIFOLD_VERTEX`: the triangles around a point form more than
+///     `Error_code::ERROR_INCONSISTENT_ORIENTATION` (the message says how many faces would
+///     need flipping); if not, `Error_code::ERROR_NON_ORIENTABLE`.
+///  8. `Error_code::ERROR_NON_MANIFOLD_VERTEX`: the triangles around a point form more than
 ///     one fan (a fan being a maximal set of triangles around the point that
 ///     are connected through edges incident to the point).
-///  9. `ERROR_DISCONNECTED`: there is more than one connected component; a point
+///  9. `Error_code::ERROR_DISCONNECTED`: there is more than one connected component; a point
 ///     used by no triangle counts as a component of its own.
 ///
 /// Faces are named by their position in `polygons` and vertices by their
@@ -678,7 +681,7 @@ void check_triangles(const PointIterator points_begin, const std::size_t nv, con
 ///     `Compute_y_3`, `Compute_z_3`, `Equal_3` and `Collinear_3` are used.
 ///     Default: the kernel of the point type, given by `CGAL::Kernel_traits`.
 ///
-/// \return a `Validation_report` with the first problem found (`OK` if none),
+/// \return a `Validation_report` with the first problem found (`Error_code::OK` if none),
 ///         its message, and the number of connected components when it was
 ///         computed (from check 7 on).
 template <class PointRange, class PolygonRange,
@@ -716,7 +719,7 @@ Validation_report validate_polygon_soup(const PointRange& points,
       for(auto it = std::begin(polygon); it != std::end(polygon); ++it) ++size;
       if(size != 3)
       {
-        report.code = ERROR_NON_TRIANGLE_FACE;
+        report.code = Error_code::ERROR_NON_TRIANGLE_FACE;
         std::vector<std::size_t> ids;
         for(const auto& index : polygon) ids.push_back(static_cast<std::size_t>(index));
         std::ostringstream out;
@@ -756,19 +759,19 @@ Validation_report validate_polygon_soup(const PointRange& points,
 ///
 /// The checks run in the following order, and the first failing one is
 /// reported:
-///  1. `ERROR_EMPTY_MESH`: the mesh has no face.
-///  2. `ERROR_NON_TRIANGLE_FACE`: a face does not have exactly three vertices.
-///  3. `ERROR_NON_FINITE_COORDINATE`: a vertex has a NaN or infinite coordinate;
-///     `ERROR_COORDINATE_OUT_OF_RANGE`: the mesh is less than \f$2^{-200}\f$
+///  1. `Error_code::ERROR_EMPTY_MESH`: the mesh has no face.
+///  2. `Error_code::ERROR_NON_TRIANGLE_FACE`: a face does not have exactly three vertices.
+///  3. `Error_code::ERROR_NON_FINITE_COORDINATE`: a vertex has a NaN or infinite coordinate;
+///     `Error_code::ERROR_COORDINATE_OUT_OF_RANGE`: the mesh is less than \f$2^{-200}\f$
 ///     across or a coordinate exceeds \f$2^{200}\f$ in magnitude.
-///  4. `ERROR_DEGENERATE_FACE`: a face repeats a vertex, or its three points are
+///  4. `Error_code::ERROR_DEGENERATE_FACE`: a face repeats a vertex, or its three points are
 ///     collinear (two equal points included), as decided exactly by the traits'
 ///     `Collinear_3`, with no tolerance.
-///  5. `ERROR_NON_MANIFOLD_VERTEX`: walking around a vertex with
+///  5. `Error_code::ERROR_NON_MANIFOLD_VERTEX`: walking around a vertex with
 ///     `halfedges_around_target()` does not reach all the halfedges that point to
 ///     it, or reaches more than one border halfedge (its faces form more than
 ///     one fan).
-///  6. `ERROR_DISCONNECTED`: the faces, connected through their shared edges,
+///  6. `Error_code::ERROR_DISCONNECTED`: the faces, connected through their shared edges,
 ///     form more than one component; a vertex incident to no face counts as a
 ///     component of its own.
 ///
@@ -795,7 +798,7 @@ Validation_report validate_polygon_soup(const PointRange& points,
 ///     Default: the kernel of the point type of the vertex point map, given by
 ///     `CGAL::Kernel_traits`.
 ///
-/// \return a `Validation_report` with the first problem found (`OK` if none),
+/// \return a `Validation_report` with the first problem found (`Error_code::OK` if none),
 ///         its message, and the number of connected components when it was
 ///         computed (check 6).
 template <class TriangleMesh,
@@ -835,7 +838,7 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
   // 1. Empty.
   if(nf == 0)
   {
-    report.code = ERROR_EMPTY_MESH;
+    report.code = Error_code::ERROR_EMPTY_MESH;
     std::ostringstream out;
     out << "the mesh has no face (it has " << nv << " vertices)";
     report.message = out.str();
@@ -873,7 +876,7 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
       }
       if(size != 3)
       {
-        triangles.code = ERROR_NON_TRIANGLE_FACE;
+        triangles.code = Error_code::ERROR_NON_TRIANGLE_FACE;
         std::ostringstream out;
         out << "face " << get(face_index, f) << " has " << size << " vertices (vertices ";
         V::write_list(out, face_vertex_indices(f));
@@ -892,7 +895,7 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
       std::array<double, 3> xyz;
       if(V::has_non_finite_coordinate(get(vpm, v), gt, xyz))
       {
-        points.code = ERROR_NON_FINITE_COORDINATE;
+        points.code = Error_code::ERROR_NON_FINITE_COORDINATE;
         points.message = V::non_finite_message("vertex", get(vertex_index, v), xyz);
         return;
       }
@@ -901,7 +904,7 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
     points.message = extent.out_of_range_message();
     if(!points.message.empty())
     {
-      points.code = ERROR_COORDINATE_OUT_OF_RANGE;
+      points.code = Error_code::ERROR_COORDINATE_OUT_OF_RANGE;
       return;
     }
     for(face_descriptor f : faces(tm))
@@ -918,7 +921,7 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
         continue;
       const std::array<std::size_t, 3> ids = {{ get(vertex_index, v0), get(vertex_index, v1),
                                                 get(vertex_index, v2) }};
-      points.code = ERROR_DEGENERATE_FACE;
+      points.code = Error_code::ERROR_DEGENERATE_FACE;
       points.message = V::degeneracy_message(get(face_index, f), ids,
                                              get(vpm, v0), get(vpm, v1), get(vpm, v2), gt);
       return;
@@ -979,7 +982,7 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
       if(start != Graph_traits::null_halfedge())
         walk(start, incoming[i], reached, borders);
       if(reached == incoming[i] && borders <= 1) continue;
-      umbrellas.code = ERROR_NON_MANIFOLD_VERTEX;
+      umbrellas.code = Error_code::ERROR_NON_MANIFOLD_VERTEX;
       std::ostringstream out;
       out << "vertex " << i << " is non-manifold: its faces form more than one fan (";
       if(reached != incoming[i])
@@ -1066,7 +1069,7 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
   report.number_of_components = component_sizes.size() + isolated;
   if(report.number_of_components > 1)
   {
-    report.code = ERROR_DISCONNECTED;
+    report.code = Error_code::ERROR_DISCONNECTED;
     report.message = V::disconnected_message(component_sizes, isolated,
                                              isolated == 0 ? V::none : get(vertex_index, first_isolated),
                                              "vertex", "vertices");

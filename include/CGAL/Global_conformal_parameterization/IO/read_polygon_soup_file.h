@@ -41,8 +41,8 @@ namespace Global_conformal_parameterization {
 /// Outcome of `read_polygon_soup_file()`.
 struct File_read_report
 {
-  /// `OK` when the file was read, otherwise what went wrong.
-  Error_code code = OK;
+  /// `Error_code::OK` when the file was read, otherwise what went wrong.
+  Error_code code = Error_code::OK;
 
   /// Empty on success; otherwise names the file and the problem, with the
   /// line (text formats) or byte offset (binary formats) where it was found.
@@ -58,8 +58,8 @@ struct File_read_report
   std::vector<std::string> notes;
 
   /// \brief tells whether the file was read.
-  /// \return `true` if and only if `code` is `OK`.
-  bool is_valid() const { return code == OK; }
+  /// \return `true` if and only if `code` is `Error_code::OK`.
+  bool is_valid() const { return code == Error_code::OK; }
 };
 
 namespace internal {
@@ -200,7 +200,7 @@ struct Reader_state
   }
   bool fail_at_line(std::size_t line, const std::string& what)
   {
-    return fail(ERROR_MALFORMED_FILE, "line " + std::to_string(line) + ": " + what);
+    return fail(Error_code::ERROR_MALFORMED_FILE, "line " + std::to_string(line) + ": " + what);
   }
 };
 
@@ -295,19 +295,19 @@ bool read_off_binary(const char* begin, const char* end, const Off_header& h, Re
     return true;
   };
   if(h.colour)
-    return state.fail(ERROR_UNSUPPORTED_FILE_FEATURE,
+    return state.fail(Error_code::ERROR_UNSUPPORTED_FILE_FEATURE,
                       "binary OFF with vertex colours (COFF BINARY) is not read: the size of its colour records is "
                       "not settled (Geomview writes four floats, CGAL 5.5 reads three)");
   std::uint32_t nv, nf, ne;
   if(!read_u32(nv) || !read_u32(nf) || !read_u32(ne))
-    return state.fail(ERROR_MALFORMED_FILE, "the binary OFF header ends before its three counts");
+    return state.fail(Error_code::ERROR_MALFORMED_FILE, "the binary OFF header ends before its three counts");
   if(std::int32_t(nv) < 0 || std::int32_t(nf) < 0)
-    return state.fail(ERROR_MALFORMED_FILE, "the binary OFF header declares a negative count of vertices or faces");
+    return state.fail(Error_code::ERROR_MALFORMED_FILE, "the binary OFF header declares a negative count of vertices or faces");
   const std::size_t floats_per_vertex = (h.homogeneous ? 4 : 3) + (h.normal ? 3 : 0) + (h.texture ? 2 : 0);
   // A face is at least its vertex count and its colour count.
   if(!count_fits(nv, 4 * floats_per_vertex, std::size_t(end - p)) ||
      !count_fits(nf, 8, std::size_t(end - p) - std::min(std::size_t(end - p), std::size_t(nv) * 4 * floats_per_vertex)))
-    return state.fail(ERROR_MALFORMED_FILE,
+    return state.fail(Error_code::ERROR_MALFORMED_FILE,
                       "the binary OFF header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                       " faces, more than its " + std::to_string(end - p) + " bytes of data can hold");
   points.reserve(points.size() + nv);
@@ -324,10 +324,10 @@ bool read_off_binary(const char* begin, const char* end, const Off_header& h, Re
   {
     std::uint32_t k;
     if(!read_u32(k))
-      return state.fail(ERROR_MALFORMED_FILE, "the file ends at byte " + offset() + ", in face " + std::to_string(f) +
+      return state.fail(Error_code::ERROR_MALFORMED_FILE, "the file ends at byte " + offset() + ", in face " + std::to_string(f) +
                                               " of the " + std::to_string(nf) + " the header declares");
     if(std::size_t(k) > std::size_t(end - p) / 4)
-      return state.fail(ERROR_MALFORMED_FILE, "face " + std::to_string(f) + " at byte " + offset() + " declares " +
+      return state.fail(Error_code::ERROR_MALFORMED_FILE, "face " + std::to_string(f) + " at byte " + offset() + " declares " +
                                               std::to_string(k) + " vertices, more than the file holds");
     Polygon polygon;
     for(std::uint32_t j = 0; j < k; ++j)
@@ -335,14 +335,14 @@ bool read_off_binary(const char* begin, const char* end, const Off_header& h, Re
       std::uint32_t index;
       read_u32(index);
       if(index >= nv)
-        return state.fail(ERROR_INVALID_VERTEX_INDEX,
+        return state.fail(Error_code::ERROR_INVALID_VERTEX_INDEX,
                           "face " + std::to_string(f) + " refers to vertex " + std::to_string(std::int32_t(index)) +
                           ", but the file has " + std::to_string(nv) + " vertices");
       push_index(polygon, first_point + index);
     }
     std::uint32_t colours;
     if(!read_u32(colours) || std::size_t(colours) > std::size_t(end - p) / 4)
-      return state.fail(ERROR_MALFORMED_FILE, "the colour count of face " + std::to_string(f) + " at byte " + offset() +
+      return state.fail(Error_code::ERROR_MALFORMED_FILE, "the colour count of face " + std::to_string(f) + " at byte " + offset() +
                                               " is missing or larger than the file");
     p += 4 * std::size_t(colours);
     polygons.push_back(polygon);
@@ -370,7 +370,7 @@ bool read_off(const char* begin, const char* end, Reader_state& state, PointRang
         return state.fail_at_line(in.line(), "nOFF needs the dimension after its keyword");
       h.dimension = int(std::min<long long>(d, 1000));
       if(h.dimension != 3)
-        return state.fail(ERROR_UNSUPPORTED_FILE_FEATURE,
+        return state.fail(Error_code::ERROR_UNSUPPORTED_FILE_FEATURE,
                           "vertices of dimension " + std::to_string(d) + " (nOFF) are not read; only 3 is");
     }
     if(!in.at_line_end())
@@ -464,7 +464,7 @@ bool read_off(const char* begin, const char* end, Reader_state& state, PointRang
                                                        : "vertex " + quoted(t) + " of face " + std::to_string(f) +
                                                            " is not an integer");
       if(index < 0 || static_cast<unsigned long long>(index) >= nv)
-        return state.fail(ERROR_INVALID_VERTEX_INDEX,
+        return state.fail(Error_code::ERROR_INVALID_VERTEX_INDEX,
                           "line " + std::to_string(in.line()) + ": face " + std::to_string(f) + " refers to vertex " +
                           std::to_string(index) + ", but the valid vertex indices are 0 to " +
                           (nv == 0 ? std::string("none (there is no vertex)") : std::to_string(nv - 1)));
@@ -527,7 +527,7 @@ bool read_obj(const char* begin, const char* end, Reader_state& state, PointRang
         if(index < 0)
         {
           if(-index > read_so_far)
-            return state.fail(ERROR_INVALID_VERTEX_INDEX,
+            return state.fail(Error_code::ERROR_INVALID_VERTEX_INDEX,
                               "line " + std::to_string(line) + ": face corner " + quoted(corner) + " refers back " +
                               std::to_string(-index) + " vertices, but only " + std::to_string(read_so_far) +
                               " were defined before it");
@@ -558,14 +558,14 @@ bool read_obj(const char* begin, const char* end, Reader_state& state, PointRang
   }
   const std::size_t read_points = points.size() - first_point;
   if(read_points == 0 && polygons.size() == first_polygon)
-    return state.fail(ERROR_MALFORMED_FILE, unknown != 0 ? "no OBJ vertex (v) or face (f); line " +
+    return state.fail(Error_code::ERROR_MALFORMED_FILE, unknown != 0 ? "no OBJ vertex (v) or face (f); line " +
                                                              std::to_string(first_unknown_line) + " starts with " +
                                                              first_unknown
                                                          : "no OBJ vertex (v) or face (f)");
   for(std::size_t f = first_polygon; f < polygons.size(); ++f)
     for(auto index : polygons[f])
       if(std::size_t(index) >= points.size())
-        return state.fail(ERROR_INVALID_VERTEX_INDEX, "a face refers to vertex " + std::to_string(std::size_t(index) - first_point + 1) +
+        return state.fail(Error_code::ERROR_INVALID_VERTEX_INDEX, "a face refers to vertex " + std::to_string(std::size_t(index) - first_point + 1) +
                                                       " (numbered from 1), but the file has " +
                                                       std::to_string(read_points) + " vertices");
   if(polylines != 0)
@@ -792,7 +792,7 @@ bool read_ply(const char* begin, const char* end, Reader_state& state, PointRang
     in.skip_line();
   }
   if(!has_format)
-    return state.fail(ERROR_MALFORMED_FILE, "the PLY header has no format line");
+    return state.fail(Error_code::ERROR_MALFORMED_FILE, "the PLY header has no format line");
   const std::size_t body_line = in.line() + 1;
   Ply_values values(in.after_line(), end, encoding, body_line);
 
@@ -853,7 +853,7 @@ bool read_ply(const char* begin, const char* end, Reader_state& state, PointRang
         const Ply_property& p = e.properties[k];
         double value = 0;
         if(!values.read(p.is_list() ? p.count_type : p.type, value))
-          return state.fail(ERROR_MALFORMED_FILE, values.where() + ": the data ends, or a value is not a number, in '" +
+          return state.fail(Error_code::ERROR_MALFORMED_FILE, values.where() + ": the data ends, or a value is not a number, in '" +
                                                   e.name + "' " + std::to_string(r) + " of the " +
                                                   std::to_string(e.count) + " the header declares");
         if(!p.is_list())
@@ -867,7 +867,7 @@ bool read_ply(const char* begin, const char* end, Reader_state& state, PointRang
           std::ostringstream out;
           out << values.where() << ": '" << e.name << "' " << r << " declares a list of " << std::setprecision(15)
               << value << " items, more than the rest of the file holds";
-          return state.fail(ERROR_MALFORMED_FILE, out.str());
+          return state.fail(Error_code::ERROR_MALFORMED_FILE, out.str());
         }
         const std::size_t n = std::size_t(value);
         const bool keep = int(k) == index_list;
@@ -875,7 +875,7 @@ bool read_ply(const char* begin, const char* end, Reader_state& state, PointRang
         for(std::size_t j = 0; j < n; ++j)
         {
           if(!values.read(p.type, value))
-            return state.fail(ERROR_MALFORMED_FILE, values.where() + ": the data ends, or a value is not a number, in '" +
+            return state.fail(Error_code::ERROR_MALFORMED_FILE, values.where() + ": the data ends, or a value is not a number, in '" +
                                                     e.name + "' " + std::to_string(r));
           if(!keep) continue;
           // A strip of unsigned indices restarts at the type's largest value.
@@ -892,7 +892,7 @@ bool read_ply(const char* begin, const char* end, Reader_state& state, PointRang
         for(long long index : list)
         {
           if(index < 0)
-            return state.fail(ERROR_INVALID_VERTEX_INDEX, "face " + std::to_string(r) + " refers to vertex " +
+            return state.fail(Error_code::ERROR_INVALID_VERTEX_INDEX, "face " + std::to_string(r) + " refers to vertex " +
                                                           std::to_string(index));
           push_index(polygon, first_point + std::size_t(index));
         }
@@ -903,11 +903,11 @@ bool read_ply(const char* begin, const char* end, Reader_state& state, PointRang
     }
   }
   if(!has_vertices)
-    return state.fail(ERROR_MALFORMED_FILE, "the PLY file has no vertex element");
+    return state.fail(Error_code::ERROR_MALFORMED_FILE, "the PLY file has no vertex element");
   for(std::size_t f = first_polygon; f < polygons.size(); ++f)
     for(auto index : polygons[f])
       if(std::size_t(index) >= points.size())
-        return state.fail(ERROR_INVALID_VERTEX_INDEX, "a face refers to vertex " +
+        return state.fail(Error_code::ERROR_INVALID_VERTEX_INDEX, "a face refers to vertex " +
                                                       std::to_string(std::size_t(index) - first_point) + ", but the file has " +
                                                       std::to_string(points.size() - first_point) + " vertices");
   if(strips != 0)
@@ -962,19 +962,19 @@ inline std::string guess_format(const std::string& bytes)
 /// Numbers are parsed independently of the process's locale.
 ///
 /// The errors, each with a message naming the file and, in a text file, the line:
-///  - `ERROR_FILE_NOT_FOUND`: no file of that name;
-///  - `ERROR_FILE_NOT_READABLE`: it exists but cannot be read (permissions, a directory);
-///  - `ERROR_UNKNOWN_FILE_FORMAT`: an extension that is none of the above
+///  - `Error_code::ERROR_FILE_NOT_FOUND`: no file of that name;
+///  - `Error_code::ERROR_FILE_NOT_READABLE`: it exists but cannot be read (permissions, a directory);
+///  - `Error_code::ERROR_UNKNOWN_FILE_FORMAT`: an extension that is none of the above
 ///    (the message suggests one when the contents look like a known format);
-///  - `ERROR_EMPTY_FILE`: the file has no byte other than white space;
-///  - `ERROR_UNSUPPORTED_FILE_FEATURE`: a valid file using a feature that is not
+///  - `Error_code::ERROR_EMPTY_FILE`: the file has no byte other than white space;
+///  - `Error_code::ERROR_UNSUPPORTED_FILE_FEATURE`: a valid file using a feature that is not
 ///    read (nOFF of a dimension other than 3, binary COFF);
-///  - `ERROR_MALFORMED_FILE`: a syntax error, a truncated file, or a header
+///  - `Error_code::ERROR_MALFORMED_FILE`: a syntax error, a truncated file, or a header
 ///    that declares more than the file holds;
-///  - `ERROR_INVALID_VERTEX_INDEX`: a face refers to a vertex the file does not have.
+///  - `Error_code::ERROR_INVALID_VERTEX_INDEX`: a face refers to a vertex the file does not have.
 ///
 /// A file that is read but holds no face is not an error here; the
-/// validation reports it (`ERROR_EMPTY_MESH`).
+/// validation reports it (`Error_code::ERROR_EMPTY_MESH`).
 ///
 /// \tparam PointRange a model of `BackInsertionSequence` whose value type is a
 ///         point type constructible from three `double`s (such as a CGAL kernel's `Point_3`).
@@ -996,34 +996,34 @@ File_read_report read_polygon_soup_file(const std::string& path, PointRange& poi
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
   if(status.type() == std::filesystem::file_type::not_found)
   {
-    state.fail(ERROR_FILE_NOT_FOUND, "no such file");
+    state.fail(Error_code::ERROR_FILE_NOT_FOUND, "no such file");
     return report;
   }
   if(ec)
   {
-    state.fail(ERROR_FILE_NOT_READABLE, ec.message());
+    state.fail(Error_code::ERROR_FILE_NOT_READABLE, ec.message());
     return report;
   }
   if(std::filesystem::is_directory(status))
   {
-    state.fail(ERROR_FILE_NOT_READABLE, "is a directory, not a file");
+    state.fail(Error_code::ERROR_FILE_NOT_READABLE, "is a directory, not a file");
     return report;
   }
   std::ifstream file(path, std::ios::binary);
   if(!file)
   {
-    state.fail(ERROR_FILE_NOT_READABLE, std::string("cannot be opened: ") + std::strerror(errno));
+    state.fail(Error_code::ERROR_FILE_NOT_READABLE, std::string("cannot be opened: ") + std::strerror(errno));
     return report;
   }
   std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   if(file.bad())
   {
-    state.fail(ERROR_FILE_NOT_READABLE, "a read error occurred");
+    state.fail(Error_code::ERROR_FILE_NOT_READABLE, "a read error occurred");
     return report;
   }
   if(std::all_of(bytes.begin(), bytes.end(), [](char c) { return R::Text_cursor::is_blank(c); }))
   {
-    state.fail(ERROR_EMPTY_FILE, bytes.empty() ? "the file is empty (0 bytes)"
+    state.fail(Error_code::ERROR_EMPTY_FILE, bytes.empty() ? "the file is empty (0 bytes)"
                                                : "the file holds only white space (" + std::to_string(bytes.size()) +
                                                  " bytes)");
     return report;
@@ -1061,7 +1061,7 @@ File_read_report read_polygon_soup_file(const std::string& path, PointRange& poi
     read = extension == ".stl" ? CGAL::IO::read_STL(in, read_points, faces)
                                : CGAL::IO::read_GOCAD(in, read_points, faces);
     if(!read)
-      state.fail(ERROR_MALFORMED_FILE, "CGAL's " + report.format + " reader cannot parse it");
+      state.fail(Error_code::ERROR_MALFORMED_FILE, "CGAL's " + report.format + " reader cannot parse it");
     else
     {
       for(const std::vector<std::size_t>& f : faces)
@@ -1076,7 +1076,7 @@ File_read_report read_polygon_soup_file(const std::string& path, PointRange& poi
   else
   {
     const std::string guess = R::guess_format(bytes);
-    state.fail(ERROR_UNKNOWN_FILE_FORMAT,
+    state.fail(Error_code::ERROR_UNKNOWN_FILE_FORMAT,
                (extension.empty() ? std::string("the file name has no extension")
                                   : "unknown extension " + R::quoted(extension)) +
                "; the formats read are OFF (.off), OBJ (.obj), PLY (.ply), STL (.stl) and GOCAD (.ts)" +

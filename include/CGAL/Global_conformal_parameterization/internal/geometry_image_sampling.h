@@ -69,7 +69,7 @@ struct Chart_triangles
 {
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
 
-  Error_code code = OK;
+  Error_code code = Error_code::OK;
   std::string message;
   std::vector<Vector_3d> points;             // one per vertex, in vertices(tm) order
   std::vector<Vector_3d> normals;            // unit, one per vertex
@@ -92,7 +92,7 @@ Chart_triangles<TriangleMesh> extract_chart_triangles(const TriangleMesh& tm, Ve
     result.points.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
     if(!is_finite(result.points.back()))
     {
-      result.code = ERROR_NON_FINITE_COORDINATE;
+      result.code = Error_code::ERROR_NON_FINITE_COORDINATE;
       result.message = "vertex " + std::to_string(result.points.size() - 1) + " has a non-finite coordinate";
       return result;
     }
@@ -104,7 +104,7 @@ Chart_triangles<TriangleMesh> extract_chart_triangles(const TriangleMesh& tm, Ve
     const typename GT::halfedge_descriptor h = halfedge(f, tm);
     if(next(next(next(h, tm), tm), tm) != h)
     {
-      result.code = ERROR_NON_TRIANGLE_FACE;
+      result.code = Error_code::ERROR_NON_TRIANGLE_FACE;
       result.message = "face " + std::to_string(fi) + " is not a triangle";
       return result;
     }
@@ -120,7 +120,7 @@ Chart_triangles<TriangleMesh> extract_chart_triangles(const TriangleMesh& tm, Ve
   }
   if(result.triangles.empty())
   {
-    result.code = ERROR_WRONG_PARAMETER;
+    result.code = Error_code::ERROR_WRONG_PARAMETER;
     result.message = "chart " + std::to_string(chart) + " has no face";
     return result;
   }

@@ -465,12 +465,12 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   if(concurrent)
     basis.timings.homology_wait_ms = elapsed_ms(clock);
   if(!homology_ok)
-    return ERROR_TOPOLOGY_CHECK_FAILED;
+    return Error_code::ERROR_TOPOLOGY_CHECK_FAILED;
   clock = std::chrono::steady_clock::now();
   if(!factored)
   {
     message = "the factorization of the cotangent Laplacian failed";
-    return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
   }
   const int rank = int(topology.cocycles.size());
   const int g = rank / 2;
@@ -488,7 +488,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
     if(!solve_columns(solver, denominator, rhs, basis.potentials.middleCols(Eigen::Index(k0), Eigen::Index(count))))
     {
       message = "a back-solve with the cotangent Laplacian failed";
-      return ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+      return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
     }
   }
 
@@ -555,7 +555,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (im + im.transpose())).eigenvalues().minCoeff();
   basis.timings.dense_ms += elapsed_ms(dense_clock);
   basis.timings.periods_ms = elapsed_ms(clock);
-  return OK;
+  return Error_code::OK;
 }
 
 } // namespace internal
