@@ -48,6 +48,8 @@
 
 #include <CGAL/global_conformal_parameterization.h>
 #include <CGAL/Global_conformal_parameterization/IO/write_png.h>
+#include <CGAL/Global_conformal_parameterization/draw_parameterization.h>
+#include <CGAL/Global_conformal_parameterization/geometry_image.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>

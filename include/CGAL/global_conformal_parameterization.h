@@ -5,8 +5,12 @@
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_H
 
 /// \file global_conformal_parameterization.h
-/// Umbrella header: includes every public header of the package but
-/// `IO/write_png.h`, which needs libpng.
+/// Umbrella header of the core: reading, validation, topology, one-forms,
+/// maps, the atlas, genus-0 maps and topology modification. The parts few
+/// programs use are left out, to be included where needed:
+/// `geometry_image.h` (geometry images), `draw_parameterization.h` and
+/// `IO/write_png.h` (pictures; the latter needs libpng) and `make_surfaces.h`
+/// (surface generators). Compile costs: section "Compile Cost" of the manual.
 
 #include <CGAL/Global_conformal_parameterization/version.h>
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
@@ -23,12 +27,9 @@
 #include <CGAL/Global_conformal_parameterization/Branched_map.h>
 #include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
-#include <CGAL/Global_conformal_parameterization/geometry_image.h>
-#include <CGAL/Global_conformal_parameterization/draw_parameterization.h>
 #include <CGAL/Global_conformal_parameterization/global_conformal_map.h>
 #include <CGAL/Global_conformal_parameterization/genus_zero_maps.h>
 #include <CGAL/Global_conformal_parameterization/punch_holes.h>
 #include <CGAL/Global_conformal_parameterization/modify_topology.h>
-#include <CGAL/Global_conformal_parameterization/make_surfaces.h>
 
 #endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_H

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# measure.sh: the CPU time and peak memory of the compiler on three minimal
+# programs (issue 24, item 7): a CGAL baseline (Surface_mesh, its reader and
+# Surface_mesh_parameterization's default parameterize()), the same reading a
+# mesh into Holomorphic_one_forms through its own header, and through the
+# umbrella header. GCC, -O2, the package's flags without CHOLMOD.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+root=../..
+flags="-std=c++17 -O2 -DNDEBUG -DBOOST_ALL_NO_LIB -DCGAL_USE_GMPXX=1 -I$root/include -isystem /usr/include/eigen3 -frounding-math"
+for program in cgal_baseline forms_only umbrella; do
+  /usr/bin/time -f "$program: %U s user, %M KB peak" g++ $flags -c $program.cpp -o /dev/null
+done
