@@ -6,7 +6,9 @@
 # corpus test/fuzz/corpus/ and keeps the inputs that reach new code in
 # build-fuzz/corpus/; an input that crashes or trips a sanitizer is written to
 # build-fuzz/findings/. Not part of CI; scripts/install_dependencies.sh --fuzz
-# installs clang.
+# installs clang. GCP_FUZZ_KEEP_GOING=1 runs libFuzzer's fork mode on JOBS
+# processes instead, which writes each finding and goes on until SECONDS have
+# passed (without it the run stops at the first finding).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -34,6 +36,11 @@ done
 
 # -rss_limit_mb and -malloc_limit_mb: an input whose header made the reader
 # allocate far beyond its size is a finding, not a slow run.
+if [[ "${GCP_FUZZ_KEEP_GOING:-0}" == 1 ]]; then
+  parallel=(-fork="$jobs" -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1)
+else
+  parallel=(-jobs="$jobs" -workers="$jobs")
+fi
 "$target" build-fuzz/corpus build-fuzz/seeds \
-  -max_total_time="$seconds" -jobs="$jobs" -workers="$jobs" -max_len=65536 -timeout=30 \
+  -max_total_time="$seconds" "${parallel[@]}" -max_len=65536 -timeout=30 \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -artifact_prefix=build-fuzz/findings/ -print_final_stats=1
