@@ -138,6 +138,11 @@ write("torus_flipped_face.off", off(tp, [tuple(reversed(f)) if k == 7 else f for
 zp = list(tp)
 zp[tf[0][2]] = tuple((a + b) / 2 for a, b in zip(tp[tf[0][0]], tp[tf[0][1]]))  # face 0 collinear
 write("torus_zero_area_face.off", off(zp, tf))
+# Faces too small for double precision in a box of normal size (found by the
+# fuzzer: a valid result with a NaN period matrix): the torus scaled by 1e-300
+# with one point left at its unscaled place.
+sp, sf = torus(scale=1e-300)
+write("torus_1e-300_faces_in_unit_box.off", off([tp[0]] + sp[1:], sf))
 write("face_repeats_vertex.off", off(tetra[0], [(0, 0, 1)] + tetra[1]))
 write("all_points_equal.off", off([(1, 1, 1)] * 4, tetra[1]))
 

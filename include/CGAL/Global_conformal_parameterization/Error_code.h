@@ -25,7 +25,7 @@ enum class Error_code : int
   ERROR_NON_TRIANGLE_FACE,         ///< A face does not have exactly three vertices.
   ERROR_INVALID_VERTEX_INDEX,      ///< A polygon of a soup refers to a point that does not exist.
   ERROR_NON_FINITE_COORDINATE,     ///< A point has a NaN or infinite coordinate.
-  ERROR_DEGENERATE_FACE,           ///< A face is collinear (zero area, decided with exact predicates) or repeats a vertex.
+  ERROR_DEGENERATE_FACE,           ///< A face is collinear (zero area, decided with exact predicates), repeats a vertex, or is too small for double precision (an edge below 2^-200, an area below 2^-401).
   ERROR_NON_MANIFOLD_EDGE,         ///< An edge is shared by more than two faces.
   ERROR_NON_MANIFOLD_VERTEX,       ///< The faces around a vertex form more than one fan.
   ERROR_INCONSISTENT_ORIENTATION,  ///< Orientable, but two faces traverse a shared edge in the same direction.

@@ -176,9 +176,36 @@ struct Extent
   }
 };
 
+// A triangle that is not degenerate exactly but too small for double
+// precision: an edge shorter than 2^-200 or twice its area below 2^-400 (the
+// scales below which Extent refuses a whole mesh). A mesh of normal size may
+// hold such a face (points 1e-300 apart in a unit box): its squared lengths,
+// area and cotangents underflow and the forms become NaN. Computed in double
+// from the points' rounded coordinates (each at most 2^200 in magnitude, so
+// nothing here overflows).
+template <class Point, class Traits>
+bool is_too_small_for_double(const Point& p0, const Point& p1, const Point& p2, const Traits& gt)
+{
+  std::array<double, 3> a, b, c;
+  has_non_finite_coordinate(p0, gt, a);
+  has_non_finite_coordinate(p1, gt, b);
+  has_non_finite_coordinate(p2, gt, c);
+  const double e[3][3] = {{b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                          {c[0] - b[0], c[1] - b[1], c[2] - b[2]},
+                          {a[0] - c[0], a[1] - c[1], a[2] - c[2]}};
+  const double smallest = Extent::smallest(), smallest_squared = smallest * smallest;
+  for(int i = 0; i < 3; ++i)
+    if(!(e[i][0] * e[i][0] + e[i][1] * e[i][1] + e[i][2] * e[i][2] >= smallest_squared))
+      return true;
+  const double n[3] = {e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
+                       e[0][0] * e[1][1] - e[0][1] * e[1][0]};
+  return !(n[0] * n[0] + n[1] * n[1] + n[2] * n[2] >= smallest_squared * smallest_squared);
+}
+
 // Degeneracy of a triangle with vertex indices `ids` and points `p0, p1, p2`:
-// returns an empty string if the triangle is not degenerate. (The message is
-// only built for a degenerate triangle: this runs once per face.)
+// returns an empty string if the triangle is not degenerate, exactly or for
+// double precision (is_too_small_for_double()). (The message is only built
+// for a degenerate triangle: this runs once per face.)
 template <class Point, class Traits>
 std::string degeneracy_message(std::size_t face_index,
                                const std::array<std::size_t, 3>& ids,
@@ -192,7 +219,8 @@ std::string degeneracy_message(std::size_t face_index,
   if(repeated < 0)
     for(int i = 0; i < 3 && coincident < 0; ++i)
       if(gt.equal_3_object()(*p[i], *p[(i + 1) % 3])) coincident = i;
-  if(repeated < 0 && coincident < 0 && !gt.collinear_3_object()(p0, p1, p2))
+  const bool collinear = repeated < 0 && coincident < 0 && gt.collinear_3_object()(p0, p1, p2);
+  if(repeated < 0 && coincident < 0 && !collinear && !is_too_small_for_double(p0, p1, p2, gt))
     return std::string();
 
   std::ostringstream out;
@@ -206,8 +234,11 @@ std::string degeneracy_message(std::size_t face_index,
     out << "vertices " << (std::min)(a, b) << " and " << (std::max)(a, b)
         << " are at the same position";
   }
-  else
+  else if(collinear)
     out << "its three vertices are collinear";
+  else
+    out << "it is too small for double precision (an edge shorter than 2^-200, about 6e-61, or an area "
+           "below 2^-401), where its squared lengths and cotangents underflow";
   return out.str();
 }
 
@@ -648,7 +679,9 @@ void check_triangles(const PointIterator points_begin, const std::size_t nv, con
 ///  4. `Error_code::ERROR_NON_TRIANGLE_FACE`: a polygon does not have exactly three vertices.
 ///  5. `Error_code::ERROR_DEGENERATE_FACE`: a triangle repeats an index, or its three points
 ///     are collinear (two equal points included), as decided exactly by the
-///     traits' `Collinear_3`, with no tolerance.
+///     traits' `Collinear_3`, with no tolerance; or, in double precision, an
+///     edge is shorter than \f$2^{-200}\f$ or the area is below \f$2^{-401}\f$
+///     (where squared lengths and cotangents underflow).
 ///  6. `Error_code::ERROR_NON_MANIFOLD_EDGE`: an undirected edge belongs to more than two
 ///     triangles.
 ///  7. Orientation, if two triangles traverse their common edge in the same
@@ -766,7 +799,9 @@ Validation_report validate_polygon_soup(const PointRange& points,
 ///     across or a coordinate exceeds \f$2^{200}\f$ in magnitude.
 ///  4. `Error_code::ERROR_DEGENERATE_FACE`: a face repeats a vertex, or its three points are
 ///     collinear (two equal points included), as decided exactly by the traits'
-///     `Collinear_3`, with no tolerance.
+///     `Collinear_3`, with no tolerance; or, in double precision, an edge is
+///     shorter than \f$2^{-200}\f$ or the area is below \f$2^{-401}\f$ (where
+///     squared lengths and cotangents underflow).
 ///  5. `Error_code::ERROR_NON_MANIFOLD_VERTEX`: walking around a vertex with
 ///     `halfedges_around_target()` does not reach all the halfedges that point to
 ///     it, or reaches more than one border halfedge (its faces form more than
@@ -917,7 +952,8 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
          !gt.equal_3_object()(get(vpm, v0), get(vpm, v1)) &&
          !gt.equal_3_object()(get(vpm, v1), get(vpm, v2)) &&
          !gt.equal_3_object()(get(vpm, v2), get(vpm, v0)) &&
-         !gt.collinear_3_object()(get(vpm, v0), get(vpm, v1), get(vpm, v2)))
+         !gt.collinear_3_object()(get(vpm, v0), get(vpm, v1), get(vpm, v2)) &&
+         !V::is_too_small_for_double(get(vpm, v0), get(vpm, v1), get(vpm, v2), gt))
         continue;
       const std::array<std::size_t, 3> ids = {{ get(vertex_index, v0), get(vertex_index, v1),
                                                 get(vertex_index, v2) }};

@@ -493,6 +493,15 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   }
 
   basis.timings.solves_ms = elapsed_ms(clock);
+  // A solver may succeed on a Laplacian whose weights overflowed or lost
+  // their digits (faces far too small or too thin for double precision):
+  // nothing non-finite is reported as a result.
+  if(!basis.potentials.allFinite())
+  {
+    message = "the back-solves with the cotangent Laplacian gave a non-finite potential (faces too small or too "
+              "thin for double precision)";
+    return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+  }
   clock = std::chrono::steady_clock::now();
 
   basis.residuals = Form_residuals();
@@ -525,6 +534,12 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
                          I * (P * L.leftCols(g)).cast<std::complex<double> >()) * A_inv;
 
   basis.timings.dense_ms = elapsed_ms(dense_clock);
+  if(!basis.period_matrix.allFinite() || !basis.normalization.allFinite())
+  {
+    message = "the period matrix is not finite: the Gram matrix of the harmonic forms is singular in double "
+              "precision (faces too small or too thin)";
+    return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+  }
 
   // Residuals, the forms split between two threads on large enough problems
   // (each form is independent, and the largest of the values is the same
