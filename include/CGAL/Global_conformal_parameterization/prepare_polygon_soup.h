@@ -684,8 +684,22 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
       faces_before = mesh.number_of_faces();
       report.needle_faces = count_needles();
       // No cap is removed: a cap threshold of -1 (a cosine) is an angle of 180 degrees.
+      // The border edges are passed as constrained: CGAL 5.5.1's
+      // experimental::remove_almost_degenerate_faces() collapses a needle
+      // whose face has a border edge, leaves a halfedge of a removed face in
+      // its queue that is then a border halfedge, and reads the face of it
+      // (null: a read far outside the face array, found by the fuzzer). With
+      // the border constrained, no collapse touches a border vertex, so the
+      // needles along the border stay.
       if(report.needle_faces != 0)
-        PMP::experimental::remove_almost_degenerate_faces(mesh, -1., options.needle_ratio, 0.);
+      {
+        auto border = mesh.template add_property_map<typename Mesh::Edge_index, bool>("e:gcp_border", false).first;
+        for(auto e : edges(mesh))
+          border[e] = CGAL::is_border(e, mesh);
+        PMP::experimental::remove_almost_degenerate_faces(mesh, -1., options.needle_ratio, 0.,
+                                                          CGAL::parameters::edge_is_constrained_map(border));
+        mesh.remove_property_map(border);
+      }
       report.needle_faces_left = count_needles();
       report.faces_removed_with_needles = faces_before - mesh.number_of_faces();
     }
