@@ -659,7 +659,10 @@ bool punch_holes_automatically(Mesh& mesh, const Options& options, const Solver&
   j["seeds"] = nlohmann::json::array();
   for(const auto& p : r.seeds)
     j["seeds"].push_back({p.x(), p.y(), p.z()});
-  j["rejected_non_uniformity"] = r.rejected_non_uniformity; // NaN is written as null
+  // NaN (no step was tried and refused) is left out: a null in a successful
+  // report is a NaN result to the fuzz corpus tests and generated_run.py.
+  if(std::isfinite(r.rejected_non_uniformity))
+    j["rejected_non_uniformity"] = r.rejected_non_uniformity;
   j["time_ms"] = elapsed_ms(start);
   std::cout << "topology modification: " << r.holes_punched() << " holes (" << GCP::topology_modification_stop_name(r.stop)
             << "), non-uniformity " << r.non_uniformity.front() << " -> " << r.non_uniformity.back() << "\n";
