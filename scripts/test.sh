@@ -3,7 +3,9 @@
 # warnings are errors), and runs the whole test suite; then the sanitizer
 # stage: gcparam built again with AddressSanitizer and
 # UndefinedBehaviorSanitizer (build-sanitize/, GCP_SANITIZE), and gcparam's
-# cases and the fuzz corpus run there (any sanitizer report fails).
+# cases and the fuzz corpus run there (any sanitizer report fails), and a
+# ThreadSanitizer build of test/tsan/two_threads.cpp runs two pipelines on
+# two threads at once.
 # GCP_SKIP_SANITIZER_STAGE=1 leaves the stage out. The unit tests are left
 # out of this stage to keep CI under 45 minutes on 2 cores: built with the
 # sanitizers they took more than 17 minutes (test_forms.cpp alone more than
@@ -28,5 +30,11 @@ if [[ "${GCP_SKIP_SANITIZER_STAGE:-0}" != 1 ]]; then
   [[ $unit_tests == ON ]] && targets+=(gcp_tests)
   cmake --build build-sanitize --target "${targets[@]}" -j"$(nproc)"
   ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)"
+  # ThreadSanitizer: two Holomorphic_one_forms on two threads at once give
+  # the bits of one after the other (test/tsan/two_threads.cpp), with Eigen's
+  # solver: CHOLMOD and libgomp are not instrumented, and their reports are false.
+  g++ -std=c++17 -O1 -g -fsanitize=thread -frounding-math -Iinclude -isystem /usr/include/eigen3 \
+    test/tsan/two_threads.cpp -o build-sanitize/two_threads -lgmpxx -lmpfr -lgmp -lpthread
+  TSAN_OPTIONS=halt_on_error=1:exitcode=66 build-sanitize/two_threads data 2
   echo "test.sh: the sanitizer stage took $(( $(date +%s) - start )) s"
 fi

@@ -28,11 +28,10 @@ namespace GCP = CGAL::Global_conformal_parameterization;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_2 Point_2;
 typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
-#if defined(TSAN_DRIVER_LDLT)
-typedef GCP::Holomorphic_one_forms<Mesh, GCP::LDLT_solver_traits> Forms;
-#else
-typedef GCP::Holomorphic_one_forms<Mesh> Forms; // Default_solver_traits
-#endif
+// The default solver: Eigen's LDLT when built without CGAL_GCP_HAS_CHOLMOD, as
+// scripts/test.sh does (CHOLMOD and its OpenMP runtime are not instrumented
+// for ThreadSanitizer, whose reports inside them are false).
+typedef GCP::Holomorphic_one_forms<Mesh> Forms;
 
 struct Result
 {
