@@ -8,6 +8,6 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 root=../..
 flags="-std=c++17 -O2 -DNDEBUG -DBOOST_ALL_NO_LIB -DCGAL_USE_GMPXX=1 -I$root/include -isystem /usr/include/eigen3 -frounding-math"
-for program in cgal_baseline forms_only umbrella; do
-  /usr/bin/time -f "$program: %U s user, %M KB peak" g++ $flags -c $program.cpp -o /dev/null
-done
+/usr/bin/time -f "cgal_baseline: %U s user, %M KB peak" g++ $flags -c cgal_baseline.cpp -o /dev/null
+/usr/bin/time -f "forms_only: %U s user, %M KB peak" g++ $flags -c period_matrix.cpp -o /dev/null
+/usr/bin/time -f "umbrella: %U s user, %M KB peak" g++ $flags -DTHROUGH_UMBRELLA -c period_matrix.cpp -o /dev/null

@@ -103,6 +103,20 @@ bool same(const Result& a, const Result& b, bool with_uv)
   return true;
 }
 
+// Computes `x` and `y` on two threads at once (each also integrating its
+// first form into a copy of its mesh when `with_uv`) and compares each with
+// its reference, bit for bit.
+bool at_once(const Mesh& x, const Result& x_reference, const Mesh& y, const Result& y_reference, bool with_uv)
+{
+  Result a, b;
+  Mesh x_copy = x, y_copy = y;
+  std::thread first([&] { a = compute(x, with_uv ? &x_copy : nullptr); });
+  std::thread second([&] { b = compute(y, with_uv ? &y_copy : nullptr); });
+  first.join();
+  second.join();
+  return same(a, x_reference, with_uv) && same(b, y_reference, with_uv);
+}
+
 int main(int argc, char** argv)
 {
   if(argc < 2)
@@ -130,39 +144,15 @@ int main(int argc, char** argv)
               int(dtorus_ref.concurrent_topology), int(dtorus_ref.concurrent_assembly));
 
   int failures = 0;
+  auto check = [&](int round, const char* name, bool ok) {
+    failures += ok ? 0 : 1;
+    std::printf("round %d %s: %s\n", round, name, ok ? "same bits" : "DIFFERENT");
+  };
   for(int round = 0; round < rounds; ++round)
   {
-    { // A
-      Result a, b;
-      std::thread first([&] { a = compute(eight, nullptr); });
-      std::thread second([&] { b = compute(dtorus, nullptr); });
-      first.join();
-      second.join();
-      const bool ok = same(a, eight_ref, false) && same(b, dtorus_ref, false);
-      failures += !ok;
-      std::printf("round %d A (eight | double-torus): %s\n", round, ok ? "same bits" : "DIFFERENT");
-    }
-    { // B
-      Result a, b;
-      std::thread first([&] { a = compute(eight, nullptr); });
-      std::thread second([&] { b = compute(eight, nullptr); });
-      first.join();
-      second.join();
-      const bool ok = same(a, eight_ref, false) && same(b, eight_ref, false);
-      failures += !ok;
-      std::printf("round %d B (eight | eight, same mesh): %s\n", round, ok ? "same bits" : "DIFFERENT");
-    }
-    { // C
-      Result a, b;
-      Mesh ea = eight, db = dtorus;
-      std::thread first([&] { a = compute(eight, &ea); });
-      std::thread second([&] { b = compute(dtorus, &db); });
-      first.join();
-      second.join();
-      const bool ok = same(a, eight_ref, true) && same(b, dtorus_ref, true);
-      failures += !ok;
-      std::printf("round %d C (with integrate): %s\n", round, ok ? "same bits" : "DIFFERENT");
-    }
+    check(round, "A (eight | double-torus)", at_once(eight, eight_ref, dtorus, dtorus_ref, false));
+    check(round, "B (eight | eight, same mesh)", at_once(eight, eight_ref, eight, eight_ref, false));
+    check(round, "C (with integrate)", at_once(eight, eight_ref, dtorus, dtorus_ref, true));
   }
   std::printf("%d failure(s)\n", failures);
   return failures == 0 ? 0 : 1;

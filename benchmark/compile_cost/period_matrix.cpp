@@ -1,5 +1,11 @@
-// A minimal program for benchmark/compile_cost/measure.sh.
+// A minimal program for benchmark/compile_cost/measure.sh: the period matrix
+// of a mesh, through the class's own header or, with THROUGH_UMBRELLA,
+// through the umbrella header.
+#if defined(THROUGH_UMBRELLA)
 #include <CGAL/global_conformal_parameterization.h>
+#else
+#include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
+#endif
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
