@@ -45,8 +45,7 @@ int main(int argc, char** argv)
   boost::associative_property_map<std::map<vertex_descriptor, Kernel::Point_3> > moved_points(moved);
 
   GCP::Holomorphic_one_forms<Polyhedron> original(mesh);
-  GCP::Holomorphic_one_forms<Polyhedron> scaled(mesh, GCP::Holomorphic_options(), GCP::Default_solver_traits(),
-                                                CGAL::parameters::vertex_point_map(moved_points));
+  GCP::Holomorphic_one_forms<Polyhedron> scaled(mesh, CGAL::parameters::vertex_point_map(moved_points));
   if(!original.is_valid() || !scaled.is_valid())
   {
     const auto& failed = original.is_valid() ? scaled : original;

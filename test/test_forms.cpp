@@ -1548,6 +1548,22 @@ TEST_CASE("One-shot functions match the stateful class", "[forms]")
   CHECK(refused.code == GCP::Error_code::ERROR_NO_HOLOMORPHIC_FORMS);
 }
 
+// CGAL's convention: the mesh, then named parameters, the solver among them.
+TEST_CASE("Named parameters second: the same topology and periods as the positional constructors", "[forms]")
+{
+  const Surface_mesh sm = read_data("eight.off");
+  const auto points = get(CGAL::vertex_point, sm);
+  const GCP::Surface_topology<Surface_mesh> topology(sm, CGAL::parameters::vertex_point_map(points));
+  REQUIRE(topology.is_valid());
+  CHECK(topology.genus() == 2);
+  GCP::Holomorphic_one_forms<Surface_mesh, GCP::LDLT_solver_traits> positional(sm);
+  GCP::Holomorphic_one_forms<Surface_mesh, GCP::LDLT_solver_traits> named(
+    sm, CGAL::parameters::vertex_point_map(points).sparse_linear_solver(GCP::LDLT_solver_traits()));
+  REQUIRE(positional.is_valid());
+  REQUIRE(named.is_valid());
+  CHECK(named.period_matrix() == positional.period_matrix());
+}
+
 TEST_CASE("The most uniform form is no worse than every basis form", "[forms][uniformity]")
 {
   for(const char* name : {"eight.off", "double-torus.obj", "chipped-torus.obj"})

@@ -220,6 +220,23 @@ public:
     basis_.residuals.mirror_symmetry = std::max(symmetric.symmetry, symmetric.mirror_integrality);
   }
 
+  /// Computes everything listed above with the default options, with CGAL's
+  /// named parameters second: `Holomorphic_one_forms<Mesh> forms(tm,
+  /// CGAL::parameters::vertex_point_map(vpm));`.
+  /// \param tm the mesh, which must outlive this object and is not modified.
+  /// \param np named parameters `vertex_point_map` and `geom_traits` (as in
+  ///        `Surface_topology`) and `sparse_linear_solver`, an object of type
+  ///        `Solver_traits`, copied (default `Solver_traits()`).
+  template <class NamedParameters,
+            std::enable_if_t<internal::Is_named_parameters<NamedParameters>::value, int> = 0>
+  Holomorphic_one_forms(const TriangleMesh& tm, const NamedParameters& np)
+    : Holomorphic_one_forms(tm, Holomorphic_options(),
+                            parameters::choose_parameter(parameters::get_parameter(np, internal_np::sparse_linear_solver),
+                                                         Solver_traits()),
+                            np)
+  {
+  }
+
   /// \name Status
   /// @{
 

@@ -17,10 +17,21 @@
 #include <chrono>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Global_conformal_parameterization {
+namespace internal {
+
+// Whether T is a list of CGAL named parameters (for the constructors that
+// take them second, as CGAL's functions do).
+template <class T>
+struct Is_named_parameters : std::false_type {};
+template <class T, class Tag, class Base>
+struct Is_named_parameters<CGAL::Named_function_parameters<T, Tag, Base> > : std::true_type {};
+
+} // namespace internal
 
 /// \ingroup PkgGlobalConformalParameterizationTopology
 /// How the two spanning trees of the tree-cotree decomposition are chosen.
@@ -113,6 +124,18 @@ public:
     : Surface_topology(tm, options, np, internal::Deferred_homology())
   {
     compute_homology();
+  }
+
+  /// Validates `tm` and computes its topology with the default options, with
+  /// CGAL's named parameters second: `Surface_topology<Mesh> t(tm,
+  /// CGAL::parameters::vertex_point_map(vpm));`.
+  /// \param tm the triangle mesh.
+  /// \param np named parameters `vertex_point_map` and `geom_traits`, as above.
+  template <class NamedParameters,
+            std::enable_if_t<internal::Is_named_parameters<NamedParameters>::value, int> = 0>
+  Surface_topology(const TriangleMesh& tm, const NamedParameters& np)
+    : Surface_topology(tm, Topology_options(), np)
+  {
   }
 
   /// \cond SKIP_IN_MANUAL
