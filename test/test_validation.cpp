@@ -237,11 +237,17 @@ TEST_CASE("validate_polygon_soup: valid generated soups", "[validation][soup]")
   CHECK(GCP::validate_polygon_soup(points, triangles).code == GCP::Error_code::OK);
 
   // Nearly, but not exactly, collinear: predicates are exact, no tolerance.
-  const Points thin = { Point(0, 0, 0), Point(1, 0, 0), Point(0.5, 1e-300, 0) };
+  const Points thin = { Point(0, 0, 0), Point(1, 0, 0), Point(0.5, 1e-100, 0) };
   const Polygons one = { {0, 1, 2} };
   report = GCP::validate_polygon_soup(thin, one);
   INFO(report.message);
   CHECK(report.code == GCP::Error_code::OK);
+  // Thinner still, its area (5e-301) is below 2^-401, where the squared
+  // lengths and cotangents of double precision underflow: refused, and said so.
+  const Points thinner = { Point(0, 0, 0), Point(1, 0, 0), Point(0.5, 1e-300, 0) };
+  report = GCP::validate_polygon_soup(thinner, one);
+  CHECK(report.code == GCP::Error_code::ERROR_DEGENERATE_FACE);
+  CHECK(report.message.find("too small for double precision") != std::string::npos);
 }
 
 TEST_CASE("validate_polygon_soup: empty", "[validation][soup]")
