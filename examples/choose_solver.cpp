@@ -5,7 +5,8 @@
 // The solver is the second template argument of Holomorphic_one_forms: any
 // model of SparseLinearAlgebraWithFactorTraits_d, for instance Eigen's
 // direct solvers through CGAL::Eigen_solver_traits, conjugate gradients with
-// the tolerance set on the object passed to the constructor, or CHOLMOD
+// the tolerance set on the object passed to the constructor as the named
+// parameter sparse_linear_solver, or CHOLMOD
 // (Cholmod_solver_traits, the default where the CMake package found it).
 // Each run prints its period matrix's difference from the first one.
 
@@ -29,7 +30,7 @@ typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<Eigen::SparseMatrix<double> > 
 template <class SolverTraits>
 bool run(const Mesh& mesh, const char* name, const SolverTraits& solver, Eigen::MatrixXcd& reference)
 {
-  GCP::Holomorphic_one_forms<Mesh, SolverTraits> forms(mesh, GCP::Holomorphic_options(), solver);
+  GCP::Holomorphic_one_forms<Mesh, SolverTraits> forms(mesh, GCP::parameters::sparse_linear_solver(solver));
   if(!forms.is_valid())
   {
     std::cerr << name << ": " << GCP::get_error_message(forms.error_code()) << ": " << forms.error_message() << "\n";

@@ -1564,6 +1564,91 @@ TEST_CASE("Named parameters second: the same topology and periods as the positio
   CHECK(named.period_matrix() == positional.period_matrix());
 }
 
+TEST_CASE("Every option as a named parameter: the result of its options structure", "[forms][parameters]")
+{
+  const Surface_mesh sm = read_data("eight.off");
+  const auto points = get(CGAL::vertex_point, sm);
+  // The topology: a strategy and a base vertex given as a descriptor.
+  const Surface_mesh::Vertex_index base = *std::next(vertices(sm).begin(), 100);
+  GCP::Topology_options topology_options;
+  topology_options.strategy = GCP::Tree_cotree_strategy::BREADTH_FIRST;
+  topology_options.base_vertex = 100;
+  const GCP::Surface_topology<Surface_mesh> by_struct(sm, topology_options);
+  const GCP::Surface_topology<Surface_mesh> by_name(
+    sm, GCP::parameters::tree_cotree_strategy(GCP::Tree_cotree_strategy::BREADTH_FIRST).base_vertex(base));
+  const GCP::Surface_topology<Surface_mesh> by_default(sm);
+  REQUIRE(by_struct.is_valid());
+  REQUIRE(by_name.is_valid());
+  REQUIRE(by_name.number_of_generators() == by_struct.number_of_generators());
+  for(std::size_t k = 0; k < by_name.number_of_generators(); ++k)
+    CHECK(by_name.generator(k) == by_struct.generator(k));
+  CHECK(by_name.generator(0) != by_default.generator(0));
+  const GCP::Surface_topology<Surface_mesh> foreign(
+    sm, GCP::parameters::base_vertex(Surface_mesh::Vertex_index(num_vertices(sm) + 2)));
+  CHECK(foreign.error_code() == GCP::Error_code::ERROR_WRONG_PARAMETER);
+  CHECK(foreign.error_message().find("base vertex") != std::string::npos);
+
+  // The forms: every option of Holomorphic_options, the solver, and CGAL's
+  // own parameters, in either order, and a list started by CGAL::parameters.
+  GCP::Holomorphic_options options;
+  options.laplacian = GCP::Laplacian_discretization::INTRINSIC_DELAUNAY;
+  options.exact_complex_structure = true;
+  options.concurrent_topology = false;
+  options.topology = topology_options;
+  typedef GCP::Holomorphic_one_forms<Surface_mesh, GCP::LDLT_solver_traits> Forms;
+  const Forms positional(sm, options);
+  const Forms named(sm, GCP::parameters::laplacian(GCP::Laplacian_discretization::INTRINSIC_DELAUNAY)
+                          .vertex_point_map(points)
+                          .exact_complex_structure(true)
+                          .concurrent_topology(false)
+                          .sparse_linear_solver(GCP::LDLT_solver_traits())
+                          .tree_cotree_strategy(GCP::Tree_cotree_strategy::BREADTH_FIRST)
+                          .base_vertex(base));
+  const Forms extended(sm, GCP::parameters::extend(CGAL::parameters::vertex_point_map(points))
+                             .laplacian(GCP::Laplacian_discretization::INTRINSIC_DELAUNAY)
+                             .exact_complex_structure(true)
+                             .base_vertex(base)
+                             .tree_cotree_strategy(GCP::Tree_cotree_strategy::BREADTH_FIRST));
+  const Forms cotangent(sm);
+  REQUIRE(positional.is_valid());
+  REQUIRE(named.is_valid());
+  REQUIRE(extended.is_valid());
+  CHECK(named.laplacian() == GCP::Laplacian_discretization::INTRINSIC_DELAUNAY);
+  CHECK(named.period_matrix() == positional.period_matrix());
+  CHECK(extended.period_matrix() == positional.period_matrix());
+  CHECK(cotangent.timings().concurrent_topology);
+  CHECK_FALSE(Forms(sm, GCP::parameters::concurrent_topology(false)).timings().concurrent_topology);
+  CHECK(cotangent.period_matrix() != positional.period_matrix());
+  const GCP::Global_conformal_map_result one_shot = GCP::compute_period_matrix(
+    sm, GCP::parameters::laplacian(GCP::Laplacian_discretization::INTRINSIC_DELAUNAY)
+          .exact_complex_structure(true)
+          .tree_cotree_strategy(GCP::Tree_cotree_strategy::BREADTH_FIRST)
+          .base_vertex(base)
+          .sparse_linear_solver(GCP::LDLT_solver_traits()));
+  REQUIRE(one_shot.code == GCP::Error_code::OK);
+  CHECK(one_shot.period_matrix == positional.period_matrix());
+
+  // The atlas: its options by name, refused out of range as in the structure.
+  const Eigen::VectorXcd first = Eigen::VectorXcd::Unit(2, 0);
+  GCP::Atlas_options atlas_options;
+  atlas_options.search_length = 0.5;
+  atlas_options.search_doublings = 2;
+  atlas_options.candidates_per_separator = 50;
+  atlas_options.forms_to_try = 2;
+  const auto atlas = cotangent.conformal_atlas(first, atlas_options);
+  const auto named_atlas = cotangent.conformal_atlas(
+    first, GCP::parameters::search_length(0.5).search_doublings(2).candidates_per_separator(50).forms_to_try(2));
+  REQUIRE(atlas.code == GCP::Error_code::OK);
+  REQUIRE(named_atlas.code == GCP::Error_code::OK);
+  CHECK(named_atlas.search.forms_tried == atlas.search.forms_tried);
+  CHECK(named_atlas.search.pairs_tried == atlas.search.pairs_tried);
+  CHECK(named_atlas.map.points == atlas.map.points);
+  CHECK(cotangent.conformal_atlas(first, GCP::parameters::search_doublings(11)).code ==
+        GCP::Error_code::ERROR_WRONG_PARAMETER);
+  CHECK(cotangent.conformal_atlas(first, GCP::parameters::forms_to_try(std::size_t(0))).code ==
+        GCP::Error_code::ERROR_WRONG_PARAMETER);
+}
+
 TEST_CASE("The most uniform form is no worse than every basis form", "[forms][uniformity]")
 {
   for(const char* name : {"eight.off", "double-torus.obj", "chipped-torus.obj"})

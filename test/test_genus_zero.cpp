@@ -256,6 +256,40 @@ TEST_CASE("Misuse: genus-0 options and centres out of range", "[genus0][misuse]"
         GCP::Error_code::ERROR_WRONG_PARAMETER);
   auto disk_sphere = get(CGAL::dynamic_vertex_property_t<Point_3>(), disk);
   CHECK(GCP::conformal_map_to_sphere(disk, disk_sphere).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
+  // The same options as named parameters are read, and refused the same way.
+  CHECK(GCP::conformal_map_to_sphere(octa, sphere, GCP::parameters::max_optimization_steps(-1)).code ==
+        GCP::Error_code::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::conformal_map_to_sphere(octa, sphere,
+                                     GCP::parameters::optimization_tolerance(std::numeric_limits<double>::quiet_NaN()))
+          .code == GCP::Error_code::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::conformal_map_to_disk(disk, boost::graph_traits<Surface_mesh>::null_vertex(), uv,
+                                   GCP::parameters::max_optimization_steps(-1))
+          .code == GCP::Error_code::ERROR_WRONG_PARAMETER);
+}
+
+TEST_CASE("Genus-0 options as named parameters: the map of the options structure", "[genus0][parameters]")
+{
+  const Surface_mesh octa = octahedron();
+  GCP::Genus_zero_map_options options;
+  options.angle_optimization = GCP::Angle_optimization::ALWAYS;
+  options.max_optimization_steps = 3;
+  options.optimization_tolerance = 1e-3;
+  auto by_struct = get(CGAL::dynamic_vertex_property_t<Point_3>(), octa);
+  auto by_name = get(CGAL::dynamic_vertex_property_t<Point_3>(), octa);
+  auto by_default = get(CGAL::dynamic_vertex_property_t<Point_3>(), octa);
+  const GCP::Genus_zero_map_result r = GCP::conformal_map_to_sphere(octa, by_struct, options);
+  const GCP::Genus_zero_map_result n = GCP::conformal_map_to_sphere(
+    octa, by_name,
+    GCP::parameters::angle_optimization(GCP::Angle_optimization::ALWAYS).max_optimization_steps(3).optimization_tolerance(
+      1e-3));
+  const GCP::Genus_zero_map_result d = GCP::conformal_map_to_sphere(octa, by_default);
+  REQUIRE(r.code == GCP::Error_code::OK);
+  REQUIRE(n.code == GCP::Error_code::OK);
+  CHECK(n.optimization_steps == r.optimization_steps);
+  CHECK(n.optimization_steps > 0);
+  CHECK(n.optimization_steps < d.optimization_steps); // the default budget, 100 steps, goes further
+  for(auto v : vertices(octa))
+    CHECK(get(by_name, v) == get(by_struct, v));
 }
 
 TEST_CASE("Sphere maps of the smallest closed meshes", "[genus0]")

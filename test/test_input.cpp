@@ -723,6 +723,16 @@ TEST_CASE("prepare_polygon_soup: merging points", "[input][prepare][merge]")
   REQUIRE(soups.size() == 1);
   CHECK(soups[0].input_faces == std::vector<std::size_t>({1}));
   CHECK(soups[0].input_points == std::vector<std::size_t>({0, 2, 4}));
+
+  // The same options as named parameters.
+  std::vector<Soup> named;
+  const GCP::Soup_preparation_report by_name = GCP::prepare_polygon_soup(
+    line, two, named, GCP::parameters::merge_tolerance(1.).components(GCP::Component_selection::ALL));
+  CHECK(by_name.merged_points == 1);
+  CHECK(by_name.faces_collapsed_by_merge == 1);
+  REQUIRE(named.size() == 1);
+  CHECK(named[0].input_points == soups[0].input_points);
+  CHECK(GCP::prepare_polygon_soup(points, polygons, named, GCP::parameters::merge_tolerance(0.)).merged_points == 2);
 }
 
 TEST_CASE("prepare_polygon_soup: needles are removed by the repair, keeping the topology", "[input][prepare][repair]")

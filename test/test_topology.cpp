@@ -487,6 +487,13 @@ TEST_CASE("Punching holes adds one boundary loop per hole and keeps the genus", 
   CHECK(num_faces(sm) == faces_before);
   CHECK(GCP::modify_topology(sm, sm).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
   CHECK(num_faces(sm) == faces_before);
+  // Its options as named parameters are read, and refused out of range.
+  CHECK(GCP::modify_topology(sm, out, GCP::parameters::max_holes(-1)).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::modify_topology(sm, out, GCP::parameters::separation(0.5)).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::modify_topology(sm, out, GCP::parameters::relative_radius(-1.)).code ==
+        GCP::Error_code::ERROR_WRONG_PARAMETER);
+  CHECK(GCP::modify_topology(sm, out, GCP::parameters::form_evaluations(0)).code ==
+        GCP::Error_code::ERROR_WRONG_PARAMETER);
 }
 
 TEST_CASE("Misuse: add_cut_graph_seams refuses another mesh and an invalid topology", "[topology][misuse]")

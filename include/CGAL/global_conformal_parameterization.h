@@ -14,6 +14,7 @@
 
 #include <CGAL/Global_conformal_parameterization/version.h>
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
+#include <CGAL/Global_conformal_parameterization/parameters.h>
 #include <CGAL/Global_conformal_parameterization/validate.h>
 #include <CGAL/Global_conformal_parameterization/IO/read_polygon_soup_file.h>
 #include <CGAL/Global_conformal_parameterization/prepare_polygon_soup.h>

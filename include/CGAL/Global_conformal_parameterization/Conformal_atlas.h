@@ -7,6 +7,7 @@
 #include <CGAL/Global_conformal_parameterization/Branched_map.h>
 #include <CGAL/Global_conformal_parameterization/Chart_domain.h>
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
+#include <CGAL/Global_conformal_parameterization/parameters.h>
 
 #include <Eigen/Core>
 
@@ -37,6 +38,22 @@ struct Atlas_options
   /// near it (see the manual), up to this many in all.
   std::size_t forms_to_try = 13;
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// The options of `Holomorphic_one_forms::conformal_atlas()` given as named parameters, over the defaults.
+template <class NamedParameters>
+Atlas_options atlas_options(const NamedParameters& np)
+{
+  Atlas_options options;
+  read_parameter(np, parameter_tags::search_length_t(), options.search_length);
+  read_parameter(np, parameter_tags::search_doublings_t(), options.search_doublings);
+  read_parameter(np, parameter_tags::candidates_per_separator_t(), options.candidates_per_separator);
+  read_parameter(np, parameter_tags::forms_to_try_t(), options.forms_to_try);
+  return options;
+}
+} // namespace internal
+/// \endcond
 
 /// \ingroup PkgGlobalConformalParameterizationAtlas
 /// One chart of a conformal atlas: the faces of one handle and the

@@ -77,6 +77,22 @@ struct Holomorphic_options
   bool concurrent_topology = true;
 };
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// The options of `Holomorphic_one_forms` given as named parameters, over the defaults.
+template <class NamedParameters>
+Holomorphic_options holomorphic_options(const NamedParameters& np)
+{
+  Holomorphic_options options;
+  options.topology = topology_options(np);
+  read_parameter(np, parameter_tags::laplacian_t(), options.laplacian);
+  read_parameter(np, parameter_tags::exact_complex_structure_t(), options.exact_complex_structure);
+  read_parameter(np, parameter_tags::concurrent_topology_t(), options.concurrent_topology);
+  return options;
+}
+} // namespace internal
+/// \endcond
+
 /// \ingroup PkgGlobalConformalParameterizationForms
 ///
 /// The holomorphic one-forms of a triangle mesh (Gu and Yau, SGP 2003): the
@@ -220,17 +236,19 @@ public:
     basis_.residuals.mirror_symmetry = std::max(symmetric.symmetry, symmetric.mirror_integrality);
   }
 
-  /// Computes everything listed above with the default options, with CGAL's
-  /// named parameters second: `Holomorphic_one_forms<Mesh> forms(tm,
-  /// CGAL::parameters::vertex_point_map(vpm));`.
+  /// Computes everything listed above, with CGAL's named parameters second:
+  /// `Holomorphic_one_forms<Mesh> forms(tm, parameters::vertex_point_map(vpm).laplacian(l));`.
   /// \param tm the mesh, which must outlive this object and is not modified.
-  /// \param np named parameters `vertex_point_map` and `geom_traits` (as in
-  ///        `Surface_topology`) and `sparse_linear_solver`, an object of type
-  ///        `Solver_traits`, copied (default `Solver_traits()`).
+  /// \param np named parameters (see `parameters`): `vertex_point_map`,
+  ///        `geom_traits`, `tree_cotree_strategy` and `base_vertex` (as in
+  ///        `Surface_topology`); `laplacian`, `exact_complex_structure` and
+  ///        `concurrent_topology` (the fields of `Holomorphic_options`); and
+  ///        `sparse_linear_solver`, an object of type `Solver_traits`, copied
+  ///        (default `Solver_traits()`).
   template <class NamedParameters,
             std::enable_if_t<internal::Is_named_parameters<NamedParameters>::value, int> = 0>
   Holomorphic_one_forms(const TriangleMesh& tm, const NamedParameters& np)
-    : Holomorphic_one_forms(tm, Holomorphic_options(),
+    : Holomorphic_one_forms(tm, internal::holomorphic_options(np),
                             parameters::choose_parameter(parameters::get_parameter(np, internal_np::sparse_linear_solver),
                                                          Solver_traits()),
                             np)
@@ -540,6 +558,18 @@ public:
                      (forms == 1 ? std::string("this form") : "this form nor the " + std::to_string(forms - 1) +
                                                                  " forms tried near it") + " (" + tried + ")";
     return result;
+  }
+
+  /// `conformal_atlas()` with its options as named parameters (see
+  /// `parameters`): `search_length`, `search_doublings`,
+  /// `candidates_per_separator` and `forms_to_try`, the fields of `Atlas_options`.
+  /// \param coefficients `number_of_forms()` complex coefficients.
+  /// \param np the named parameters.
+  template <class NamedParameters,
+            std::enable_if_t<internal::Is_named_parameters<NamedParameters>::value, int> = 0>
+  Conformal_atlas<TriangleMesh> conformal_atlas(const Eigen::VectorXcd& coefficients, const NamedParameters& np) const
+  {
+    return conformal_atlas(coefficients, internal::atlas_options(np));
   }
 
   /// \name Choosing a form

@@ -5,6 +5,7 @@
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_SURFACE_TOPOLOGY_H
 
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
+#include <CGAL/Global_conformal_parameterization/parameters.h>
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/validate.h>
 #include <CGAL/Global_conformal_parameterization/internal/Topology_data.h>
@@ -22,16 +23,6 @@
 
 namespace CGAL {
 namespace Global_conformal_parameterization {
-namespace internal {
-
-// Whether T is a list of CGAL named parameters (for the constructors that
-// take them second, as CGAL's functions do).
-template <class T>
-struct Is_named_parameters : std::false_type {};
-template <class T, class Tag, class Base>
-struct Is_named_parameters<CGAL::Named_function_parameters<T, Tag, Base> > : std::true_type {};
-
-} // namespace internal
 
 /// \ingroup PkgGlobalConformalParameterizationTopology
 /// How the two spanning trees of the tree-cotree decomposition are chosen.
@@ -57,6 +48,20 @@ struct Topology_options
   /// base point of the greedy system of loops).
   std::size_t base_vertex = 0;
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// The options of `Surface_topology` given as named parameters, over the
+// defaults (`base_vertex`, a descriptor, is read by `Surface_topology`).
+template <class NamedParameters>
+Topology_options topology_options(const NamedParameters& np)
+{
+  Topology_options options;
+  read_parameter(np, parameter_tags::tree_cotree_strategy_t(), options.strategy);
+  return options;
+}
+} // namespace internal
+/// \endcond
 
 /// \ingroup PkgGlobalConformalParameterizationTopology
 ///
@@ -116,7 +121,8 @@ public:
   /// \param options the tree strategy and base vertex.
   /// \param np optional named parameters: `vertex_point_map` (default
   ///        `get(CGAL::vertex_point, tm)`) and `geom_traits` (default: the
-  ///        kernel of the point type), used by validation.
+  ///        kernel of the point type), used by validation, and `base_vertex`, a
+  ///        vertex descriptor, which replaces `options.base_vertex`.
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Surface_topology(const TriangleMesh& tm,
                             const Topology_options& options = Topology_options(),
@@ -126,15 +132,16 @@ public:
     compute_homology();
   }
 
-  /// Validates `tm` and computes its topology with the default options, with
-  /// CGAL's named parameters second: `Surface_topology<Mesh> t(tm,
-  /// CGAL::parameters::vertex_point_map(vpm));`.
+  /// Validates `tm` and computes its topology, with CGAL's named parameters
+  /// second: `Surface_topology<Mesh> t(tm, parameters::vertex_point_map(vpm).base_vertex(v));`.
   /// \param tm the triangle mesh.
-  /// \param np named parameters `vertex_point_map` and `geom_traits`, as above.
+  /// \param np named parameters (see `parameters`): `vertex_point_map`,
+  ///        `geom_traits`, `tree_cotree_strategy` and `base_vertex` (a vertex
+  ///        descriptor of `tm`, default the first of `vertices(tm)`).
   template <class NamedParameters,
             std::enable_if_t<internal::Is_named_parameters<NamedParameters>::value, int> = 0>
   Surface_topology(const TriangleMesh& tm, const NamedParameters& np)
-    : Surface_topology(tm, Topology_options(), np)
+    : Surface_topology(tm, internal::topology_options(np), np)
   {
   }
 
@@ -160,10 +167,16 @@ public:
     auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::vertex_point),
                                                   get_const_property_map(CGAL::vertex_point, tm));
     internal::build_indexed_mesh(tm, vpm, data_.mesh, descriptors_);
-    if(options.base_vertex >= data_.mesh.number_of_vertices)
+    if(!read_base_vertex(np))
     {
       code_ = Error_code::ERROR_WRONG_PARAMETER;
-      message_ = "base vertex " + std::to_string(options.base_vertex) + " is out of range (the mesh has " +
+      message_ = "the base vertex given as a named parameter is not a vertex of the mesh";
+      return;
+    }
+    if(options_.base_vertex >= data_.mesh.number_of_vertices)
+    {
+      code_ = Error_code::ERROR_WRONG_PARAMETER;
+      message_ = "base vertex " + std::to_string(options_.base_vertex) + " is out of range (the mesh has " +
                  std::to_string(data_.mesh.number_of_vertices) + " vertices)";
       return;
     }
@@ -335,6 +348,27 @@ public:
   /// \endcond
 
 private:
+  // Replaces `options_.base_vertex` by the position of the named parameter
+  // `base_vertex`, where it is given; false if it is not a vertex of the mesh.
+  template <class NamedParameters>
+  bool read_base_vertex(const NamedParameters& np)
+  {
+    typedef internal::parameter_tags::base_vertex_t Tag;
+    if constexpr(CGAL::parameters::is_default_parameter<NamedParameters, Tag>::value)
+      return true;
+    else
+    {
+      const vertex_descriptor base = CGAL::parameters::get_parameter(np, Tag());
+      for(std::size_t v = 0; v < descriptors_.vertices.size(); ++v)
+        if(descriptors_.vertices[v] == base)
+        {
+          options_.base_vertex = v;
+          return true;
+        }
+      return false;
+    }
+  }
+
   static std::size_t count(const std::vector<char>& flags)
   {
     std::size_t n = 0;

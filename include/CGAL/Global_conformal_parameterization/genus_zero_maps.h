@@ -45,6 +45,21 @@ struct Genus_zero_map_options
   double optimization_tolerance = 1e-7;
 };
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// The options of the genus-0 maps given as named parameters, over the defaults.
+template <class NamedParameters>
+Genus_zero_map_options genus_zero_map_options(const NamedParameters& np)
+{
+  Genus_zero_map_options options;
+  read_parameter(np, parameter_tags::angle_optimization_t(), options.angle_optimization);
+  read_parameter(np, parameter_tags::max_optimization_steps_t(), options.max_optimization_steps);
+  read_parameter(np, parameter_tags::optimization_tolerance_t(), options.optimization_tolerance);
+  return options;
+}
+} // namespace internal
+/// \endcond
+
 /// \ingroup PkgGlobalConformalParameterizationGenusZero
 /// How a genus-0 map was obtained.
 enum class Genus_zero_method
@@ -607,13 +622,16 @@ Genus_zero_map_result conformal_map_to_sphere(const TriangleMesh& tm, VertexPoin
 }
 
 /// \ingroup PkgGlobalConformalParameterizationGenusZero
-/// `conformal_map_to_sphere()` with the default options.
+/// `conformal_map_to_sphere()` with its options as named parameters (see
+/// `parameters`): `angle_optimization`, `max_optimization_steps` and
+/// `optimization_tolerance` (the fields of `Genus_zero_map_options`), beside
+/// `vertex_point_map`, `geom_traits` and `sparse_linear_solver`.
 template <class TriangleMesh, class VertexPointMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Genus_zero_map_result conformal_map_to_sphere(const TriangleMesh& tm, VertexPointMap sphere_map,
                                               const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return conformal_map_to_sphere(tm, sphere_map, Genus_zero_map_options(), np);
+  return conformal_map_to_sphere(tm, sphere_map, internal::genus_zero_map_options(np), np);
 }
 
 /// \ingroup PkgGlobalConformalParameterizationGenusZero
@@ -696,7 +714,8 @@ Genus_zero_map_result conformal_map_to_disk(const TriangleMesh& tm,
 }
 
 /// \ingroup PkgGlobalConformalParameterizationGenusZero
-/// `conformal_map_to_disk()` with the default options.
+/// `conformal_map_to_disk()` with its options as named parameters, as for
+/// `conformal_map_to_sphere()`.
 template <class TriangleMesh, class HalfedgeUVMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Genus_zero_map_result conformal_map_to_disk(const TriangleMesh& tm,
@@ -704,7 +723,7 @@ Genus_zero_map_result conformal_map_to_disk(const TriangleMesh& tm,
                                             HalfedgeUVMap uv_map,
                                             const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return conformal_map_to_disk(tm, centre, uv_map, Genus_zero_map_options(), np);
+  return conformal_map_to_disk(tm, centre, uv_map, internal::genus_zero_map_options(np), np);
 }
 
 } // namespace Global_conformal_parameterization

@@ -34,7 +34,7 @@ Holomorphic_one_forms<TriangleMesh, typename Solver_from_parameters<NamedParamet
 make_forms(const TriangleMesh& tm, const NamedParameters& np)
 {
   return Holomorphic_one_forms<TriangleMesh, typename Solver_from_parameters<NamedParameters>::type>(
-    tm, Holomorphic_options(), Solver_from_parameters<NamedParameters>::get(np), np);
+    tm, holomorphic_options(np), Solver_from_parameters<NamedParameters>::get(np), np);
 }
 
 template <class Forms>
@@ -57,9 +57,10 @@ Global_conformal_map_result result_of(const Forms& forms)
 /// Computes the period matrix of a closed mesh of genus g >= 1, or of the
 /// double cover of a bordered mesh other than a disk (see `Holomorphic_one_forms`).
 /// \param tm the mesh.
-/// \param np optional named parameters: `vertex_point_map`, `geom_traits`, and
+/// \param np optional named parameters (see `parameters`): `vertex_point_map`, `geom_traits`,
 ///        `sparse_linear_solver` (a model of `SparseLinearAlgebraWithFactorTraits_d`,
-///        default `Default_solver_traits`).
+///        default `Default_solver_traits`), and the options of the `Holomorphic_one_forms`
+///        constructor (`laplacian`, `exact_complex_structure`, `tree_cotree_strategy`, `base_vertex`...).
 /// \return the period matrix and residuals, or an error code.
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Global_conformal_map_result compute_period_matrix(const TriangleMesh& tm,

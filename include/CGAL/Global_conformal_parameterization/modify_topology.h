@@ -104,6 +104,22 @@ struct Topology_modification_options
   int form_evaluations = 400;
 };
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// The options of `modify_topology()` given as named parameters, over the defaults.
+template <class NamedParameters>
+Topology_modification_options topology_modification_options(const NamedParameters& np)
+{
+  Topology_modification_options options;
+  read_parameter(np, parameter_tags::max_holes_t(), options.max_holes);
+  read_parameter(np, parameter_tags::relative_radius_t(), options.relative_radius);
+  read_parameter(np, parameter_tags::separation_t(), options.separation);
+  read_parameter(np, parameter_tags::form_evaluations_t(), options.form_evaluations);
+  return options;
+}
+} // namespace internal
+/// \endcond
+
 /// \ingroup PkgGlobalConformalParameterizationTopologyModification
 /// What `modify_topology()` did.
 /// \tparam Point_3 the point type of the input mesh.
@@ -481,6 +497,23 @@ modify_topology(const TriangleMesh& tm, TriangleMesh& out,
   }
   CGAL::copy_face_graph(meshes[current], out);
   return result;
+}
+
+/// \ingroup PkgGlobalConformalParameterizationTopologyModification
+/// `modify_topology()` with its options as named parameters (see
+/// `parameters`): `max_holes`, `relative_radius`, `separation` and
+/// `form_evaluations` (the fields of `Topology_modification_options`), beside
+/// `vertex_point_map` and `sparse_linear_solver`.
+/// \param tm the input mesh (not modified).
+/// \param out the output mesh, as above.
+/// \param np the named parameters.
+template <class TriangleMesh, class NamedParameters,
+          std::enable_if_t<internal::Is_named_parameters<NamedParameters>::value, int> = 0>
+Topology_modification_result<typename boost::property_traits<
+  typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type>
+modify_topology(const TriangleMesh& tm, TriangleMesh& out, const NamedParameters& np)
+{
+  return modify_topology(tm, out, internal::topology_modification_options(np), np);
 }
 
 } // namespace Global_conformal_parameterization

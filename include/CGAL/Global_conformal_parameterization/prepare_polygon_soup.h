@@ -11,6 +11,7 @@
 /// Mesh Processing functions; the input is not modified.
 
 #include <CGAL/Global_conformal_parameterization/Error_code.h>
+#include <CGAL/Global_conformal_parameterization/parameters.h>
 #include <CGAL/Global_conformal_parameterization/validate.h>
 
 #include <CGAL/Kd_tree.h>
@@ -90,6 +91,22 @@ struct Soup_preparation_options
   /// The components to return.
   Component_selection components = Component_selection::ONLY_ONE;
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// The options of `prepare_polygon_soup()` given as named parameters, over the defaults.
+template <class NamedParameters>
+Soup_preparation_options soup_preparation_options(const NamedParameters& np)
+{
+  Soup_preparation_options options;
+  read_parameter(np, parameter_tags::merge_tolerance_t(), options.merge_tolerance);
+  read_parameter(np, parameter_tags::repair_t(), options.repair);
+  read_parameter(np, parameter_tags::needle_ratio_t(), options.needle_ratio);
+  read_parameter(np, parameter_tags::components_t(), options.components);
+  return options;
+}
+} // namespace internal
+/// \endcond
 
 /// \ingroup PkgGlobalConformalParameterizationValidation
 ///
@@ -809,6 +826,24 @@ prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
     soups.push_back(std::move(out));
   }
   return report;
+}
+
+/// \ingroup PkgGlobalConformalParameterizationValidation
+/// `prepare_polygon_soup()` with its options as named parameters (see
+/// `parameters`): `merge_tolerance`, `repair`, `needle_ratio` and
+/// `components`, the fields of `Soup_preparation_options`.
+/// \param points the points of the soup.
+/// \param polygons the polygons, as indices into `points`.
+/// \param soups receives the triangle soups, as above.
+/// \param np the named parameters.
+template <class PointRange, class PolygonRange, class NamedParameters,
+          std::enable_if_t<internal::Is_named_parameters<NamedParameters>::value, int> = 0>
+Soup_preparation_report
+prepare_polygon_soup(const PointRange& points, const PolygonRange& polygons,
+                     std::vector<Prepared_soup<typename boost::range_value<PointRange>::type> >& soups,
+                     const NamedParameters& np)
+{
+  return prepare_polygon_soup(points, polygons, soups, internal::soup_preparation_options(np));
 }
 
 } // namespace Global_conformal_parameterization
