@@ -64,11 +64,9 @@ namespace internal {
 // of fresh memory, and the analysis allocates dozens of n-sized arrays, all
 // paid for 4 KiB page by page when first written (see large_arrays.h). Blocks
 // of at least `huge_aligned_bytes` are therefore allocated on whole 2 MiB
-// pages advised for transparent huge pages: one fault per 2 MiB. Measured
-// with `gcp_benchmark` (manual, Performance): the floor's factorization of the
-// 1M-face torus 3420 -> 2381 ms with the blocks of at least 4 MiB advised;
-// advising the blocks from 1 MiB on, on aligned pages, removed the remaining
-// 2100-2800 faults of the pipeline's symbolic analysis at 300k faces. The
+// pages advised for transparent huge pages: one fault per 2 MiB. The
+// threshold is 1 MiB, not the 4 MiB of large_arrays.h, so that the analysis's
+// mid-sized arrays get huge pages too (benchmark/RESULTS.md). The
 // blocks come from `std::aligned_alloc` or `std::malloc`, so `free` (and
 // `realloc`) still take them; the rounding costs at most 1 MiB per block.
 constexpr std::size_t huge_aligned_bytes = std::size_t(1) << 20;
@@ -190,14 +188,13 @@ private:
 // CHOLMOD 3 (SuiteSparse 5, Debian 12) clears, fills and assembles every large
 // supernode of the numeric factorization in OpenMP loops with a team size
 // fixed at compile time (4), whatever the number of cores, while its BLAS runs
-// threads of its own. On the 2-core benchmark machine those teams
-// oversubscribe the cores: with the loops run serially (BLAS keeping its
-// threads) the numeric factorization took 20-40% less time (torus 1M
-// 2052 -> 1587 ms, soccer ball 119 -> 95 ms, best of 6 alternating runs).
+// threads of its own: on a machine with fewer than 4 cores those teams
+// oversubscribe them, so the loops are run serially and BLAS keeps its
+// threads (benchmark/RESULTS.md, Decisions of the pipeline).
 // While a scope lives, the calling thread's max-active-levels is 0, so that
 // the parallel regions it starts run on it alone; the scope restores the
 // thread's own value. Since OpenMP 5.1 the setting belongs to the data
-// environment (libgomp, GCC 12: to each thread, measured: a thread started
+// environment (libgomp, GCC 12: to each thread; checked: a thread started
 // meanwhile sees 1, and a value set on another thread does not reach this
 // one), so no other thread is affected. CGAL_GCP_HAS_OPENMP_RUNTIME: its API links.
 class Serial_openmp_scope
@@ -300,8 +297,8 @@ struct Process_wide_settings
   /// 2 MiB pages advised for transparent huge pages (Linux; elsewhere plain
   /// `std::malloc` / `std::calloc`), unless the application has installed its own
   /// allocator. Every block comes from `std::aligned_alloc`, `std::malloc` or
-  /// `std::calloc`, so `std::free` and `std::realloc` still take it. On the
-  /// benchmark machine the factorization of a 1M-face torus went from 3.4 to 2.4 s.
+  /// `std::calloc`, so `std::free` and `std::realloc` still take it. Each
+  /// fault then maps 2 MiB instead of 4 KiB of the factor's fresh memory.
   bool suitesparse_allocator = false;
   /// OpenBLAS's number of threads (`openblas_set_num_threads()`, process-wide):
   /// 1 for the duration of a factorization or solve whose factorization counts
@@ -363,9 +360,9 @@ inline Process_wide_settings default_process_wide_settings()
 /// keeps CHOLMOD's solve workspace from one call to the next.
 ///
 /// The fill-reducing ordering is AMD alone: CHOLMOD's default also tries
-/// METIS on large matrices, which on the cotangent Laplacians of 1M-face
-/// meshes cost as much as the numeric factorization and never won
-/// (`bash scripts/benchmark.sh`: 5.8 s against 3.8 s for the factorization at 1M faces).
+/// METIS on large matrices, which on the cotangent Laplacians of large
+/// meshes costs about as much as the numeric factorization and never made
+/// the whole faster (benchmark/RESULTS.md).
 ///
 /// It changes no process-wide setting unless the application allows it
 /// (`set_process_wide_settings()`, `Process_wide_settings`): SuiteSparse's
@@ -374,9 +371,8 @@ inline Process_wide_settings default_process_wide_settings()
 /// CHOLMOD's own OpenMP loops (clearing, filling and assembling supernodes)
 /// run serially during `factorize()` and `compute()` by default, while its
 /// BLAS keeps its threads: CHOLMOD 3 gives those loops a fixed team of 4
-/// threads, which on the 2-core benchmark machine competed with BLAS for the
-/// cores (the numeric factorization took 20-40% less time serially, at
-/// 58k-1M faces). The switch is the OpenMP runtime's max-active-levels of the
+/// threads, which on a machine with fewer than 4 cores compete with BLAS for them.
+/// The switch is the OpenMP runtime's max-active-levels of the
 /// calling thread, set to 0 for the duration of the call and then restored
 /// on that thread: since OpenMP 5.1 it belongs to the thread's data
 /// environment (GCC 12's libgomp: to each thread), so other threads are not
@@ -387,8 +383,8 @@ inline Process_wide_settings default_process_wide_settings()
 ///
 /// With `Process_wide_settings::openblas_threads` allowed, when the symbolic
 /// analysis counts fewer than `single_blas_thread_below_flops()`
-/// floating-point operations for the factorization (default \f$5 \cdot 10^9\f$: on the benchmark's meshes,
-/// between the 4.0 of botijo at 329k faces and the 8.0 of the eight at 393k),
+/// floating-point operations for the factorization (default \f$5 \cdot 10^9\f$,
+/// chosen on the benchmark's meshes: benchmark/RESULTS.md),
 /// `factorize()`, `compute()` and `solve_in_place()` run OpenBLAS on the calling thread
 /// (`openblas_set_num_threads(1)` for the duration of the call, then the
 /// previous count). After a threaded
@@ -396,8 +392,7 @@ inline Process_wide_settings default_process_wide_settings()
 /// problem is as long as the stages that follow the solves, and keeps a core
 /// from them, while the factorization gains little or nothing from the
 /// threads: the count of operations, known once the analysis is done, tells
-/// the two apart better than the size of the matrix (the measurements are in
-/// the manual's Performance section). Only OpenBLAS is
+/// the two apart better than the size of the matrix. Only OpenBLAS is
 /// recognized (its functions are looked up among the loaded libraries); any
 /// other BLAS keeps its threads. OpenBLAS built on OpenMP also passes the
 /// count to `omp_set_num_threads()` (so does the restore, with OpenBLAS's
@@ -414,12 +409,9 @@ inline Process_wide_settings default_process_wide_settings()
 /// both cores work through the whole solve, where OpenBLAS's threads only
 /// share the kernels of the larger supernodes. The solutions agree with
 /// those of one solve of all the columns to round-off (OpenBLAS's kernels
-/// block narrower right-hand sides differently). Measured on the benchmark
-/// machine (the 2g right-hand sides of the pipeline's meshes, blocks of 32
-/// columns, median of alternating runs): soccer ball, 62 columns, 99 -> 64 ms;
-/// boot at 160k faces, 24 columns, 138 -> 108 ms, at 638k faces 558 -> 449
-/// ms (OpenBLAS threaded in the one-thread solve); with 10 columns or fewer
-/// two halves were not faster, hence the default.
+/// block narrower right-hand sides differently). The default is 16 because
+/// with fewer columns the halves are too narrow to gain from the second core
+/// (benchmark/RESULTS.md).
 /// `set_two_thread_solve_columns(0)` keeps every solve on the calling thread.
 ///
 /// Under a `Sequential_scope` every call runs on the calling thread: CHOLMOD's
@@ -601,8 +593,7 @@ private:
     cholmod_dense* solution = &x;
     // cholmod_solve2 reallocates a workspace whose shape differs from the one
     // it needs (a narrower last block, say): reshaping it in place when it is
-    // large enough saves the fresh pages (900 faults for the soccer ball's
-    // 16-column blocks).
+    // large enough saves the fresh pages.
     reshape_workspace(context.solve_workspace, std::size_t(n), std::size_t(columns));
     reshape_workspace(context.supernode_workspace, std::size_t(columns), m_cholmodFactor->maxesize);
     const int ok = cholmod_solve2(CHOLMOD_A, m_cholmodFactor, &b, nullptr, &solution, nullptr,
