@@ -95,8 +95,8 @@ void assemble_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>&
 
 // The pinned Laplacian written straight into compressed columns: the
 // off-diagonal entries are scattered from the edges, each column gets its
-// diagonal and is sorted by row (a handful of entries). No triplet list, no
-// copy: at 1M faces the triplets alone were 100 MB of fresh pages.
+// diagonal and is sorted by row (a handful of entries). No triplet list and
+// no copy: their fresh pages would cost more than the assembly itself.
 inline void build_pinned_laplacian(const Indexed_mesh& m, const std::vector<double>& star, int pinned,
                                    Eigen::SparseMatrix<double>& laplacian)
 {
@@ -296,75 +296,6 @@ template <class T>
 std::array<T, 3> wedge_coefficients(const std::array<T, 3>& a)
 {
   return {{a[2] - a[1], a[0] - a[2], a[1] - a[0]}};
-}
-
-// The larger of two values. Unlike nested std::max, which returns references,
-// GCC at -O2 keeps it in registers without branches (measured: the closedness
-// residual below took 6.5 instead of 42 ms for 62 forms on 58k faces).
-inline double larger(double x, double y) { return x > y ? x : y; }
-
-// Largest |d omega| over faces, relative to the largest |omega| on an edge of
-// the face; `form` holds one value per edge.
-inline double closedness_residual(const Indexed_mesh& m, const double* form)
-{
-  double worst = 0.;
-  for(std::size_t h = 0; h < 3 * m.number_of_faces; h += 3)
-  {
-    const double a = m.halfedge_sign[h] * form[m.halfedge_edge[h]];
-    const double b = m.halfedge_sign[h + 1] * form[m.halfedge_edge[h + 1]];
-    const double c = m.halfedge_sign[h + 2] * form[m.halfedge_edge[h + 2]];
-    const double scale = larger(larger(std::abs(a), std::abs(b)), larger(std::abs(c), 1e-300));
-    if(std::abs(a + b + c) > worst * scale) // divides only when the worst grows
-      worst = std::abs(a + b + c) / scale;
-  }
-  return worst;
-}
-
-// The two sums of coclosedness_residual() at one vertex, side by side: each
-// edge then updates one cache line per endpoint instead of two.
-struct Vertex_flux
-{
-  double divergence; // d0^T *1 omega
-  double total;      // the sum of the absolute values of its terms
-};
-
-// Largest |d0^T *1 omega| over vertices, relative to the sum of the absolute
-// values of its terms, or to the mean of these sums over the vertices where
-// it is smaller (so 1e-16 means round-off). The floor keeps a vertex where
-// the form is small from turning round-off into a large ratio: at a zero of
-// the form, or at the pinned vertex, whose divergence is minus the sum of
-// the others' (make_pretzel(5, 16, 8): 1e-3 without it, 3e-12 with it).
-// omega = zeta - d0 f is given by the integer cochain `zeta` (per edge) and
-// the potential `f` (per vertex, every vertex); its values are written into
-// `form` (per edge), for closedness_residual(). `fluxes` is a per-vertex
-// buffer, reused from one form to the next. (Evaluated with the potential
-// of every vertex at hand, rather than through a lookup that skips the
-// pinned one, and with the sums side by side, the pass took 48 instead of
-// 60 ms for the soccer ball's 62 forms, the same residuals bitwise.)
-inline double coclosedness_residual(const Indexed_mesh& m, const std::vector<double>& star, const signed char* zeta,
-                                    const double* f, double* form, std::vector<Vertex_flux>& fluxes)
-{
-  fluxes.assign(m.number_of_vertices, Vertex_flux{0., 0.});
-  for(std::size_t e = 0; e < m.number_of_edges; ++e)
-  {
-    const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
-    const double value = double(zeta[e]) - (f[b] - f[a]);
-    form[e] = value;
-    const double flux = star[e] * value;
-    fluxes[std::size_t(b)].divergence += flux;
-    fluxes[std::size_t(a)].divergence -= flux;
-    fluxes[std::size_t(a)].total += std::abs(flux);
-    fluxes[std::size_t(b)].total += std::abs(flux);
-  }
-  double mean = 0.;
-  for(const Vertex_flux& v : fluxes)
-    mean += v.total;
-  mean /= double(m.number_of_vertices);
-  double worst = 0.;
-  if(mean > 0.)
-    for(const Vertex_flux& v : fluxes)
-      worst = larger(worst, std::abs(v.divergence) / larger(v.total, mean));
-  return worst;
 }
 
 } // namespace internal
