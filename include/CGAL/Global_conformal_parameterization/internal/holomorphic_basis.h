@@ -28,7 +28,20 @@ namespace CGAL {
 namespace Global_conformal_parameterization {
 namespace internal {
 
-// The harmonic and holomorphic forms of a closed mesh of genus g >= 1.
+// The harmonic and holomorphic one-forms of a closed mesh of genus g >= 1
+// (Gu & Yau, SGP 2003, section 3), in the order of the paper:
+//   1. the Hodge star *1 and the Laplacian L = d0^T *1 d0, one vertex pinned;
+//   2. the factorization of L, once;
+//   3. the 2g back-solves L f_k = d0^T *1 zeta_k, which make the harmonic
+//      forms omega_k = zeta_k - d0 f_k of the integer cocycles zeta_k;
+//   4. their Gram and wedge matrices, the conjugates Lambda (K Lambda = G),
+//      the period matrix and the normalized holomorphic forms;
+//   5. the residuals that say how well the discrete equations hold.
+// compute_holomorphic_basis(), at the end, runs them and decides what runs
+// beside what: the homology, which the back-solves need, on a second thread
+// during stages 1 and 2.
+
+// The result: the harmonic and holomorphic forms of a closed mesh of genus g >= 1.
 struct Holomorphic_basis
 {
   std::vector<double> star;        // *1 per edge: the cotangent star, unless set before compute_holomorphic_basis()
@@ -47,19 +60,7 @@ struct Holomorphic_basis
   Stage_timings timings;           // the assembly, factorization, solves and periods stages
 };
 
-// Replaces the Galerkin conjugate Lambda by the nearest exact complex
-// structure Lambda (-Lambda^2)^(-1/2) (it squares to -I exactly). Lambda is
-// skew-adjoint for the inner product G, so the square root is taken in the
-// G-orthonormal frame where it becomes a symmetric eigenproblem.
-inline Eigen::MatrixXd exact_complex_structure(const Eigen::MatrixXd& lambda, const Eigen::MatrixXd& gram)
-{
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> g_eigen(gram);
-  const Eigen::MatrixXd root = g_eigen.operatorSqrt(), inverse_root = g_eigen.operatorInverseSqrt();
-  Eigen::MatrixXd s = root * lambda * inverse_root;
-  s = 0.5 * (s - s.transpose()).eval();   // skew in that frame, up to round-off
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> m_eigen(-(s * s));
-  return inverse_root * s * m_eigen.operatorInverseSqrt() * root;
-}
+// ---- Reading the basis ----
 
 // f_k(v), the potential of harmonic form k at vertex v.
 inline double potential(const Holomorphic_basis& basis, Eigen::Index k, int v)
@@ -73,31 +74,6 @@ inline double harmonic_value(const Holomorphic_basis& basis, const Topology_data
 {
   const std::array<int, 2>& ab = topology.mesh.edge_vertices[e];
   return topology.cocycles[std::size_t(k)][e] - (potential(basis, k, ab[1]) - potential(basis, k, ab[0]));
-}
-
-// Forms evaluated together by gram_and_wedge(): a pass over the terms reads
-// the potentials of a block of up to `form_block` forms as one contiguous
-// row per vertex instead of one value from each of as many columns, and
-// looks up a term's edge and vertices once per block instead of once per
-// form.
-constexpr std::size_t form_block = 8;
-
-// The potentials of forms first .. first + width - 1 (width <= form_block)
-// at `vertices`, as rows: those at vertices[i] in rows[i * width ..] (0 at
-// the pinned vertex).
-inline void potential_rows(const Holomorphic_basis& basis, Eigen::Index first, std::size_t width,
-                           const std::vector<int>& vertices, double* rows)
-{
-  std::array<const double*, form_block> columns;
-  for(std::size_t j = 0; j < width; ++j)
-    columns[j] = basis.potentials.col(first + Eigen::Index(j)).data();
-  for(std::size_t i = 0; i < vertices.size(); ++i)
-  {
-    const int v = vertices[i];
-    const std::size_t row = std::size_t(pinned_row(v, basis.pinned));
-    for(std::size_t j = 0; j < width; ++j)
-      rows[i * width + j] = v == basis.pinned ? 0. : columns[j][row];
-  }
 }
 
 // All the harmonic forms, E x 2g.
@@ -133,6 +109,181 @@ inline Eigen::VectorXcd combine_harmonic_forms(const Holomorphic_basis& basis, c
   return values;
 }
 
+// ---- 1. The Hodge star and the Laplacian ----
+
+// The Hodge star `star`, kept if given (one value per edge, e.g. the intrinsic
+// Delaunay triangulation's), else the cotangent star of the mesh; then the
+// Laplacian d0^T *1 d0 without the row and column of `pinned` (which removes
+// its constant kernel exactly, with no regularisation), written into
+// `laplacian`, an empty_laplacian() of the solver's type.
+template <class Matrix>
+void assemble_laplacian(const Indexed_mesh& m, int pinned, std::vector<double>& star, Matrix& laplacian)
+{
+  if(star.size() != m.number_of_edges)
+    star = hodge_star_1(m);
+  fill_pinned_laplacian(m, star, pinned, laplacian);
+}
+
+// ---- 2. The factorization ----
+
+// True when the solver's symbolic analysis can read the Laplacian's pattern
+// from the edges alone (CHOLMOD), before the Hodge star and the values exist:
+// the assembly can then run on another thread during the analysis.
+template <class SolverTraits>
+constexpr bool analyses_pattern_alone =
+  Has_lower_pattern_analysis<SolverTraits>::value && Wraps_eigen_matrix<typename SolverTraits::Matrix>::value;
+
+// The factored Laplacian: whether the factorization succeeded, and the
+// solver traits' denominator of the solutions (1 for Eigen's solvers).
+template <class NT>
+struct Laplacian_factorization
+{
+  bool factored = false;
+  NT denominator = 1;
+};
+
+// The symbolic analysis of the pinned Laplacian: with `from_pattern` (only
+// where analyses_pattern_alone holds) from the pattern of the edges, without
+// reading `laplacian`, which may still be assembled elsewhere; else from the
+// assembled `laplacian`. False if the analysis failed; only
+// analyze_lower_pattern() says so through info(): Eigen's solvers report a
+// failure from factorize(), and SparseLU's info() is not even set before it.
+template <class SolverTraits>
+bool analyse_laplacian(const Indexed_mesh& m, int pinned, bool from_pattern, SolverTraits& solver,
+                       typename SolverTraits::Matrix& laplacian)
+{
+  if constexpr(analyses_pattern_alone<SolverTraits>)
+  {
+    if(from_pattern)
+    {
+      const Lower_pattern pattern = pinned_laplacian_lower_pattern(m, pinned);
+      solver.solver().analyze_lower_pattern(int(m.number_of_vertices) - 1, pattern.column_starts.data(),
+                                            pattern.rows.data());
+      return solver.solver().info() == Eigen::Success;
+    }
+  }
+  solver.solver().analyzePattern(laplacian.eigen_object());
+  return true;
+}
+
+// Factors the pinned Laplacian: its symbolic analysis (see
+// analyse_laplacian()), then `values_ready()`, which returns once the values
+// of `laplacian` are assembled, then the numeric factorization; a solver
+// without a separate analysis gets one factor() call. Times the symbolic part
+// and the whole into `timings`.
+template <class SolverTraits, class ValuesReady>
+Laplacian_factorization<typename SolverTraits::NT>
+factor_laplacian(const Indexed_mesh& m, int pinned, bool from_pattern, ValuesReady values_ready,
+                 SolverTraits& solver, typename SolverTraits::Matrix& laplacian, Stage_timings& timings)
+{
+  const auto clock = std::chrono::steady_clock::now();
+  Laplacian_factorization<typename SolverTraits::NT> result;
+  if constexpr(Has_pattern_analysis<SolverTraits>::value)
+  {
+    const bool analysed = analyse_laplacian(m, pinned, from_pattern, solver, laplacian);
+    timings.symbolic_factorization_ms = elapsed_ms(clock);
+    values_ready();
+    if(analysed)
+    {
+      solver.solver().factorize(laplacian.eigen_object());
+      result.factored = solver.solver().info() == Eigen::Success;
+    }
+  }
+  else
+  {
+    values_ready();
+    result.factored = solver.factor(laplacian, result.denominator);
+  }
+  timings.factorization_ms = elapsed_ms(clock);
+  return result;
+}
+
+// ---- 3. The back-solves ----
+
+// The right-hand sides d0^T *1 zeta_k of the harmonic projections of the
+// cocycles zeta_k, k = first .. first + count - 1, one column each, without
+// the row of the pinned vertex.
+inline void cocycle_right_hand_sides(const Topology_data& topology, const std::vector<double>& star, int pinned,
+                                     std::size_t first, std::size_t count, Eigen::MatrixXd& rhs)
+{
+  const Indexed_mesh& m = topology.mesh;
+  auto reduced = [pinned](int v) { return pinned_row(v, pinned); };
+  rhs.resize(Eigen::Index(m.number_of_vertices) - 1, Eigen::Index(count));
+  advise_huge_pages(rhs.data(), std::size_t(rhs.size()) * sizeof(double));
+  rhs.setZero();
+  for(std::size_t k = 0; k < count; ++k)
+  {
+    const std::vector<signed char>& zeta = topology.cocycles[first + k];
+    double* column = rhs.col(Eigen::Index(k)).data();
+    for(int e : topology.cocycle_supports[first + k])
+    {
+      if(zeta[std::size_t(e)] == 0)
+        continue;
+      const double flux = star[e] * zeta[e];
+      const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
+      if(b != pinned) column[reduced(b)] += flux;
+      if(a != pinned) column[reduced(a)] -= flux;
+    }
+  }
+}
+
+// Right-hand sides per blocked solve: the factor is read once per chunk (by
+// each of the two threads of Cholmod_supernodal_llt's solve of 16 columns or
+// more), and the n x chunk buffers (ours and the solver's) are reused from one
+// chunk to the next instead of being fresh pages, which can cost more than the
+// solve itself. 32 rather than 16, so that each of the two threads gets 16
+// columns and reads the factor once for all of them.
+constexpr std::size_t solve_chunk = 32;
+
+// The potentials f_k of the harmonic forms omega_k = zeta_k - d0 f_k, the
+// harmonic representatives of the cocycles: L f_k = d0^T *1 zeta_k, f_k = 0 at
+// the pinned vertex. `potentials` is (V - 1) x 2g, advised for huge pages and
+// written in place by blocked solves. False if a solve failed.
+template <class SolverTraits>
+bool solve_potentials(const Topology_data& topology, const std::vector<double>& star, int pinned,
+                      SolverTraits& solver, typename SolverTraits::NT denominator, Eigen::MatrixXd& potentials)
+{
+  const int rank = int(topology.cocycles.size());
+  potentials.resize(Eigen::Index(topology.mesh.number_of_vertices) - 1, rank);
+  advise_huge_pages(potentials.data(), std::size_t(potentials.size()) * sizeof(double));
+  Eigen::MatrixXd rhs;
+  for(std::size_t k0 = 0; k0 < std::size_t(rank); k0 += solve_chunk)
+  {
+    const std::size_t count = std::min(solve_chunk, std::size_t(rank) - k0);
+    cocycle_right_hand_sides(topology, star, pinned, k0, count, rhs);
+    if(!solve_columns(solver, denominator, rhs, potentials.middleCols(Eigen::Index(k0), Eigen::Index(count))))
+      return false;
+  }
+  return true;
+}
+
+// ---- 4. The periods ----
+
+// Forms evaluated together by gram_and_wedge(): a pass over the terms reads
+// the potentials of a block of up to `form_block` forms as one contiguous
+// row per vertex instead of one value from each of as many columns, and
+// looks up a term's edge and vertices once per block instead of once per
+// form.
+constexpr std::size_t form_block = 8;
+
+// The potentials of forms first .. first + width - 1 (width <= form_block)
+// at `vertices`, as rows: those at vertices[i] in rows[i * width ..] (0 at
+// the pinned vertex).
+inline void potential_rows(const Holomorphic_basis& basis, Eigen::Index first, std::size_t width,
+                           const std::vector<int>& vertices, double* rows)
+{
+  std::array<const double*, form_block> columns;
+  for(std::size_t j = 0; j < width; ++j)
+    columns[j] = basis.potentials.col(first + Eigen::Index(j)).data();
+  for(std::size_t i = 0; i < vertices.size(); ++i)
+  {
+    const int v = vertices[i];
+    const std::size_t row = std::size_t(pinned_row(v, basis.pinned));
+    for(std::size_t j = 0; j < width; ++j)
+      rows[i * width + j] = v == basis.pinned ? 0. : columns[j][row];
+  }
+}
+
 // The Gram and wedge matrices of the harmonic forms omega_l = zeta_l - d0 f_l,
 // from the sparse cocycles zeta_k:
 //   G'_kl = <zeta_k, omega_l>_*1   and   W_kl = ∫ zeta_k ∧ omega_l.
@@ -156,9 +307,8 @@ inline void gram_and_wedge(const Topology_data& topology, Holomorphic_basis& bas
   // zeta_k's support and of the faces beside it. Their coefficients are listed
   // as terms, sorted by edge (stably: an edge's terms add up in the order
   // listed) and merged, so that the work and the memory are those of the
-  // support, not of the mesh (with an array per edge, zeroed, the periods
-  // stage of the eight L5, 2.4M edges, took 190 instead of 93-125 ms: the
-  // allocator maps fresh pages for each array above 32 MB). omega_l(e) is
+  // support, not of the mesh (arrays per edge, zeroed, would be fresh pages
+  // on every call: the C library maps each array above 32 MB anew). omega_l(e) is
   // evaluated as an O(1) value: merging the terms of the potentials on the
   // vertices instead would subtract potentials that grow with the size of
   // the mesh and lose digits.
@@ -279,32 +429,65 @@ inline void gram_and_wedge(const Topology_data& topology, Holomorphic_basis& bas
   }
 }
 
-// The right-hand sides d0^T *1 zeta_k of the harmonic projections of the
-// cocycles zeta_k, k = first .. first + count - 1, one column each, without
-// the row of the pinned vertex.
-inline void cocycle_right_hand_sides(const Topology_data& topology, const std::vector<double>& star, int pinned,
-                                     std::size_t first, std::size_t count, Eigen::MatrixXd& rhs)
+// Replaces the Galerkin conjugate Lambda by the nearest exact complex
+// structure Lambda (-Lambda^2)^(-1/2) (it squares to -I exactly). Lambda is
+// skew-adjoint for the inner product G, so the square root is taken in the
+// G-orthonormal frame where it becomes a symmetric eigenproblem.
+inline Eigen::MatrixXd exact_complex_structure(const Eigen::MatrixXd& lambda, const Eigen::MatrixXd& gram)
 {
-  const Indexed_mesh& m = topology.mesh;
-  auto reduced = [pinned](int v) { return pinned_row(v, pinned); };
-  rhs.resize(Eigen::Index(m.number_of_vertices) - 1, Eigen::Index(count));
-  advise_huge_pages(rhs.data(), std::size_t(rhs.size()) * sizeof(double));
-  rhs.setZero();
-  for(std::size_t k = 0; k < count; ++k)
-  {
-    const std::vector<signed char>& zeta = topology.cocycles[first + k];
-    double* column = rhs.col(Eigen::Index(k)).data();
-    for(int e : topology.cocycle_supports[first + k])
-    {
-      if(zeta[std::size_t(e)] == 0)
-        continue;
-      const double flux = star[e] * zeta[e];
-      const int a = m.edge_vertices[e][0], b = m.edge_vertices[e][1];
-      if(b != pinned) column[reduced(b)] += flux;
-      if(a != pinned) column[reduced(a)] -= flux;
-    }
-  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> g_eigen(gram);
+  const Eigen::MatrixXd root = g_eigen.operatorSqrt(), inverse_root = g_eigen.operatorInverseSqrt();
+  Eigen::MatrixXd s = root * lambda * inverse_root;
+  s = 0.5 * (s - s.transpose()).eval();   // skew in that frame, up to round-off
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> m_eigen(-(s * s));
+  return inverse_root * s * m_eigen.operatorInverseSqrt() * root;
 }
+
+// The symmetric part of the Gram matrix G' of gram_and_wedge(), in place;
+// returns the relative asymmetry of G', which measures how far the forms are
+// from co-closed.
+inline double symmetrize_gram(Eigen::MatrixXd& gram)
+{
+  const double gram_norm = gram.norm();
+  const double asymmetry = gram_norm > 0. ? (gram - gram.transpose()).norm() / gram_norm : 0.;
+  gram = (0.5 * (gram + gram.transpose())).eval();
+  return asymmetry;
+}
+
+// The dense 2g x 2g stage from the Gram matrix of the forms: the conjugates
+// *omega_i = sum_j Lambda_ji omega_j, solving K Lambda = G (K the exact
+// intersection form), or with `exact_structure` the nearest exact complex
+// structure; then, in the symplectic basis omega'_m = sum_k P_km omega_k
+// (periods delta on the cycles (a, b)), the period matrix and the
+// normalization of the holomorphic forms. Sets the gram_symmetry residual.
+inline void conjugates_and_periods(const Topology_data& topology, bool exact_structure, Holomorphic_basis& basis)
+{
+  basis.residuals.gram_symmetry = symmetrize_gram(basis.gram);
+  const Eigen::MatrixXd K = topology.intersection_form.cast<double>();
+  basis.conjugate = K.partialPivLu().solve(basis.gram);
+  if(exact_structure)
+    basis.conjugate = exact_complex_structure(basis.conjugate, basis.gram);
+
+  const int g = int(topology.cocycles.size()) / 2;
+  const Eigen::MatrixXd P = topology.symplectic.P.cast<double>();
+  const Eigen::MatrixXd P_inv = topology.symplectic.P_inverse.cast<double>();
+  basis.symplectic_conjugate = P_inv * basis.conjugate * P;
+  const std::complex<double> I(0., 1.);
+  const Eigen::MatrixXd& L = basis.symplectic_conjugate;
+  // a- and b-periods of phi'_m = omega'_m + i *omega'_m, m = 1..g.
+  const Eigen::MatrixXcd A = Eigen::MatrixXcd::Identity(g, g) + I * L.topLeftCorner(g, g).cast<std::complex<double> >();
+  const Eigen::MatrixXcd B = I * L.bottomLeftCorner(g, g).cast<std::complex<double> >();
+  const Eigen::MatrixXcd A_inv = A.inverse();
+  basis.period_matrix = B * A_inv;
+
+  // Phi = (H P_a + i H P L_a) A^-1 = H C with the small 2g x g matrix C (the
+  // normalization): the E x g forms are never stored, a combination of them
+  // costs one product H (C c).
+  basis.normalization = (P.leftCols(g).cast<std::complex<double> >() +
+                         I * (P * L.leftCols(g)).cast<std::complex<double> >()) * A_inv;
+}
+
+// ---- 5. The residuals ----
 
 // The larger of two values. Unlike nested std::max, which returns references,
 // GCC at -O2 keeps it in registers without branches.
@@ -372,14 +555,6 @@ inline double coclosedness_residual(const Indexed_mesh& m, const std::vector<dou
   return worst;
 }
 
-// Edge values (edges x forms) from which the residuals use a second thread
-// (about 5 ns per edge and form, measured on the soccer ball: 26 ms for 62
-// forms of 86,400 edges; a thread costs about 50 us). In the pipeline the
-// second core is often shared with OpenBLAS's worker, which spins on
-// sched_yield for about 0.1 s after CHOLMOD's last threaded BLAS call (see
-// the manual, Performance).
-constexpr std::size_t edge_forms_per_residual_thread = 100000;
-
 // The closedness and co-closedness residuals of the harmonic forms
 // first..last - 1, merged into `r` (the largest of each). Each form is
 // evaluated into one reused buffer (no E x 2g array) by the pass over the
@@ -405,69 +580,97 @@ inline void add_form_residuals(const Topology_data& topology, const Holomorphic_
   }
 }
 
-// Right-hand sides per blocked solve: the factor is read once per chunk (by
-// each of the two threads of Cholmod_supernodal_llt's solve of 16 columns or
-// more), and the n x chunk buffers (ours and the solver's) are reused from one
-// chunk to the next instead of being fresh pages, which on the machines we
-// measured cost more than the solve itself. 32 rather than 16: the soccer
-// ball's 62 solves took 64 instead of 89 ms on two threads (median of
-// alternating runs), as halves of 16 columns read the factor half as often.
-constexpr std::size_t solve_chunk = 32;
+// Edge values (edges x forms) from which the residuals use a second thread:
+// a thread costs tens of microseconds to start, the residuals a few
+// nanoseconds per edge and form. The second core may be shared with
+// OpenBLAS's worker, which spins on sched_yield for about 0.1 s after
+// CHOLMOD's last threaded BLAS call.
+constexpr std::size_t edge_forms_per_residual_thread = 100000;
 
-// Solves for the harmonic basis with one factorization of the Laplacian and
-// blocked solves of its 2g right-hand sides, then the conjugates, the
-// period matrix and the residuals.
-// The Hodge star is `basis.star` if it is given (one value per edge, e.g.
-// the intrinsic Delaunay triangulation's), else the cotangent star of the mesh.
-// `pinned` is the vertex whose potential is fixed to 0 (removing the
-// constant kernel exactly; no regularisation).
+// The closedness and co-closedness residuals of all the forms, merged into
+// `r`, the forms split between this thread and a second one on large enough
+// problems (each form is independent, and the largest of the values is the
+// same whatever the split).
+inline void add_all_form_residuals(const Topology_data& topology, const Holomorphic_basis& basis, Form_residuals& r)
+{
+  const Eigen::Index rank = basis.potentials.cols();
+  const Eigen::Index split =
+    rank >= 2 && topology.mesh.number_of_edges * std::size_t(rank) >= edge_forms_per_residual_thread ? rank / 2
+                                                                                                     : rank;
+  Form_residuals second_half;
+  std::future<void> other;
+  if(split < rank)
+    other = start_beside([&]() { add_form_residuals(topology, basis, split, rank, second_half); });
+  add_form_residuals(topology, basis, 0, split, r);
+  if(other.valid())
+  {
+    other.get();
+    r.closedness = larger(r.closedness, second_half.closedness);
+    r.coclosedness = larger(r.coclosedness, second_half.coclosedness);
+  }
+}
+
+// The residuals of the dense results into `r`: max |W - K| (W depends on the
+// cohomology classes alone: round-off), |Lambda^2 + I| (0 for an exact
+// complex structure), the asymmetry of the period matrix Omega and the least
+// eigenvalue of its imaginary part (positive for a Riemann matrix).
+inline void add_dense_residuals(const Topology_data& topology, const Holomorphic_basis& basis, Form_residuals& r)
+{
+  const Eigen::Index rank = basis.conjugate.rows();
+  const Eigen::MatrixXd K = topology.intersection_form.cast<double>();
+  r.intersection_form = (basis.wedge - K).cwiseAbs().maxCoeff();
+  // Relative to |I|_F = sqrt(2g), so that the figure does not grow with the genus.
+  r.conjugate = (basis.conjugate * basis.conjugate + Eigen::MatrixXd::Identity(rank, rank)).norm() /
+                std::sqrt(double(rank));
+  const Eigen::MatrixXcd& omega = basis.period_matrix;
+  r.period_symmetry = (omega - omega.transpose()).norm() / omega.norm();
+  const Eigen::MatrixXd im = omega.imag();
+  r.im_period_min_eigenvalue =
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (im + im.transpose())).eigenvalues().minCoeff();
+}
+
+// ---- The schedule ----
+
+// Runs stages 1 to 5 for the closed mesh of `topology` into `basis`, `pinned`
+// being the vertex whose potentials are 0 and `basis.star`, if set, the Hodge
+// star (see assemble_laplacian()); decides what runs beside what.
 // `homology()` completes `topology` (generators, cocycles, intersection form)
-// and returns false if it failed (the caller reports why); with `concurrent`
+// and returns false if it failed (the caller reports why). With `concurrent`
 // it runs on a second thread (if the system grants one; else after the
-// factorization, and the timings say so) while the Laplacian, which needs only
-// `topology.mesh`, is assembled and factored, and is waited for before the
-// right-hand sides, which need its cocycles. With a solver that analyses the
-// Laplacian's pattern alone (CHOLMOD), the second thread also takes the
-// assembly, before the homology, and this one builds the pattern (no Hodge
-// star needed) and starts the symbolic analysis at once: botijo at 1.3M faces,
-// assembly 145 ms, pattern 16-35 ms, the analysis itself about 1 s.
-// Waiting for the homology before the numeric factorization instead (so
-// that it never shares a core with CHOLMOD's BLAS) was slower: at 1M faces
-// the homology outlasts assembly and symbolic analysis by about 200 ms,
-// while the BLAS leaves the second core
-// idle through most of the numeric factorization (torus 1M: 2619 vs 2573 ms
-// best, 3029 vs 2858 ms mean of 9 alternating runs; 300k and 100k faces
-// 2-3% faster too).
+// factorization, and the timings say so) during stages 1 and 2, which need
+// only `topology.mesh`, and is joined before the back-solves, which need its
+// cocycles. (Joined before the numeric factorization, it would hold that
+// back: on large meshes it outlasts the assembly and the symbolic analysis,
+// and the factorization's BLAS leaves the second core mostly idle.) With a solver that
+// analyses the pattern alone, the second thread also takes the assembly,
+// before the homology, while this one builds the pattern and runs the
+// symbolic analysis, the longest of the three. The measurements behind these
+// choices are in benchmark/RESULTS.md (Decisions of the pipeline).
 template <class SolverTraits, class Homology>
 Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits& solver, int pinned,
                                      bool exact_structure, Homology homology, bool concurrent,
                                      Holomorphic_basis& basis, std::string& message)
 {
   typedef typename SolverTraits::Matrix Matrix;
-  typedef typename SolverTraits::NT NT;
-
   const Indexed_mesh& m = topology.mesh;
-  const int n = int(m.number_of_vertices) - 1;
+  Stage_timings& timings = basis.timings;
 
-  // Declared before the second thread's future, whose destructor waits for
-  // the thread: they outlive every use the thread makes of them.
-  Matrix laplacian = empty_laplacian<Matrix>(n);
+  // Stage 1 as a task, for this thread or the second one. Declared before the
+  // second thread's future, whose destructor waits for the thread: they
+  // outlive every use the thread makes of them.
+  Matrix laplacian = empty_laplacian<Matrix>(int(m.number_of_vertices) - 1);
   auto assemble = [&]() {
-    const auto assembly_clock = std::chrono::steady_clock::now();
-    if(basis.star.size() != m.number_of_edges)
-      basis.star = hodge_star_1(m);
-    fill_pinned_laplacian(m, basis.star, pinned, laplacian);
-    basis.timings.assembly_ms = elapsed_ms(assembly_clock);
+    const auto clock = std::chrono::steady_clock::now();
+    assemble_laplacian(m, pinned, basis.star, laplacian);
+    timings.assembly_ms = elapsed_ms(clock);
   };
-  // The assembly beside the pattern's analysis, as described above.
-  constexpr bool pattern_first = Has_lower_pattern_analysis<SolverTraits>::value && Wraps_eigen_matrix<Matrix>::value;
   std::promise<void> assembled;
   std::future<void> assembly_done = assembled.get_future();
   std::future<bool> homology_done;
   if(concurrent)
   {
     std::future<bool> beside;
-    if constexpr(pattern_first)
+    if constexpr(analyses_pattern_alone<SolverTraits>)
       beside = start_beside([&]() {
         try
         {
@@ -489,76 +692,42 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
     if(concurrent)
       homology_done = std::move(beside);
   }
-  basis.timings.concurrent_topology = concurrent;
-  basis.timings.concurrent_assembly = concurrent && pattern_first;
-  if(!basis.timings.concurrent_assembly)
+  timings.concurrent_topology = concurrent;
+  timings.concurrent_assembly = concurrent && analyses_pattern_alone<SolverTraits>;
+  if(!timings.concurrent_assembly)
     assemble();
 
+  // Stage 2, the analysis from the pattern while the second thread assembles.
+  const Laplacian_factorization<typename SolverTraits::NT> factorization = factor_laplacian(
+    m, pinned, timings.concurrent_assembly,
+    [&]() {
+      if(timings.concurrent_assembly)
+        assembly_done.get();
+    },
+    solver, laplacian, timings);
+
+  // The cocycles, for the right-hand sides.
   auto clock = std::chrono::steady_clock::now();
-  NT denominator = 1;
-  bool factored = false;
-  if constexpr(Has_pattern_analysis<SolverTraits>::value)
-  {
-    // Only `analyze_lower_pattern()` says through info() whether the analysis
-    // succeeded; Eigen's solvers report a failure from factorize(), and
-    // SparseLU's info() is not even set before it.
-    bool analysed = true;
-    if constexpr(pattern_first)
-    {
-      if(basis.timings.concurrent_assembly)
-      {
-        const Lower_pattern pattern = pinned_laplacian_lower_pattern(m, pinned);
-        solver.solver().analyze_lower_pattern(n, pattern.column_starts.data(), pattern.rows.data());
-        analysed = solver.solver().info() == Eigen::Success;
-      }
-    }
-    if(!basis.timings.concurrent_assembly)
-      solver.solver().analyzePattern(laplacian.eigen_object());
-    basis.timings.symbolic_factorization_ms = elapsed_ms(clock);
-    if(basis.timings.concurrent_assembly)
-      assembly_done.get();
-    if(analysed)
-    {
-      solver.solver().factorize(laplacian.eigen_object());
-      factored = solver.solver().info() == Eigen::Success;
-    }
-  }
-  else
-    factored = solver.factor(laplacian, denominator);
-  basis.timings.factorization_ms = elapsed_ms(clock);
-  clock = std::chrono::steady_clock::now();
   const bool homology_ok = homology_done.valid() ? homology_done.get() : homology();
   if(concurrent)
-    basis.timings.homology_wait_ms = elapsed_ms(clock);
+    timings.homology_wait_ms = elapsed_ms(clock);
   if(!homology_ok)
     return Error_code::ERROR_TOPOLOGY_CHECK_FAILED;
+
+  // Stage 3.
   clock = std::chrono::steady_clock::now();
-  if(!factored)
+  if(!factorization.factored)
   {
     message = "the factorization of the cotangent Laplacian failed";
     return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
   }
-  const int rank = int(topology.cocycles.size());
-  const int g = rank / 2;
-
-  // omega_k = zeta_k - d0 f_k, with f_k = 0 at the pinned vertex.
   basis.pinned = pinned;
-  // The solutions are written in place into storage advised beforehand.
-  basis.potentials.resize(Eigen::Index(m.number_of_vertices) - 1, rank);
-  advise_huge_pages(basis.potentials.data(), std::size_t(basis.potentials.size()) * sizeof(double));
-  Eigen::MatrixXd rhs;
-  for(std::size_t k0 = 0; k0 < std::size_t(rank); k0 += solve_chunk)
+  if(!solve_potentials(topology, basis.star, pinned, solver, factorization.denominator, basis.potentials))
   {
-    const std::size_t count = std::min(solve_chunk, std::size_t(rank) - k0);
-    cocycle_right_hand_sides(topology, basis.star, pinned, k0, count, rhs);
-    if(!solve_columns(solver, denominator, rhs, basis.potentials.middleCols(Eigen::Index(k0), Eigen::Index(count))))
-    {
-      message = "a back-solve with the cotangent Laplacian failed";
-      return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-    }
+    message = "a back-solve with the cotangent Laplacian failed";
+    return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
   }
-
-  basis.timings.solves_ms = elapsed_ms(clock);
+  timings.solves_ms = elapsed_ms(clock);
   // A solver may succeed on a Laplacian whose weights overflowed or lost
   // their digits (faces far too small or too thin for double precision):
   // nothing non-finite is reported as a result.
@@ -568,74 +737,26 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
               "thin for double precision)";
     return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
   }
-  clock = std::chrono::steady_clock::now();
 
+  // Stages 4 and 5, timed together as the periods, their dense 2g x 2g parts
+  // apart as well.
+  clock = std::chrono::steady_clock::now();
   basis.residuals = Form_residuals();
   gram_and_wedge(topology, basis);
   auto dense_clock = std::chrono::steady_clock::now();
-  const double gram_norm = basis.gram.norm();
-  basis.residuals.gram_symmetry = gram_norm > 0. ? (basis.gram - basis.gram.transpose()).norm() / gram_norm : 0.;
-  basis.gram = (0.5 * (basis.gram + basis.gram.transpose())).eval();
-  const Eigen::MatrixXd K = topology.intersection_form.cast<double>();
-  basis.conjugate = K.partialPivLu().solve(basis.gram);
-  if(exact_structure)
-    basis.conjugate = exact_complex_structure(basis.conjugate, basis.gram);
-
-  // Symplectic basis: omega'_m = sum_k P_km omega_k has periods delta on (a, b).
-  const Eigen::MatrixXd P = topology.symplectic.P.cast<double>();
-  const Eigen::MatrixXd P_inv = topology.symplectic.P_inverse.cast<double>();
-  basis.symplectic_conjugate = P_inv * basis.conjugate * P;
-  const std::complex<double> I(0., 1.);
-  const Eigen::MatrixXd& L = basis.symplectic_conjugate;
-  // a- and b-periods of phi'_m = omega'_m + i *omega'_m, m = 1..g.
-  const Eigen::MatrixXcd A = Eigen::MatrixXcd::Identity(g, g) + I * L.topLeftCorner(g, g).cast<std::complex<double> >();
-  const Eigen::MatrixXcd B = I * L.bottomLeftCorner(g, g).cast<std::complex<double> >();
-  const Eigen::MatrixXcd A_inv = A.inverse();
-  basis.period_matrix = B * A_inv;
-
-  // Phi = (H P_a + i H P L_a) A^-1 = H C with the small 2g x g matrix C (the
-  // normalization): the E x g forms are never stored, a combination of them
-  // costs one product H (C c).
-  basis.normalization = (P.leftCols(g).cast<std::complex<double> >() +
-                         I * (P * L.leftCols(g)).cast<std::complex<double> >()) * A_inv;
-
-  basis.timings.dense_ms = elapsed_ms(dense_clock);
+  conjugates_and_periods(topology, exact_structure, basis);
+  timings.dense_ms = elapsed_ms(dense_clock);
   if(!basis.period_matrix.allFinite() || !basis.normalization.allFinite())
   {
     message = "the period matrix is not finite: the Gram matrix of the harmonic forms is singular in double "
               "precision (faces too small or too thin)";
     return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
   }
-
-  // Residuals, the forms split between two threads on large enough problems
-  // (each form is independent, and the largest of the values is the same
-  // whatever the split).
-  Form_residuals& r = basis.residuals;
-  const Eigen::Index split =
-    rank >= 2 && m.number_of_edges * std::size_t(rank) >= edge_forms_per_residual_thread ? rank / 2 : rank;
-  Form_residuals second_half;
-  std::future<void> other;
-  if(split < rank)
-    other = start_beside([&]() { add_form_residuals(topology, basis, split, rank, second_half); });
-  add_form_residuals(topology, basis, 0, split, r);
-  if(other.valid())
-  {
-    other.get();
-    r.closedness = larger(r.closedness, second_half.closedness);
-    r.coclosedness = larger(r.coclosedness, second_half.coclosedness);
-  }
+  add_all_form_residuals(topology, basis, basis.residuals);
   dense_clock = std::chrono::steady_clock::now();
-  r.intersection_form = (basis.wedge - K).cwiseAbs().maxCoeff();
-  // Relative to |I|_F = sqrt(2g), so that the figure does not grow with the genus.
-  r.conjugate = (basis.conjugate * basis.conjugate + Eigen::MatrixXd::Identity(rank, rank)).norm() /
-                std::sqrt(double(rank));
-  const Eigen::MatrixXcd& omega = basis.period_matrix;
-  r.period_symmetry = (omega - omega.transpose()).norm() / omega.norm();
-  const Eigen::MatrixXd im = omega.imag();
-  r.im_period_min_eigenvalue =
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (im + im.transpose())).eigenvalues().minCoeff();
-  basis.timings.dense_ms += elapsed_ms(dense_clock);
-  basis.timings.periods_ms = elapsed_ms(clock);
+  add_dense_residuals(topology, basis, basis.residuals);
+  timings.dense_ms += elapsed_ms(dense_clock);
+  timings.periods_ms = elapsed_ms(clock);
   return Error_code::OK;
 }
 
