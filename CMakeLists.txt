@@ -23,6 +23,23 @@ option(GCP_BUILD_DOC "Add the 'doc' target (needs Doxygen)" ON)
 # AddressSanitizer and UndefinedBehaviorSanitizer (any report fails its test).
 option(GCP_SANITIZE "Build with -fsanitize=address,undefined (scripts/test.sh's sanitizer stage)" OFF)
 option(GCP_USE_PCH "Precompile the heavy CGAL/Eigen/Catch2 headers of the test executable" OFF)
+# The Python module (python/) needs pybind11's CMake package (Debian's
+# pybind11-dev) and is built for /usr/bin/python3, Debian's interpreter, whose
+# NumPy it is tested with: a python3 first on PATH (pyenv's) has none. Not
+# with the sanitizers: an instrumented module cannot load into the interpreter.
+if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the module global_conformal")
+endif()
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND NOT GCP_SANITIZE)
+  set(_gcp_python_default ON)
+else()
+  set(_gcp_python_default OFF)
+endif()
+option(GCP_BUILD_PYTHON "Build the Python module global_conformal (ON when pybind11 is found)" ${_gcp_python_default})
+if(GCP_BUILD_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "GCP_BUILD_PYTHON is ON but pybind11 was not found (install pybind11-dev)")
+endif()
 
 if(GCP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
@@ -113,7 +130,7 @@ set(GCP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(GCP_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder of public test meshes (real/, meshes/), read by some tests when present")
 
-if(GCP_BUILD_TESTS OR GCP_BUILD_EXAMPLES)
+if(GCP_BUILD_TESTS OR GCP_BUILD_EXAMPLES OR GCP_BUILD_PYTHON)
   enable_testing()
 endif()
 if(GCP_BUILD_EXAMPLES)
@@ -124,6 +141,10 @@ if(GCP_BUILD_TESTS)
 endif()
 if(GCP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
+endif()
+# After examples/: the Python tests run gcparam when it is built.
+if(GCP_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Reference manual: the 'doc' target (Doxygen warnings are errors).
