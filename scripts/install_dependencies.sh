@@ -20,6 +20,11 @@ packages=(
   libopenblas-dev
   doxygen
   libpng-dev
+  pybind11-dev
+  python3-pybind11
+  python3-numpy
+  python3-pytest
+  python3-matplotlib
 )
 if [[ "${1:-}" == "--fuzz" ]]; then
   packages+=(clang)
