@@ -286,6 +286,16 @@ py::array_t<Value> vector_array(const std::vector<Value>& values)
   return a;
 }
 
+// A writable property map from the edges to column j of an E x k matrix:
+// the library writes its per-edge results straight into it.
+template <class Matrix>
+auto edge_column_map(Matrix& matrix, Eigen::Index j)
+{
+  typedef typename Matrix::Scalar Scalar;
+  return boost::make_function_property_map<Mesh::Edge_index, Scalar&>(
+    [&matrix, j](Mesh::Edge_index e) -> Scalar& { return matrix(Eigen::Index(e), j); });
+}
+
 // The vertices of each edge, in the direction of halfedge(e): the direction
 // in which the library integrates a one-form along e.
 py::array_t<std::int64_t> edge_array(const Mesh& mesh)
@@ -430,12 +440,11 @@ py::dict topology(const py::object& V, const py::object& F)
   const std::unique_ptr<Input> input = load(V, F);
   const Mesh& mesh = input->mesh;
   std::unique_ptr<GCP::Surface_topology<Mesh> > topo;
-  std::vector<char> cut(mesh.number_of_edges(), 0);
+  Eigen::Matrix<char, Eigen::Dynamic, 1> cut = Eigen::Matrix<char, Eigen::Dynamic, 1>::Zero(mesh.number_of_edges());
   {
     py::gil_scoped_release release;
     topo = std::make_unique<GCP::Surface_topology<Mesh> >(mesh);
-    topo->cut_graph(boost::make_function_property_map<Mesh::Edge_index, char&>(
-      [&cut](Mesh::Edge_index e) -> char& { return cut[std::size_t(e)]; }));
+    topo->cut_graph(edge_column_map(cut, 0));
   }
   if(!topo->is_valid())
     raise_error(topo->error_code(), topo->error_message());
@@ -477,7 +486,7 @@ py::dict topology(const py::object& V, const py::object& F)
     topo->canonical_cycles().cast<std::int64_t>()));
   const py::array_t<std::int64_t> edges = edge_array(mesh);
   std::vector<std::int64_t> cut_edges;
-  for(std::size_t e = 0; e < cut.size(); ++e)
+  for(Eigen::Index e = 0; e < cut.size(); ++e)
     if(cut[e])
       cut_edges.push_back(std::int64_t(e));
   out["edges"] = edges;
@@ -516,17 +525,13 @@ py::dict holomorphic_forms(const py::object& V, const py::object& F, const std::
         const std::size_t n = forms->number_of_forms();
         holomorphic.resize(E, Eigen::Index(n));
         for(std::size_t j = 0; j < n; ++j)
-          forms->holomorphic_form(unit_vector(n, j), boost::make_function_property_map<Mesh::Edge_index,
-                                    std::complex<double>&>([&](Mesh::Edge_index e) -> std::complex<double>& {
-                                    return holomorphic(Eigen::Index(e), Eigen::Index(j));
-                                  }));
+          forms->holomorphic_form(unit_vector(n, j), edge_column_map(holomorphic, Eigen::Index(j)));
         // Closed: the 2g harmonic forms, and their conjugates *w_i = sum_j L_ji w_j.
         // Bordered: the real parts of the symmetric forms, whose imaginary parts are their conjugates.
         const Eigen::Index k = forms->is_bordered() ? Eigen::Index(n) : forms->harmonic_gram().rows();
         harmonic.resize(E, k);
         for(Eigen::Index j = 0; j < k; ++j)
-          forms->harmonic_form(std::size_t(j), boost::make_function_property_map<Mesh::Edge_index, double&>(
-                                                 [&](Mesh::Edge_index e) -> double& { return harmonic(Eigen::Index(e), j); }));
+          forms->harmonic_form(std::size_t(j), edge_column_map(harmonic, j));
         conjugate_forms = forms->is_bordered() ? Eigen::MatrixXd(holomorphic.imag())
                                                : Eigen::MatrixXd(harmonic * forms->conjugate());
       }

@@ -209,28 +209,20 @@ def test_invalid_arrays_raise_error_with_their_code(make, code):
     assert raised.value.code == code
 
 
-def test_wrong_topology_and_coefficients_raise_error_with_their_code():
-    codes = gc.ErrorCode
+@pytest.mark.parametrize("call, code", [
+    (lambda: gc.holomorphic_forms(data("sphere.obj")), gc.ErrorCode.ERROR_NO_HOLOMORPHIC_FORMS),
+    (lambda: gc.map_to_sphere(data("torus.obj")), gc.ErrorCode.ERROR_WRONG_PARAMETER),
+    (lambda: gc.map_to_disk(data("spot.obj")), gc.ErrorCode.ERROR_WRONG_PARAMETER),
+    (lambda: gc.conformal_atlas(data("chipped-torus.obj")), gc.ErrorCode.ERROR_WRONG_PARAMETER),
+    (lambda: gc.conformal_map(data("eight.off"), coefficients=[1, 0, 0]),
+     gc.ErrorCode.ERROR_WRONG_NUMBER_OF_COEFFICIENTS),
+    (lambda: gc.conformal_map(data("eight.off"), coefficients=[0, 0]), gc.ErrorCode.ERROR_INVALID_COEFFICIENTS),
+    (lambda: gc.conformal_map(data("eight.off"), coefficients=[np.nan, 1]), gc.ErrorCode.ERROR_INVALID_COEFFICIENTS),
+])
+def test_wrong_topology_and_coefficients_raise_error_with_their_code(call, code):
     with pytest.raises(gc.Error) as raised:
-        gc.holomorphic_forms(data("sphere.obj"))
-    assert raised.value.code == codes.ERROR_NO_HOLOMORPHIC_FORMS
-    with pytest.raises(gc.Error) as raised:
-        gc.map_to_sphere(data("torus.obj"))
-    assert raised.value.code == codes.ERROR_WRONG_PARAMETER
-    with pytest.raises(gc.Error) as raised:
-        gc.map_to_disk(data("spot.obj"))
-    assert raised.value.code == codes.ERROR_WRONG_PARAMETER
-    with pytest.raises(gc.Error) as raised:
-        gc.conformal_atlas(data("chipped-torus.obj"))
-    assert raised.value.code == codes.ERROR_WRONG_PARAMETER
-    V, F = mesh("eight.off")
-    with pytest.raises(gc.Error) as raised:
-        gc.conformal_map(V, F, coefficients=[1, 0, 0])
-    assert raised.value.code == codes.ERROR_WRONG_NUMBER_OF_COEFFICIENTS
-    for bad in ([0, 0], [np.nan, 1]):
-        with pytest.raises(gc.Error) as raised:
-            gc.conformal_map(V, F, coefficients=bad)
-        assert raised.value.code == codes.ERROR_INVALID_COEFFICIENTS
+        call()
+    assert raised.value.code == code
 
 
 def test_error_codes_are_those_of_the_library():
