@@ -66,12 +66,14 @@ def main():
         mesh = os.path.join(folder, "torus.off")
         report = os.path.join(folder, "report.json")
         write_off(mesh, V, F)
-        cpp, python, python_stages = [], [], None
+        cpp, python, cpp_stages, python_stages = [], [], None, None
         for _ in range(args.runs):
             subprocess.run([args.gcparam, mesh, "--report", report], check=True, stdout=subprocess.DEVNULL)
             with open(report) as file:
                 timings = json.load(file)["timings_ms"]
             cpp.append(timings["total"] - timings["branched_map"])
+            if cpp[-1] == min(cpp):
+                cpp_stages = timings
             start = time.perf_counter()
             result = gc.conformal_map(V, F, coefficients=[1])
             python.append(1000 * (time.perf_counter() - start))
@@ -81,9 +83,11 @@ def main():
     print(f"gcparam timings_ms.total - branched_map, best of {args.runs}: {min(cpp):.0f} ms (all: {', '.join(f'{t:.0f}' for t in cpp)})")
     print(f"Python conformal_map, arrays in to arrays out, best of {args.runs}: {min(python):.0f} ms "
           f"(all: {', '.join(f'{t:.0f}' for t in python)})")
-    stages = ("validation_ms", "topology_ms", "assembly_ms", "factorization_ms", "solves_ms", "periods_ms")
-    print("  of which: input (checks, soup validation, mesh) {:.0f} ms, {}".format(
-        python_stages["input_ms"], ", ".join(f"{s[:-3]} {python_stages[s]:.0f}" for s in stages)))
+    # The stages of the same C++ pipeline, as each measured them (the topology runs beside the factorization).
+    stages = ("validation", "topology", "assembly", "factorization", "solves", "periods")
+    print("  gcparam stages: " + ", ".join(f"{s} {cpp_stages[s]:.0f}" for s in stages + ("integration",)))
+    print("  module stages:  " + ", ".join(f"{s} {python_stages[s + '_ms']:.0f}" for s in stages) +
+          f"; before them, the input (array checks, soup validation, mesh) {python_stages['input_ms']:.0f}")
     print(f"ratio Python / C++: {min(python) / min(cpp):.2f}")
     return 0
 
