@@ -39,6 +39,8 @@ endif()
 option(GCP_BUILD_PYTHON "Build the Python module global_conformal (ON when pybind11 is found)" ${_gcp_python_default})
 if(GCP_BUILD_PYTHON AND NOT pybind11_FOUND)
   message(FATAL_ERROR "GCP_BUILD_PYTHON is ON but pybind11 was not found (install pybind11-dev)")
+elseif(NOT pybind11_FOUND)
+  message(STATUS "pybind11 not found: no Python module (install pybind11-dev)")
 endif()
 
 if(GCP_SANITIZE)

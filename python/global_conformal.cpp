@@ -19,6 +19,7 @@
 
 #include <boost/property_map/function_property_map.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -260,17 +261,11 @@ std::unique_ptr<Input> load(const py::handle& V, const py::handle& F)
   return input;
 }
 
-// New arrays, the one copy of each result.
-template <class Scalar>
-py::array_t<Scalar> new_array(std::vector<py::ssize_t> shape)
-{
-  return py::array_t<Scalar>(shape);
-}
-
+// New arrays: the one copy of each result.
 template <class Matrix>
 py::array_t<typename Matrix::Scalar> matrix_array(const Matrix& matrix)
 {
-  py::array_t<typename Matrix::Scalar> a = new_array<typename Matrix::Scalar>({matrix.rows(), matrix.cols()});
+  py::array_t<typename Matrix::Scalar> a(std::vector<py::ssize_t>{matrix.rows(), matrix.cols()});
   auto out = a.template mutable_unchecked<2>();
   for(Eigen::Index i = 0; i < matrix.rows(); ++i)
     for(Eigen::Index j = 0; j < matrix.cols(); ++j)
@@ -281,7 +276,7 @@ py::array_t<typename Matrix::Scalar> matrix_array(const Matrix& matrix)
 template <class Value>
 py::array_t<Value> vector_array(const std::vector<Value>& values)
 {
-  py::array_t<Value> a = new_array<Value>({py::ssize_t(values.size())});
+  py::array_t<Value> a(py::ssize_t(values.size()));
   std::copy(values.begin(), values.end(), a.mutable_data());
   return a;
 }
@@ -300,7 +295,7 @@ auto edge_column_map(Matrix& matrix, Eigen::Index j)
 // in which the library integrates a one-form along e.
 py::array_t<std::int64_t> edge_array(const Mesh& mesh)
 {
-  py::array_t<std::int64_t> a = new_array<std::int64_t>({py::ssize_t(mesh.number_of_edges()), 2});
+  py::array_t<std::int64_t> a(std::vector<py::ssize_t>{py::ssize_t(mesh.number_of_edges()), 2});
   auto out = a.mutable_unchecked<2>();
   for(Mesh::Edge_index e : mesh.edges())
   {
@@ -316,7 +311,7 @@ py::array_t<std::int64_t> edge_array(const Mesh& mesh)
 py::array_t<double> corner_uv_array(const Mesh& mesh, const std::vector<Triangle>& triangles,
                                     const Mesh::Property_map<Mesh::Halfedge_index, Point_2>& uv)
 {
-  py::array_t<double> a = new_array<double>({py::ssize_t(triangles.size()), 3, 2});
+  py::array_t<double> a(std::vector<py::ssize_t>{py::ssize_t(triangles.size()), 3, 2});
   auto out = a.mutable_unchecked<3>();
   for(Mesh::Face_index f : mesh.faces())
     for(Mesh::Halfedge_index h : mesh.halfedges_around_face(mesh.halfedge(f)))
@@ -411,12 +406,12 @@ void validate(const py::object& V, const py::object& F)
 py::tuple read_mesh(const py::object& path, bool repair)
 {
   const Soup soup = soup_from_file(py::str(py::module_::import("os").attr("fspath")(path)), repair);
-  py::array_t<double> V = new_array<double>({py::ssize_t(soup.points.size()), 3});
+  py::array_t<double> V(std::vector<py::ssize_t>{py::ssize_t(soup.points.size()), 3});
   auto v = V.mutable_unchecked<2>();
   for(std::size_t i = 0; i < soup.points.size(); ++i)
     for(py::ssize_t k = 0; k < 3; ++k)
       v(py::ssize_t(i), k) = soup.points[i][int(k)];
-  py::array_t<std::int64_t> F = new_array<std::int64_t>({py::ssize_t(soup.triangles.size()), 3});
+  py::array_t<std::int64_t> F(std::vector<py::ssize_t>{py::ssize_t(soup.triangles.size()), 3});
   auto f = F.mutable_unchecked<2>();
   for(std::size_t t = 0; t < soup.triangles.size(); ++t)
     for(py::ssize_t k = 0; k < 3; ++k)
@@ -604,7 +599,7 @@ py::dict conformal_map(const py::object& V, const py::object& F, const py::objec
           code = forms->zeros(coefficients, zeros);
         if(code == GCP::Error_code::OK)
           code = forms->non_uniformity(coefficients, non_uniformity);
-        if(code != GCP::Error_code::OK)
+        if(code == GCP::Error_code::ERROR_WRONG_NUMBER_OF_COEFFICIENTS)
           message = std::to_string(coefficients.size()) + " coefficients given, the mesh has " +
                     std::to_string(forms->number_of_forms()) + " basis forms";
       }
@@ -663,7 +658,7 @@ py::dict map_to_sphere(const py::object& V, const py::object& F, const std::stri
   if(result.code != GCP::Error_code::OK)
     raise_error(result.code, result.message);
   py::dict out = genus_zero_dict(result);
-  py::array_t<double> points = new_array<double>({py::ssize_t(mesh.number_of_vertices()), 3});
+  py::array_t<double> points(std::vector<py::ssize_t>{py::ssize_t(mesh.number_of_vertices()), 3});
   auto p = points.mutable_unchecked<2>();
   for(Mesh::Vertex_index v : mesh.vertices())
     for(py::ssize_t k = 0; k < 3; ++k)
@@ -728,15 +723,15 @@ py::dict conformal_atlas(const py::object& V, const py::object& F, const py::obj
 
     const GCP::Branched_map<Mesh>& map = atlas.map;
     const py::ssize_t T = py::ssize_t(map.triangles.size());
-    py::array_t<double> points = new_array<double>({py::ssize_t(map.points.size()), 3});
+    py::array_t<double> points(std::vector<py::ssize_t>{py::ssize_t(map.points.size()), 3});
     auto p = points.mutable_unchecked<2>();
     for(std::size_t i = 0; i < map.points.size(); ++i)
       for(py::ssize_t k = 0; k < 3; ++k)
         p(py::ssize_t(i), k) = map.points[i][std::size_t(k)];
-    py::array_t<std::int64_t> triangles = new_array<std::int64_t>({T, 3});
-    py::array_t<double> corner_uv = new_array<double>({T, 3, 2});
-    py::array_t<std::int64_t> faces = new_array<std::int64_t>({T});
-    py::array_t<std::int64_t> charts = new_array<std::int64_t>({T});
+    py::array_t<std::int64_t> triangles(std::vector<py::ssize_t>{T, 3});
+    py::array_t<double> corner_uv(std::vector<py::ssize_t>{T, 3, 2});
+    py::array_t<std::int64_t> faces(std::vector<py::ssize_t>{T});
+    py::array_t<std::int64_t> charts(std::vector<py::ssize_t>{T});
     auto t_out = triangles.mutable_unchecked<2>();
     auto uv_out = corner_uv.mutable_unchecked<3>();
     auto f_out = faces.mutable_unchecked<1>();

@@ -225,6 +225,11 @@ def test_wrong_topology_and_coefficients_raise_error_with_their_code(call, code)
     assert raised.value.code == code
 
 
+def test_a_wrong_number_of_coefficients_is_said():
+    with pytest.raises(gc.Error, match="3 coefficients given, the mesh has 2 basis forms"):
+        gc.conformal_map(data("eight.off"), coefficients=[1, 0, 0])
+
+
 def test_error_codes_are_those_of_the_library():
     assert int(gc.ErrorCode.OK) == 0 and int(gc.ErrorCode.ERROR_NON_MANIFOLD_EDGE) == 6
     assert list(gc.ErrorCode)[-1].name == "ERROR_INVALID_COEFFICIENTS"
