@@ -84,11 +84,13 @@ const char* error_code_name(GCP::Error_code code)
   return nullptr;
 }
 
+// Milliseconds since `start`, as the library's Stage_timings count them.
 double elapsed_ms(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+// An array's shape as Python writes it, "(4, 2)" or "(6,)", for the messages.
 std::string shape_of(const py::array& a)
 {
   std::ostringstream out;
@@ -324,6 +326,7 @@ py::array_t<double> corner_uv_array(const Mesh& mesh, const std::vector<Triangle
   return a;
 }
 
+// The structs of the library as dicts, their members' names as keys.
 py::dict distortion_dict(const GCP::Map_distortion& d)
 {
   py::dict out;
@@ -338,6 +341,7 @@ py::dict distortion_dict(const GCP::Map_distortion& d)
   return out;
 }
 
+// The stages' times, with the input's (arrays or file to mesh) and the call's total.
 py::dict timings_dict(const GCP::Stage_timings& t, double input_ms, std::chrono::steady_clock::time_point start)
 {
   py::dict out;
@@ -397,6 +401,7 @@ bool read_coefficients(const py::object& object, Eigen::VectorXcd& coefficients)
 }
 
 // ---------------------------------------------------------------- functions
+// The module's functions; their documentation is their docstring, below.
 
 void validate(const py::object& V, const py::object& F)
 {
@@ -490,6 +495,7 @@ py::dict topology(const py::object& V, const py::object& F)
   return out;
 }
 
+// The coefficients of basis form j of n.
 Eigen::VectorXcd unit_vector(std::size_t n, std::size_t j)
 {
   Eigen::VectorXcd e = Eigen::VectorXcd::Zero(Eigen::Index(n));
@@ -628,6 +634,7 @@ py::dict conformal_map(const py::object& V, const py::object& F, const py::objec
   });
 }
 
+// What map_to_sphere and map_to_disk both return.
 py::dict genus_zero_dict(const GCP::Genus_zero_map_result& r)
 {
   py::dict out;
