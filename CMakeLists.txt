@@ -61,6 +61,21 @@ else()
   message(STATUS "CHOLMOD: not used")
 endif()
 
+# Optional algebraic multigrid solver (hypre with MPI), for
+# Hypre_amg_solver_traits.h: the target Global_conformal_parameterization::HYPRE.
+# Not in the sanitizer build: OpenMPI's own allocations would read as leaks.
+include(GCPFindHYPRE)
+if(GCP_SANITIZE)
+  set(_gcp_hypre_default OFF)
+else()
+  set(_gcp_hypre_default ${GCP_HYPRE_FOUND})
+endif()
+option(GCP_WITH_HYPRE "Build gcparam's --solver amg and its tests with hypre" ${_gcp_hypre_default})
+if(GCP_WITH_HYPRE AND NOT GCP_HYPRE_FOUND)
+  message(FATAL_ERROR "GCP_WITH_HYPRE is ON but hypre with MPI was not found (install libhypre-dev, or pass -DGCP_WITH_HYPRE=OFF)")
+endif()
+message(STATUS "hypre (AMG solver): ${GCP_WITH_HYPRE}")
+
 add_library(Global_conformal_parameterization INTERFACE)
 add_library(Global_conformal_parameterization::Global_conformal_parameterization
             ALIAS Global_conformal_parameterization)
@@ -104,6 +119,7 @@ install(FILES
   "${CMAKE_CURRENT_BINARY_DIR}/Global_conformal_parameterizationConfig.cmake"
   "${CMAKE_CURRENT_BINARY_DIR}/Global_conformal_parameterizationConfigVersion.cmake"
   cmake/GCPFindCHOLMOD.cmake
+  cmake/GCPFindHYPRE.cmake
   DESTINATION "${GCP_INSTALL_CMAKEDIR}")
 
 # The data folder, for tests and examples.

@@ -5,6 +5,9 @@ find_package(PNG REQUIRED)
 add_executable(gcparam gcparam.cpp)
 target_link_libraries(gcparam PRIVATE Global_conformal_parameterization CLI11::CLI11 nlohmann_json::nlohmann_json
                       PNG::PNG)
+if(GCP_WITH_HYPRE)
+  target_link_libraries(gcparam PRIVATE Global_conformal_parameterization::HYPRE)
+endif()
 
 # One short program per task (the manual includes each), run by ctest on a
 # bundled mesh (below); each exits with 1 if its result is not what it shows.
@@ -71,6 +74,11 @@ gcparam_case(genus0_sphere_ignored_options QUIET INPUT "${GCP_DATA_DIR}/sphere.o
                     "genus_zero.construction=linear conformal map" distortion.flipped_faces=0)
 gcparam_case(genus0_disk_always QUIET INPUT "${GCP_DATA_DIR}/face.obj" ARGS --angle-optimization always
              CHECKS status=Success "method=disk map" genus_zero.angle_optimized=ON distortion.flipped_faces=0)
+if(GCP_WITH_HYPRE)
+  # The AMG solver in gcparam: converged solves in the report.
+  gcparam_case(amg_solver QUIET INPUT "${GCP_DATA_DIR}/double-torus.obj" ARGS --solver amg
+               CHECKS status=Success solver=amg amg.converged=ON amg.solves=4)
+endif()
 gcparam_case(forms_ignore_angle_optimization QUIET INPUT "${GCP_DATA_DIR}/torus.obj" ARGS --angle-optimization always
              CHECKS status=Success ignored_options.0=--angle-optimization)
 

@@ -4,7 +4,7 @@
 //           [--atlas] [--atlas-forms N] [--atlas-search-length L] [--geometry-image N PREFIX] [--auto-holes MAX]
 //           [--render FILE.png] [--render-uv FILE.png] [--picture-size PIXELS]
 //           [--repair] [--merge-points TOL] [--needle-ratio R] [--components largest|all]
-//           [--solver ldlt|cg|cholmod] [--laplacian cotangent|intrinsic-delaunay] [--exact-complex-structure]
+//           [--solver ldlt|cg|cholmod|amg] [--laplacian cotangent|intrinsic-delaunay] [--exact-complex-structure]
 //           [--angle-optimization when-needed|always] [--max-memory SIZE] [--verbose]
 //
 // Reads an OFF, OBJ, PLY, STL or GOCAD file (GCP::read_polygon_soup_file),
@@ -24,6 +24,9 @@
 // at all (exit 1); --angle-optimization always also minimizes the angle
 // distortion of a linear map that does not fold. Options that do not apply
 // to the topology are named in one line and under "ignored_options".
+// --solver amg solves with conjugate gradients preconditioned by hypre's
+// algebraic multigrid (Hypre_amg_solver_traits; the report's "amg" gives the
+// iterations and residuals), where the build found hypre.
 // --laplacian intrinsic-delaunay solves the harmonic forms of a closed mesh
 // with the Laplacian of its intrinsic Delaunay triangulation (no negative
 // weight; closer to the mesh's own conformal structure on obtuse meshes).
@@ -50,6 +53,9 @@
 #include <CGAL/Global_conformal_parameterization/IO/write_png.h>
 #include <CGAL/Global_conformal_parameterization/draw_parameterization.h>
 #include <CGAL/Global_conformal_parameterization/geometry_image.h>
+#if defined(CGAL_GCP_HAS_HYPRE)
+#include <CGAL/Global_conformal_parameterization/Hypre_amg_solver_traits.h>
+#endif
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -891,6 +897,20 @@ int run_mesh_with_solver(Mesh& mesh, const Options& options, nlohmann::json& rep
     cg.solver().setTolerance(1e-12);
     return run_forms(mesh, options, cg, report);
   }
+#if defined(CGAL_GCP_HAS_HYPRE)
+  if(options.solver == "amg")
+  {
+    // MPI for hypre, for this run only, unless it runs already (under mpirun).
+    const GCP::Mpi_environment mpi;
+    const GCP::Hypre_amg_solver_traits amg;
+    const int status = run_forms(mesh, options, amg, report);
+    const GCP::Hypre_amg_statistics& s = amg.statistics(); // shared with the copy the forms used
+    report["amg"] = {{"solves", s.solves}, {"max_iterations", s.max_iterations},
+                     {"total_iterations", s.total_iterations}, {"max_relative_residual", s.max_relative_residual},
+                     {"relative_tolerance", amg.relative_tolerance()}, {"converged", s.converged}};
+    return status;
+  }
+#endif
 #if defined(CGAL_GCP_HAS_CHOLMOD)
   return run_forms(mesh, options, GCP::Cholmod_solver_traits(), report);
 #else
@@ -999,6 +1019,13 @@ bool check_options(Options& options, const CLI::App& app, const std::vector<std:
     return false;
   }
 #endif
+#if !defined(CGAL_GCP_HAS_HYPRE)
+  if(options.solver == "amg")
+  {
+    error = "this build has no hypre (install libhypre-dev and reconfigure), use --solver ldlt, cg or cholmod";
+    return false;
+  }
+#endif
   return true;
 }
 
@@ -1029,7 +1056,7 @@ int main(int argc, char** argv)
                  "Write an OBJ with one vt per corner to this file (a sphere map: the mapped mesh, OFF if FILE ends in .off)");
   app.add_option("--form", options.form,
                  "Form to integrate: K (the K-th basis form), re,im,... (coefficients), or optimal (most uniform)");
-  app.add_option("--solver", options.solver, "Sparse solver")->check(CLI::IsMember({"ldlt", "cg", "cholmod"}));
+  app.add_option("--solver", options.solver, "Sparse solver")->check(CLI::IsMember({"ldlt", "cg", "cholmod", "amg"}));
   app.add_option("--laplacian", options.laplacian,
                  "Laplacian of the harmonic forms: cotangent, or intrinsic-delaunay (no negative weight, more accurate "
                  "on obtuse meshes; closed meshes only)")

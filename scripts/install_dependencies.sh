@@ -18,6 +18,7 @@ packages=(
   libcli11-dev
   libsuitesparse-dev
   libopenblas-dev
+  libhypre-dev
   doxygen
   libpng-dev
 )

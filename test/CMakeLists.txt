@@ -46,3 +46,21 @@ if(NOT GCP_SANITIZE)
 endif()
 
 gcp_set_sanitizer_environment()
+
+# The AMG solver (hypre) against the direct one on closed and bordered meshes
+# of genus 1 to 4; reported as skipped where hypre or MPI is missing.
+if(GCP_WITH_HYPRE)
+  add_executable(gcp_amg_agreement amg/agreement.cpp)
+  target_link_libraries(gcp_amg_agreement PRIVATE Global_conformal_parameterization
+                        Global_conformal_parameterization::HYPRE)
+  set(_gcp_amg_meshes "${GCP_DATA_DIR}/eight.off" "${GCP_DATA_DIR}/double-torus.obj" "${GCP_DATA_DIR}/kitten.off"
+                      "${GCP_DATA_DIR}/chipped-torus.obj" "${GCP_DATA_DIR}/eight-hole.off")
+  if(EXISTS "${GCP_SHARED_DATA_DIR}/meshes/fertility.off")
+    list(APPEND _gcp_amg_meshes "${GCP_SHARED_DATA_DIR}/meshes/fertility.off")
+  endif()
+  add_test(NAME amg_agrees_with_direct_solver COMMAND gcp_amg_agreement ${_gcp_amg_meshes})
+elseif(NOT GCP_SANITIZE)
+  add_test(NAME amg_agrees_with_direct_solver
+           COMMAND sh -c "echo 'hypre or MPI not found (libhypre-dev): the AMG solver is not built, this test is skipped'; exit 77")
+  set_tests_properties(amg_agrees_with_direct_solver PROPERTIES SKIP_RETURN_CODE 77)
+endif()
