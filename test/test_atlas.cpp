@@ -807,6 +807,25 @@ TEST_CASE("The atlas of a Loop-subdivided mesh: the same separators", "[atlas]")
 // can be mapped again (its border has no kernel, nor any chord splitting it
 // into parts that have), and no set of g - 1 disjoint handle separators is
 // found on boot.obj (genus 12) within the default budget.
+TEST_CASE("Branched maps of a mirror-symmetric pretzel, whose zeros lie on its mirror", "[branched]")
+{
+  // make_pretzel(2, 80, 40), 102400 faces: the zeros of the first form are
+  // on the rim, where the two sheets meet, and the branch point falls on
+  // an edge of the disk's embedding up to the last digits; splitting the
+  // face there instead of the edge made flat triangles, with either solver.
+  Surface_mesh sm;
+  REQUIRE(GCP::make_pretzel(2, 80, 40, sm));
+  const GCP::Holomorphic_one_forms<Surface_mesh> cholesky(sm);
+  const GCP::Holomorphic_one_forms<Surface_mesh, GCP::LDLT_solver_traits> ldlt(sm);
+  REQUIRE(cholesky.is_valid());
+  REQUIRE(ldlt.is_valid());
+  for(const Branched& map : {cholesky.branched_map(first_basis_form(2)), ldlt.branched_map(first_basis_form(2))})
+  {
+    check_branched_map(sm, map, true, 2);
+    CHECK(map.folded_faces > 0);
+  }
+}
+
 TEST_CASE("Known failures: the atlas of boot, the branched maps of boot, eight-hole and bunny-holes",
           "[.][known_failure]")
 {

@@ -1152,6 +1152,7 @@ private:
   // edge it lies in) and returns it.
   int insert_origin(int label, std::vector<Complex>& position)
   {
+    constexpr double near_edge = 1e-9; // distance to an edge over its length, below which the origin is on it
     const Complex origin(0., 0.);
     for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
     {
@@ -1165,6 +1166,22 @@ private:
         s[std::size_t(k)] = orientation_sign(p[std::size_t(k)], p[std::size_t((k + 1) % 3)], origin);
       if(s[0] < 0 || s[1] < 0 || s[2] < 0)
         continue;
+      // Strictly inside, but nearer one edge than round-off tells apart (a
+      // mirror-symmetric disk puts the origin on its mirror's edge, up to the
+      // last digits): on that edge. Splitting the face would make a sliver
+      // whose segments, cut near the origin, give flat images.
+      int near = -1, nears = 0;
+      for(int k = 0; k < 3; ++k)
+      {
+        const Complex a = p[std::size_t(k)], b = p[std::size_t((k + 1) % 3)];
+        if(std::abs(cross2(b - a, origin - a)) < near_edge * std::norm(b - a))
+        {
+          near = k;
+          ++nears;
+        }
+      }
+      if(nears == 1 && s[0] + s[1] + s[2] == 3)
+        s[std::size_t(near)] = 0;
       const int zeros = int(s[0] == 0) + int(s[1] == 0) + int(s[2] == 0);
       if(zeros >= 2)
       {
