@@ -645,12 +645,6 @@ TEST_CASE("Branched maps: no fold on any closed or bordered mesh of data/, zeros
   for(const std::string name : {"torus.obj", "kitten.off", "eight.off", "double-torus.obj", "chipped-torus.obj",
                                 "half-torus.obj", "eight-hole.off"})
     paths.push_back(std::string(GCP_DATA_DIR) + "/" + name);
-  // Known failures (in "[.][known_failure]"): the most uniform forms of
-  // eight-hole.off and bunny-holes.off fold where the fold meets the border
-  // of the mesh.
-  auto known_failure = [](const std::string& path) {
-    return path.find("eight-hole.off") != std::string::npos || path.find("bunny-holes.off") != std::string::npos;
-  };
   for(const std::string name : {"3holes.off", "fertility.off", "botijo.obj", "soccerball.obj", "bunny-holes.off"})
     if(!shared_mesh(name).empty())
       paths.push_back(shared_mesh(name));
@@ -662,11 +656,12 @@ TEST_CASE("Branched maps: no fold on any closed or bordered mesh of data/, zeros
     REQUIRE(read_mesh(path, sm));
     GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
     REQUIRE(forms.is_valid());
-    // The first basis form and the most uniform one (boot.obj is in the
-    // hidden test "[.][known_failure]").
-    std::vector<Eigen::VectorXcd> tried(1, first_basis_form(forms.number_of_forms()));
-    if(!known_failure(path))
-      tried.push_back(forms.most_uniform_form());
+    // The first basis form and the most uniform one (real coefficients on a
+    // bordered mesh, whose border then maps to horizontal segments; boot.obj
+    // is in the hidden test "[.][known_failure]").
+    const std::vector<Eigen::VectorXcd> tried{first_basis_form(forms.number_of_forms()), forms.most_uniform_form()};
+    if(forms.is_bordered())
+      CHECK(tried[1].imag().isZero(0.));
     for(const Eigen::VectorXcd& c : tried)
     {
       const Branched map = forms.branched_map(c);
@@ -799,14 +794,6 @@ TEST_CASE("The atlas of a Loop-subdivided mesh: the same separators", "[atlas]")
     CHECK(std::abs(lengths[1][k] - lengths[0][k]) < 0.05 * lengths[0][k]);
 }
 
-// Targets of issue 21 not met today (hidden: run with
-// `gcp_tests "[known_failure]"`): the maps of the most uniform forms of the
-// bordered eight-hole.off and bunny-holes.off fold where the fold meets the
-// mesh's border (its image there is not on one horizontal line); the maps of boot.obj's first basis form
-// and most uniform form fold near input face 13888 where no disk of faces
-// can be mapped again (its border has no kernel, nor any chord splitting it
-// into parts that have), and no set of g - 1 disjoint handle separators is
-// found on boot.obj (genus 12) within the default budget.
 TEST_CASE("Branched maps of a mirror-symmetric pretzel, whose zeros lie on its mirror", "[branched]")
 {
   // make_pretzel(2, 80, 40), 102400 faces: the zeros of the first form are
@@ -826,28 +813,21 @@ TEST_CASE("Branched maps of a mirror-symmetric pretzel, whose zeros lie on its m
   }
 }
 
-TEST_CASE("Known failures: the atlas of boot, the branched maps of boot, eight-hole and bunny-holes",
-          "[.][known_failure]")
+// Targets of issue 21 not met today (hidden: run with
+// `gcp_tests "[known_failure]"`): the map of boot.obj's most uniform form
+// folds near input face 13888 where no disk of faces can be mapped again
+// (its border has no kernel, nor any chord splitting it into parts that
+// have), and no set of g - 1 disjoint handle separators is found on boot.obj
+// (genus 12) within the default budget.
+TEST_CASE("Known failures: the atlas and the branched map of the most uniform form of boot", "[.][known_failure]")
 {
-  // The bordered meshes' most uniform forms; boot's maps and atlas.
-  std::vector<std::string> paths{std::string(GCP_DATA_DIR) + "/eight-hole.off", std::string(GCP_DATA_DIR) + "/boot.obj"};
-  for(const std::string name : {"bunny-holes.off"})
-    if(!shared_mesh(name).empty())
-      paths.push_back(shared_mesh(name));
-  for(const std::string& path : paths)
-  {
-    INFO(path);
-    Surface_mesh sm;
-    REQUIRE(read_mesh(path, sm));
-    GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
-    REQUIRE(forms.is_valid());
-    const Eigen::VectorXcd c = forms.most_uniform_form();
-    CHECK(forms.branched_map(c).code == GCP::Error_code::OK);
-    if(forms.is_bordered())
-      continue;
-    CHECK(forms.branched_map(first_basis_form(forms.number_of_forms())).code == GCP::Error_code::OK);
-    check_atlas(sm, forms.conformal_atlas(c), forms.genus());
-  }
+  Surface_mesh sm;
+  REQUIRE(read_mesh(std::string(GCP_DATA_DIR) + "/boot.obj", sm));
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+  REQUIRE(forms.is_valid());
+  const Eigen::VectorXcd c = forms.most_uniform_form();
+  CHECK(forms.branched_map(c).code == GCP::Error_code::OK);
+  check_atlas(sm, forms.conformal_atlas(c), forms.genus());
 }
 
 TEST_CASE("The same atlas on Surface_mesh and Polyhedron_3, with or without the second thread", "[atlas]")

@@ -597,7 +597,12 @@ public:
   /// a quasi-Newton descent (BFGS with a backtracking line search and the
   /// analytic gradient) over their 2n real coordinates from the best basis form
   /// and from the sum of the basis forms (at most `evaluations` evaluations
-  /// each). Never worse than the best basis form. Unit norm.
+  /// each). Never worse than the best basis form. Unit norm. On a bordered
+  /// mesh the coefficients are real: only real combinations of its forms map
+  /// the border to horizontal segments, which `branched_map()` needs where a
+  /// fold meets the border (the measure does not change when a form is
+  /// multiplied by a complex number, so only forms whose border is not straight
+  /// are left out).
   /// \param evaluations evaluation budget per start, at least 1.
   /// \return `number_of_forms()` coefficients; an empty vector when `!is_valid()` or
   ///         `evaluations` < 1 (which the queries taking coefficients refuse with
@@ -606,7 +611,7 @@ public:
   {
     if(!is_valid() || evaluations < 1)
       return Eigen::VectorXcd();
-    return internal::most_uniform_combination(uniformity(), int(number_of_forms()), evaluations);
+    return internal::most_uniform_combination(uniformity(), int(number_of_forms()), evaluations, is_bordered());
   }
   /// @}
 

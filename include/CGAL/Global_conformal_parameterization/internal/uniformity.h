@@ -138,7 +138,10 @@ private:
 // coordinates of c, with c kept at unit norm (the measure does not depend on
 // it), from the best basis form and from the sum of the basis forms, at most
 // `evaluations` evaluations each; the result is no worse than any basis form.
-inline Eigen::VectorXcd most_uniform_combination(const Uniformity_measure& measure, int n, int evaluations)
+// With `real_only`, over the n real parts alone (the imaginary parts of the
+// gradient are dropped, so the descent stays real from its real starts).
+inline Eigen::VectorXcd most_uniform_combination(const Uniformity_measure& measure, int n, int evaluations,
+                                                 bool real_only)
 {
   typedef Eigen::VectorXd Vector;
   auto to_complex = [n](const Vector& x) {
@@ -160,6 +163,9 @@ inline Eigen::VectorXcd most_uniform_combination(const Uniformity_measure& measu
     Eigen::VectorXcd gc;
     const double value = measure.evaluate(to_complex(x), &gc);
     g = to_real(gc);
+    if(real_only)
+      for(int k = 0; k < n; ++k)
+        g[2 * k + 1] = 0.;
     return value;
   };
   Vector best_basis = Vector::Zero(2 * n), all = Vector::Zero(2 * n);
