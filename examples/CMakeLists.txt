@@ -78,6 +78,10 @@ if(GCP_WITH_HYPRE)
   # The AMG solver in gcparam: converged solves in the report.
   gcparam_case(amg_solver QUIET INPUT "${GCP_DATA_DIR}/double-torus.obj" ARGS --solver amg
                CHECKS status=Success solver=amg amg.converged=ON amg.solves=4)
+  # Two components with one MPI start for the process (MPI cannot start again).
+  gcparam_case(amg_solver_two_components QUIET INPUT "${GCP_DATA_DIR}/hourglass_ico.obj"
+               ARGS --repair --components all --solver amg
+               CHECKS status=Success components.0.status=Success components.1.status=Success)
 endif()
 gcparam_case(forms_ignore_angle_optimization QUIET INPUT "${GCP_DATA_DIR}/torus.obj" ARGS --angle-optimization always
              CHECKS status=Success ignored_options.0=--angle-optimization)

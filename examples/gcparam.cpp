@@ -75,6 +75,7 @@
 #include <complex>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -900,9 +901,7 @@ int run_mesh_with_solver(Mesh& mesh, const Options& options, nlohmann::json& rep
 #if defined(CGAL_GCP_HAS_HYPRE)
   if(options.solver == "amg")
   {
-    // MPI for hypre, for this run only, unless it runs already (under mpirun).
-    const GCP::Mpi_environment mpi;
-    const GCP::Hypre_amg_solver_traits amg;
+    const GCP::Hypre_amg_solver_traits amg; // MPI runs: main() started it
     const int status = run_forms(mesh, options, amg, report);
     const GCP::Hypre_amg_statistics& s = amg.statistics(); // shared with the copy the forms used
     report["amg"] = {{"solves", s.solves}, {"max_iterations", s.max_iterations},
@@ -1137,6 +1136,14 @@ int main(int argc, char** argv)
   if((options.atlas || options.auto_holes > 0) && app.count("--form") == 0)
     options.form = "optimal";
 
+#if defined(CGAL_GCP_HAS_HYPRE)
+  // MPI for hypre, once for the process (it cannot start again once
+  // finalized, and --components all maps several meshes), unless it runs
+  // already (under mpirun).
+  std::optional<GCP::Mpi_environment> mpi;
+  if(options.solver == "amg")
+    mpi.emplace();
+#endif
   nlohmann::json report;
   report["input"]["file"] = options.input.file;
   int status = Exit::invalid_input;

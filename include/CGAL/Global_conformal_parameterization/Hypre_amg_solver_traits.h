@@ -148,10 +148,12 @@ public:
     if(n == 0 || m.rows() != m.cols())
       return false;
     // Eigen's column-major storage of a symmetric matrix is its row storage.
-    std::vector<HYPRE_Int> columns_per_row(static_cast<std::size_t>(n)), rows(static_cast<std::size_t>(n));
+    std::vector<HYPRE_Int> columns_per_row(static_cast<std::size_t>(n));
+    s.rows.resize(static_cast<std::size_t>(n));
+    s.zeros.assign(static_cast<std::size_t>(n), 0.);
     for(HYPRE_Int i = 0; i < n; ++i)
     {
-      rows[std::size_t(i)] = i;
+      s.rows[std::size_t(i)] = i;
       columns_per_row[std::size_t(i)] = HYPRE_Int(m.outerIndexPtr()[i + 1] - m.outerIndexPtr()[i]);
     }
     std::vector<HYPRE_Int> columns(m.innerIndexPtr(), m.innerIndexPtr() + m.nonZeros());
@@ -160,7 +162,7 @@ public:
     ok = ok && HYPRE_IJMatrixSetObjectType(s.matrix, HYPRE_PARCSR) == 0 &&
          HYPRE_IJMatrixSetRowSizes(s.matrix, columns_per_row.data()) == 0 &&
          HYPRE_IJMatrixInitialize(s.matrix) == 0 &&
-         HYPRE_IJMatrixSetValues(s.matrix, n, columns_per_row.data(), rows.data(), columns.data(),
+         HYPRE_IJMatrixSetValues(s.matrix, n, columns_per_row.data(), s.rows.data(), columns.data(),
                                  m.valuePtr()) == 0 &&
          HYPRE_IJMatrixAssemble(s.matrix) == 0 &&
          HYPRE_IJMatrixGetObject(s.matrix, reinterpret_cast<void**>(&s.parcsr)) == 0;
@@ -210,19 +212,15 @@ public:
     if(!s.statistics.set_up || HYPRE_Int(B.size()) != s.size)
       return false;
     X.resize(B.size());
-    std::vector<HYPRE_Int> indices(std::size_t(s.size));
-    for(HYPRE_Int i = 0; i < s.size; ++i)
-      indices[std::size_t(i)] = i;
-    std::vector<double> zero(std::size_t(s.size), 0.);
-    bool ok = HYPRE_IJVectorSetValues(s.b, s.size, indices.data(), B.eigen_object().data()) == 0 &&
-              HYPRE_IJVectorSetValues(s.x, s.size, indices.data(), zero.data()) == 0;
+    bool ok = HYPRE_IJVectorSetValues(s.b, s.size, s.rows.data(), B.eigen_object().data()) == 0 &&
+              HYPRE_IJVectorSetValues(s.x, s.size, s.rows.data(), s.zeros.data()) == 0;
     const HYPRE_Int failed = ok ? HYPRE_ParCSRPCGSolve(s.krylov, s.parcsr, s.parcsr_b, s.parcsr_x) : 1;
     HYPRE_Int iterations = 0;
     double residual = 0.;
     HYPRE_PCGGetNumIterations(s.krylov, &iterations);
     HYPRE_PCGGetFinalRelativeResidualNorm(s.krylov, &residual);
     HYPRE_ClearAllErrors(); // a convergence failure is reported below, not left for the next call
-    ok = ok && HYPRE_IJVectorGetValues(s.x, s.size, indices.data(), X.eigen_object().data()) == 0;
+    ok = ok && HYPRE_IJVectorGetValues(s.x, s.size, s.rows.data(), X.eigen_object().data()) == 0;
     Hypre_amg_statistics& stats = s.statistics;
     ++stats.solves;
     stats.max_iterations = std::max(stats.max_iterations, int(iterations));
@@ -244,6 +242,8 @@ private:
     HYPRE_Solver multigrid = nullptr, krylov = nullptr;
     bool has_matrix = false, has_b = false, has_x = false, has_multigrid = false, has_krylov = false;
     HYPRE_Int size = 0;
+    std::vector<HYPRE_Int> rows; // 0 .. size - 1, the indices of every row, for each solve
+    std::vector<double> zeros;   // the initial guess of each solve
     Hypre_amg_statistics statistics;
 
     bool create_vectors(HYPRE_Int n)
