@@ -528,7 +528,8 @@ nlohmann::json branched_map_json(const GCP::Branched_map<Mesh>& map)
   }
   return {{"vertices", map.number_of_vertices()}, {"triangles", map.number_of_triangles()},
           {"new_vertices", map.new_vertices.size()}, {"split_faces", map.split_faces},
-          {"folded_faces_of_the_plain_map", map.folded_faces}, {"branch_points", zeros},
+          {"folded_faces_of_the_plain_map", map.folded_faces}, {"midpoint_refinements", map.refinements},
+          {"branch_points", zeros},
           {"distortion", distortion_json(map.distortion)}};
 }
 
@@ -846,7 +847,12 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   if(branched.code == GCP::Error_code::OK)
     std::cout << "branched at its zeros: " << branched.branch_points.size() << " branch points, "
               << branched.split_faces << " input faces split into " << branched.number_of_triangles()
-              << " triangles in all, flipped faces " << branched.distortion.flipped_faces << ", mean angle error "
+              << " triangles in all"
+              << (branched.refinements == 0
+                    ? std::string()
+                    : " (the form solved again with each face split into " +
+                        std::to_string(std::size_t(1) << (2 * branched.refinements)) + ")")
+              << ", flipped faces " << branched.distortion.flipped_faces << ", mean angle error "
               << branched.distortion.angle_mean_deg << " deg\n";
   if(options.verbose)
     std::cout << "timings (ms): validation " << t.validation_ms << ", topology " << t.topology_ms << " (homology "

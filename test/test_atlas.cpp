@@ -643,7 +643,7 @@ TEST_CASE("Branched maps: no fold on any closed or bordered mesh of data/, zeros
 {
   std::vector<std::string> paths;
   for(const std::string name : {"torus.obj", "kitten.off", "eight.off", "double-torus.obj", "chipped-torus.obj",
-                                "half-torus.obj", "eight-hole.off"})
+                                "half-torus.obj", "eight-hole.off", "boot.obj"})
     paths.push_back(std::string(GCP_DATA_DIR) + "/" + name);
   for(const std::string name : {"3holes.off", "fertility.off", "botijo.obj", "soccerball.obj", "bunny-holes.off"})
     if(!shared_mesh(name).empty())
@@ -657,8 +657,7 @@ TEST_CASE("Branched maps: no fold on any closed or bordered mesh of data/, zeros
     GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
     REQUIRE(forms.is_valid());
     // The first basis form and the most uniform one (real coefficients on a
-    // bordered mesh, whose border then maps to horizontal segments; boot.obj
-    // is in the hidden test "[.][known_failure]").
+    // bordered mesh, whose border then maps to horizontal segments).
     const std::vector<Eigen::VectorXcd> tried{first_basis_form(forms.number_of_forms()), forms.most_uniform_form()};
     if(forms.is_bordered())
       CHECK(tried[1].imag().isZero(0.));
@@ -669,7 +668,10 @@ TEST_CASE("Branched maps: no fold on any closed or bordered mesh of data/, zeros
       folded += map.folded_faces;
       // Where no face is split the map is that of integrate(), face for
       // face; with folds (or a vertex where the map turns three times), the
-      // zeros inside faces are new vertices.
+      // zeros inside faces are new vertices. The most uniform form of
+      // boot.obj folds where no disk of its faces can be mapped again: its
+      // map is solved again on the mesh with each face split into four.
+      CHECK(map.refinements == (path.find("boot.obj") != std::string::npos && c == tried[1] ? 1u : 0u));
       UV_map plain = sm.add_property_map<Surface_mesh::Halfedge_index, Point_2>("h:plain").first;
       GCP::Map_distortion d;
       REQUIRE(forms.integrate(c, plain, d) == GCP::Error_code::OK);
@@ -814,20 +816,90 @@ TEST_CASE("Branched maps of a mirror-symmetric pretzel, whose zeros lie on its m
 }
 
 // Targets of issue 21 not met today (hidden: run with
-// `gcp_tests "[known_failure]"`): the map of boot.obj's most uniform form
-// folds near input face 13888 where no disk of faces can be mapped again
-// (its border has no kernel, nor any chord splitting it into parts that
-// have), and no set of g - 1 disjoint handle separators is found on boot.obj
-// (genus 12) within the default budget.
-TEST_CASE("Known failures: the atlas and the branched map of the most uniform form of boot", "[.][known_failure]")
+// `gcp_tests "[known_failure]"`): no set of g - 1 disjoint handle
+// separators is found on boot.obj (genus 12) within the default budget.
+TEST_CASE("Known failure: the atlas of the most uniform form of boot", "[.][known_failure]")
 {
   Surface_mesh sm;
   REQUIRE(read_mesh(std::string(GCP_DATA_DIR) + "/boot.obj", sm));
   GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
   REQUIRE(forms.is_valid());
-  const Eigen::VectorXcd c = forms.most_uniform_form();
-  CHECK(forms.branched_map(c).code == GCP::Error_code::OK);
-  check_atlas(sm, forms.conformal_atlas(c), forms.genus());
+  check_atlas(sm, forms.conformal_atlas(forms.most_uniform_form()), forms.genus());
+}
+
+// The last resort of the branched map: every face split into four at its
+// edges' midpoints, the homology carried over. The refined mesh is the same
+// surface, its carried cocycles are closed and have the input's exact
+// intersection form, its cut leaves a disk, and its period matrix converges
+// to the input's (the same forms, finer).
+TEST_CASE("Midpoint refinement: the same surface, the same homology, the same forms", "[branched]")
+{
+  Surface_mesh sm;
+  REQUIRE(read_mesh(std::string(GCP_DATA_DIR) + "/eight.off", sm));
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+  REQUIRE(forms.is_valid());
+  GCP::Surface_topology<Surface_mesh> topology(sm);
+  REQUIRE(topology.is_valid());
+  const GCP::internal::Topology_data& input = topology.data();
+  GCP::internal::Midpoint_refinement level[2];
+  REQUIRE(GCP::internal::refine_at_midpoints(input, {}, {}, level[0]));
+  REQUIRE(GCP::internal::refine_at_midpoints(level[0].topology, level[0].input_face, level[0].corners, level[1]));
+  Eigen::MatrixXcd previous = forms.period_matrix();
+  double previous_change = std::numeric_limits<double>::infinity();
+  for(const GCP::internal::Midpoint_refinement& r : level)
+  {
+    const GCP::internal::Indexed_mesh& m = r.topology.mesh;
+    CHECK((long long)(m.number_of_vertices) - (long long)(m.number_of_edges) + (long long)(m.number_of_faces) ==
+          input.euler_characteristic);
+    // Every refined face lies in its input face, where its corners say.
+    for(std::size_t f = 0; f < m.number_of_faces; ++f)
+      for(int k = 0; k < 3; ++k)
+      {
+        const std::array<double, 3>& p = m.points[std::size_t(m.face_vertex[3 * f + std::size_t(k)])];
+        std::array<double, 3> q{{0., 0., 0.}};
+        for(int i = 0; i < 3; ++i)
+          for(int j = 0; j < 3; ++j)
+            q[std::size_t(j)] += r.corners[f][std::size_t(k)][std::size_t(i)] *
+                                 input.mesh.points[std::size_t(input.mesh.face_vertex[3 * std::size_t(r.input_face[f]) + std::size_t(i)])][std::size_t(j)];
+        REQUIRE(std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) < 1e-12);
+      }
+    // Closed cocycles with the input's intersection form.
+    for(const std::vector<signed char>& z : r.topology.cocycles)
+      for(std::size_t f = 0; f < m.number_of_faces; ++f)
+      {
+        int sum = 0;
+        for(std::size_t h = 3 * f; h < 3 * f + 3; ++h)
+          sum += int(m.halfedge_sign[h]) * int(z[std::size_t(m.halfedge_edge[h])]);
+        REQUIRE(sum == 0);
+      }
+    const GCP::internal::Integer_matrix_type six_k =
+      GCP::internal::six_times_wedge_matrix(m, r.topology.cocycles, r.topology.cocycle_supports);
+    CHECK(six_k == 6 * input.intersection_form);
+    // The forms solved on the refinement: the same period matrix up to the
+    // discretization error, which falls with each refinement.
+    GCP::internal::Holomorphic_basis basis;
+    GCP::Default_solver_traits solver;
+    std::string message;
+    REQUIRE(GCP::internal::compute_holomorphic_basis(r.topology, solver, 0, false, [] { return true; }, false, basis,
+                                                     message) == GCP::Error_code::OK);
+    const double change = (basis.period_matrix - previous).norm();
+    INFO("period matrix change " << change);
+    CHECK(change < 0.05 * forms.period_matrix().norm());
+    CHECK(change < previous_change);
+    previous_change = change;
+    previous = basis.period_matrix;
+    // The cut leaves a disk: the integrated form closes on every edge but the cut.
+    const Eigen::VectorXcd values = GCP::internal::combine_harmonic_forms(basis, r.topology, basis.normalization.col(0));
+    const std::vector<std::complex<double> > uv =
+      GCP::internal::integrate_over_fundamental_domain(m, r.topology.cut, values);
+    for(std::size_t h = 0; h < 3 * m.number_of_faces; ++h)
+    {
+      const int t = m.twin[h];
+      if(r.topology.cut[std::size_t(m.halfedge_edge[h])] || t == GCP::internal::no_index)
+        continue;
+      REQUIRE(std::abs(uv[h] - uv[std::size_t(GCP::internal::Indexed_mesh::next(t))]) < 1e-12);
+    }
+  }
 }
 
 TEST_CASE("The same atlas on Surface_mesh and Polyhedron_3, with or without the second thread", "[atlas]")

@@ -78,6 +78,14 @@ struct Branched_map
   std::size_t folded_faces = 0;
   /// Input faces made of more than one triangle.
   std::size_t split_faces = 0;
+  /// 0 when the map is that of the form solved on the input mesh. Where a
+  /// fold of that map cannot be mapped again within a disk of input faces, the
+  /// form (the same coefficients) is solved again on the input mesh with every
+  /// face split into four at its edges' midpoints, twice at most: the number
+  /// of such splits. The triangles still lie in the input faces, but the
+  /// corner images then differ from `Holomorphic_one_forms::integrate()`'s by
+  /// the discretization error.
+  std::size_t refinements = 0;
   /// Distortion of this map (its `flipped_faces` is 0 on success).
   Map_distortion distortion;
 

@@ -15,6 +15,7 @@
 #include <CGAL/Global_conformal_parameterization/internal/holomorphic_basis.h>
 #include <CGAL/Global_conformal_parameterization/internal/intrinsic_delaunay.h>
 #include <CGAL/Global_conformal_parameterization/internal/lattice.h>
+#include <CGAL/Global_conformal_parameterization/internal/midpoint_refinement.h>
 #include <CGAL/Global_conformal_parameterization/internal/uv_map.h>
 #include <CGAL/Global_conformal_parameterization/internal/uniformity.h>
 #include <CGAL/Global_conformal_parameterization/internal/zeros.h>
@@ -164,7 +165,8 @@ public:
                                  const Holomorphic_options& options = Holomorphic_options(),
                                  const Solver_traits& solver = Solver_traits(),
                                  const NamedParameters& np = CGAL::parameters::default_values())
-    : tm_(tm), topology_(tm, options.topology, np, internal::Deferred_homology()), solver_(solver)
+    : tm_(tm), topology_(tm, options.topology, np, internal::Deferred_homology()), solver_(solver),
+      exact_complex_structure_(options.exact_complex_structure)
   {
     if(topology_.is_closed() && topology_.genus() > 0 &&
        options.laplacian == Laplacian_discretization::INTRINSIC_DELAUNAY)
@@ -436,11 +438,16 @@ public:
   /// inside a face, or where the discrete form is poor) is cut out with a disk
   /// of faces around it and mapped again, the zero made a vertex, so that
   /// every triangle is positive and the map turns twice around a simple zero.
-  /// Outside those disks the map is that of `integrate()`. On a bordered mesh
-  /// the folds must be away from the border.
+  /// Outside those disks the map is that of `integrate()`. On a closed mesh,
+  /// where a fold cannot be mapped again within a few rings of faces, the
+  /// form (the same coefficients, the same Laplacian and solver) is solved
+  /// again on the mesh with every face split into four at the midpoints of
+  /// its edges, twice at most, and the map of that finer form is returned
+  /// (`Branched_map::refinements`). On a bordered mesh the folds must be
+  /// away from the border.
   /// \param coefficients `number_of_forms()` complex coefficients.
   /// \return the map, or an error code (`Error_code::ERROR_FOLDED_MAP` when a fold cannot
-  ///         be mapped again within a few rings of faces) and a message.
+  ///         be mapped again, on a refinement either) and a message.
   Branched_map<TriangleMesh> branched_map(const Eigen::VectorXcd& coefficients) const
   {
     Branched_map<TriangleMesh> result;
@@ -451,7 +458,7 @@ public:
       result.message = coefficient_message(result.code, coefficients);
       return result;
     }
-    internal::Refined_map map = unfolded_map(coefficients, result.folded_faces, result.message);
+    internal::Refined_map map = unfolded_map(coefficients, result.folded_faces, result.refinements, result.message);
     if(!result.message.empty())
     {
       result.code = Error_code::ERROR_FOLDED_MAP;
@@ -515,9 +522,9 @@ public:
     for(std::size_t t = 0; t < forms; ++t)
     {
       const Eigen::VectorXcd c = nearby_form(coefficients, t);
-      std::size_t folded = 0;
+      std::size_t folded = 0, refinements = 0;
       std::string failure;
-      internal::Refined_map map = unfolded_map(c, folded, failure);
+      internal::Refined_map map = unfolded_map(c, folded, refinements, failure);
       internal::Atlas_data atlas;
       if(failure.empty())
       {
@@ -538,6 +545,7 @@ public:
       }
       result.coefficients = c;
       result.map.folded_faces = folded;
+      result.map.refinements = refinements;
       fill_branched_map(map, atlas.corner_uv, &atlas.face_chart, result.map);
       result.charts = atlas.charts;
       for(const internal::Separator_data& s : atlas.separators)
@@ -762,15 +770,72 @@ private:
     return perturbed / perturbed.norm();
   }
 
-  // The map of the form with its folds mapped again (see branched_map()).
-  internal::Refined_map unfolded_map(const Eigen::VectorXcd& coefficients, std::size_t& folded, std::string& failure) const
+  // The map of the form with its folds mapped again (see branched_map()),
+  // on the input mesh or, where a fold cannot be mapped again there, on its
+  // midpoint refinements (`refinements` of them).
+  internal::Refined_map unfolded_map(const Eigen::VectorXcd& coefficients, std::size_t& folded, std::size_t& refinements,
+                                     std::string& failure) const
   {
     const internal::Indexed_mesh& m = topology_.data().mesh;
     internal::Refined_map map(m, corner_coordinates(coefficients));
     const internal::Fold_repair_result repair = internal::Fold_repair(map).run();
     folded = repair.folded_faces;
     failure = repair.failure;
+    refinements = 0;
+    if(!failure.empty() && !is_bordered())
+      map_on_refinements(coefficients, map, refinements, failure);
     return map;
+  }
+
+  // The last resort of unfolded_map() on a closed mesh: the form solved
+  // again, with the same Laplacian, complex structure and solver, on the
+  // mesh with every face split into four (the same surface; its homology,
+  // hence the coefficients, carried over exactly, see midpoint_refinement.h),
+  // up to `max_refinements` times, until its folds can all be mapped again.
+  // The form's digits then differ from the input's by the discretization
+  // error; Branched_map::refinements says so.
+  void map_on_refinements(const Eigen::VectorXcd& coefficients, internal::Refined_map& map, std::size_t& refinements,
+                          std::string& failure) const
+  {
+    const std::string on_input = failure;
+    internal::Midpoint_refinement coarse, refined;
+    for(std::size_t level = 1; level <= max_refinements; ++level)
+    {
+      const internal::Topology_data& from = level == 1 ? topology_.data() : coarse.topology;
+      if(!internal::refine_at_midpoints(from, coarse.input_face, coarse.corners, refined))
+        return;
+      internal::Holomorphic_basis basis;
+      internal::Topology_data flipped;
+      const internal::Topology_data* solved = &refined.topology;
+      if(laplacian_ == Laplacian_discretization::INTRINSIC_DELAUNAY)
+      {
+        const internal::Intrinsic_delaunay_triangulation delaunay(refined.topology.mesh);
+        if(!internal::transport_homology(delaunay, refined.topology, flipped))
+          return;
+        basis.star = delaunay.cotangent_star();
+        solved = &flipped;
+      }
+      Solver_traits solver = solver_;
+      std::string message;
+      if(internal::compute_holomorphic_basis(*solved, solver, 0, exact_complex_structure_, [] { return true; }, false,
+                                             basis, message) != Error_code::OK)
+        return;
+      const Eigen::VectorXcd values =
+        internal::combine_harmonic_forms(basis, refined.topology, basis.normalization * coefficients);
+      internal::Refined_map fine(refined.topology.mesh, internal::integrate_over_fundamental_domain(
+                                                          refined.topology.mesh, refined.topology.cut, values));
+      const internal::Fold_repair_result repair = internal::Fold_repair(fine).run();
+      if(repair.failure.empty())
+      {
+        map = internal::map_on_input(topology_.data().mesh, refined, fine);
+        refinements = level;
+        failure.clear();
+        return;
+      }
+      failure = on_input + "; nor on the mesh with each face split into " + std::to_string(std::size_t(1) << (2 * level)) +
+                " (" + repair.failure + ")";
+      std::swap(coarse, refined);
+    }
   }
 
   // Fills `out` from a refined map with corner coordinates `uv` (and charts).
@@ -896,6 +961,9 @@ private:
   internal::Topology_data cover_topology_;
   double cover_topology_ms_ = 0.;
   Laplacian_discretization laplacian_ = Laplacian_discretization::COTANGENT;
+  bool exact_complex_structure_ = false;
+  // Midpoint refinements a branched map may solve on (each four times the faces).
+  static constexpr std::size_t max_refinements = 2;
   std::size_t intrinsic_flips_ = 0;
   mutable std::shared_ptr<internal::Uniformity_measure> uniformity_; // built on first use
 };
