@@ -94,6 +94,14 @@ if(GCP_WITH_HYPRE AND NOT GCP_HYPRE_FOUND)
   message(FATAL_ERROR "GCP_WITH_HYPRE is ON but hypre with MPI was not found (install libhypre-dev, or pass -DGCP_WITH_HYPRE=OFF)")
 endif()
 message(STATUS "hypre (AMG solver): ${GCP_WITH_HYPRE}")
+# The tests on two MPI ranks (FindMPI, called by GCPFindHYPRE, gives MPIEXEC_EXECUTABLE).
+set(GCP_MPIEXEC_FLAGS)
+if(GCP_WITH_HYPRE AND MPIEXEC_EXECUTABLE)
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE _gcp_mpiexec_version ERROR_QUIET)
+  if(_gcp_mpiexec_version MATCHES "Open MPI|OpenRTE")
+    set(GCP_MPIEXEC_FLAGS --oversubscribe) # two ranks even on one core
+  endif()
+endif()
 
 add_library(Global_conformal_parameterization INTERFACE)
 add_library(Global_conformal_parameterization::Global_conformal_parameterization

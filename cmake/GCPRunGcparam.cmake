@@ -2,7 +2,7 @@
 #
 #   cmake -DGCPARAM=exe -DARGS="a|b|c" [-DEXPECT_RC=n|any] [-DINPUT=file] [-DREPORT=file.json]
 #         [-DCHECKS="key.path=value|key.path~text|..."] [-DOUTPUT=file] [-DRENAME_INPUT_INVALID_UTF8=ON]
-#         [-DQUIET=ON] -P GCPRunGcparam.cmake
+#         [-DQUIET=ON] [-DLAUNCHER="mpiexec|-n|2"] -P GCPRunGcparam.cmake
 #
 # ARGS and CHECKS are separated by '|'. EXPECT_RC "any" accepts 0 and 1 (a
 # result or a clean refusal, for maps that other work is still improving);
@@ -14,9 +14,11 @@
 # a substring. OUTPUT must begin with gcparam's comment on its mesh.
 # RENAME_INPUT_INVALID_UTF8 runs gcparam on a copy of INPUT whose name holds
 # the byte 0xFF, which is not UTF-8. QUIET requires an empty standard error
-# (a successful run prints nothing error-like).
+# (a successful run prints nothing error-like). LAUNCHER ('|'-separated)
+# runs gcparam through another program, such as mpiexec.
 
 string(REPLACE "|" ";" args "${ARGS}")
+string(REPLACE "|" ";" launcher "${LAUNCHER}")
 if(RENAME_INPUT_INVALID_UTF8)
   string(ASCII 255 byte)
   get_filename_component(extension "${INPUT}" EXT)
@@ -35,7 +37,7 @@ if(OUTPUT)
   file(REMOVE "${OUTPUT}")
 endif()
 
-execute_process(COMMAND "${GCPARAM}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+execute_process(COMMAND ${launcher} "${GCPARAM}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 
 # A sanitizer's report, or a status no one documented, fails whatever was expected.

@@ -47,7 +47,7 @@ set_tests_properties(example_gcparam_rejects_non_manifold PROPERTIES WILL_FAIL T
 # (CHECKS, "key.path=value" or "key.path~text"), OUTPUT's comment and, with
 # QUIET, that nothing was written to standard error.
 function(gcparam_case name)
-  cmake_parse_arguments(C "UTF8;QUIET" "RC;INPUT;OUTPUT" "ARGS;CHECKS" ${ARGN})
+  cmake_parse_arguments(C "UTF8;QUIET" "RC;INPUT;OUTPUT" "ARGS;CHECKS;LAUNCHER" ${ARGN})
   if(NOT DEFINED C_RC)
     set(C_RC 0)
   endif()
@@ -58,10 +58,11 @@ function(gcparam_case name)
   endif()
   string(REPLACE ";" "|" args "${input};--report;${report};${C_ARGS}")
   string(REPLACE ";" "|" checks "${C_CHECKS}")
+  string(REPLACE ";" "|" launcher "${C_LAUNCHER}")
   add_test(NAME gcparam_${name}
            COMMAND "${CMAKE_COMMAND}" "-DGCPARAM=$<TARGET_FILE:gcparam>" "-DARGS=${args}" "-DEXPECT_RC=${C_RC}"
                    "-DINPUT=${C_INPUT}" "-DREPORT=${report}" "-DCHECKS=${checks}" "-DOUTPUT=${C_OUTPUT}"
-                   "-DRENAME_INPUT_INVALID_UTF8=${C_UTF8}" "-DQUIET=${C_QUIET}"
+                   "-DRENAME_INPUT_INVALID_UTF8=${C_UTF8}" "-DQUIET=${C_QUIET}" "-DLAUNCHER=${launcher}"
                    -P "${PROJECT_SOURCE_DIR}/cmake/GCPRunGcparam.cmake")
 endfunction()
 set(out "${CMAKE_CURRENT_BINARY_DIR}")
@@ -82,6 +83,16 @@ if(GCP_WITH_HYPRE)
   gcparam_case(amg_solver_two_components QUIET INPUT "${GCP_DATA_DIR}/hourglass_ico.obj"
                ARGS --repair --components all --solver amg
                CHECKS status=Success components.0.status=Success components.1.status=Success)
+  # Under mpiexec, two ranks: rank 0 maps both components, both ranks solve.
+  if(MPIEXEC_EXECUTABLE)
+    gcparam_case(amg_solver_two_ranks INPUT "${GCP_DATA_DIR}/hourglass_ico.obj"
+                 LAUNCHER ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${GCP_MPIEXEC_FLAGS}
+                 ARGS --repair --components all --solver amg
+                 CHECKS status=Success components.0.status=Success components.1.status=Success
+                        components.0.amg.converged=ON components.0.amg.ranks=2)
+    set_tests_properties(gcparam_amg_solver_two_ranks PROPERTIES
+                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endif()
 endif()
 gcparam_case(forms_ignore_angle_optimization QUIET INPUT "${GCP_DATA_DIR}/torus.obj" ARGS --angle-optimization always
              CHECKS status=Success ignored_options.0=--angle-optimization)

@@ -26,7 +26,9 @@
 // to the topology are named in one line and under "ignored_options".
 // --solver amg solves with conjugate gradients preconditioned by hypre's
 // algebraic multigrid (Hypre_amg_solver_traits; the report's "amg" gives the
-// iterations and residuals), where the build found hypre.
+// iterations and residuals), where the build found hypre; started with
+// `mpirun -np N gcparam ... --solver amg`, the solves are distributed over
+// the N ranks (rank 0 runs the rest and writes the outputs).
 // --laplacian intrinsic-delaunay solves the harmonic forms of a closed mesh
 // with the Laplacian of its intrinsic Delaunay triangulation (no negative
 // weight; closer to the mesh's own conformal structure on obtuse meshes).
@@ -907,12 +909,15 @@ int run_mesh_with_solver(Mesh& mesh, const Options& options, nlohmann::json& rep
 #if defined(CGAL_GCP_HAS_HYPRE)
   if(options.solver == "amg")
   {
-    const GCP::Hypre_amg_solver_traits amg; // MPI runs: main() started it
+    // MPI runs: main() started it. Under mpirun, rank 0 runs this and the
+    // other ranks serve its solves (main()).
+    const GCP::Hypre_amg_solver_traits amg(MPI_COMM_WORLD);
     const int status = run_forms(mesh, options, amg, report);
     const GCP::Hypre_amg_statistics& s = amg.statistics(); // shared with the copy the forms used
     report["amg"] = {{"solves", s.solves}, {"max_iterations", s.max_iterations},
                      {"total_iterations", s.total_iterations}, {"max_relative_residual", s.max_relative_residual},
-                     {"relative_tolerance", amg.relative_tolerance()}, {"converged", s.converged}};
+                     {"relative_tolerance", amg.relative_tolerance()}, {"converged", s.converged},
+                     {"ranks", amg.number_of_ranks()}};
     return status;
   }
 #endif
@@ -1046,6 +1051,19 @@ void write_report_file(const std::string& path, const nlohmann::json& report)
 
 } // namespace
 
+#if defined(CGAL_GCP_HAS_HYPRE)
+// On rank 0, ends the other ranks' serving of the AMG solves on every way out of main().
+struct Release_mpi_ranks
+{
+  bool mpi_started;
+  ~Release_mpi_ranks()
+  {
+    if(mpi_started)
+      GCP::Hypre_amg_solver_traits(MPI_COMM_WORLD).stop_serving();
+  }
+};
+#endif
+
 int main(int argc, char** argv)
 {
 #if defined(CGAL_GCP_HAS_CHOLMOD)
@@ -1149,6 +1167,14 @@ int main(int argc, char** argv)
   std::optional<GCP::Mpi_environment> mpi;
   if(options.solver == "amg")
     mpi.emplace();
+  // Started with mpirun -np N: rank 0 runs everything, the other ranks take
+  // part in its AMG setups and solves, until it is done.
+  int rank = 0;
+  if(mpi && GCP::Mpi_environment::is_running())
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if(rank != 0)
+    return GCP::Hypre_amg_solver_traits(MPI_COMM_WORLD).serve() ? Exit::success : Exit::invalid_input;
+  const Release_mpi_ranks release_ranks{mpi.has_value()};
 #endif
   nlohmann::json report;
   report["input"]["file"] = options.input.file;

@@ -59,6 +59,20 @@ if(GCP_WITH_HYPRE)
     list(APPEND _gcp_amg_meshes "${GCP_SHARED_DATA_DIR}/meshes/fertility.off")
   endif()
   add_test(NAME amg_agrees_with_direct_solver COMMAND gcp_amg_agreement ${_gcp_amg_meshes})
+  # The same with the solves distributed over two MPI ranks, on a 10k-face
+  # torus and the data meshes; skipped, with a message, where no mpiexec was found.
+  if(MPIEXEC_EXECUTABLE)
+    add_test(NAME amg_on_two_ranks_agrees_with_direct_solver
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${GCP_MPIEXEC_FLAGS} $<TARGET_FILE:gcp_amg_agreement>
+                     --torus 50 100 ${_gcp_amg_meshes})
+    # Open MPI refuses to start as root (CI containers) unless told.
+    set_tests_properties(amg_on_two_ranks_agrees_with_direct_solver PROPERTIES
+                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" TIMEOUT 600)
+  else()
+    add_test(NAME amg_on_two_ranks_agrees_with_direct_solver
+             COMMAND sh -c "echo 'no mpiexec found: the two-rank AMG test is skipped'; exit 77")
+    set_tests_properties(amg_on_two_ranks_agrees_with_direct_solver PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
 elseif(NOT GCP_SANITIZE)
   add_test(NAME amg_agrees_with_direct_solver
            COMMAND sh -c "echo 'hypre or MPI not found (libhypre-dev): the AMG solver is not built, this test is skipped'; exit 77")

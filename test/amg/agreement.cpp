@@ -1,14 +1,20 @@
 // The AMG solver against the direct one (CHOLMOD where built, else Eigen's
-// LDLT), run by ctest as 'amg_agrees_with_direct_solver': on each mesh given,
-// the period matrices must agree entry by entry to 1e-8 of their largest
-// entry, every conjugate-gradient solve must converge, and the Gram matrices
-// too. Prints one line per mesh: genus, largest difference, iterations,
-// largest final residual. Exits 1 at the first disagreement.
+// LDLT), run by ctest as 'amg_agrees_with_direct_solver' on one rank and,
+// under mpiexec, as 'amg_on_two_ranks_agrees_with_direct_solver': on each
+// mesh given, the period matrices must agree entry by entry to 1e-8 of their
+// largest entry, every conjugate-gradient solve must converge, and the Gram
+// matrices too. Rank 0 computes everything, the solver distributed over
+// MPI_COMM_WORLD; the other ranks serve its solves. Prints one line per mesh:
+// genus, largest difference, iterations, largest final residual. Exits 1 at
+// the first disagreement.
 //
-//   gcp_amg_agreement MESH...
+//   [mpiexec -n N] gcp_amg_agreement [--torus N M] MESH...
+//
+// --torus N M adds a torus of revolution on an N x M grid (2 N M faces).
 
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
 #include <CGAL/Global_conformal_parameterization/Hypre_amg_solver_traits.h>
+#include <CGAL/Global_conformal_parameterization/make_surfaces.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -16,31 +22,29 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace GCP = CGAL::Global_conformal_parameterization;
 typedef CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> Mesh;
 
-int main(int argc, char** argv)
+namespace {
+
+// Rank 0: every mesh, the direct solver against `amg`.
+int compare(const std::vector<std::pair<std::string, Mesh> >& meshes, GCP::Hypre_amg_solver_traits& amg, int ranks)
 {
-  const GCP::Mpi_environment mpi;
-  if(argc < 2 || !GCP::Mpi_environment::is_running())
-    return 1;
-  for(int i = 1; i < argc; ++i)
+  for(const auto& entry : meshes)
   {
-    Mesh mesh;
-    if(!CGAL::IO::read_polygon_mesh(argv[i], mesh))
-    {
-      std::printf("%s: cannot read\n", argv[i]);
-      return 1;
-    }
+    const char* name = entry.first.c_str();
+    const Mesh& mesh = entry.second;
     const GCP::Holomorphic_one_forms<Mesh> direct(mesh);
-    GCP::Hypre_amg_solver_traits amg;
     const GCP::Holomorphic_one_forms<Mesh, GCP::Hypre_amg_solver_traits> iterative(
       mesh, GCP::parameters::sparse_linear_solver(amg));
     if(!direct.is_valid() || !iterative.is_valid())
     {
-      std::printf("%s: %s\n", argv[i],
-                  (direct.is_valid() ? iterative.error_message() : direct.error_message()).c_str());
+      std::printf("%s: %s\n", name, (direct.is_valid() ? iterative.error_message() : direct.error_message()).c_str());
       return 1;
     }
     const double scale = std::max(1., direct.period_matrix().cwiseAbs().maxCoeff());
@@ -48,13 +52,52 @@ int main(int argc, char** argv)
     const double gram = (iterative.harmonic_gram() - direct.harmonic_gram()).cwiseAbs().maxCoeff() /
                         std::max(1., direct.harmonic_gram().cwiseAbs().maxCoeff());
     const GCP::Hypre_amg_statistics& s = amg.statistics();
-    std::printf("%s: genus %d, %zu solves, at most %d iterations (%lld in all), largest residual %.2e, "
-                "period matrix off by %.2e, Gram matrix by %.2e\n",
-                argv[i], direct.period_genus(), s.solves, s.max_iterations, s.total_iterations,
-                s.max_relative_residual, difference, gram);
+    std::printf("%s (%zu faces, %d ranks): genus %d, %zu solves, at most %d iterations (%lld in all), largest "
+                "residual %.2e, period matrix off by %.2e, Gram matrix by %.2e\n",
+                name, std::size_t(num_faces(mesh)), ranks, direct.period_genus(), s.solves, s.max_iterations,
+                s.total_iterations, s.max_relative_residual, difference, gram);
     if(!s.converged || !(difference <= 1e-8) || !(gram <= 1e-8))
       return 1;
   }
   std::printf("the AMG solver agrees with the direct solver\n");
   return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const GCP::Mpi_environment mpi;
+  if(argc < 2 || !GCP::Mpi_environment::is_running())
+    return 1;
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  GCP::Hypre_amg_solver_traits amg(MPI_COMM_WORLD, 1e-12);
+  if(rank != 0)
+    return amg.serve() ? 0 : 1;
+  std::vector<std::pair<std::string, Mesh> > meshes;
+  int status = 0;
+  for(int i = 1; i < argc && status == 0; ++i)
+  {
+    Mesh mesh;
+    std::string name = argv[i];
+    if(name == "--torus" && i + 2 < argc)
+    {
+      const std::size_t n = std::strtoul(argv[i + 1], nullptr, 10), m = std::strtoul(argv[i + 2], nullptr, 10);
+      name = "torus " + std::to_string(n) + " x " + std::to_string(m);
+      i += 2;
+      if(!GCP::make_torus_of_revolution(3., 1., n, m, mesh))
+        status = 1;
+    }
+    else if(!CGAL::IO::read_polygon_mesh(name, mesh))
+      status = 1;
+    if(status != 0)
+      std::printf("%s: cannot read or make\n", name.c_str());
+    meshes.emplace_back(name, std::move(mesh));
+  }
+  if(status == 0)
+    status = compare(meshes, amg, ranks);
+  amg.stop_serving();
+  return status;
 }

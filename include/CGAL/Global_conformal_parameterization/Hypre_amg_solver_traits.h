@@ -100,11 +100,23 @@ struct Hypre_amg_statistics
 ///
 /// The default tolerance, 1e-12, gives period matrices equal to CHOLMOD's to
 /// about 1e-10 on the data meshes (tested to 1e-8). The hypre objects run on
-/// `MPI_COMM_SELF`, on the calling thread: MPI must be running (see
+/// the calling thread, on `MPI_COMM_SELF` by default: MPI must be running (see
 /// `Mpi_environment`), else `factor()` returns false. Copies of a traits
 /// object share its hypre objects and its statistics, so the object given to
 /// `Holomorphic_one_forms` reports, after the construction, what the copy
 /// inside did (`statistics()`).
+///
+/// On a communicator of several ranks (a program started with `mpirun -np N`
+/// and a traits object on `MPI_COMM_WORLD`), rank 0 runs the whole pipeline
+/// and calls `factor()` and `linear_solver()` as on one rank, while every
+/// other rank calls `serve()`, which takes part in each setup and solve that
+/// rank 0 starts until rank 0 calls `stop_serving()`. The rows are split by
+/// a graph partition of the matrix (a breadth-first order from a
+/// pseudo-peripheral row, cut into N strips of consecutive levels, so that
+/// each rank's rows are a band of the mesh with short borders); rank 0
+/// assembles the matrix and sends each rank its rows, hypre's matrix, its
+/// multigrid hierarchy and its vectors are distributed, and rank 0 gathers
+/// the solutions.
 class Hypre_amg_solver_traits
 {
 public:
@@ -119,137 +131,391 @@ public:
   /// \param relative_tolerance the residual over the right-hand side at which a solve stops (> 0).
   /// \param max_iterations the iterations after which a solve fails.
   explicit Hypre_amg_solver_traits(double relative_tolerance = 1e-12, int max_iterations = 1000)
+    : Hypre_amg_solver_traits(MPI_COMM_SELF, relative_tolerance, max_iterations)
+  {
+  }
+
+  /// A solver distributed over the ranks of `communicator` (see above); on
+  /// `MPI_COMM_SELF`, the solver above.
+  /// \param communicator the ranks that share the solves (used as given, not duplicated).
+  /// \param relative_tolerance the residual over the right-hand side at which a solve stops (> 0).
+  /// \param max_iterations the iterations after which a solve fails.
+  explicit Hypre_amg_solver_traits(MPI_Comm communicator, double relative_tolerance = 1e-12, int max_iterations = 1000)
     : state_(std::make_shared<State>()), tolerance_(relative_tolerance), max_iterations_(max_iterations)
   {
+    state_->communicator = communicator;
   }
 
   /// The relative residual tolerance.
   double relative_tolerance() const { return tolerance_; }
   /// The iteration budget of one solve.
   int max_iterations() const { return max_iterations_; }
+  /// The ranks of the communicator the solves are distributed over (1 if MPI does not run).
+  int number_of_ranks() const
+  {
+    int ranks = 1;
+    if(Mpi_environment::is_running())
+      MPI_Comm_size(state_->communicator, &ranks);
+    return ranks;
+  }
   /// What the solves since the last `factor()` did.
   const Hypre_amg_statistics& statistics() const { return state_->statistics; }
 
   /// Copies `A` (symmetric positive definite) into hypre and sets up the
-  /// multigrid hierarchy. `D` is set to 1.
+  /// multigrid hierarchy; on several ranks, rank 0 calls it and the others
+  /// take part from `serve()`. `D` is set to 1.
   /// \param A the matrix.
   /// \param D the denominator of the solutions.
-  /// \return false if MPI does not run, the tolerance is not positive, or hypre fails.
+  /// \return false if MPI does not run, the tolerance is not positive, this
+  ///         is not rank 0 of the communicator, or hypre fails (on any rank).
   bool factor(const Matrix& A, NT& D)
   {
     D = 1.;
     State& s = *state_;
-    s.release();
     s.statistics = Hypre_amg_statistics();
-    if(!Mpi_environment::is_running() || !(tolerance_ > 0.) || max_iterations_ < 1)
+    if(!Mpi_environment::is_running() || !s.find_rank() || s.rank != 0)
       return false;
     const Eigen::SparseMatrix<double>& m = A.eigen_object();
-    const HYPRE_Int n = HYPRE_Int(m.rows());
-    if(n == 0 || m.rows() != m.cols())
+    if(!(m.rows() > 0 && m.rows() == m.cols() && tolerance_ > 0. && max_iterations_ >= 1))
+      return false;
+    if(s.ranks > 1 && !s.command(Command::factor))
       return false;
     // Eigen's column-major storage of a symmetric matrix is its row storage.
-    std::vector<HYPRE_Int> columns_per_row(static_cast<std::size_t>(n));
-    s.rows.resize(static_cast<std::size_t>(n));
-    s.zeros.assign(static_cast<std::size_t>(n), 0.);
+    const HYPRE_Int n = HYPRE_Int(m.rows());
+    s.order_rows(m);
+    std::vector<HYPRE_Int> row_sizes(static_cast<std::size_t>(n));
+    std::vector<HYPRE_Int> columns;
+    std::vector<double> values;
+    columns.reserve(std::size_t(m.nonZeros()));
+    values.reserve(std::size_t(m.nonZeros()));
     for(HYPRE_Int i = 0; i < n; ++i)
     {
-      s.rows[std::size_t(i)] = i;
-      columns_per_row[std::size_t(i)] = HYPRE_Int(m.outerIndexPtr()[i + 1] - m.outerIndexPtr()[i]);
+      const HYPRE_Int old_row = s.old_index[std::size_t(i)];
+      const auto begin = m.outerIndexPtr()[old_row], end = m.outerIndexPtr()[old_row + 1];
+      row_sizes[std::size_t(i)] = HYPRE_Int(end - begin);
+      for(auto k = begin; k < end; ++k)
+      {
+        columns.push_back(s.new_index[std::size_t(m.innerIndexPtr()[k])]);
+        values.push_back(m.valuePtr()[k]);
+      }
     }
-    std::vector<HYPRE_Int> columns(m.innerIndexPtr(), m.innerIndexPtr() + m.nonZeros());
-    bool ok = HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &s.matrix) == 0;
-    s.has_matrix = ok;
-    ok = ok && HYPRE_IJMatrixSetObjectType(s.matrix, HYPRE_PARCSR) == 0 &&
-         HYPRE_IJMatrixSetRowSizes(s.matrix, columns_per_row.data()) == 0 &&
-         HYPRE_IJMatrixInitialize(s.matrix) == 0 &&
-         HYPRE_IJMatrixSetValues(s.matrix, n, columns_per_row.data(), s.rows.data(), columns.data(),
-                                 m.valuePtr()) == 0 &&
-         HYPRE_IJMatrixAssemble(s.matrix) == 0 &&
-         HYPRE_IJMatrixGetObject(s.matrix, reinterpret_cast<void**>(&s.parcsr)) == 0;
-    ok = ok && s.create_vectors(n);
-    if(ok)
-    {
-      HYPRE_BoomerAMGCreate(&s.multigrid);
-      s.has_multigrid = true;
-      HYPRE_BoomerAMGSetCoarsenType(s.multigrid, 10);    // HMIS
-      HYPRE_BoomerAMGSetInterpType(s.multigrid, 6);      // extended+i
-      HYPRE_BoomerAMGSetPMaxElmts(s.multigrid, 4);
-      HYPRE_BoomerAMGSetStrongThreshold(s.multigrid, 0.5);
-      HYPRE_BoomerAMGSetRelaxType(s.multigrid, 6);       // symmetric hybrid Gauss-Seidel: CG needs a symmetric cycle
-      HYPRE_BoomerAMGSetNumSweeps(s.multigrid, 1);
-      HYPRE_BoomerAMGSetMaxIter(s.multigrid, 1);         // one V-cycle per preconditioning
-      HYPRE_BoomerAMGSetTol(s.multigrid, 0.);
-      HYPRE_BoomerAMGSetPrintLevel(s.multigrid, 0);
-      HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &s.krylov);
-      s.has_krylov = true;
-      HYPRE_PCGSetTol(s.krylov, tolerance_);
-      HYPRE_PCGSetMaxIter(s.krylov, max_iterations_);
-      HYPRE_PCGSetTwoNorm(s.krylov, 1);
-      HYPRE_PCGSetPrintLevel(s.krylov, 0);
-      HYPRE_PCGSetLogging(s.krylov, 1);
-      HYPRE_PCGSetPrecond(s.krylov, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                          reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), s.multigrid);
-      ok = HYPRE_ParCSRPCGSetup(s.krylov, s.parcsr, s.parcsr_b, s.parcsr_x) == 0;
-    }
-    if(!ok)
-    {
-      HYPRE_ClearAllErrors();
-      s.release();
-      return false;
-    }
-    s.size = n;
-    s.statistics.set_up = true;
-    return true;
+    return s.set_up(n, row_sizes, columns, values, tolerance_, max_iterations_);
   }
 
-  /// Solves `A X = B` with the matrix of the last `factor()`.
+  /// Solves `A X = B` with the matrix of the last `factor()` (on rank 0).
   /// \param B the right-hand side.
   /// \param X the solution (resized).
   /// \return false without a successful `factor()`, or if the solve did not converge.
   bool linear_solver(const Vector& B, Vector& X)
   {
     State& s = *state_;
-    if(!s.statistics.set_up || HYPRE_Int(B.size()) != s.size)
+    if(!s.statistics.set_up || HYPRE_Int(B.size()) != s.size || s.rank != 0)
       return false;
-    X.resize(B.size());
-    bool ok = HYPRE_IJVectorSetValues(s.b, s.size, s.rows.data(), B.eigen_object().data()) == 0 &&
-              HYPRE_IJVectorSetValues(s.x, s.size, s.rows.data(), s.zeros.data()) == 0;
-    const HYPRE_Int failed = ok ? HYPRE_ParCSRPCGSolve(s.krylov, s.parcsr, s.parcsr_b, s.parcsr_x) : 1;
+    if(s.ranks > 1 && !s.command(Command::solve))
+      return false;
+    std::vector<double> b(static_cast<std::size_t>(s.size)), x(static_cast<std::size_t>(s.size));
+    for(HYPRE_Int i = 0; i < s.size; ++i)
+      b[std::size_t(i)] = B.eigen_object()[s.old_index[std::size_t(i)]];
     HYPRE_Int iterations = 0;
     double residual = 0.;
-    HYPRE_PCGGetNumIterations(s.krylov, &iterations);
-    HYPRE_PCGGetFinalRelativeResidualNorm(s.krylov, &residual);
-    HYPRE_ClearAllErrors(); // a convergence failure is reported below, not left for the next call
-    ok = ok && HYPRE_IJVectorGetValues(s.x, s.size, s.rows.data(), X.eigen_object().data()) == 0;
+    const bool solved = s.solve(b.data(), x.data(), iterations, residual);
+    X.resize(B.size());
+    for(HYPRE_Int i = 0; i < s.size; ++i)
+      X.eigen_object()[s.old_index[std::size_t(i)]] = x[std::size_t(i)];
     Hypre_amg_statistics& stats = s.statistics;
     ++stats.solves;
     stats.max_iterations = std::max(stats.max_iterations, int(iterations));
     stats.total_iterations += iterations;
     stats.max_relative_residual = std::max(stats.max_relative_residual, residual);
-    const bool converged = failed == 0 && residual <= tolerance_;
+    const bool converged = solved && residual <= tolerance_;
     stats.converged = stats.converged && converged;
-    return ok && converged;
+    return converged;
+  }
+
+  /// On a rank other than 0: takes part in every setup and solve rank 0
+  /// starts, until it calls `stop_serving()`.
+  /// \return false if MPI does not run, this is rank 0, or a setup failed here.
+  bool serve()
+  {
+    State& s = *state_;
+    if(!Mpi_environment::is_running() || !s.find_rank() || s.rank == 0)
+      return false;
+    bool ok = true;
+    for(;;)
+    {
+      int command = int(Command::stop);
+      if(MPI_Bcast(&command, 1, MPI_INT, 0, s.communicator) != MPI_SUCCESS || command == int(Command::stop))
+        break;
+      if(command == int(Command::factor))
+      {
+        std::vector<HYPRE_Int> row_sizes, columns;
+        std::vector<double> values;
+        ok = s.set_up(0, row_sizes, columns, values, tolerance_, max_iterations_) && ok;
+      }
+      else
+      {
+        HYPRE_Int iterations = 0;
+        double residual = 0.;
+        s.solve(nullptr, nullptr, iterations, residual);
+      }
+    }
+    s.release();
+    return ok;
+  }
+
+  /// On rank 0: ends `serve()` on the other ranks (nothing on one rank).
+  /// Call it before MPI is finalized, once the solves are done.
+  void stop_serving()
+  {
+    State& s = *state_;
+    if(Mpi_environment::is_running() && s.find_rank() && s.rank == 0 && s.ranks > 1)
+      s.command(Command::stop);
   }
 
 private:
-  // The hypre objects, shared by the copies of a traits object.
+  enum class Command : int { stop = 0, factor = 1, solve = 2 };
+
+  // The hypre objects, shared by the copies of a traits object, and the
+  // split of the rows over the ranks. Rows are renumbered (`new_index`) so
+  // that each rank owns a contiguous range, as hypre's IJ interface wants.
   struct State
   {
+    MPI_Comm communicator = MPI_COMM_SELF;
+    int rank = 0, ranks = 1;
     HYPRE_IJMatrix matrix = nullptr;
     HYPRE_ParCSRMatrix parcsr = nullptr;
     HYPRE_IJVector b = nullptr, x = nullptr;
     HYPRE_ParVector parcsr_b = nullptr, parcsr_x = nullptr;
     HYPRE_Solver multigrid = nullptr, krylov = nullptr;
     bool has_matrix = false, has_b = false, has_x = false, has_multigrid = false, has_krylov = false;
-    HYPRE_Int size = 0;
-    std::vector<HYPRE_Int> rows; // 0 .. size - 1, the indices of every row, for each solve
-    std::vector<double> zeros;   // the initial guess of each solve
+    HYPRE_Int size = 0;                 // rows in all
+    HYPRE_Int first = 0, last = -1;     // this rank's rows (new numbering)
+    std::vector<HYPRE_Int> new_index, old_index; // rank 0: the renumbering and its inverse
+    std::vector<int> counts, offsets;   // rank 0: rows per rank and where they start
+    std::vector<HYPRE_Int> local_rows;  // first .. last, for each solve
+    std::vector<double> zeros;          // the initial guess of each solve
     Hypre_amg_statistics statistics;
 
-    bool create_vectors(HYPRE_Int n)
+    bool find_rank()
     {
-      has_b = HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &b) == 0;
-      has_x = HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &x) == 0;
+      return MPI_Comm_rank(communicator, &rank) == MPI_SUCCESS && MPI_Comm_size(communicator, &ranks) == MPI_SUCCESS;
+    }
+
+    bool command(Command c)
+    {
+      int code = int(c);
+      return MPI_Bcast(&code, 1, MPI_INT, 0, communicator) == MPI_SUCCESS;
+    }
+
+    // The renumbering: identity on one rank; else a breadth-first order of
+    // the matrix graph from a pseudo-peripheral row (the last one reached
+    // from row 0), component by component, cut into `ranks` strips.
+    void order_rows(const Eigen::SparseMatrix<double>& m)
+    {
+      const std::size_t n = std::size_t(m.rows());
+      old_index.resize(n);
+      for(std::size_t i = 0; i < n; ++i)
+        old_index[i] = HYPRE_Int(i);
+      if(ranks > 1)
+      {
+        std::vector<char> seen(n, 0);
+        auto breadth_first = [&](HYPRE_Int root, std::size_t at) {
+          std::size_t head = at;
+          old_index[at++] = root;
+          seen[std::size_t(root)] = 1;
+          for(; head < at; ++head)
+          {
+            const HYPRE_Int row = old_index[head];
+            for(auto k = m.outerIndexPtr()[row]; k < m.outerIndexPtr()[row + 1]; ++k)
+            {
+              const HYPRE_Int j = HYPRE_Int(m.innerIndexPtr()[k]);
+              if(!seen[std::size_t(j)])
+              {
+                seen[std::size_t(j)] = 1;
+                old_index[at++] = j;
+              }
+            }
+          }
+          return at;
+        };
+        std::size_t placed = 0;
+        for(std::size_t start = 0; start < n; ++start)
+        {
+          if(seen[start])
+            continue;
+          const std::size_t component = placed;
+          const std::size_t end = breadth_first(HYPRE_Int(start), placed);
+          const HYPRE_Int far = old_index[end - 1];
+          for(std::size_t i = component; i < end; ++i)
+            seen[std::size_t(old_index[i])] = 0;
+          placed = breadth_first(far, component);
+        }
+      }
+      new_index.resize(n);
+      for(std::size_t i = 0; i < n; ++i)
+        new_index[std::size_t(old_index[i])] = HYPRE_Int(i);
+      counts.assign(std::size_t(ranks), 0);
+      offsets.assign(std::size_t(ranks), 0);
+      for(int r = 0; r < ranks; ++r)
+      {
+        offsets[std::size_t(r)] = int(n * std::size_t(r) / std::size_t(ranks));
+        counts[std::size_t(r)] = int(n * std::size_t(r + 1) / std::size_t(ranks)) - offsets[std::size_t(r)];
+      }
+    }
+
+    // Collective: rank 0 gives the rows (renumbered) of the whole matrix,
+    // the others empty arrays; each rank builds its part of hypre's matrix,
+    // vectors and solver. True only if every rank succeeded.
+    bool set_up(HYPRE_Int n, std::vector<HYPRE_Int>& row_sizes, std::vector<HYPRE_Int>& columns,
+                std::vector<double>& values, double tolerance, int max_iterations)
+    {
+      release();
+      statistics = Hypre_amg_statistics();
+      bool ok = true;
+      if(ranks > 1)
+        ok = scatter_rows(n, row_sizes, columns, values);
+      if(ok)
+      {
+        size = n;
+        first = ranks > 1 ? first : 0;
+        last = ranks > 1 ? last : n - 1;
+      }
+      const HYPRE_Int local = last - first + 1;
+      local_rows.resize(std::size_t(std::max<HYPRE_Int>(local, 0)));
+      for(HYPRE_Int i = 0; i < local; ++i)
+        local_rows[std::size_t(i)] = first + i;
+      zeros.assign(local_rows.size(), 0.);
+      ok = ok && local > 0 && HYPRE_IJMatrixCreate(communicator, first, last, first, last, &matrix) == 0;
+      has_matrix = ok;
+      ok = ok && HYPRE_IJMatrixSetObjectType(matrix, HYPRE_PARCSR) == 0 &&
+           HYPRE_IJMatrixSetRowSizes(matrix, row_sizes.data()) == 0 && HYPRE_IJMatrixInitialize(matrix) == 0 &&
+           HYPRE_IJMatrixSetValues(matrix, local, row_sizes.data(), local_rows.data(), columns.data(), values.data()) == 0 &&
+           HYPRE_IJMatrixAssemble(matrix) == 0 && HYPRE_IJMatrixGetObject(matrix, reinterpret_cast<void**>(&parcsr)) == 0;
+      ok = ok && create_vectors();
+      if(ok)
+      {
+        HYPRE_BoomerAMGCreate(&multigrid);
+        has_multigrid = true;
+        HYPRE_BoomerAMGSetCoarsenType(multigrid, 10);    // HMIS
+        HYPRE_BoomerAMGSetInterpType(multigrid, 6);      // extended+i
+        HYPRE_BoomerAMGSetPMaxElmts(multigrid, 4);
+        HYPRE_BoomerAMGSetStrongThreshold(multigrid, 0.5);
+        HYPRE_BoomerAMGSetRelaxType(multigrid, 6);       // symmetric hybrid Gauss-Seidel: CG needs a symmetric cycle
+        HYPRE_BoomerAMGSetNumSweeps(multigrid, 1);
+        HYPRE_BoomerAMGSetMaxIter(multigrid, 1);         // one V-cycle per preconditioning
+        HYPRE_BoomerAMGSetTol(multigrid, 0.);
+        HYPRE_BoomerAMGSetPrintLevel(multigrid, 0);
+        HYPRE_ParCSRPCGCreate(communicator, &krylov);
+        has_krylov = true;
+        HYPRE_PCGSetTol(krylov, tolerance);
+        HYPRE_PCGSetMaxIter(krylov, max_iterations);
+        HYPRE_PCGSetTwoNorm(krylov, 1);
+        HYPRE_PCGSetPrintLevel(krylov, 0);
+        HYPRE_PCGSetLogging(krylov, 1);
+        HYPRE_PCGSetPrecond(krylov, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                            reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), multigrid);
+      }
+      // The setup is collective: every rank that got this far calls it.
+      int here = ok ? 1 : 0, everywhere = 0;
+      if(ranks > 1)
+      {
+        MPI_Allreduce(&here, &everywhere, 1, MPI_INT, MPI_MIN, communicator);
+        ok = everywhere == 1;
+      }
+      ok = ok && HYPRE_ParCSRPCGSetup(krylov, parcsr, parcsr_b, parcsr_x) == 0;
+      if(ranks > 1)
+      {
+        here = ok ? 1 : 0;
+        MPI_Allreduce(&here, &everywhere, 1, MPI_INT, MPI_MIN, communicator);
+        ok = everywhere == 1;
+      }
+      if(!ok)
+      {
+        HYPRE_ClearAllErrors();
+        release();
+        return false;
+      }
+      statistics.set_up = true;
+      return true;
+    }
+
+    // Rank 0 sends each rank its rows; every rank learns its range and gets its rows.
+    bool scatter_rows(HYPRE_Int& n, std::vector<HYPRE_Int>& row_sizes, std::vector<HYPRE_Int>& columns,
+                      std::vector<double>& values)
+    {
+      const MPI_Datatype index_type = sizeof(HYPRE_Int) == 8 ? MPI_LONG_LONG : MPI_INT;
+      long long rows = n;
+      bool ok = MPI_Bcast(&rows, 1, MPI_LONG_LONG, 0, communicator) == MPI_SUCCESS;
+      n = HYPRE_Int(rows);
+      int range[2] = {0, 0}, entries = 0;
+      std::vector<int> ranges, entry_counts, entry_offsets;
+      if(rank == 0)
+      {
+        entry_counts.assign(std::size_t(ranks), 0);
+        entry_offsets.assign(std::size_t(ranks), 0);
+        for(int r = 0; r < ranks; ++r)
+        {
+          ranges.push_back(offsets[std::size_t(r)]);
+          ranges.push_back(offsets[std::size_t(r)] + counts[std::size_t(r)] - 1);
+          for(int i = offsets[std::size_t(r)]; i < offsets[std::size_t(r)] + counts[std::size_t(r)]; ++i)
+            entry_counts[std::size_t(r)] += int(row_sizes[std::size_t(i)]);
+          if(r > 0)
+            entry_offsets[std::size_t(r)] = entry_offsets[std::size_t(r - 1)] + entry_counts[std::size_t(r - 1)];
+        }
+      }
+      ok = ok && MPI_Scatter(ranges.data(), 2, MPI_INT, range, 2, MPI_INT, 0, communicator) == MPI_SUCCESS &&
+           MPI_Scatter(entry_counts.data(), 1, MPI_INT, &entries, 1, MPI_INT, 0, communicator) == MPI_SUCCESS;
+      first = range[0];
+      last = range[1];
+      std::vector<HYPRE_Int> my_sizes(std::size_t(std::max(last - first + 1, HYPRE_Int(0))));
+      std::vector<HYPRE_Int> my_columns(static_cast<std::size_t>(entries));
+      std::vector<double> my_values(static_cast<std::size_t>(entries));
+      ok = ok &&
+           MPI_Scatterv(row_sizes.data(), counts.data(), offsets.data(), index_type, my_sizes.data(),
+                        int(my_sizes.size()), index_type, 0, communicator) == MPI_SUCCESS &&
+           MPI_Scatterv(columns.data(), entry_counts.data(), entry_offsets.data(), index_type, my_columns.data(),
+                        entries, index_type, 0, communicator) == MPI_SUCCESS &&
+           MPI_Scatterv(values.data(), entry_counts.data(), entry_offsets.data(), MPI_DOUBLE, my_values.data(),
+                        entries, MPI_DOUBLE, 0, communicator) == MPI_SUCCESS;
+      row_sizes.swap(my_sizes);
+      columns.swap(my_columns);
+      values.swap(my_values);
+      return ok;
+    }
+
+    // Collective: rank 0 gives the whole right-hand side b (new numbering)
+    // and receives the solution x; the other ranks pass null.
+    bool solve(const double* b_all, double* x_all, HYPRE_Int& iterations, double& residual)
+    {
+      const HYPRE_Int local = HYPRE_Int(local_rows.size());
+      std::vector<double> my_b(local_rows.size()), my_x(local_rows.size());
+      bool ok = true;
+      if(ranks > 1)
+        ok = MPI_Scatterv(b_all, counts.data(), offsets.data(), MPI_DOUBLE, my_b.data(), int(local), MPI_DOUBLE, 0,
+                          communicator) == MPI_SUCCESS && ok;
+      else if(b_all)
+        std::copy(b_all, b_all + local, my_b.begin());
+      ok = ok && HYPRE_IJVectorSetValues(b, local, local_rows.data(), my_b.data()) == 0 &&
+           HYPRE_IJVectorSetValues(x, local, local_rows.data(), zeros.data()) == 0;
+      if(!has_krylov)
+        return false; // no setup: rank 0 does not solve then, so no rank does
+      const HYPRE_Int failed = HYPRE_ParCSRPCGSolve(krylov, parcsr, parcsr_b, parcsr_x);
+      HYPRE_PCGGetNumIterations(krylov, &iterations);
+      HYPRE_PCGGetFinalRelativeResidualNorm(krylov, &residual);
+      HYPRE_ClearAllErrors(); // a convergence failure is reported by the caller, not left for the next call
+      ok = ok && failed == 0 && HYPRE_IJVectorGetValues(x, local, local_rows.data(), my_x.data()) == 0;
+      if(ranks > 1)
+        ok = MPI_Gatherv(my_x.data(), int(local), MPI_DOUBLE, x_all, counts.data(), offsets.data(), MPI_DOUBLE, 0,
+                         communicator) == MPI_SUCCESS && ok;
+      else if(x_all)
+        std::copy(my_x.begin(), my_x.end(), x_all);
+      return ok;
+    }
+
+    bool create_vectors()
+    {
+      has_b = HYPRE_IJVectorCreate(communicator, first, last, &b) == 0;
+      has_x = HYPRE_IJVectorCreate(communicator, first, last, &x) == 0;
       bool ok = has_b && has_x;
       for(HYPRE_IJVector* v : {&b, &x})
         ok = ok && HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR) == 0 && HYPRE_IJVectorInitialize(*v) == 0 &&
