@@ -94,6 +94,11 @@ if(GCP_WITH_HYPRE)
                          ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   endif()
 endif()
+# --solver auto, the default: a small closed mesh keeps the direct solver
+# (the AMG solver is taken from a million faces of genus 1 on); "solver~l"
+# holds for cholmod and ldlt, not for amg or auto.
+gcparam_case(solver_auto_small_mesh QUIET INPUT "${GCP_DATA_DIR}/torus.obj"
+             CHECKS status=Success solver_choice=auto "solver~l")
 gcparam_case(forms_ignore_angle_optimization QUIET INPUT "${GCP_DATA_DIR}/torus.obj" ARGS --angle-optimization always
              CHECKS status=Success ignored_options.0=--angle-optimization)
 

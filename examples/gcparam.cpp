@@ -4,7 +4,7 @@
 //           [--atlas] [--atlas-forms N] [--atlas-search-length L] [--geometry-image N PREFIX] [--auto-holes MAX]
 //           [--render FILE.png] [--render-uv FILE.png] [--picture-size PIXELS]
 //           [--repair] [--merge-points TOL] [--needle-ratio R] [--components largest|all]
-//           [--solver ldlt|cg|cholmod|amg] [--laplacian cotangent|intrinsic-delaunay] [--exact-complex-structure]
+//           [--solver auto|ldlt|cg|cholmod|amg] [--laplacian cotangent|intrinsic-delaunay] [--exact-complex-structure]
 //           [--angle-optimization when-needed|always] [--max-memory SIZE] [--verbose]
 //
 // Reads an OFF, OBJ, PLY, STL or GOCAD file (GCP::read_polygon_soup_file),
@@ -24,6 +24,8 @@
 // at all (exit 1); --angle-optimization always also minimizes the angle
 // distortion of a linear map that does not fold. Options that do not apply
 // to the topology are named in one line and under "ignored_options".
+// --solver auto, the default, takes amg for a closed genus-1 mesh of at
+// least a million faces where hypre is built, cholmod (or ldlt) otherwise.
 // --solver amg solves with conjugate gradients preconditioned by hypre's
 // algebraic multigrid (Hypre_amg_solver_traits; the report's "amg" gives the
 // iterations and residuals), where the build found hypre; started with
@@ -99,7 +101,7 @@ struct Options
 {
   gcparam::Input_options input;
   std::string mesh_comment; // the comment lines the output files begin with
-  std::string report, uv, form = "1", solver = GCP::default_solver_name(), laplacian = "cotangent";
+  std::string report, uv, form = "1", solver = "auto", laplacian = "cotangent";
   bool exact_complex_structure = false, verbose = false, atlas = false;
   int auto_holes = 0;
   std::string render, render_uv;
@@ -520,6 +522,17 @@ Mesh refined_mesh(const GCP::Branched_map<Mesh>& map, UV_map& uv, Chart_map& cha
   return refined;
 }
 
+// A writable property map that keeps nothing, for a map whose distortion
+// alone is wanted (a 1M-face mesh's corners would hold 48 MB).
+struct Discarded_uv
+{
+  typedef halfedge_descriptor key_type;
+  typedef Point_2 value_type;
+  typedef Point_2 reference;
+  typedef boost::writable_property_map_tag category;
+  friend void put(Discarded_uv, halfedge_descriptor, const Point_2&) {}
+};
+
 nlohmann::json branched_map_json(const GCP::Branched_map<Mesh>& map)
 {
   nlohmann::json zeros = nlohmann::json::array();
@@ -771,9 +784,9 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
     }
   }
   const auto start = std::chrono::steady_clock::now();
-  UV_map plain_uv = mesh.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
+  // The plain map is wanted for its distortion only (the branched map is written).
   GCP::Map_distortion plain;
-  const GCP::Error_code integrated = forms.integrate(coefficients, plain_uv, plain);
+  const GCP::Error_code integrated = forms.integrate(coefficients, Discarded_uv(), plain);
   if(integrated != GCP::Error_code::OK)
   {
     std::cerr << "gcparam: --form: " << GCP::get_error_message(integrated) << "\n";
@@ -880,6 +893,8 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
     report["message"] = branched.message;
     return 1;
   }
+  if(options.uv.empty() && options.render.empty() && options.render_uv.empty())
+    return 0; // nothing to write: no mesh of the triangles (on large meshes, the largest part of the peak)
   UV_map uv;
   Chart_map unused_charts;
   const Mesh refined = refined_mesh(branched, uv, unused_charts);
@@ -895,23 +910,52 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
   return timed_output(report, [&] { return draw(refined, uv, nullptr, {}, branch_vertices, options); }) ? 0 : 1;
 }
 
-// Maps one mesh, with the solver of --solver.
-int run_mesh_with_solver(Mesh& mesh, const Options& options, nlohmann::json& report)
+#if defined(CGAL_GCP_HAS_HYPRE)
+// --solver auto (the default where hypre is built) takes the AMG solver for a
+// closed mesh of genus 1 of at least this many faces, where it measured
+// faster than CHOLMOD over the whole pipeline, and with less memory
+// (benchmark/RESULTS.md, "Which solver by default"); CHOLMOD elsewhere, whose
+// back-substitutions cost nothing next to the 2g AMG solves from genus 2 on.
+constexpr std::size_t amg_from_faces = 1000000;
+
+bool auto_picks_amg(const Mesh& mesh)
 {
-  if(options.solver == "ldlt")
+  const long long euler = (long long)(num_vertices(mesh)) - (long long)(num_edges(mesh)) + (long long)(num_faces(mesh));
+  return std::size_t(num_faces(mesh)) >= amg_from_faces && euler == 0 && CGAL::is_closed(mesh);
+}
+#endif
+
+// The solver --solver names for this mesh: --solver auto decides here.
+std::string solver_for(const Mesh& mesh, const Options& options)
+{
+  if(options.solver != "auto")
+    return options.solver;
+#if defined(CGAL_GCP_HAS_HYPRE)
+  if(auto_picks_amg(mesh))
+    return "amg";
+#endif
+  (void)mesh;
+  return GCP::default_solver_name();
+}
+
+// Maps one mesh with the solver named (one of --solver's but auto).
+int run_mesh_with_named_solver(Mesh& mesh, const Options& options, const std::string& solver, nlohmann::json& report)
+{
+  if(solver == "ldlt")
     return run_forms(mesh, options, GCP::LDLT_solver_traits(), report);
-  if(options.solver == "cg")
+  if(solver == "cg")
   {
     GCP::CG_solver_traits cg;
     cg.solver().setTolerance(1e-12);
     return run_forms(mesh, options, cg, report);
   }
 #if defined(CGAL_GCP_HAS_HYPRE)
-  if(options.solver == "amg")
+  if(solver == "amg")
   {
     // MPI runs: main() started it. Under mpirun, rank 0 runs this and the
-    // other ranks serve its solves (main()).
-    const GCP::Hypre_amg_solver_traits amg(MPI_COMM_WORLD);
+    // other ranks serve its solves (main()); --solver auto solves on this
+    // process alone.
+    const GCP::Hypre_amg_solver_traits amg(options.solver == "amg" ? MPI_COMM_WORLD : MPI_COMM_SELF);
     const int status = run_forms(mesh, options, amg, report);
     const GCP::Hypre_amg_statistics& s = amg.statistics(); // shared with the copy the forms used
     report["amg"] = {{"solves", s.solves}, {"max_iterations", s.max_iterations},
@@ -926,6 +970,18 @@ int run_mesh_with_solver(Mesh& mesh, const Options& options, nlohmann::json& rep
 #else
   return Exit::usage; // refused by check_options()
 #endif
+}
+
+// Maps one mesh, with the solver of --solver.
+int run_mesh_with_solver(Mesh& mesh, const Options& options, nlohmann::json& report)
+{
+  const std::string solver = solver_for(mesh, options);
+  if(options.solver == "auto")
+    report["solver_choice"] = "auto";
+  const int status = run_mesh_with_named_solver(mesh, options, solver, report);
+  if(report.contains("solver"))
+    report["solver"] = solver; // the solver used, not "auto"
+  return status;
 }
 
 // Maps one mesh; timings_ms.total is the wall clock of it all, from the
@@ -1079,7 +1135,10 @@ int main(int argc, char** argv)
                  "Write an OBJ with one vt per corner to this file (a sphere map: the mapped mesh, OFF if FILE ends in .off)");
   app.add_option("--form", options.form,
                  "Form to integrate: K (the K-th basis form), re,im,... (coefficients), or optimal (most uniform)");
-  app.add_option("--solver", options.solver, "Sparse solver")->check(CLI::IsMember({"ldlt", "cg", "cholmod", "amg"}));
+  app.add_option("--solver", options.solver,
+                 "Sparse solver; auto (default): amg for a closed genus-1 mesh of a million faces or more where "
+                 "hypre is built, else cholmod (ldlt without CHOLMOD)")
+    ->check(CLI::IsMember({"auto", "ldlt", "cg", "cholmod", "amg"}));
   app.add_option("--laplacian", options.laplacian,
                  "Laplacian of the harmonic forms: cotangent, or intrinsic-delaunay (no negative weight, more accurate "
                  "on obtuse meshes; closed meshes only)")
@@ -1183,6 +1242,12 @@ int main(int argc, char** argv)
   {
     std::vector<gcparam::Input_mesh<Mesh> > meshes;
     status = gcparam::read_input(options.input, meshes, report);
+#if defined(CGAL_GCP_HAS_HYPRE)
+    // --solver auto starts MPI only for a mesh it gives the AMG solver.
+    if(!mpi && options.solver == "auto" &&
+       std::any_of(meshes.begin(), meshes.end(), [](const gcparam::Input_mesh<Mesh>& m) { return auto_picks_amg(m.mesh); }))
+      mpi.emplace();
+#endif
     if(status == Exit::success)
       status = run_meshes(meshes, options, report);
   }

@@ -137,6 +137,11 @@ Holomorphic_options holomorphic_options(const NamedParameters& np)
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`.
 /// \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`;
 ///         default `Default_solver_traits` (CHOLMOD when available, else Eigen's LDLT).
+///         Once the forms are solved, the solver's factorization is released
+///         where the traits can (CHOLMOD's factor, `Hypre_amg_solver_traits`'s
+///         hierarchy), so that its memory is free before any map is made; the
+///         copies of a traits object share it, the caller's object included,
+///         whose `statistics()` stay.
 template <class TriangleMesh, class SolverTraits = CGAL::Default>
 class Holomorphic_one_forms
 {
@@ -184,6 +189,7 @@ public:
           return topology_.is_valid();
         },
         options.concurrent_topology, basis_, message_);
+      internal::release_factorization(solver_);
       if(!topology_.is_valid())
       {
         code_ = topology_.error_code();
@@ -228,6 +234,7 @@ public:
     }
     code_ = internal::compute_holomorphic_basis(cover_topology_, solver_, 0, options.exact_complex_structure,
                                                 [] { return true; }, false, basis_, message_);
+    internal::release_factorization(solver_);
     if(code_ != Error_code::OK)
       return;
     const internal::Symmetric_forms symmetric =
@@ -441,8 +448,9 @@ public:
   /// Outside those disks the map is that of `integrate()`. On a closed mesh,
   /// where a fold cannot be mapped again within a few rings of faces, the
   /// form (the same coefficients, the same Laplacian and solver) is solved
-  /// again on the mesh with every face split into four at the midpoints of
-  /// its edges, twice at most, and the map of that finer form is returned
+  /// again (with a default-constructed `Solver_traits`) on the mesh with
+  /// every face split into four at the midpoints of its edges, twice at
+  /// most, and the map of that finer form is returned
   /// (`Branched_map::refinements`). On a bordered mesh the folds must be
   /// away from the border.
   /// \param coefficients `number_of_forms()` complex coefficients.
@@ -720,6 +728,7 @@ private:
     const double flips_ms = internal::elapsed_ms(start);
     code_ = internal::compute_holomorphic_basis(flipped, solver_, 0, options.exact_complex_structure,
                                                 [] { return true; }, false, basis_, message_);
+    internal::release_factorization(solver_);
     basis_.timings.assembly_ms += flips_ms;
     laplacian_ = Laplacian_discretization::INTRINSIC_DELAUNAY;
   }
@@ -788,7 +797,7 @@ private:
   }
 
   // The last resort of unfolded_map() on a closed mesh: the form solved
-  // again, with the same Laplacian, complex structure and solver, on the
+  // again, with the same Laplacian, complex structure and solver type, on the
   // mesh with every face split into four (the same surface; its homology,
   // hence the coefficients, carried over exactly, see midpoint_refinement.h),
   // up to `max_refinements` times, until its folds can all be mapped again.
@@ -815,7 +824,9 @@ private:
         basis.star = delaunay.cotangent_star();
         solved = &flipped;
       }
-      Solver_traits solver = solver_;
+      // A solver of its own: a copy of solver_ would share its factorization
+      // with the caller's traits and with other threads calling this.
+      Solver_traits solver;
       std::string message;
       if(internal::compute_holomorphic_basis(*solved, solver, 0, exact_complex_structure_, [] { return true; }, false,
                                              basis, message) != Error_code::OK)
@@ -894,8 +905,15 @@ private:
       if(turns > 1)
         out.branch_points.push_back(typename Branched_map<TriangleMesh>::Branch_point{v, int(turns - 1)});
     }
-    const internal::Indexed_mesh refined = map.indexed_mesh();
-    out.distortion = internal::measure_distortion(refined, uv);
+    // The distortion reads the points and the corners only: no edges, no
+    // twins (on large meshes a whole indexed copy would be the peak of the map).
+    internal::Indexed_mesh triangles;
+    triangles.number_of_vertices = nv;
+    triangles.number_of_faces = nf;
+    triangles.face_vertex = map.face_vertices();
+    triangles.points = std::move(out.points);
+    out.distortion = internal::measure_distortion(triangles, uv);
+    out.points = std::move(triangles.points);
   }
 
   const internal::Uniformity_measure& uniformity() const

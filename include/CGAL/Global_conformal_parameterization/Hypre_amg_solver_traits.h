@@ -205,11 +205,11 @@ public:
   /// Solves `A X = B` with the matrix of the last `factor()` (on rank 0).
   /// \param B the right-hand side.
   /// \param X the solution (resized).
-  /// \return false without a successful `factor()`, or if the solve did not converge.
+  /// \return false without a successful `factor()` (or after `release_factorization()`), or if the solve did not converge.
   bool linear_solver(const Vector& B, Vector& X)
   {
     State& s = *state_;
-    if(!s.statistics.set_up || HYPRE_Int(B.size()) != s.size || s.rank != 0)
+    if(!s.statistics.set_up || !s.has_krylov || HYPRE_Int(B.size()) != s.size || s.rank != 0)
       return false;
     if(s.ranks > 1 && !s.command(Command::solve))
       return false;
@@ -246,7 +246,9 @@ public:
       int command = int(Command::stop);
       if(MPI_Bcast(&command, 1, MPI_INT, 0, s.communicator) != MPI_SUCCESS || command == int(Command::stop))
         break;
-      if(command == int(Command::factor))
+      if(command == int(Command::release))
+        s.release();
+      else if(command == int(Command::factor))
       {
         std::vector<HYPRE_Int> row_sizes, columns;
         std::vector<double> values;
@@ -263,6 +265,19 @@ public:
     return ok;
   }
 
+  /// Frees hypre's matrix, hierarchy and vectors, on every rank (its
+  /// `statistics()` stay): `Holomorphic_one_forms` calls it once its forms
+  /// are solved. On several ranks, call it on rank 0.
+  void release_factorization()
+  {
+    State& s = *state_;
+    if(!Mpi_environment::is_running() || !s.find_rank() || s.rank != 0)
+      return;
+    if(s.ranks > 1)
+      s.command(Command::release);
+    s.release();
+  }
+
   /// On rank 0: ends `serve()` on the other ranks (nothing on one rank).
   /// Call it before MPI is finalized, once the solves are done.
   void stop_serving()
@@ -273,7 +288,7 @@ public:
   }
 
 private:
-  enum class Command : int { stop = 0, factor = 1, solve = 2 };
+  enum class Command : int { stop = 0, factor = 1, solve = 2, release = 3 };
 
   // The hypre objects, shared by the copies of a traits object, and the
   // split of the rows over the ranks. Rows are renumbered (`new_index`) so
@@ -539,7 +554,6 @@ private:
       if(has_matrix)
         HYPRE_IJMatrixDestroy(matrix);
       has_krylov = has_multigrid = has_b = has_x = has_matrix = false;
-      statistics.set_up = false;
     }
 
     ~State() { release(); }

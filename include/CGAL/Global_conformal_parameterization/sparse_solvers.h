@@ -445,6 +445,21 @@ public:
     cholmod_finish(&second_common_);
   }
 
+  /// Frees the factor and the solve workspaces (the solver must then be
+  /// analysed and factorized again before it solves): `Holomorphic_one_forms`
+  /// calls it once its forms are solved, so that the factor's memory is free
+  /// before the maps are made.
+  void release_factor()
+  {
+    if(m_cholmodFactor != nullptr)
+      cholmod_free_factor(&m_cholmodFactor, &cholmod());
+    first_half_.free_workspaces();
+    second_half_.free_workspaces();
+    m_isInitialized = false;
+    m_analysisIsOk = false;
+    m_factorizationIsOk = false;
+  }
+
   /// The process-wide settings this solver may change (default: none).
   const Process_wide_settings& process_wide_settings() const { return process_wide_settings_; }
   /// Allows this solver to change the process-wide settings of `settings`;
@@ -633,6 +648,7 @@ private:
 /// ordering); defined when the macro `CGAL_GCP_HAS_CHOLMOD` is (the CMake package
 /// does it when CHOLMOD is found).
 typedef CGAL::Eigen_solver_traits<Cholmod_supernodal_llt> Cholmod_solver_traits;
+
 /// \ingroup PkgGlobalConformalParameterizationForms
 /// The fastest solver available at build time: CHOLMOD when present, else LDLT.
 ///
@@ -666,6 +682,30 @@ struct Solver_from_parameters
     return parameters::choose_parameter<type>(parameters::get_parameter(np, internal_np::sparse_linear_solver));
   }
 };
+
+// Frees the factorization held by a solver traits once the forms are solved:
+// traits with release_factorization() (hypre's), traits whose solver() has
+// release_factor() (CHOLMOD's); the others keep theirs. The traits' copies
+// share it (CGAL's Eigen_solver_traits hold their solver in a shared_ptr).
+template <class Traits>
+auto release_factorization_of(Traits& traits, int) -> decltype(traits.release_factorization(), void())
+{
+  traits.release_factorization();
+}
+template <class Traits>
+auto release_factorization_of(Traits& traits, long) -> decltype(traits.solver().release_factor(), void())
+{
+  traits.solver().release_factor();
+}
+template <class Traits>
+void release_factorization_of(Traits&, ...)
+{
+}
+template <class Traits>
+void release_factorization(Traits& traits)
+{
+  release_factorization_of(traits, 0);
+}
 
 // True when `solver.solver()` is an Eigen sparse solver, whose solve() takes a
 // matrix of right-hand sides.

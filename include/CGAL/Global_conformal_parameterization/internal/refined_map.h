@@ -240,22 +240,6 @@ public:
     return p;
   }
 
-  // Builds an Indexed_mesh of the refinement (points of the new vertices
-  // from their barycentric coordinates), and the input face of each face.
-  Indexed_mesh indexed_mesh() const
-  {
-    Indexed_mesh out;
-    out.number_of_vertices = number_of_vertices();
-    out.number_of_faces = number_of_faces();
-    out.face_vertex = face_vertex_;
-    out.twin = twin_;
-    out.points.resize(number_of_vertices());
-    for(std::size_t v = 0; v < number_of_vertices(); ++v)
-      out.points[v] = point(int(v));
-    index_edges(out);
-    return out;
-  }
-
   // Replaces faces `old_faces` of this map (a disk whose border edges the
   // patch keeps) by the faces of `patch`, whose vertex i is vertex
   // patch_vertex[i] of this map, or a new vertex if that is no_index.
