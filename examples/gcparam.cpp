@@ -911,11 +911,12 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
 }
 
 #if defined(CGAL_GCP_HAS_HYPRE)
-// --solver auto (the default where hypre is built) takes the AMG solver for a
-// closed mesh of genus 1 of at least this many faces, where it measured
-// faster than CHOLMOD over the whole pipeline, and with less memory
-// (benchmark/RESULTS.md, "Which solver by default"); CHOLMOD elsewhere, whose
-// back-substitutions cost nothing next to the 2g AMG solves from genus 2 on.
+// --solver auto (the default) takes the AMG solver, where hypre is built, for
+// a closed mesh of genus 1 of at least this many faces, where it measured as
+// fast as CHOLMOD over the whole pipeline or faster, with less memory
+// (benchmark/RESULTS.md, "The AMG solver at scale, and which solver by
+// default"); CHOLMOD elsewhere, whose back-substitutions cost nothing next to
+// the 2g AMG solves from genus 2 on.
 constexpr std::size_t amg_from_faces = 1000000;
 
 bool auto_picks_amg(const Mesh& mesh)

@@ -81,8 +81,8 @@ struct Branched_map
   /// 0 when the map is that of the form solved on the input mesh. Where a
   /// fold of that map cannot be mapped again within a disk of input faces, the
   /// form (the same coefficients, Laplacian and solver type) is solved again on the input mesh with every
-  /// face split into four at its edges' midpoints, twice at most: the number
-  /// of such splits. The triangles still lie in the input faces, but the
+  /// face split into four at its edges' midpoints, twice at most and to at
+  /// most 4 million faces: the number of such splits. The triangles still lie in the input faces, but the
   /// corner images then differ from `Holomorphic_one_forms::integrate()`'s by
   /// the discretization error.
   std::size_t refinements = 0;

@@ -450,7 +450,7 @@ public:
   /// form (the same coefficients, the same Laplacian and solver) is solved
   /// again (with a default-constructed `Solver_traits`) on the mesh with
   /// every face split into four at the midpoints of its edges, twice at
-  /// most, and the map of that finer form is returned
+  /// most and to at most 4 million faces, and the map of that finer form is returned
   /// (`Branched_map::refinements`). On a bordered mesh the folds must be
   /// away from the border.
   /// \param coefficients `number_of_forms()` complex coefficients.
@@ -810,6 +810,8 @@ private:
     internal::Midpoint_refinement coarse, refined;
     for(std::size_t level = 1; level <= max_refinements; ++level)
     {
+      if((std::size_t(1) << (2 * level)) * topology_.number_of_faces() > max_refined_faces)
+        return; // the memory of a whole pipeline on that many faces is not the caller's to spend unasked
       const internal::Topology_data& from = level == 1 ? topology_.data() : coarse.topology;
       if(!internal::refine_at_midpoints(from, coarse.input_face, coarse.corners, refined))
         return;
@@ -980,8 +982,10 @@ private:
   double cover_topology_ms_ = 0.;
   Laplacian_discretization laplacian_ = Laplacian_discretization::COTANGENT;
   bool exact_complex_structure_ = false;
-  // Midpoint refinements a branched map may solve on (each four times the faces).
+  // Midpoint refinements a branched map may solve on (each four times the
+  // faces), and the most faces a refinement may have (about 2 GB).
   static constexpr std::size_t max_refinements = 2;
+  static constexpr std::size_t max_refined_faces = 4000000;
   std::size_t intrinsic_flips_ = 0;
   mutable std::shared_ptr<internal::Uniformity_measure> uniformity_; // built on first use
 };
