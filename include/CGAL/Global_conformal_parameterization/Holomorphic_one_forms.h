@@ -447,9 +447,8 @@ public:
   /// every triangle is positive and the map turns twice around a simple zero.
   /// Outside those disks the map is that of `integrate()`. On a closed mesh,
   /// where a fold cannot be mapped again within a few rings of faces, the
-  /// form (the same coefficients, the same Laplacian and solver) is solved
-  /// again (with a default-constructed `Solver_traits`) on the mesh with
-  /// every face split into four at the midpoints of its edges, twice at
+  /// form (the same coefficients and Laplacian, with a default-constructed
+  /// `Solver_traits`) is solved again on the mesh with every face split into four at the midpoints of its edges, twice at
   /// most and to at most 4 million faces, and the map of that finer form is returned
   /// (`Branched_map::refinements`). On a bordered mesh the folds must be
   /// away from the border.
