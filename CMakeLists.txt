@@ -1,4 +1,5 @@
-# Global_conformal_parameterization: a header-only CGAL-style package.
+# Global_conformal_parameterization: a CGAL-style package, header-only or with
+# its compiled core (the target Global_conformal_parameterization::Core).
 cmake_minimum_required(VERSION 3.16)
 # The version is that of include/CGAL/Global_conformal_parameterization/version.h.
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/CGAL/Global_conformal_parameterization/version.h" _gcp_version_line
@@ -119,15 +120,36 @@ if(GCP_WITH_CHOLMOD)
     $<BUILD_INTERFACE:Global_conformal_parameterization::CHOLMOD>)
 endif()
 
-# Installation: headers, exported target, package configuration.
+# The compiled core (include/.../internal/library_mode.h): the non-template
+# functions of the pipeline compiled once, so that the headers only declare
+# them for the programs that link it (CGAL_GCP_COMPILED_LIBRARY). A static
+# library with position-independent code, so that shared objects (the Python
+# module) can link it too. The tests, gcparam, the benchmarks and the Python
+# module link it; the other examples build header-only, so both ways are
+# built and run by ctest.
+add_library(Global_conformal_parameterization_core STATIC
+  src/topology.cpp
+  src/holomorphic_forms.cpp
+  src/branched_maps.cpp
+  src/genus_zero.cpp)
+add_library(Global_conformal_parameterization::Core ALIAS Global_conformal_parameterization_core)
+set_target_properties(Global_conformal_parameterization_core PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME Core
+  OUTPUT_NAME CGAL_global_conformal_parameterization)
+target_compile_definitions(Global_conformal_parameterization_core PUBLIC CGAL_GCP_COMPILED_LIBRARY)
+target_link_libraries(Global_conformal_parameterization_core PUBLIC Global_conformal_parameterization)
+
+# Installation: headers, exported targets, package configuration.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(GCP_INSTALL_CMAKEDIR "${CMAKE_INSTALL_DATADIR}/cmake/Global_conformal_parameterization"
     CACHE STRING "Where to install the CMake package configuration (relative to the prefix)")
 mark_as_advanced(GCP_INSTALL_CMAKEDIR)
 
-install(TARGETS Global_conformal_parameterization
-        EXPORT Global_conformal_parameterizationTargets)
+install(TARGETS Global_conformal_parameterization Global_conformal_parameterization_core
+        EXPORT Global_conformal_parameterizationTargets
+        ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 install(DIRECTORY include/ DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
         FILES_MATCHING PATTERN "*.h")
 install(EXPORT Global_conformal_parameterizationTargets

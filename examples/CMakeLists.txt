@@ -3,7 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
 
 add_executable(gcparam gcparam.cpp)
-target_link_libraries(gcparam PRIVATE Global_conformal_parameterization CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(gcparam PRIVATE Global_conformal_parameterization::Core CLI11::CLI11 nlohmann_json::nlohmann_json
                       PNG::PNG)
 if(GCP_WITH_HYPRE)
   target_link_libraries(gcparam PRIVATE Global_conformal_parameterization::HYPRE)

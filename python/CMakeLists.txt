@@ -1,9 +1,9 @@
 # The Python module global_conformal (issue 26): one translation unit, linked
-# with the package's interface target (and CHOLMOD when the build uses it).
+# with the package's compiled core (and CHOLMOD when the build uses it).
 # NO_EXTRAS: no link-time optimization, which would compile the one large
 # translation unit a second time at link (the other targets have none either).
 pybind11_add_module(global_conformal NO_EXTRAS global_conformal.cpp)
-target_link_libraries(global_conformal PRIVATE Global_conformal_parameterization)
+target_link_libraries(global_conformal PRIVATE Global_conformal_parameterization::Core)
 
 # Installed into the prefix's site directory of the interpreter it was built
 # for: PREFIX/lib/python3.X/site-packages (add it to PYTHONPATH when the

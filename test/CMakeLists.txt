@@ -12,7 +12,7 @@ add_executable(gcp_tests
   test_genus_zero.cpp
   test_atlas.cpp
   test_pictures.cpp)
-target_link_libraries(gcp_tests PRIVATE Global_conformal_parameterization Catch2::Catch2 PNG::PNG)
+target_link_libraries(gcp_tests PRIVATE Global_conformal_parameterization::Core Catch2::Catch2 PNG::PNG)
 target_compile_definitions(gcp_tests PRIVATE GCP_DATA_DIR="${GCP_DATA_DIR}" GCP_SHARED_DATA_DIR="${GCP_SHARED_DATA_DIR}")
 
 add_test(NAME unit_tests COMMAND gcp_tests)
@@ -51,7 +51,7 @@ gcp_set_sanitizer_environment()
 # of genus 1 to 4; reported as skipped where hypre or MPI is missing.
 if(GCP_WITH_HYPRE)
   add_executable(gcp_amg_agreement amg/agreement.cpp)
-  target_link_libraries(gcp_amg_agreement PRIVATE Global_conformal_parameterization
+  target_link_libraries(gcp_amg_agreement PRIVATE Global_conformal_parameterization::Core
                         Global_conformal_parameterization::HYPRE)
   set(_gcp_amg_meshes "${GCP_DATA_DIR}/eight.off" "${GCP_DATA_DIR}/double-torus.obj" "${GCP_DATA_DIR}/kitten.off"
                       "${GCP_DATA_DIR}/chipped-torus.obj" "${GCP_DATA_DIR}/eight-hole.off")

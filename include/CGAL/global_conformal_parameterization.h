@@ -10,7 +10,8 @@
 /// programs use are left out, to be included where needed:
 /// `geometry_image.h` (geometry images), `draw_parameterization.h` and
 /// `IO/write_png.h` (pictures; the latter needs libpng) and `make_surfaces.h`
-/// (surface generators). Compile costs: section "Compile Cost" of the manual.
+/// (surface generators). Compile costs: the manual's sections "Header-Only or
+/// with the Compiled Core" and "Performance".
 
 #include <CGAL/Global_conformal_parameterization/version.h>
 #include <CGAL/Global_conformal_parameterization/Error_code.h>

@@ -12,9 +12,10 @@ add_executable(app main.cpp)
 target_link_libraries(app PRIVATE Global_conformal_parameterization::Global_conformal_parameterization)
 target_compile_definitions(app PRIVATE PACKAGE_VERSION="${Global_conformal_parameterization_VERSION}")
 
-# A user's program of the whole pipeline (client.cpp says what it checks).
+# A user's program of the whole pipeline (client.cpp says what it checks),
+# with the installed compiled core (app is header-only).
 add_executable(client client.cpp)
-target_link_libraries(client PRIVATE Global_conformal_parameterization::Global_conformal_parameterization)
+target_link_libraries(client PRIVATE Global_conformal_parameterization::Core)
 
 # The optional solver target, when the installed package found CHOLMOD here.
 if(TARGET Global_conformal_parameterization::CHOLMOD)

@@ -535,7 +535,7 @@ public:
       internal::Atlas_data atlas;
       if(failure.empty())
       {
-        atlas = internal::Atlas_builder(topology_.data(), map, options).run();
+        atlas = internal::build_conformal_atlas(topology_.data(), map, options);
         failure = atlas.failure;
       }
       result.search.forms_tried = t + 1;
@@ -713,17 +713,14 @@ private:
       return;
     }
     const auto start = std::chrono::steady_clock::now();
-    const internal::Intrinsic_delaunay_triangulation delaunay(topology_.data().mesh);
     internal::Topology_data flipped;
-    if(!internal::transport_homology(delaunay, topology_.data(), flipped))
+    if(!internal::intrinsic_delaunay_homology(topology_.data(), flipped, basis_.star, intrinsic_flips_))
     {
       code_ = Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
       message_ = "an edge of the intrinsic Delaunay triangulation crosses a homology cut more than 127 times; "
                  "use the cotangent Laplacian";
       return;
     }
-    basis_.star = delaunay.cotangent_star();
-    intrinsic_flips_ = delaunay.number_of_flips();
     const double flips_ms = internal::elapsed_ms(start);
     code_ = internal::compute_holomorphic_basis(flipped, solver_, 0, options.exact_complex_structure,
                                                 [] { return true; }, false, basis_, message_);
@@ -786,7 +783,7 @@ private:
   {
     const internal::Indexed_mesh& m = topology_.data().mesh;
     internal::Refined_map map(m, corner_coordinates(coefficients));
-    const internal::Fold_repair_result repair = internal::Fold_repair(map).run();
+    const internal::Fold_repair_result repair = internal::repair_folds(map);
     folded = repair.folded_faces;
     failure = repair.failure;
     refinements = 0;
@@ -817,12 +814,11 @@ private:
       internal::Holomorphic_basis basis;
       internal::Topology_data flipped;
       const internal::Topology_data* solved = &refined.topology;
+      std::size_t flips = 0;
       if(laplacian_ == Laplacian_discretization::INTRINSIC_DELAUNAY)
       {
-        const internal::Intrinsic_delaunay_triangulation delaunay(refined.topology.mesh);
-        if(!internal::transport_homology(delaunay, refined.topology, flipped))
+        if(!internal::intrinsic_delaunay_homology(refined.topology, flipped, basis.star, flips))
           return;
-        basis.star = delaunay.cotangent_star();
         solved = &flipped;
       }
       // A solver of its own: a copy of solver_ would share its factorization
@@ -836,7 +832,7 @@ private:
         internal::combine_harmonic_forms(basis, refined.topology, basis.normalization * coefficients);
       internal::Refined_map fine(refined.topology.mesh, internal::integrate_over_fundamental_domain(
                                                           refined.topology.mesh, refined.topology.cut, values));
-      const internal::Fold_repair_result repair = internal::Fold_repair(fine).run();
+      const internal::Fold_repair_result repair = internal::repair_folds(fine);
       if(repair.failure.empty())
       {
         map = internal::map_on_input(topology_.data().mesh, refined, fine);

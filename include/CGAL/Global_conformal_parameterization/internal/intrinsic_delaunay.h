@@ -4,6 +4,7 @@
 #ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_INTRINSIC_DELAUNAY_H
 #define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_INTRINSIC_DELAUNAY_H
 
+#include <CGAL/Global_conformal_parameterization/internal/library_mode.h>
 #include <CGAL/Global_conformal_parameterization/internal/Indexed_mesh.h>
 #include <CGAL/Global_conformal_parameterization/internal/Topology_data.h>
 
@@ -243,37 +244,24 @@ private:
 // intersection form and the symplectic basis. False if a transported
 // cocycle value does not fit the cocycles' type (an edge of the
 // triangulation crossing a cut loop more than 127 times).
-inline bool transport_homology(const Intrinsic_delaunay_triangulation& idt, const Topology_data& topology,
-                               Topology_data& flipped)
-{
-  flipped.mesh = idt.mesh();
-  flipped.genus = topology.genus;
-  flipped.euler_characteristic = topology.euler_characteristic;
-  flipped.intersection_form = topology.intersection_form;
-  flipped.symplectic = topology.symplectic;
-  flipped.cocycles.clear();
-  flipped.cocycle_supports.clear();
-  const std::size_t ne = flipped.mesh.number_of_edges;
-  for(const std::vector<signed char>& zeta : topology.cocycles)
-  {
-    const std::vector<int> carried = idt.transport(std::vector<int>(zeta.begin(), zeta.end()));
-    flipped.cocycles.emplace_back(ne, static_cast<signed char>(0));
-    flipped.cocycle_supports.emplace_back();
-    for(std::size_t e = 0; e < ne; ++e)
-    {
-      if(carried[e] == 0)
-        continue;
-      if(carried[e] < std::numeric_limits<signed char>::min() || carried[e] > std::numeric_limits<signed char>::max())
-        return false;
-      flipped.cocycles.back()[e] = static_cast<signed char>(carried[e]);
-      flipped.cocycle_supports.back().push_back(int(e));
-    }
-  }
-  return true;
-}
+CGAL_GCP_INLINE_FUNCTION
+bool transport_homology(const Intrinsic_delaunay_triangulation& idt, const Topology_data& topology,
+                        Topology_data& flipped);
+
+// What the forms are solved on with the intrinsic Delaunay Laplacian: the
+// homology of `topology` carried onto the intrinsic Delaunay triangulation of
+// its mesh (transport_homology()), in `flipped`, that triangulation's
+// cotangent star and its number of flips. False as transport_homology().
+CGAL_GCP_INLINE_FUNCTION
+bool intrinsic_delaunay_homology(const Topology_data& topology, Topology_data& flipped,
+                                std::vector<double>& star, std::size_t& flips);
 
 } // namespace internal
 } // namespace Global_conformal_parameterization
 } // namespace CGAL
+
+#if !defined(CGAL_GCP_COMPILED_LIBRARY)
+#include <CGAL/Global_conformal_parameterization/internal/intrinsic_delaunay_impl.h>
+#endif
 
 #endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_INTRINSIC_DELAUNAY_H

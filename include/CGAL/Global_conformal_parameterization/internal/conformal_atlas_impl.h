@@ -1,0 +1,928 @@
+// Copyright (c) 2026 The Global_conformal_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+// The definitions of the functions declared in conformal_atlas.h (see
+// internal/library_mode.h for the two ways they are compiled).
+
+#ifndef CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_CONFORMAL_ATLAS_IMPL_H
+#define CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_CONFORMAL_ATLAS_IMPL_H
+
+#include <CGAL/Global_conformal_parameterization/internal/conformal_atlas.h>
+
+#include <CGAL/Global_conformal_parameterization/Chart_domain.h>
+#include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>
+#include <CGAL/Global_conformal_parameterization/internal/Topology_data.h>
+#include <CGAL/Global_conformal_parameterization/internal/flat_triangulation.h>
+#include <CGAL/Global_conformal_parameterization/internal/refined_map.h>
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Global_conformal_parameterization {
+namespace internal {
+
+class Integer_span_with_periods
+{
+public:
+  explicit Integer_span_with_periods(std::size_t n) : n_(n) {}
+
+  // Adds a generator; false on overflow or once the rank would exceed 2.
+  bool insert(std::vector<long long> v, Complex period)
+  {
+    std::size_t row = 0;
+    for(;;)
+    {
+      const std::size_t lead = leading(v);
+      if(lead == n_)
+        return true; // in the span already; `period` was a combination of the rows' up to round-off
+      if(row == rows_.size() || leading(rows_[row]) > lead)
+      {
+        if(rows_.size() == 2)
+          return false;
+        rows_.insert(rows_.begin() + std::ptrdiff_t(row), v);
+        periods_.insert(periods_.begin() + std::ptrdiff_t(row), period);
+        return true;
+      }
+      if(leading(rows_[row]) == lead)
+      {
+        // [r; v] <- [a b; -v/g r/g] [r; v], determinant 1.
+        long long a = 0, b = 0;
+        const long long r_lead = rows_[row][lead], v_lead = v[lead];
+        const long long g = extended_gcd(r_lead, v_lead, a, b);
+        const long long c = -v_lead / g, d = r_lead / g;
+        for(std::size_t j = 0; j < n_; ++j)
+        {
+          const long long r = rows_[row][j], w = v[j];
+          if(std::abs(r) > limit || std::abs(w) > limit)
+            return false;
+          rows_[row][j] = a * r + b * w;
+          v[j] = c * r + d * w;
+        }
+        const Complex pr = periods_[row], pv = period;
+        periods_[row] = double(a) * pr + double(b) * pv;
+        period = double(c) * pr + double(d) * pv;
+      }
+      ++row;
+    }
+  }
+
+  std::size_t rank() const { return rows_.size(); }
+  const std::vector<long long>& row(std::size_t i) const { return rows_[i]; }
+  Complex period(std::size_t i) const { return periods_[i]; }
+
+private:
+  static constexpr long long limit = 1LL << 30;
+
+  std::size_t leading(const std::vector<long long>& v) const
+  {
+    std::size_t j = 0;
+    while(j < n_ && v[j] == 0)
+      ++j;
+    return j;
+  }
+
+  static long long extended_gcd(long long a, long long b, long long& x, long long& y)
+  {
+    long long x0 = 1, y0 = 0, x1 = 0, y1 = 1;
+    while(b != 0)
+    {
+      const long long q = a / b;
+      long long t = a - q * b; a = b; b = t;
+      t = x0 - q * x1; x0 = x1; x1 = t;
+      t = y0 - q * y1; y0 = y1; y1 = t;
+    }
+    if(a < 0) { a = -a; x0 = -x0; y0 = -y0; }
+    x = x0;
+    y = y0;
+    return a;
+  }
+
+  std::size_t n_;
+  std::vector<std::vector<long long> > rows_;
+  std::vector<Complex> periods_;
+};
+
+// Integrals of the integer cocycles of the input mesh along paths of a
+// refined map, from barycentric coordinates in the input faces (each
+// cocycle is exact on a face: the integral is a difference of its linear
+// potential).
+class Cocycle_integrals
+{
+public:
+  explicit Cocycle_integrals(const Topology_data& topology) : topology_(topology) {}
+
+  std::size_t size() const { return topology_.cocycles.size(); }
+
+  // Adds the integrals over the straight path from x to y inside input face f.
+  void add(int f, const std::array<double, 3>& x, const std::array<double, 3>& y, std::vector<double>& out) const
+  {
+    const Indexed_mesh& m = topology_.mesh;
+    const int h0 = 3 * f, h1 = 3 * f + 1;
+    for(std::size_t k = 0; k < size(); ++k)
+    {
+      const std::vector<signed char>& z = topology_.cocycles[k];
+      const double u1 = double(m.halfedge_sign[std::size_t(h0)]) * double(z[std::size_t(m.halfedge_edge[std::size_t(h0)])]);
+      const double u2 = u1 + double(m.halfedge_sign[std::size_t(h1)]) * double(z[std::size_t(m.halfedge_edge[std::size_t(h1)])]);
+      out[k] += (y[1] - x[1]) * u1 + (y[2] - x[2]) * u2;
+    }
+  }
+
+  // Rounds integrals that must be integers; false if one is not within a quarter of one.
+  static bool round(const std::vector<double>& x, std::vector<long long>& n)
+  {
+    n.resize(x.size());
+    for(std::size_t k = 0; k < x.size(); ++k)
+    {
+      n[k] = std::llround(x[k]);
+      if(!(std::abs(x[k] - double(n[k])) < 0.25))
+        return false;
+    }
+    return true;
+  }
+
+private:
+  const Topology_data& topology_;
+};
+
+inline std::array<double, 3> lerp(const std::array<double, 3>& a, const std::array<double, 3>& b, double s)
+{
+  return {{(1. - s) * a[0] + s * b[0], (1. - s) * a[1] + s * b[1], (1. - s) * a[2] + s * b[2]}};
+}
+
+// The atlas builder; one object per form. The map is cut along the separators.
+class Atlas_builder
+{
+public:
+  Atlas_builder(const Topology_data& topology, Refined_map& map, const Atlas_options& options)
+    : topo_(topology), map_(map), options_(options), integrals_(topology)
+  {}
+
+  Atlas_data run()
+  {
+    Atlas_data atlas;
+    const int g = topo_.genus;
+    if(topo_.boundary_loops != 0 || g < 1)
+    {
+      atlas.failure = "the conformal atlas needs a closed mesh of genus >= 1";
+      return atlas;
+    }
+    flat_area_ = 0.;
+    for(std::size_t f = 0; f < map_.number_of_faces(); ++f)
+      flat_area_ += 0.5 * map_.doubled_area(int(f));
+    if(g > 1 && !(find_zeros(atlas) && find_separators(atlas) && cut_separators(atlas)))
+      return atlas;
+    build_charts(atlas);
+    return atlas;
+  }
+
+private:
+  // The vertices where the map turns twice or more (every corner is positive).
+  bool find_zeros(Atlas_data& atlas)
+  {
+    std::vector<double> angle(map_.number_of_vertices(), 0.);
+    for(std::size_t h = 0; h < 3 * map_.number_of_faces(); ++h)
+      angle[std::size_t(map_.source(int(h)))] += corner_angle(int(h));
+    const double two_pi = 2. * 3.14159265358979323846;
+    for(std::size_t v = 0; v < angle.size(); ++v)
+    {
+      const long turns = std::lround(angle[v] / two_pi);
+      if(turns == 1 || map_.vertex_out(int(v)) == no_index)
+        continue;
+      if(turns != 2)
+      {
+        atlas.failure = "the form has a zero of multiplicity " + std::to_string(turns - 1) + " (near input face " +
+                        std::to_string(map_.location(int(v)).face) + "); handle separators need simple zeros";
+        return false;
+      }
+      zeros_.push_back(int(v));
+    }
+    atlas.report.zeros = zeros_.size();
+    if(zeros_.size() != std::size_t(2 * topo_.genus - 2))
+    {
+      atlas.failure = "the zeros do not add up to 2g - 2";
+      return false;
+    }
+    return true;
+  }
+
+  double corner_angle(int h) const
+  {
+    return std::arg((map_.uv(Indexed_mesh::prev(h)) - map_.uv(h)) / (map_.uv(Indexed_mesh::next(h)) - map_.uv(h)));
+  }
+
+  // ---------------------------------------------------------------------
+  // Straight lines.
+
+  struct Step
+  {
+    int halfedge;      // crossed, of the face being left (source right of the line, target left)
+    Complex p, q;      // its ends, developed
+  };
+
+  enum Walk_end { LENGTH_REACHED, TARGET_REACHED, VERTEX_HIT, STOPPED };
+
+  // Walks the straight line from the vertex of corner `start` (at
+  // a = uv(start)) towards b (in the frame of face(start)), for at most
+  // `length`, noting the edges it crosses in `steps`. Stops at `target`
+  // when it is the vertex across the edge just crossed and developed within
+  // `near` of b (then *end is its developed position: a long line passes
+  // near the same zero more than once), or at any vertex exactly on the line.
+  Walk_end walk(int start, Complex b, double length, int target, double near, std::vector<Step>& steps,
+                Complex* end) const
+  {
+    const Complex a = map_.uv(start);
+    const int x = map_.target(start), y = map_.source(Indexed_mesh::prev(start));
+    const Complex px = map_.uv(Indexed_mesh::next(start)), py = map_.uv(Indexed_mesh::prev(start));
+    const int ox = orientation_sign(a, b, px), oy = orientation_sign(a, b, py);
+    if(ox == 0 || oy == 0)
+    {
+      const int v = ox == 0 ? x : y;
+      if(v == target && std::abs((ox == 0 ? px : py) - b) <= near)
+      {
+        *end = ox == 0 ? px : py;
+        return TARGET_REACHED;
+      }
+      return VERTEX_HIT;
+    }
+    if(!(ox < 0 && oy > 0))
+      return STOPPED;
+    const Complex d = (b - a) / std::abs(b - a);
+    int exit = Indexed_mesh::next(start);
+    Complex shift(0., 0.);
+    for(std::size_t guard = 0; guard < 4 * map_.number_of_faces() + 8; ++guard)
+    {
+      const Complex p = map_.uv(exit) + shift, q = map_.uv(Indexed_mesh::next(exit)) + shift;
+      const double sp = cross2(d, p - a), sq = cross2(d, q - a);
+      const Complex crossing = p + (sp / (sp - sq)) * (q - p);
+      if(std::real((crossing - a) * std::conj(d)) >= length)
+        return LENGTH_REACHED;
+      steps.push_back(Step{exit, p, q});
+      const int t = map_.twin(exit);
+      if(t == no_index)
+        return STOPPED;
+      shift -= map_.transition(exit);
+      const int w = map_.source(Indexed_mesh::prev(t));
+      const Complex pw = map_.uv(Indexed_mesh::prev(t)) + shift;
+      if(w == target && std::abs(pw - b) <= near)
+      {
+        *end = pw;
+        return TARGET_REACHED;
+      }
+      const int ow = orientation_sign(a, b, pw);
+      if(ow == 0)
+        return VERTEX_HIT;
+      exit = ow > 0 ? Indexed_mesh::next(t) : Indexed_mesh::prev(t);
+    }
+    return STOPPED;
+  }
+
+  // The saddle connection from the vertex of corner `start` to `to`, near
+  // the segment s: the corridor the line towards s crosses until `to` is
+  // across, then the segment to `to`'s developed position, checked exactly
+  // against that corridor. False if there is none.
+  bool trace(int start, int to, Complex s, Saddle_connection& sc) const
+  {
+    std::vector<Step> steps;
+    Complex end;
+    const Complex a = map_.uv(start);
+    if(walk(start, a + s, std::abs(s) * (1. + 1e-6) + 1e-300, to, 1e-6 * std::abs(s), steps, &end) != TARGET_REACHED)
+      return false;
+    // The exact check, on the segment from a to the end.
+    const Complex b = end;
+    if(steps.empty())
+    {
+      if(orientation_sign(a, b, map_.uv(Indexed_mesh::next(start))) != 0)
+        return false;
+    }
+    else if(!(orientation_sign(a, b, map_.uv(Indexed_mesh::next(start))) < 0 &&
+              orientation_sign(a, b, map_.uv(Indexed_mesh::prev(start))) > 0))
+      return false;
+    for(const Step& st : steps)
+      if(!(orientation_sign(a, b, st.p) < 0 && orientation_sign(a, b, st.q) > 0))
+        return false;
+    sc.from = map_.source(start);
+    sc.to = to;
+    sc.start = start;
+    sc.holonomy = b - a;
+    sc.crossed.clear();
+    sc.parameter.clear();
+    for(const Step& st : steps)
+    {
+      const double sp = cross2(b - a, st.p - a), sq = cross2(b - a, st.q - a);
+      sc.crossed.push_back(st.halfedge);
+      sc.parameter.push_back(sp / (sp - sq));
+    }
+    sc.homology.assign(integrals_.size(), 0.);
+    for_each_piece(sc, [&](int f, const std::array<double, 3>& x, const std::array<double, 3>& y, Complex, Complex) {
+      integrals_.add(map_.parent(f), x, y, sc.homology);
+    });
+    return true;
+  }
+
+  // The end corner of a saddle connection: the halfedge leaving `to` in its last face.
+  int end_corner(const Saddle_connection& sc) const
+  {
+    if(sc.crossed.empty())
+      return Indexed_mesh::next(sc.start);
+    return Indexed_mesh::prev(map_.twin(sc.crossed.back()));
+  }
+
+  // Calls piece(face, x, y, ux, uy) for the part of the segment in each
+  // face it crosses: the barycentric coordinates of its ends in the face's
+  // parent and their images in the face's frame.
+  template <class Piece>
+  void for_each_piece(const Saddle_connection& sc, Piece piece) const
+  {
+    int h_in = sc.start;   // a corner of the current face at the entry point
+    double s_in = 0.;      // the entry point: along h_in from its source
+    for(std::size_t k = 0; k <= sc.crossed.size(); ++k)
+    {
+      int h_out;
+      double s_out;
+      if(k < sc.crossed.size())
+      {
+        h_out = sc.crossed[k];
+        s_out = sc.parameter[k];
+      }
+      else
+      {
+        h_out = end_corner(sc);
+        s_out = 0.;
+      }
+      const int f = Indexed_mesh::face_of(h_in);
+      piece(f, lerp(map_.barycentric(h_in), map_.barycentric(Indexed_mesh::next(h_in)), s_in),
+            lerp(map_.barycentric(h_out), map_.barycentric(Indexed_mesh::next(h_out)), s_out),
+            (1. - s_in) * map_.uv(h_in) + s_in * map_.uv(Indexed_mesh::next(h_in)),
+            (1. - s_out) * map_.uv(h_out) + s_out * map_.uv(Indexed_mesh::next(h_out)));
+      if(k < sc.crossed.size())
+      {
+        h_in = map_.twin(h_out);
+        s_in = 1. - s_out;
+      }
+    }
+  }
+
+  // ---------------------------------------------------------------------
+  // The search.
+
+  struct Pair
+  {
+    Saddle_connection halves[2];
+    double length;
+    std::size_t zeros[2]; // indices into zeros_ of the first and second zero
+  };
+
+  std::size_t zero_index(int v) const
+  {
+    return std::size_t(std::find(zeros_.begin(), zeros_.end(), v) - zeros_.begin());
+  }
+
+  // The saddle connections from zero v to `to` with holonomy s (up to
+  // round-off), traced on the map from every corner of v that holds the
+  // direction of s: one per sheet of v (on each sheet, the first corner
+  // that traces it).
+  void trace_on_each_sheet(int v, int to, Complex s, std::vector<Saddle_connection>& out) const
+  {
+    std::vector<int> corners;
+    std::vector<double> position; // where each corner starts, as an angle around v
+    map_.corners_around(v, corners);
+    position.assign(corners.size() + 1, 0.);
+    for(std::size_t i = 0; i < corners.size(); ++i)
+      position[i + 1] = position[i] + corner_angle(corners[i]);
+    const double total = position.back();
+    std::vector<double> sheet; // the angles of the connections found
+    out.clear();
+    for(std::size_t i = 0; i < corners.size(); ++i)
+    {
+      const int h = corners[i];
+      const Complex a = map_.uv(h), e1 = map_.uv(Indexed_mesh::next(h)) - a, e2 = map_.uv(Indexed_mesh::prev(h)) - a;
+      const double slack = 1e-9 * std::abs(s);
+      if(cross2(e1, s) < -slack * std::abs(e1) || cross2(s, e2) < -slack * std::abs(e2))
+        continue;
+      const double at = position[i] + std::max(0., std::arg(s / e1));
+      if(std::any_of(sheet.begin(), sheet.end(), [&](double x) {
+           const double d = std::fmod(std::abs(x - at), total);
+           return std::min(d, total - d) < 1.;
+         }))
+        continue;
+      Saddle_connection sc;
+      if(trace(h, to, s, sc))
+      {
+        out.push_back(sc);
+        sheet.push_back(at);
+      }
+    }
+  }
+
+  // The null-homologous pairs of saddle connections between zeros flagged
+  // in `free`, up to `reach`, shortest first: the flat triangulation lists
+  // the saddle connections; two with the same ends and holonomy (the same
+  // segment on both sheets of the first zero) are traced on the map, and
+  // kept when the integer cocycles integrate to zero along their closed curve.
+  std::vector<Pair> separator_candidates(const Flat_triangulation& flat, double reach, const std::vector<char>& free,
+                                         Atlas_search_report& report) const
+  {
+    typedef Flat_triangulation::Connection Connection;
+    const double tolerance = 1e-9 * std::sqrt(flat_area_);
+    std::vector<Pair> pairs;
+    std::vector<Connection> found;
+    std::vector<Saddle_connection> traced;
+    std::vector<long long> n;
+    for(std::size_t z = 0; z < zeros_.size(); ++z)
+    {
+      if(!free[z])
+        continue;
+      found.clear();
+      flat.saddle_connections(zeros_[z], reach, [&](const Connection& c) {
+        const std::size_t w = zero_index(c.to);
+        if(w > z && free[w])
+          found.push_back(c);
+      });
+      report.saddle_connections += found.size();
+      std::sort(found.begin(), found.end(), [](const Connection& a, const Connection& b) {
+        return a.to < b.to || (a.to == b.to && a.holonomy.real() < b.holonomy.real());
+      });
+      for(std::size_t i = 0; i < found.size(); ++i)
+        for(std::size_t j = i + 1; j < found.size() && found[j].to == found[i].to &&
+                                   found[j].holonomy.real() - found[i].holonomy.real() <= tolerance;
+            ++j)
+        {
+          if(std::abs(found[j].holonomy - found[i].holonomy) > tolerance)
+            continue;
+          trace_on_each_sheet(zeros_[z], found[i].to, found[i].holonomy, traced);
+          if(traced.size() != 2)
+            continue;
+          std::vector<double> loop(integrals_.size());
+          for(std::size_t k = 0; k < loop.size(); ++k)
+            loop[k] = traced[0].homology[k] - traced[1].homology[k];
+          if(!Cocycle_integrals::round(loop, n) || std::any_of(n.begin(), n.end(), [](long long x) { return x != 0; }))
+            continue;
+          Pair p;
+          p.halves[0] = traced[0];
+          p.halves[1] = traced[1];
+          p.length = 0.5 * (traced[0].length() + traced[1].length());
+          p.zeros[0] = z;
+          p.zeros[1] = zero_index(found[i].to);
+          pairs.push_back(p);
+        }
+    }
+    std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.length < b.length; });
+    return pairs;
+  }
+
+  // Which pairs cannot both be separators (row-major, pairs.size() squared):
+  // those with a common zero, and those whose segments meet (touching
+  // counts), decided exactly in each face crossed by both.
+  std::vector<char> conflicts(const std::vector<Pair>& pairs) const
+  {
+    const std::size_t m = pairs.size();
+    std::vector<char> conflict(m * m, 0);
+    for(std::size_t p = 0; p < m; ++p)
+      for(std::size_t q = 0; q < m; ++q)
+        conflict[p * m + q] = p == q || pairs[p].zeros[0] == pairs[q].zeros[0] || pairs[p].zeros[0] == pairs[q].zeros[1] ||
+                              pairs[p].zeros[1] == pairs[q].zeros[0] || pairs[p].zeros[1] == pairs[q].zeros[1];
+    std::unordered_map<int, std::vector<std::tuple<std::size_t, Complex, Complex> > > chords; // face -> pieces
+    for(std::size_t p = 0; p < m; ++p)
+      for(const Saddle_connection& half : pairs[p].halves)
+        for_each_piece(half, [&](int f, const std::array<double, 3>&, const std::array<double, 3>&, Complex x, Complex y) {
+          chords[f].emplace_back(p, x, y);
+        });
+    for(const auto& in_face : chords)
+    {
+      const auto& c = in_face.second;
+      for(std::size_t i = 0; i < c.size(); ++i)
+        for(std::size_t j = i + 1; j < c.size(); ++j)
+        {
+          const std::size_t p = std::get<0>(c[i]), q = std::get<0>(c[j]);
+          if(conflict[p * m + q])
+            continue;
+          const Complex x = std::get<1>(c[i]), y = std::get<2>(c[i]), u = std::get<1>(c[j]), v = std::get<2>(c[j]);
+          if(orientation_sign(x, y, u) * orientation_sign(x, y, v) <= 0 &&
+             orientation_sign(u, v, x) * orientation_sign(u, v, y) <= 0)
+            conflict[p * m + q] = conflict[q * m + p] = 1;
+        }
+    }
+    return conflict;
+  }
+
+  // Depth-first search for `remaining` more separators among the pairs
+  // `open` (shortest first, none in conflict with those held): the free zero
+  // with the fewest open pairs is paired first, each way in turn, so that a
+  // zero left without a pair ends the branch at once. Each try costs one
+  // unit of `budget`; the deepest set held is kept in `deepest`.
+  bool depth_first(const std::vector<Pair>& pairs, const std::vector<char>& conflict, const std::vector<std::size_t>& open,
+                   std::vector<char>& used, int remaining, std::size_t& budget, std::vector<std::size_t>& held,
+                   std::vector<std::size_t>& deepest, Atlas_search_report& report) const
+  {
+    if(remaining == 0)
+      return true;
+    std::vector<std::size_t> count(zeros_.size(), 0);
+    for(std::size_t p : open)
+    {
+      ++count[pairs[p].zeros[0]];
+      ++count[pairs[p].zeros[1]];
+    }
+    std::size_t zero = zeros_.size();
+    for(std::size_t z = 0; z < zeros_.size(); ++z)
+      if(!used[z] && (zero == zeros_.size() || count[z] < count[zero]))
+        zero = z;
+    if(count[zero] == 0)
+      return false;
+    const std::size_t m = pairs.size();
+    for(std::size_t p : open)
+    {
+      if(pairs[p].zeros[0] != zero && pairs[p].zeros[1] != zero)
+        continue;
+      if(budget == 0)
+        return false;
+      --budget;
+      ++report.tried;
+      held.push_back(p);
+      if(held.size() > deepest.size())
+        deepest = held;
+      report.found = std::max(report.found, held.size());
+      std::vector<std::size_t> rest;
+      for(std::size_t q : open)
+        if(!conflict[p * m + q])
+          rest.push_back(q);
+      used[pairs[p].zeros[0]] = used[pairs[p].zeros[1]] = 1;
+      if(depth_first(pairs, conflict, rest, used, remaining - 1, budget, held, deepest, report))
+        return true;
+      used[pairs[p].zeros[0]] = used[pairs[p].zeros[1]] = 0;
+      held.pop_back();
+    }
+    return false;
+  }
+
+  // The search: every zero to the search length, then twice, four and
+  // eight times as far (up to Atlas_options::search_doublings), each with
+  // the budget of tries of Atlas_options::candidates_per_separator per
+  // separator, on the flat triangulation of the map with the zeros as its
+  // only vertices.
+  bool find_separators(Atlas_data& atlas)
+  {
+    const int g = topo_.genus;
+    const double unit = std::sqrt(flat_area_);
+    Atlas_search_report& r = atlas.report;
+    std::vector<char> is_zero(map_.number_of_vertices(), 0);
+    for(int z : zeros_)
+      is_zero[std::size_t(z)] = 1;
+    const Flat_triangulation flat(map_, is_zero);
+    if(!flat.closed())
+    {
+      atlas.failure = "the map has a border";
+      return false;
+    }
+    r.flat_triangles = flat.number_of_faces();
+    r.flat_vertices_left = flat.flat_vertices_left();
+    const std::vector<char> all(zeros_.size(), 1);
+    double reach = options_.search_length;
+    for(int attempt = 0; attempt <= options_.search_doublings; ++attempt, reach *= 2.)
+    {
+      r.saddle_connections = 0;
+      std::vector<Pair> pairs = separator_candidates(flat, reach * unit, all, r);
+      if(pairs.size() > max_pairs)
+        pairs.resize(max_pairs);
+      r.pairs = pairs.size();
+      r.search_length = reach;
+      const std::vector<char> conflict = conflicts(pairs);
+      std::vector<std::size_t> open(pairs.size()), held, deepest;
+      for(std::size_t p = 0; p < open.size(); ++p)
+        open[p] = p;
+      std::vector<char> used(zeros_.size(), 0);
+      std::size_t budget = options_.candidates_per_separator * std::size_t(g - 1);
+      if(depth_first(pairs, conflict, open, used, g - 1, budget, held, deepest, r))
+      {
+        for(std::size_t p : held)
+          accepted_.push_back(pairs[p]);
+        return true;
+      }
+    }
+    atlas.failure = "no " + std::to_string(g - 1) + " disjoint handle separators among " + std::to_string(r.pairs) +
+                    " null-homologous pairs of saddle connections (from " + std::to_string(r.saddle_connections) +
+                    " saddle connections up to " + std::to_string(r.search_length) +
+                    " times the square root of the flat area; " + std::to_string(r.tried) +
+                    " pairs tried, at most " + std::to_string(r.found) + " held at once)";
+    return false;
+  }
+
+  // Cuts the map exactly along both halves of every separator and blocks
+  // the edges of the cut.
+  bool cut_separators(Atlas_data& atlas)
+  {
+    Segment_cutter cutter(map_);
+    std::vector<std::vector<int> > paths;
+    for(std::size_t i = 0; i < accepted_.size(); ++i)
+      for(int half = 0; half < 2; ++half)
+      {
+        const Saddle_connection& sc = accepted_[i].halves[half];
+        const int k = int(2 * i) + half;
+        std::vector<int> path(1, sc.from);
+        int entry = sc.from;
+        for(std::size_t c = 0; c < sc.crossed.size(); ++c)
+        {
+          const int x = cutter.crossing(sc.crossed[c], sc.parameter[c], k);
+          cutter.chord(Indexed_mesh::face_of(sc.crossed[c]), entry, x);
+          path.push_back(x);
+          entry = x;
+        }
+        if(!sc.crossed.empty())
+          cutter.chord(Indexed_mesh::face_of(map_.twin(sc.crossed.back())), entry, sc.to);
+        path.push_back(sc.to);
+        paths.push_back(path);
+      }
+    if(!cutter.cut([&](int h) { return map_.uv(h); }))
+    {
+      atlas.failure = "a handle separator cannot be cut in round-off";
+      return false;
+    }
+    blocked_.assign(3 * map_.number_of_faces(), 0);
+    std::vector<int> corners;
+    for(std::size_t i = 0; i < accepted_.size(); ++i)
+    {
+      Separator_data s;
+      s.halves[0] = accepted_[i].halves[0];
+      s.halves[1] = accepted_[i].halves[1];
+      const std::vector<int>& first = paths[2 * i];
+      const std::vector<int>& second = paths[2 * i + 1];
+      s.vertices = first;
+      for(std::size_t k = second.size() - 1; k-- > 1;)
+        s.vertices.push_back(second[k]);
+      for(const std::vector<int>* path : {&first, &second})
+        for(std::size_t k = 0; k + 1 < path->size(); ++k)
+        {
+          const int u = (*path)[k], v = (*path)[k + 1];
+          map_.corners_around(u, corners);
+          int h = no_index;
+          for(int c : corners)
+            if(map_.target(c) == v)
+              h = c;
+          if(h == no_index)
+          {
+            atlas.failure = "a handle separator is not a path of edges after the cut";
+            return false;
+          }
+          blocked_[std::size_t(h)] = 1;
+          blocked_[std::size_t(map_.twin(h))] = 1;
+        }
+      atlas.separators.push_back(s);
+    }
+    return true;
+  }
+
+  // ---------------------------------------------------------------------
+  // Charts.
+
+  void build_charts(Atlas_data& atlas)
+  {
+    const std::size_t nf = map_.number_of_faces(), n = integrals_.size();
+    if(blocked_.empty())
+      blocked_.assign(3 * nf, 0);
+    // The inverse of K, whose transpose gives the intersection numbers of
+    // cycles written in the generators (K is unimodular: the inverse is integer).
+    const Eigen::MatrixXd K = topo_.intersection_form.cast<double>();
+    const Eigen::MatrixXd K_inverse = K.inverse();
+    std::vector<int> region(nf, no_index), roots;
+    int charts = 0;
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      if(region[f] != no_index)
+        continue;
+      roots.push_back(int(f));
+      std::vector<int> stack(1, int(f));
+      region[f] = charts;
+      while(!stack.empty())
+      {
+        const int x = stack.back();
+        stack.pop_back();
+        for(int h = 3 * x; h < 3 * x + 3; ++h)
+        {
+          const int t = map_.twin(h);
+          if(t == no_index || blocked_[std::size_t(h)] || region[std::size_t(Indexed_mesh::face_of(t))] != no_index)
+            continue;
+          region[std::size_t(Indexed_mesh::face_of(t))] = charts;
+          stack.push_back(Indexed_mesh::face_of(t));
+        }
+      }
+      ++charts;
+    }
+    if(charts != topo_.genus)
+    {
+      atlas.failure = "the separators cut the surface into " + std::to_string(charts) + " parts, not g";
+      return;
+    }
+    atlas.face_chart = region;
+    atlas.corner_uv.assign(3 * nf, Complex(0., 0.));
+    atlas.charts.assign(std::size_t(charts), Atlas_chart());
+    std::vector<Complex> offset(nf, Complex(0., 0.));
+    std::vector<double> reach(nf * n, 0.);   // per face: the cocycle integrals from its root's centroid
+    std::vector<char> placed(nf, 0);
+    std::vector<int> stamp(map_.number_of_vertices(), no_index);
+    std::vector<double> step(n), loop(n);
+    std::vector<long long> loop_class;
+    auto centroid = [&](int f) {
+      return lerp(lerp(map_.barycentric(3 * f), map_.barycentric(3 * f + 1), 0.5), map_.barycentric(3 * f + 2), 1. / 3.);
+    };
+    auto midpoint = [&](int h) { return lerp(map_.barycentric(h), map_.barycentric(Indexed_mesh::next(h)), 0.5); };
+    for(int r = 0; r < charts; ++r)
+    {
+      Atlas_chart& chart = atlas.charts[std::size_t(r)];
+      Integer_span_with_periods lattice(n);
+      const int root = roots[std::size_t(r)];
+      std::vector<int> queue(1, root);
+      placed[std::size_t(root)] = 1;
+      bool lattice_ok = true;
+      for(std::size_t head = 0; head < queue.size(); ++head)
+      {
+        const int f = queue[head];
+        for(int h = 3 * f; h < 3 * f + 3; ++h)
+        {
+          const int t = map_.twin(h);
+          if(t == no_index || blocked_[std::size_t(h)])
+            continue;
+          const int g = Indexed_mesh::face_of(t);
+          const Complex moved = offset[std::size_t(f)] - map_.transition(h);
+          std::copy(reach.begin() + std::ptrdiff_t(std::size_t(f) * n), reach.begin() + std::ptrdiff_t(std::size_t(f) * n + n),
+                    step.begin());
+          integrals_.add(map_.parent(f), centroid(f), midpoint(h), step);
+          integrals_.add(map_.parent(g), midpoint(t), centroid(g), step);
+          if(!placed[std::size_t(g)])
+          {
+            placed[std::size_t(g)] = 1;
+            offset[std::size_t(g)] = moved;
+            std::copy(step.begin(), step.end(), reach.begin() + std::ptrdiff_t(std::size_t(g) * n));
+            queue.push_back(g);
+          }
+          else if(h < t)
+          {
+            for(std::size_t k = 0; k < n; ++k)
+              loop[k] = step[k] - reach[std::size_t(g) * n + k];
+            const Complex period = moved - offset[std::size_t(g)];
+            if(!Cocycle_integrals::round(loop, loop_class))
+              lattice_ok = false;
+            else if(std::all_of(loop_class.begin(), loop_class.end(), [](long long x) { return x == 0; }))
+              chart.closure_residual = std::max(chart.closure_residual, std::abs(period));
+            else
+              lattice_ok = lattice.insert(loop_class, period) && lattice_ok;
+          }
+        }
+      }
+      chart.faces = queue.size();
+      int genus = 0;
+      chart_topology(queue, r, stamp, genus, chart.boundary_loops);
+      if(!lattice_ok || lattice.rank() != 2 || genus != 1)
+      {
+        atlas.failure = "chart " + std::to_string(r) + " is not a handle (genus " + std::to_string(genus) +
+                        ", period lattice of rank " + std::to_string(lattice.rank()) + ")";
+        return;
+      }
+      double crossing = 0.;
+      for(std::size_t i = 0; i < n; ++i)
+        for(std::size_t j = 0; j < n; ++j)
+          crossing += double(lattice.row(0)[i]) * K_inverse(Eigen::Index(j), Eigen::Index(i)) * double(lattice.row(1)[j]);
+      chart.intersection_number = std::llround(crossing);
+      chart.domain = reduced_domain(lattice.period(0), lattice.period(1));
+      place_chart(queue, region, r, offset, chart, atlas);
+    }
+    measure_transitions(atlas);
+  }
+
+  // Genus of the faces `faces` of a chart, and the number of its border
+  // loops (the slits); `stamp` marks the vertices seen (with `mark`).
+  void chart_topology(const std::vector<int>& faces, int mark, std::vector<int>& stamp, int& genus, int& loops) const
+  {
+    long long vertices = 0, e2 = 0;
+    for(int face : faces)
+      for(int h = 3 * face; h < 3 * face + 3; ++h)
+      {
+        int& seen = stamp[std::size_t(map_.source(h))];
+        if(seen != mark)
+        {
+          seen = mark;
+          ++vertices;
+        }
+        e2 += blocked_[std::size_t(h)] ? 2 : 1;
+      }
+    // Each border loop once: from a border halfedge, the next one leaves its
+    // target, found by turning around the target inside the chart.
+    loops = 0;
+    std::unordered_map<int, char> visited;
+    for(int face : faces)
+      for(int h = 3 * face; h < 3 * face + 3; ++h)
+      {
+        if(!blocked_[std::size_t(h)] || visited.count(h))
+          continue;
+        ++loops;
+        for(int c = h; visited.emplace(c, 1).second;)
+        {
+          int next = Indexed_mesh::next(c);
+          while(!blocked_[std::size_t(next)])
+            next = Indexed_mesh::next(map_.twin(next));
+          c = next;
+        }
+      }
+    const long long euler = vertices - e2 / 2 + (long long)(faces.size());
+    genus = int((2 - euler - loops) / 2);
+  }
+
+  // Gauss-reduced, counterclockwise basis of the lattice spanned by a and b.
+  static Chart_domain reduced_domain(Complex a, Complex b)
+  {
+    if(std::abs(a) < std::abs(b)) std::swap(a, b);
+    for(int i = 0; i < 64 && std::abs(b) < std::abs(a); ++i)
+    {
+      const double q = std::round(std::real(a * std::conj(b)) / std::norm(b));
+      a -= q * b;
+      std::swap(a, b);
+    }
+    std::swap(a, b);
+    Chart_domain domain;
+    domain.first_side = a;
+    domain.second_side = cross2(a, b) > 0. ? b : -b;
+    domain.periodic = true;
+    return domain;
+  }
+
+  // Translates every face of chart r by a period into the chart's
+  // parallelogram, centred on the middle of its first slit.
+  void place_chart(const std::vector<int>& faces, const std::vector<int>& region, int r,
+                   const std::vector<Complex>& offset, Atlas_chart& chart, Atlas_data& atlas) const
+  {
+    Chart_domain& domain = chart.domain;
+    domain.origin = Complex(0., 0.);
+    bool centred = false;
+    std::vector<int> corners;
+    for(const Separator_data& s : atlas.separators)
+    {
+      map_.corners_around(s.halves[0].from, corners);
+      for(int h : corners)
+        if(!centred && region[std::size_t(Indexed_mesh::face_of(h))] == r)
+        {
+          const Complex zero = map_.uv(h) + offset[std::size_t(Indexed_mesh::face_of(h))];
+          domain.origin = zero + 0.5 * s.halves[0].holonomy - 0.5 * (domain.first_side + domain.second_side);
+          centred = true;
+        }
+    }
+    for(int face : faces)
+    {
+      const std::size_t f = std::size_t(face);
+      const Complex centroid = (map_.uv(int(3 * f)) + map_.uv(int(3 * f + 1)) + map_.uv(int(3 * f + 2))) / 3. + offset[f];
+      double s = 0., t = 0.;
+      domain.coordinates(centroid, s, t);
+      const Complex shift = offset[f] - std::floor(s) * domain.first_side - std::floor(t) * domain.second_side;
+      for(std::size_t h = 3 * f; h < 3 * f + 3; ++h)
+        atlas.corner_uv[h] = map_.uv(int(h)) + shift;
+      const double area = 0.5 * map_.doubled_area(int(f));
+      chart.flat_area += area;
+      if(orientation_sign(atlas.corner_uv[3 * f], atlas.corner_uv[3 * f + 1], atlas.corner_uv[3 * f + 2]) <= 0)
+        ++chart.flipped_faces;
+    }
+    chart.covering = chart.flat_area / domain.signed_area();
+  }
+
+  // Across each separator edge, the two charts' coordinates of the edge's
+  // ends must differ by the same translation.
+  void measure_transitions(Atlas_data& atlas) const
+  {
+    for(std::size_t h = 0; h < 3 * map_.number_of_faces(); ++h)
+    {
+      const int t = map_.twin(int(h));
+      if(t == no_index || !blocked_[h] || int(h) > t)
+        continue;
+      const Complex at_source = atlas.corner_uv[std::size_t(Indexed_mesh::next(t))] - atlas.corner_uv[h];
+      const Complex at_target = atlas.corner_uv[std::size_t(t)] - atlas.corner_uv[std::size_t(Indexed_mesh::next(int(h)))];
+      atlas.transition_residual = std::max(atlas.transition_residual, std::abs(at_source - at_target));
+    }
+  }
+
+  const Topology_data& topo_;
+  Refined_map& map_;
+  Atlas_options options_;
+  Cocycle_integrals integrals_;
+  double flat_area_ = 0.;
+  std::vector<int> zeros_;
+  std::vector<Pair> accepted_;      // the separators found
+  // The shortest pairs kept for the search (their conflicts are a square table).
+  static constexpr std::size_t max_pairs = 3000;
+  std::vector<char> blocked_;       // per halfedge of the cut map: on a separator
+};
+
+CGAL_GCP_INLINE_FUNCTION
+Atlas_data build_conformal_atlas(const Topology_data& topology, Refined_map& map, const Atlas_options& options)
+{
+  return Atlas_builder(topology, map, options).run();
+}
+
+} // namespace internal
+} // namespace Global_conformal_parameterization
+} // namespace CGAL
+
+#endif // CGAL_GLOBAL_CONFORMAL_PARAMETERIZATION_INTERNAL_CONFORMAL_ATLAS_IMPL_H
