@@ -124,9 +124,9 @@ endif()
 # functions of the pipeline compiled once, so that the headers only declare
 # them for the programs that link it (CGAL_GCP_COMPILED_LIBRARY). A static
 # library with position-independent code, so that shared objects (the Python
-# module) can link it too. The tests, gcparam, the benchmarks and the Python
-# module link it; the other examples build header-only, so both ways are
-# built and run by ctest.
+# module) can link it too. The tests, gcparam and the Python module link
+# it; the other examples and the benchmarks build header-only, so both ways
+# are built and run by ctest.
 add_library(Global_conformal_parameterization_core STATIC
   src/topology.cpp
   src/holomorphic_forms.cpp

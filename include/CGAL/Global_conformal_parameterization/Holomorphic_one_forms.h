@@ -448,8 +448,9 @@ public:
   /// Outside those disks the map is that of `integrate()`. On a closed mesh,
   /// where a fold cannot be mapped again within a few rings of faces, the
   /// form (the same coefficients and Laplacian, with a default-constructed
-  /// `Solver_traits`) is solved again on the mesh with every face split into four at the midpoints of its edges, twice at
-  /// most and to at most 4 million faces, and the map of that finer form is returned
+  /// `Solver_traits`) is solved again on the mesh with every face split into
+  /// four at the midpoints of its edges, twice at most and to at most 4
+  /// million faces, and the map of that finer form is returned
   /// (`Branched_map::refinements`). On a bordered mesh the folds must be
   /// away from the border.
   /// \param coefficients `number_of_forms()` complex coefficients.
