@@ -1,6 +1,6 @@
 """The AMG solver against CHOLMOD on large meshes (issue 25): gcparam's whole
 pipeline with each solver on generated tori (genus 1) and on the double torus
-split into four at its edges' midpoints several times (genus 2), and the AMG
+with each triangle split into n x n (genus 2), and the AMG
 solver on more MPI ranks. Prints one markdown table: per mesh and run, the
 solver's setup (CHOLMOD's factorization or hypre's) and solves, the
 pipeline's total (file reading excluded), the wall clock, the peak RSS of the
@@ -8,7 +8,7 @@ largest process and its bytes per face, AMG iterations, and the ratio of
 each run's total to the CHOLMOD run's on the same mesh.
 
     /usr/bin/python3 benchmark/amg_scaling.py --gcparam build/examples/gcparam \\
-        [--tori 1,4,10] [--double-torus-levels 4,5] [--ranks 1,2] [--work /tmp/amg]
+        [--tori 1,4,10] [--double-torus-splits 16,32,40] [--ranks 1,2] [--work /tmp/amg]
 
 Generated meshes are written to the work directory once and reused.
 """
@@ -26,8 +26,12 @@ def torus(millions, work):
     return path, "torus %d x %d" % (2 * m, m)
 
 
-def midpoint_refined(source, levels, work):
-    path = os.path.join(work, "%s_m%d.off" % (os.path.splitext(os.path.basename(source))[0], levels))
+def split_uniformly(source, n, work):
+    """Every triangle of the OBJ `source` split into n x n triangles by the
+    regular grid of its barycentric coordinates (i, j, k) / n: the same
+    surface, n^2 times the faces; n = 2^k gives the points of k midpoint
+    splits."""
+    path = os.path.join(work, "%s_n%d.off" % (os.path.splitext(os.path.basename(source))[0], n))
     if os.path.exists(path):
         return path
     import numpy as np
@@ -39,16 +43,52 @@ def midpoint_refined(source, levels, work):
         elif t and t[0] == "f":
             faces.append([int(x.split("/")[0]) - 1 for x in t[1:]])
     P, F = np.array(points), np.array(faces, dtype=np.int64)
-    for _ in range(levels):
-        # each face (a, b, c) into four at the midpoints of its edges, each edge's midpoint made once
-        sides = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-        sides.sort(axis=1)
-        edges, which = np.unique(sides, axis=0, return_inverse=True)
-        which = which.reshape(3, -1) + len(P)
-        P = np.concatenate([P, 0.5 * (P[edges[:, 0]] + P[edges[:, 1]])])
-        a, b, c = F[:, 0], F[:, 1], F[:, 2]
-        ab, bc, ca = which[0], which[1], which[2]
-        F = np.concatenate([np.stack(t, -1) for t in ((a, ab, ca), (ab, b, bc), (ca, bc, c), (ab, bc, ca))])
+    sides = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    edges, which = np.unique(sides, axis=0, return_inverse=True)
+    which = which.reshape(3, -1)
+    # the n - 1 inner points of each edge (u, v), u < v, at u + s (v - u) / n, s = 1 .. n - 1
+    edge_base = len(P)
+    s = np.arange(1, n)[None, :, None] / n
+    edge_points = (P[edges[:, 0]][:, None, :] * (1 - s) + P[edges[:, 1]][:, None, :] * s).reshape(-1, 3)
+    inner_base = edge_base + len(edge_points)
+    grid = [(i, j) for j in range(n + 1) for i in range(n + 1 - j)]
+    local = {ij: q for q, ij in enumerate(grid)}
+    index = np.empty((len(F), len(grid)), dtype=np.int64)
+    inner, inner_points = [], []
+    a, b, c = F[:, 0], F[:, 1], F[:, 2]
+
+    def on_edge(side, start, t):  # the point at t / n from `start` along the face's side `side`
+        e = which[side]
+        forward = edges[e, 0] == start
+        return edge_base + e * (n - 1) + np.where(forward, t, n - t) - 1
+
+    for (i, j), q in local.items():
+        k = n - i - j
+        if (i, j) == (0, 0):
+            index[:, q] = a
+        elif (i, j) == (n, 0):
+            index[:, q] = b
+        elif (i, j) == (0, n):
+            index[:, q] = c
+        elif j == 0:
+            index[:, q] = on_edge(0, a, i)
+        elif k == 0:
+            index[:, q] = on_edge(1, b, j)
+        elif i == 0:
+            index[:, q] = on_edge(2, c, k)
+        else:
+            inner.append(q)
+            inner_points.append((k * P[a] + i * P[b] + j * P[c]) / n)
+    # the inner points face by face, as a mesh's own numbering would keep them
+    index[:, inner] = inner_base + np.arange(len(F) * len(inner)).reshape(len(F), len(inner))
+    triangles = []
+    for (i, j), q in local.items():
+        if i + j < n:
+            triangles.append(index[:, [q, local[(i + 1, j)], local[(i, j + 1)]]])
+        if i + j < n - 1:
+            triangles.append(index[:, [local[(i + 1, j)], local[(i + 1, j + 1)], local[(i, j + 1)]]])
+    P = np.concatenate([P, edge_points, np.stack(inner_points, 1).reshape(-1, 3)])
+    F = np.stack(triangles, 1).reshape(-1, 3)  # face by face too
     with open(path, "w") as out:
         out.write("OFF\n%d %d 0\n" % (len(P), len(F)))
         np.savetxt(out, P, fmt="%.17g")
@@ -57,8 +97,9 @@ def midpoint_refined(source, levels, work):
 
 
 def run(gcparam, mesh, solver, ranks, work):
-    report = os.path.join(work, "report.json")
-    timing = os.path.join(work, "time.txt")
+    # one report and one timing file per process: two runs may share the work directory
+    report = os.path.join(work, "report_%d.json" % os.getpid())
+    timing = os.path.join(work, "time_%d.txt" % os.getpid())
     command = ["/usr/bin/time", "-f", "%e %M", "-o", timing]
     env = dict(os.environ)
     if ranks > 1:
@@ -79,15 +120,16 @@ def main():
     a = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     a.add_argument("--gcparam", required=True)
     a.add_argument("--tori", default="1,4,10", help="millions of faces of the tori")
-    a.add_argument("--double-torus-levels", default="4,5", help="midpoint splits of data/double-torus.obj")
+    a.add_argument("--double-torus-splits", default="16,32,40",
+                   help="n: data/double-torus.obj with each triangle split into n x n (6144 n^2 faces)")
     a.add_argument("--ranks", default="1", help="MPI ranks of the AMG runs")
     a.add_argument("--work", default="/tmp/gcp_amg_scaling")
     o = a.parse_args()
     os.makedirs(o.work, exist_ok=True)
     meshes = [torus(float(x), o.work) for x in o.tori.split(",") if x]
     double_torus = os.path.join(here, "..", "data", "double-torus.obj")
-    meshes += [(midpoint_refined(double_torus, int(k), o.work), "double torus, %s midpoint splits" % k)
-               for k in o.double_torus_levels.split(",") if k]
+    meshes += [(split_uniformly(double_torus, int(n), o.work), "double torus, split %s x %s" % (n, n))
+               for n in o.double_torus_splits.split(",") if n]
     print("| mesh | faces | genus | solver | ranks | setup (ms) | solves (ms) | total (ms) | total / CHOLMOD's | AMG iterations | wall (s) | peak RSS (MB) | bytes per face |")
     print("|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for path, name in meshes:

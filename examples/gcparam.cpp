@@ -24,8 +24,9 @@
 // at all (exit 1); --angle-optimization always also minimizes the angle
 // distortion of a linear map that does not fold. Options that do not apply
 // to the topology are named in one line and under "ignored_options".
-// --solver auto, the default, takes amg for a closed genus-1 mesh of at
-// least a million faces where hypre is built, cholmod (or ldlt) otherwise.
+// --solver auto, the default, takes amg for a closed mesh of genus 1 of at
+// least a million faces or of genus 2 of at least 4 million where hypre is
+// built, cholmod (or ldlt) otherwise.
 // --solver amg solves with conjugate gradients preconditioned by hypre's
 // algebraic multigrid (Hypre_amg_solver_traits; the report's "amg" gives the
 // iterations and residuals), where the build found hypre; started with
@@ -912,17 +913,25 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
 
 #if defined(CGAL_GCP_HAS_HYPRE)
 // --solver auto (the default) takes the AMG solver, where hypre is built, for
-// a closed mesh of genus 1 of at least this many faces, where it measured as
-// fast as CHOLMOD over the whole pipeline or faster, with less memory
-// (benchmark/RESULTS.md, "The AMG solver at scale, and which solver by
-// default"); CHOLMOD elsewhere, whose back-substitutions cost nothing next to
-// the 2g AMG solves from genus 2 on.
-constexpr std::size_t amg_from_faces = 1000000;
+// a closed mesh of genus 1 of at least 1M faces and of genus 2 of at least 4M,
+// where it measured as fast as CHOLMOD over the whole run (MPI's start
+// included) or faster, with a third less memory (benchmark/RESULTS.md, "The
+// AMG settings"); CHOLMOD elsewhere: its back-substitutions cost nothing next
+// to the 2g AMG solves, so the crossing moves up with the genus (not measured
+// beyond genus 2).
+std::size_t amg_from_faces(long long euler_characteristic)
+{
+  if(euler_characteristic == 0)
+    return 1000000;
+  if(euler_characteristic == -2)
+    return 4000000;
+  return std::size_t(-1);
+}
 
 bool auto_picks_amg(const Mesh& mesh)
 {
   const long long euler = (long long)(num_vertices(mesh)) - (long long)(num_edges(mesh)) + (long long)(num_faces(mesh));
-  return std::size_t(num_faces(mesh)) >= amg_from_faces && euler == 0 && CGAL::is_closed(mesh);
+  return std::size_t(num_faces(mesh)) >= amg_from_faces(euler) && CGAL::is_closed(mesh);
 }
 #endif
 
@@ -1137,8 +1146,8 @@ int main(int argc, char** argv)
   app.add_option("--form", options.form,
                  "Form to integrate: K (the K-th basis form), re,im,... (coefficients), or optimal (most uniform)");
   app.add_option("--solver", options.solver,
-                 "Sparse solver; auto (default): amg for a closed genus-1 mesh of a million faces or more where "
-                 "hypre is built, else cholmod (ldlt without CHOLMOD)")
+                 "Sparse solver; auto (default): amg for a closed mesh of genus 1 of a million faces or more, or of "
+                 "genus 2 of 4 million or more, where hypre is built, else cholmod (ldlt without CHOLMOD)")
     ->check(CLI::IsMember({"auto", "ldlt", "cg", "cholmod", "amg"}));
   app.add_option("--laplacian", options.laplacian,
                  "Laplacian of the harmonic forms: cotangent, or intrinsic-delaunay (no negative weight, more accurate "

@@ -59,6 +59,9 @@ if(GCP_WITH_HYPRE)
     list(APPEND _gcp_amg_meshes "${GCP_SHARED_DATA_DIR}/meshes/fertility.off")
   endif()
   add_test(NAME amg_agrees_with_direct_solver COMMAND gcp_amg_agreement ${_gcp_amg_meshes})
+  # Hypre_amg_settings reach hypre: the strength of 3D problems, other iterations, the same agreement.
+  add_test(NAME amg_strength_0_5_agrees_with_direct_solver
+           COMMAND gcp_amg_agreement --strong-threshold 0.5 ${_gcp_amg_meshes})
   # The same with the solves distributed over two MPI ranks, on a 10k-face
   # torus and the data meshes; skipped, with a message, where no mpiexec was found.
   if(MPIEXEC_EXECUTABLE)

@@ -8,9 +8,11 @@
 // genus, largest difference, iterations, largest final residual. Exits 1 at
 // the first disagreement.
 //
-//   [mpiexec -n N] gcp_amg_agreement [--torus N M] MESH...
+//   [mpiexec -n N] gcp_amg_agreement [--strong-threshold T] [--torus N M] MESH...
 //
-// --torus N M adds a torus of revolution on an N x M grid (2 N M faces).
+// --torus N M adds a torus of revolution on an N x M grid (2 N M faces);
+// --strong-threshold T sets Hypre_amg_settings::strong_threshold (first).
+// Before the meshes, settings out of range must make factor() fail.
 
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
 #include <CGAL/Global_conformal_parameterization/Hypre_amg_solver_traits.h>
@@ -63,6 +65,32 @@ int compare(const std::vector<std::pair<std::string, Mesh> >& meshes, GCP::Hypre
   return 0;
 }
 
+// factor() refuses a strength threshold outside (0, 1) or a negative
+// interpolation bound, on one rank, before hypre sees them.
+bool refuses_settings_out_of_range()
+{
+  Mesh mesh;
+  GCP::make_torus_of_revolution(3., 1., 8, 4, mesh);
+  GCP::Hypre_amg_settings wrong[3];
+  wrong[0].strong_threshold = 0.;
+  wrong[1].strong_threshold = 1.;
+  wrong[2].interpolation_max_elements = -1;
+  for(const GCP::Hypre_amg_settings& settings : wrong)
+  {
+    GCP::Hypre_amg_solver_traits single;
+    single.set_settings(settings);
+    const GCP::Holomorphic_one_forms<Mesh, GCP::Hypre_amg_solver_traits> forms(
+      mesh, GCP::parameters::sparse_linear_solver(single));
+    if(forms.is_valid() || forms.error_code() != GCP::Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM)
+    {
+      std::printf("settings out of range were not refused\n");
+      return false;
+    }
+  }
+  std::printf("settings out of range refused\n");
+  return true;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -74,11 +102,19 @@ int main(int argc, char** argv)
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   GCP::Hypre_amg_solver_traits amg(MPI_COMM_WORLD, 1e-12);
+  int first_mesh = 1;
+  if(argc > 3 && std::string(argv[1]) == "--strong-threshold")
+  {
+    GCP::Hypre_amg_settings settings;
+    settings.strong_threshold = std::strtod(argv[2], nullptr);
+    amg.set_settings(settings);
+    first_mesh = 3;
+  }
   if(rank != 0)
     return amg.serve() ? 0 : 1;
+  int status = refuses_settings_out_of_range() ? 0 : 1;
   std::vector<std::pair<std::string, Mesh> > meshes;
-  int status = 0;
-  for(int i = 1; i < argc && status == 0; ++i)
+  for(int i = first_mesh; i < argc && status == 0; ++i)
   {
     Mesh mesh;
     std::string name = argv[i];

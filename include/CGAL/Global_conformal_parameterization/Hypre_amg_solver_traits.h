@@ -86,13 +86,40 @@ struct Hypre_amg_statistics
 
 /// \ingroup PkgGlobalConformalParameterizationForms
 ///
+/// The multigrid settings of a `Hypre_amg_solver_traits` that matter on
+/// surface Laplacians. The rest is fixed: HMIS coarsening, extended+i
+/// interpolation, one forward Gauss-Seidel sweep before each coarse
+/// correction and one backward sweep after it (hybrid between ranks, in the
+/// rows' order), so that the V-cycle is symmetric, as conjugate gradients
+/// need, and Gaussian elimination on the coarsest level. The defaults were
+/// chosen by measuring tori and the double torus of 1M to 10M faces
+/// (benchmark/RESULTS.md, "The AMG settings"): against hypre's settings for
+/// three-dimensional problems (strength 0.5, symmetric sweeps both ways),
+/// the solves take 1.6 to 2.0 times less time, and their iterations no
+/// longer grow with the mesh.
+struct Hypre_amg_settings
+{
+  /// The strength threshold of the coarsening (hypre's `StrongThreshold`,
+  /// in (0, 1)): a connection is strong when its weight is at least this
+  /// fraction of the row's largest. 0.25, the value for two-dimensional
+  /// problems, which a surface Laplacian is; with symmetric sweeps, 0.5 took
+  /// 40% more iterations on a double torus of 1.6M faces (56 against 40).
+  double strong_threshold = 0.25;
+  /// The most entries of a row of the interpolation (hypre's `PMaxElmts`,
+  /// 0: no limit); more entries cost memory and setup time for few
+  /// iterations saved.
+  int interpolation_max_elements = 4;
+};
+
+/// \ingroup PkgGlobalConformalParameterizationForms
+///
 /// Conjugate gradients preconditioned by one V-cycle of hypre's BoomerAMG
-/// (HMIS coarsening, extended+i interpolation truncated to 4 entries per row,
-/// symmetric hybrid Gauss-Seidel smoothing: the settings hypre recommends for
-/// 3D-like problems, which hold for surface Laplacians too), a model of
-/// `SparseLinearAlgebraWithFactorTraits_d`. `factor()` builds hypre's copy
-/// of the matrix and the multigrid hierarchy once; every `linear_solver()`
-/// call then reuses it, so the 2g right-hand sides of `Holomorphic_one_forms`
+/// (HMIS coarsening, extended+i interpolation, Gauss-Seidel smoothing: see
+/// `Hypre_amg_settings`), a model of `SparseLinearAlgebraWithFactorTraits_d`.
+/// `factor()` renumbers the rows breadth-first (neighbours in the mesh stay
+/// near in memory whatever the mesh's own numbering), builds hypre's copy of
+/// the matrix and the multigrid hierarchy once; every `linear_solver()` call
+/// then reuses it, so the 2g right-hand sides of `Holomorphic_one_forms`
 /// share one setup. Each solve stops when the residual falls below
 /// `relative_tolerance()` times the right-hand side's norm; a solve that
 /// does not within `max_iterations()` fails (`linear_solver()` returns
@@ -111,7 +138,7 @@ struct Hypre_amg_statistics
 /// and calls `factor()` and `linear_solver()` as on one rank, while every
 /// other rank calls `serve()`, which takes part in each setup and solve that
 /// rank 0 starts until rank 0 calls `stop_serving()`. The rows are split by
-/// a graph partition of the matrix (a breadth-first order from a
+/// a graph partition of the matrix (the breadth-first order, from a
 /// pseudo-peripheral row, cut into N strips of consecutive levels, so that
 /// each rank's rows are a band of the mesh with short borders); rank 0
 /// assembles the matrix and sends each rank its rows, hypre's matrix, its
@@ -148,6 +175,11 @@ public:
 
   /// The relative residual tolerance.
   double relative_tolerance() const { return tolerance_; }
+  /// The multigrid settings of the next `factor()` (or `serve()`).
+  const Hypre_amg_settings& settings() const { return settings_; }
+  /// Sets the multigrid settings of the next `factor()`; on several ranks,
+  /// give every rank's object the same settings.
+  void set_settings(const Hypre_amg_settings& settings) { settings_ = settings; }
   /// The iteration budget of one solve.
   int max_iterations() const { return max_iterations_; }
   /// The ranks of the communicator the solves are distributed over (1 if MPI does not run).
@@ -166,8 +198,9 @@ public:
   /// take part from `serve()`. `D` is set to 1.
   /// \param A the matrix.
   /// \param D the denominator of the solutions.
-  /// \return false if MPI does not run, the tolerance is not positive, this
-  ///         is not rank 0 of the communicator, or hypre fails (on any rank).
+  /// \return false if MPI does not run, the tolerance is not positive, the
+  ///         strength threshold is not in (0, 1), this is not rank 0 of the
+  ///         communicator, or hypre fails (on any rank).
   bool factor(const Matrix& A, NT& D)
   {
     D = 1.;
@@ -176,7 +209,8 @@ public:
     if(!Mpi_environment::is_running() || !s.find_rank() || s.rank != 0)
       return false;
     const Eigen::SparseMatrix<double>& m = A.eigen_object();
-    if(!(m.rows() > 0 && m.rows() == m.cols() && tolerance_ > 0. && max_iterations_ >= 1))
+    if(!(m.rows() > 0 && m.rows() == m.cols() && tolerance_ > 0. && max_iterations_ >= 1 &&
+         settings_.strong_threshold > 0. && settings_.strong_threshold < 1. && settings_.interpolation_max_elements >= 0))
       return false;
     if(s.ranks > 1 && !s.command(Command::factor))
       return false;
@@ -199,7 +233,7 @@ public:
         values.push_back(m.valuePtr()[k]);
       }
     }
-    return s.set_up(n, row_sizes, columns, values, tolerance_, max_iterations_);
+    return s.set_up(n, row_sizes, columns, values, tolerance_, max_iterations_, settings_);
   }
 
   /// Solves `A X = B` with the matrix of the last `factor()` (on rank 0).
@@ -252,7 +286,7 @@ public:
       {
         std::vector<HYPRE_Int> row_sizes, columns;
         std::vector<double> values;
-        ok = s.set_up(0, row_sizes, columns, values, tolerance_, max_iterations_) && ok;
+        ok = s.set_up(0, row_sizes, columns, values, tolerance_, max_iterations_, settings_) && ok;
       }
       else
       {
@@ -322,49 +356,47 @@ private:
       return MPI_Bcast(&code, 1, MPI_INT, 0, communicator) == MPI_SUCCESS;
     }
 
-    // The renumbering: identity on one rank; else a breadth-first order of
-    // the matrix graph from a pseudo-peripheral row (the last one reached
-    // from row 0), component by component, cut into `ranks` strips.
+    // The renumbering: a breadth-first order of the matrix graph from a
+    // pseudo-peripheral row (the last one reached from row 0), component by
+    // component, cut into `ranks` strips. On one rank too: it keeps rows that
+    // are neighbours in the mesh near in memory, which hypre's setup and
+    // V-cycles need (on a mesh numbered out of order they took 2.1 and 1.4
+    // times as long without it; benchmark/RESULTS.md, "The AMG settings").
     void order_rows(const Eigen::SparseMatrix<double>& m)
     {
       const std::size_t n = std::size_t(m.rows());
       old_index.resize(n);
-      for(std::size_t i = 0; i < n; ++i)
-        old_index[i] = HYPRE_Int(i);
-      if(ranks > 1)
-      {
-        std::vector<char> seen(n, 0);
-        auto breadth_first = [&](HYPRE_Int root, std::size_t at) {
-          std::size_t head = at;
-          old_index[at++] = root;
-          seen[std::size_t(root)] = 1;
-          for(; head < at; ++head)
+      std::vector<char> seen(n, 0);
+      auto breadth_first = [&](HYPRE_Int root, std::size_t at) {
+        std::size_t head = at;
+        old_index[at++] = root;
+        seen[std::size_t(root)] = 1;
+        for(; head < at; ++head)
+        {
+          const HYPRE_Int row = old_index[head];
+          for(auto k = m.outerIndexPtr()[row]; k < m.outerIndexPtr()[row + 1]; ++k)
           {
-            const HYPRE_Int row = old_index[head];
-            for(auto k = m.outerIndexPtr()[row]; k < m.outerIndexPtr()[row + 1]; ++k)
+            const HYPRE_Int j = HYPRE_Int(m.innerIndexPtr()[k]);
+            if(!seen[std::size_t(j)])
             {
-              const HYPRE_Int j = HYPRE_Int(m.innerIndexPtr()[k]);
-              if(!seen[std::size_t(j)])
-              {
-                seen[std::size_t(j)] = 1;
-                old_index[at++] = j;
-              }
+              seen[std::size_t(j)] = 1;
+              old_index[at++] = j;
             }
           }
-          return at;
-        };
-        std::size_t placed = 0;
-        for(std::size_t start = 0; start < n; ++start)
-        {
-          if(seen[start])
-            continue;
-          const std::size_t component = placed;
-          const std::size_t end = breadth_first(HYPRE_Int(start), placed);
-          const HYPRE_Int far = old_index[end - 1];
-          for(std::size_t i = component; i < end; ++i)
-            seen[std::size_t(old_index[i])] = 0;
-          placed = breadth_first(far, component);
         }
+        return at;
+      };
+      std::size_t placed = 0;
+      for(std::size_t start = 0; start < n; ++start)
+      {
+        if(seen[start])
+          continue;
+        const std::size_t component = placed;
+        const std::size_t end = breadth_first(HYPRE_Int(start), placed);
+        const HYPRE_Int far = old_index[end - 1];
+        for(std::size_t i = component; i < end; ++i)
+          seen[std::size_t(old_index[i])] = 0;
+        placed = breadth_first(far, component);
       }
       new_index.resize(n);
       for(std::size_t i = 0; i < n; ++i)
@@ -382,7 +414,7 @@ private:
     // the others empty arrays; each rank builds its part of hypre's matrix,
     // vectors and solver. True only if every rank succeeded.
     bool set_up(HYPRE_Int n, std::vector<HYPRE_Int>& row_sizes, std::vector<HYPRE_Int>& columns,
-                std::vector<double>& values, double tolerance, int max_iterations)
+                std::vector<double>& values, double tolerance, int max_iterations, const Hypre_amg_settings& settings)
     {
       release();
       statistics = Hypre_amg_statistics();
@@ -413,9 +445,15 @@ private:
         has_multigrid = true;
         HYPRE_BoomerAMGSetCoarsenType(multigrid, 10);    // HMIS
         HYPRE_BoomerAMGSetInterpType(multigrid, 6);      // extended+i
-        HYPRE_BoomerAMGSetPMaxElmts(multigrid, 4);
-        HYPRE_BoomerAMGSetStrongThreshold(multigrid, 0.5);
-        HYPRE_BoomerAMGSetRelaxType(multigrid, 6);       // symmetric hybrid Gauss-Seidel: CG needs a symmetric cycle
+        HYPRE_BoomerAMGSetPMaxElmts(multigrid, settings.interpolation_max_elements);
+        HYPRE_BoomerAMGSetStrongThreshold(multigrid, settings.strong_threshold);
+        // Forward Gauss-Seidel down, backward up: a symmetric cycle, as CG
+        // needs, with half the sweeps of symmetric Gauss-Seidel both ways.
+        // The rows' own order: C/F ordering cost 30-40% more per iteration.
+        HYPRE_BoomerAMGSetCycleRelaxType(multigrid, 3, 1);
+        HYPRE_BoomerAMGSetCycleRelaxType(multigrid, 4, 2);
+        HYPRE_BoomerAMGSetCycleRelaxType(multigrid, 9, 3); // Gaussian elimination on the coarsest level
+        HYPRE_BoomerAMGSetRelaxOrder(multigrid, 0);
         HYPRE_BoomerAMGSetNumSweeps(multigrid, 1);
         HYPRE_BoomerAMGSetMaxIter(multigrid, 1);         // one V-cycle per preconditioning
         HYPRE_BoomerAMGSetTol(multigrid, 0.);
@@ -562,6 +600,7 @@ private:
   std::shared_ptr<State> state_;
   double tolerance_;
   int max_iterations_;
+  Hypre_amg_settings settings_;
 };
 
 } // namespace Global_conformal_parameterization
