@@ -199,8 +199,9 @@ public:
   /// \param A the matrix.
   /// \param D the denominator of the solutions.
   /// \return false if MPI does not run, the tolerance is not positive, the
-  ///         strength threshold is not in (0, 1), this is not rank 0 of the
-  ///         communicator, or hypre fails (on any rank).
+  ///         strength threshold is not in (0, 1) or the interpolation bound
+  ///         is negative, this is not rank 0 of the communicator, or hypre
+  ///         fails (on any rank).
   bool factor(const Matrix& A, NT& D)
   {
     D = 1.;
