@@ -12,7 +12,9 @@
 //
 // --torus N M adds a torus of revolution on an N x M grid (2 N M faces);
 // --strong-threshold T sets Hypre_amg_settings::strong_threshold (first).
-// Before the meshes, settings out of range must make factor() fail.
+// Before the meshes, settings out of range must make factor() fail, and the
+// rows assembled by each rank from the edges must give the solutions of the
+// matrix assembled on rank 0.
 
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
 #include <CGAL/Global_conformal_parameterization/Hypre_amg_solver_traits.h>
@@ -23,6 +25,8 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -63,6 +67,54 @@ int compare(const std::vector<std::pair<std::string, Mesh> >& meshes, GCP::Hypre
   }
   std::printf("the AMG solver agrees with the direct solver\n");
   return 0;
+}
+
+// factor_pinned_laplacian(), where each rank assembles its own rows from the
+// edges, against factor() on the same matrix assembled here: an n x m grid
+// on a torus with weights 1 + (i mod 7) / 10, one edge doubled, vertex 5
+// pinned; the two solutions of one right-hand side must agree to 1e-10.
+bool edge_assembly_matches_matrix(GCP::Hypre_amg_solver_traits& amg)
+{
+  const int n = 40, m = 30, vertices = n * m, pinned = 5;
+  std::vector<std::array<int, 2> > edges;
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < m; ++j)
+    {
+      edges.push_back({i * m + j, ((i + 1) % n) * m + j});
+      edges.push_back({i * m + j, i * m + (j + 1) % m});
+    }
+  edges.push_back(edges[17]);
+  std::vector<double> weights;
+  for(std::size_t e = 0; e < edges.size(); ++e)
+    weights.push_back(1. + double(e % 7) / 10.);
+  auto row = [](int v) { return v < pinned ? v : v - 1; };
+  std::vector<Eigen::Triplet<double> > entries;
+  for(std::size_t e = 0; e < edges.size(); ++e)
+    for(int side = 0; side < 2; ++side)
+    {
+      const int a = edges[e][side], b = edges[e][1 - side];
+      if(a == pinned)
+        continue;
+      entries.emplace_back(row(a), row(a), weights[e]);
+      if(b != pinned)
+        entries.emplace_back(row(a), row(b), -weights[e]);
+    }
+  Eigen::SparseMatrix<double> laplacian(vertices - 1, vertices - 1);
+  laplacian.setFromTriplets(entries.begin(), entries.end());
+  GCP::Hypre_amg_solver_traits::Vector b(vertices - 1), from_matrix, from_edges;
+  for(int i = 0; i < vertices - 1; ++i)
+    b.set(i, std::sin(0.1 * i));
+  double denominator = 0.;
+  const bool solved = amg.factor(GCP::Hypre_amg_solver_traits::Matrix(laplacian), denominator) &&
+                      amg.linear_solver(b, from_matrix) &&
+                      amg.factor_pinned_laplacian(std::size_t(vertices), edges, weights, pinned, denominator) &&
+                      amg.linear_solver(b, from_edges);
+  const double difference = solved ? (from_matrix.eigen_object() - from_edges.eigen_object()).cwiseAbs().maxCoeff() /
+                                       from_matrix.eigen_object().cwiseAbs().maxCoeff()
+                                   : 1.;
+  std::printf("rows assembled by the ranks from the edges: %s, solutions off by %.2e\n",
+              solved ? "solved" : "failed", difference);
+  return solved && difference <= 1e-10;
 }
 
 // factor() refuses a strength threshold outside (0, 1) or a negative
@@ -112,7 +164,7 @@ int main(int argc, char** argv)
   }
   if(rank != 0)
     return amg.serve() ? 0 : 1;
-  int status = refuses_settings_out_of_range() ? 0 : 1;
+  int status = refuses_settings_out_of_range() && edge_assembly_matches_matrix(amg) ? 0 : 1;
   std::vector<std::pair<std::string, Mesh> > meshes;
   for(int i = first_mesh; i < argc && status == 0; ++i)
   {

@@ -20,7 +20,9 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <array>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -140,10 +142,12 @@ struct Hypre_amg_settings
 /// rank 0 starts until rank 0 calls `stop_serving()`. The rows are split by
 /// a graph partition of the matrix (the breadth-first order, from a
 /// pseudo-peripheral row, cut into N strips of consecutive levels, so that
-/// each rank's rows are a band of the mesh with short borders); rank 0
-/// assembles the matrix and sends each rank its rows, hypre's matrix, its
-/// multigrid hierarchy and its vectors are distributed, and rank 0 gathers
-/// the solutions.
+/// each rank's rows are a band of the mesh with short borders). Through
+/// `factor_pinned_laplacian()`, which `Holomorphic_one_forms` calls, rank 0
+/// sends each rank the edges and weights that touch its rows and each rank
+/// assembles its own rows; through `factor()`, rank 0 sends each rank its
+/// rows of the assembled matrix. hypre's matrix, its multigrid hierarchy and
+/// its vectors are distributed, and rank 0 gathers the solutions.
 class Hypre_amg_solver_traits
 {
 public:
@@ -210,14 +214,13 @@ public:
     if(!Mpi_environment::is_running() || !s.find_rank() || s.rank != 0)
       return false;
     const Eigen::SparseMatrix<double>& m = A.eigen_object();
-    if(!(m.rows() > 0 && m.rows() == m.cols() && tolerance_ > 0. && max_iterations_ >= 1 &&
-         settings_.strong_threshold > 0. && settings_.strong_threshold < 1. && settings_.interpolation_max_elements >= 0))
+    if(!(m.rows() > 0 && m.rows() == m.cols() && valid_parameters()))
       return false;
     if(s.ranks > 1 && !s.command(Command::factor))
       return false;
     // Eigen's column-major storage of a symmetric matrix is its row storage.
     const HYPRE_Int n = HYPRE_Int(m.rows());
-    s.order_rows(m);
+    s.order_rows(std::size_t(n), m.outerIndexPtr(), m.innerIndexPtr());
     std::vector<HYPRE_Int> row_sizes(static_cast<std::size_t>(n));
     std::vector<HYPRE_Int> columns;
     std::vector<double> values;
@@ -235,6 +238,95 @@ public:
       }
     }
     return s.set_up(n, row_sizes, columns, values, tolerance_, max_iterations_, settings_);
+  }
+
+  /// Sets up the solver for the Laplacian of a graph with one vertex taken
+  /// out, \f$\sum_e w_e (\delta_a - \delta_b)(\delta_a - \delta_b)^T\f$
+  /// over its edges \f$e = (a, b)\f$ without the row and column of
+  /// `pinned`, the rows of the other vertices in increasing order (the
+  /// matrix `Holomorphic_one_forms` would give `factor()`, which calls this
+  /// instead). Each rank assembles its own rows: rank 0 orders the rows and
+  /// sends each rank the edges and weights that touch its rows, no assembled
+  /// matrix. On several ranks, rank 0 calls it and the others take part from
+  /// `serve()`. `D` is set to 1.
+  /// \param number_of_vertices the vertices of the graph (rows: one fewer).
+  /// \param edges the ends of each edge, vertex indices below `number_of_vertices`.
+  /// \param weights the weight of each edge (any sign; the matrix must be positive definite).
+  /// \param pinned the vertex whose row and column are taken out.
+  /// \param D the denominator of the solutions.
+  /// \return false as `factor()`, and if the sizes or indices do not match.
+  bool factor_pinned_laplacian(std::size_t number_of_vertices, const std::vector<std::array<int, 2> >& edges,
+                               const std::vector<double>& weights, int pinned, NT& D)
+  {
+    D = 1.;
+    State& s = *state_;
+    s.statistics = Hypre_amg_statistics();
+    if(!Mpi_environment::is_running() || !s.find_rank() || s.rank != 0)
+      return false;
+    const long long vertices = (long long)(number_of_vertices);
+    auto inside = [vertices](int v) { return v >= 0 && (long long)(v) < vertices; };
+    if(!(number_of_vertices >= 2 && edges.size() == weights.size() && inside(pinned) && valid_parameters()) ||
+       !std::all_of(edges.begin(), edges.end(), [&](const std::array<int, 2>& e) { return inside(e[0]) && inside(e[1]); }))
+      return false;
+    if(s.ranks > 1 && !s.command(Command::factor_pinned_laplacian))
+      return false;
+    const HYPRE_Int n = HYPRE_Int(number_of_vertices - 1);
+    auto row = [pinned](int v) { return v == pinned ? -1 : (v < pinned ? v : v - 1); };
+    {
+      // The graph of the rows, for their order.
+      std::vector<int> starts(std::size_t(n) + 1, 0), neighbours;
+      for(const std::array<int, 2>& e : edges)
+        if(row(e[0]) >= 0 && row(e[1]) >= 0 && e[0] != e[1])
+        {
+          ++starts[std::size_t(row(e[0])) + 1];
+          ++starts[std::size_t(row(e[1])) + 1];
+        }
+      for(std::size_t i = 0; i < std::size_t(n); ++i)
+        starts[i + 1] += starts[i];
+      neighbours.resize(std::size_t(starts.back()));
+      std::vector<int> next(starts.begin(), starts.end() - 1);
+      for(const std::array<int, 2>& e : edges)
+        if(row(e[0]) >= 0 && row(e[1]) >= 0 && e[0] != e[1])
+        {
+          neighbours[std::size_t(next[std::size_t(row(e[0]))]++)] = row(e[1]);
+          neighbours[std::size_t(next[std::size_t(row(e[1]))]++)] = row(e[0]);
+        }
+      s.order_rows(std::size_t(n), starts.data(), neighbours.data());
+    }
+    // Each rank's edges, rank by rank: the new rows of both ends (-1 for the
+    // pinned vertex), sent to the owner of each end.
+    auto owner = [&s](HYPRE_Int r) {
+      return int(std::upper_bound(s.offsets.begin(), s.offsets.end(), int(r)) - s.offsets.begin()) - 1;
+    };
+    std::vector<int> edge_counts(std::size_t(s.ranks), 0);
+    auto for_each_copy = [&](auto&& take) {
+      for(std::size_t e = 0; e < edges.size(); ++e)
+      {
+        const int a = row(edges[e][0]), b = row(edges[e][1]);
+        const HYPRE_Int ra = a < 0 ? -1 : s.new_index[std::size_t(a)], rb = b < 0 ? -1 : s.new_index[std::size_t(b)];
+        const int oa = ra < 0 ? -1 : owner(ra), ob = rb < 0 ? -1 : owner(rb);
+        if(oa >= 0)
+          take(oa, ra, rb, weights[e]);
+        if(ob >= 0 && ob != oa)
+          take(ob, ra, rb, weights[e]);
+      }
+    };
+    for_each_copy([&](int r, HYPRE_Int, HYPRE_Int, double) { ++edge_counts[std::size_t(r)]; });
+    std::vector<int> edge_offsets(std::size_t(s.ranks), 0);
+    for(int r = 1; r < s.ranks; ++r)
+      edge_offsets[std::size_t(r)] = edge_offsets[std::size_t(r - 1)] + edge_counts[std::size_t(r - 1)];
+    std::vector<HYPRE_Int> ends(2 * std::size_t(edge_offsets.back() + edge_counts.back()));
+    std::vector<double> edge_weights(ends.size() / 2);
+    {
+      std::vector<int> at(edge_offsets);
+      for_each_copy([&](int r, HYPRE_Int ra, HYPRE_Int rb, double w) {
+        const std::size_t k = std::size_t(at[std::size_t(r)]++);
+        ends[2 * k] = ra;
+        ends[2 * k + 1] = rb;
+        edge_weights[k] = w;
+      });
+    }
+    return s.set_up_from_edges(n, ends, edge_weights, edge_counts, tolerance_, max_iterations_, settings_);
   }
 
   /// Solves `A X = B` with the matrix of the last `factor()` (on rank 0).
@@ -289,6 +381,13 @@ public:
         std::vector<double> values;
         ok = s.set_up(0, row_sizes, columns, values, tolerance_, max_iterations_, settings_) && ok;
       }
+      else if(command == int(Command::factor_pinned_laplacian))
+      {
+        std::vector<HYPRE_Int> ends;
+        std::vector<double> weights;
+        std::vector<int> counts;
+        ok = s.set_up_from_edges(0, ends, weights, counts, tolerance_, max_iterations_, settings_) && ok;
+      }
       else
       {
         HYPRE_Int iterations = 0;
@@ -323,7 +422,13 @@ public:
   }
 
 private:
-  enum class Command : int { stop = 0, factor = 1, solve = 2, release = 3 };
+  enum class Command : int { stop = 0, factor = 1, solve = 2, release = 3, factor_pinned_laplacian = 4 };
+
+  bool valid_parameters() const
+  {
+    return tolerance_ > 0. && max_iterations_ >= 1 && settings_.strong_threshold > 0. &&
+           settings_.strong_threshold < 1. && settings_.interpolation_max_elements >= 0;
+  }
 
   // The hypre objects, shared by the copies of a traits object, and the
   // split of the rows over the ranks. Rows are renumbered (`new_index`) so
@@ -363,9 +468,8 @@ private:
     // are neighbours in the mesh near in memory, which hypre's setup and
     // V-cycles need (on a mesh numbered out of order they took 2.1 and 1.4
     // times as long without it; benchmark/RESULTS.md, "The AMG settings").
-    void order_rows(const Eigen::SparseMatrix<double>& m)
+    void order_rows(std::size_t n, const int* starts, const int* neighbours)
     {
-      const std::size_t n = std::size_t(m.rows());
       old_index.resize(n);
       std::vector<char> seen(n, 0);
       auto breadth_first = [&](HYPRE_Int root, std::size_t at) {
@@ -375,9 +479,9 @@ private:
         for(; head < at; ++head)
         {
           const HYPRE_Int row = old_index[head];
-          for(auto k = m.outerIndexPtr()[row]; k < m.outerIndexPtr()[row + 1]; ++k)
+          for(int k = starts[row]; k < starts[row + 1]; ++k)
           {
-            const HYPRE_Int j = HYPRE_Int(m.innerIndexPtr()[k]);
+            const HYPRE_Int j = HYPRE_Int(neighbours[k]);
             if(!seen[std::size_t(j)])
             {
               seen[std::size_t(j)] = 1;
@@ -412,15 +516,17 @@ private:
     }
 
     // Collective: rank 0 gives the rows (renumbered) of the whole matrix,
-    // the others empty arrays; each rank builds its part of hypre's matrix,
+    // the others empty arrays, or, with `rows_are_local`, each rank its own
+    // rows after share_ranges(); each rank builds its part of hypre's matrix,
     // vectors and solver. True only if every rank succeeded.
     bool set_up(HYPRE_Int n, std::vector<HYPRE_Int>& row_sizes, std::vector<HYPRE_Int>& columns,
-                std::vector<double>& values, double tolerance, int max_iterations, const Hypre_amg_settings& settings)
+                std::vector<double>& values, double tolerance, int max_iterations, const Hypre_amg_settings& settings,
+                bool rows_are_local = false)
     {
       release();
       statistics = Hypre_amg_statistics();
       bool ok = true;
-      if(ranks > 1)
+      if(ranks > 1 && !rows_are_local)
         ok = scatter_rows(n, row_sizes, columns, values);
       if(ok)
       {
@@ -439,6 +545,10 @@ private:
            HYPRE_IJMatrixSetRowSizes(matrix, row_sizes.data()) == 0 && HYPRE_IJMatrixInitialize(matrix) == 0 &&
            HYPRE_IJMatrixSetValues(matrix, local, row_sizes.data(), local_rows.data(), columns.data(), values.data()) == 0 &&
            HYPRE_IJMatrixAssemble(matrix) == 0 && HYPRE_IJMatrixGetObject(matrix, reinterpret_cast<void**>(&parcsr)) == 0;
+      // hypre holds its copy: the rows' memory goes before the hierarchy's.
+      std::vector<HYPRE_Int>().swap(row_sizes);
+      std::vector<HYPRE_Int>().swap(columns);
+      std::vector<double>().swap(values);
       ok = ok && create_vectors();
       if(ok)
       {
@@ -493,48 +603,149 @@ private:
       return true;
     }
 
+    // Collective: rank 0 tells every rank the number of rows, `n`, and the
+    // range of its own (first .. last).
+    bool share_ranges(HYPRE_Int& n)
+    {
+      long long rows = n;
+      bool ok = MPI_Bcast(&rows, 1, MPI_LONG_LONG, 0, communicator) == MPI_SUCCESS;
+      n = HYPRE_Int(rows);
+      int range[2] = {0, 0};
+      std::vector<int> ranges;
+      if(rank == 0)
+        for(int r = 0; r < ranks; ++r)
+        {
+          ranges.push_back(offsets[std::size_t(r)]);
+          ranges.push_back(offsets[std::size_t(r)] + counts[std::size_t(r)] - 1);
+        }
+      ok = ok && MPI_Scatter(ranges.data(), 2, MPI_INT, range, 2, MPI_INT, 0, communicator) == MPI_SUCCESS;
+      first = range[0];
+      last = range[1];
+      return ok;
+    }
+
+    // Collective: rank 0 sends each rank its `counts[r]` items of `items`
+    // (`width` values each, rank by rank); every rank gets its own in `items`.
+    template <class T>
+    bool scatter_items(std::vector<T>& items, const std::vector<int>& item_counts, int width, MPI_Datatype type)
+    {
+      int mine = 0;
+      std::vector<int> sizes, starts;
+      if(rank == 0)
+        for(int r = 0; r < ranks; ++r)
+        {
+          starts.push_back(r == 0 ? 0 : starts.back() + sizes.back());
+          sizes.push_back(width * item_counts[std::size_t(r)]);
+        }
+      bool ok = MPI_Scatter(sizes.data(), 1, MPI_INT, &mine, 1, MPI_INT, 0, communicator) == MPI_SUCCESS;
+      std::vector<T> my_items(static_cast<std::size_t>(mine));
+      ok = ok && MPI_Scatterv(items.data(), sizes.data(), starts.data(), type, my_items.data(), mine, type, 0,
+                              communicator) == MPI_SUCCESS;
+      items.swap(my_items);
+      return ok;
+    }
+
     // Rank 0 sends each rank its rows; every rank learns its range and gets its rows.
     bool scatter_rows(HYPRE_Int& n, std::vector<HYPRE_Int>& row_sizes, std::vector<HYPRE_Int>& columns,
                       std::vector<double>& values)
     {
       const MPI_Datatype index_type = sizeof(HYPRE_Int) == 8 ? MPI_LONG_LONG : MPI_INT;
-      long long rows = n;
-      bool ok = MPI_Bcast(&rows, 1, MPI_LONG_LONG, 0, communicator) == MPI_SUCCESS;
-      n = HYPRE_Int(rows);
-      int range[2] = {0, 0}, entries = 0;
-      std::vector<int> ranges, entry_counts, entry_offsets;
+      bool ok = share_ranges(n);
+      std::vector<int> entry_counts;
       if(rank == 0)
-      {
-        entry_counts.assign(std::size_t(ranks), 0);
-        entry_offsets.assign(std::size_t(ranks), 0);
         for(int r = 0; r < ranks; ++r)
         {
-          ranges.push_back(offsets[std::size_t(r)]);
-          ranges.push_back(offsets[std::size_t(r)] + counts[std::size_t(r)] - 1);
+          entry_counts.push_back(0);
           for(int i = offsets[std::size_t(r)]; i < offsets[std::size_t(r)] + counts[std::size_t(r)]; ++i)
-            entry_counts[std::size_t(r)] += int(row_sizes[std::size_t(i)]);
-          if(r > 0)
-            entry_offsets[std::size_t(r)] = entry_offsets[std::size_t(r - 1)] + entry_counts[std::size_t(r - 1)];
+            entry_counts.back() += int(row_sizes[std::size_t(i)]);
+        }
+      return ok && scatter_items(row_sizes, counts, 1, index_type) &&
+             scatter_items(columns, entry_counts, 1, index_type) && scatter_items(values, entry_counts, 1, MPI_DOUBLE);
+    }
+
+    // Collective: rank 0 gives the edges of every rank, rank by rank
+    // (`edge_counts`; the rows of both ends, -1 for the pinned vertex, in
+    // `ends`), the others empty arrays; each rank assembles its own rows
+    // from its edges, then set_up().
+    bool set_up_from_edges(HYPRE_Int n, std::vector<HYPRE_Int>& ends, std::vector<double>& weights,
+                           const std::vector<int>& edge_counts, double tolerance, int max_iterations,
+                           const Hypre_amg_settings& settings)
+    {
+      const MPI_Datatype index_type = sizeof(HYPRE_Int) == 8 ? MPI_LONG_LONG : MPI_INT;
+      bool ok = true;
+      if(ranks > 1)
+        ok = share_ranges(n) && scatter_items(ends, edge_counts, 2, index_type) &&
+             scatter_items(weights, edge_counts, 1, MPI_DOUBLE);
+      else
+      {
+        first = 0;
+        last = n - 1;
+      }
+      // This rank's rows: the diagonal first, then the other columns in
+      // increasing order, two edges joining the same rows summed.
+      const std::size_t local = std::size_t(std::max<HYPRE_Int>(last - first + 1, 0));
+      auto is_local = [this](HYPRE_Int r) { return r >= first && r <= last; };
+      std::vector<HYPRE_Int> row_sizes(local, 1), starts(local + 1, 0);
+      for(std::size_t k = 0; k < weights.size(); ++k)
+        for(int side = 0; side < 2; ++side)
+          if(is_local(ends[2 * k + side]) && ends[2 * k + 1 - side] >= 0)
+            ++starts[std::size_t(ends[2 * k + side] - first) + 1];
+      for(std::size_t i = 0; i < local; ++i)
+        starts[i + 1] += starts[i] + 1;
+      std::vector<HYPRE_Int> columns(std::size_t(starts.back()));
+      std::vector<double> values(columns.size(), 0.);
+      std::vector<HYPRE_Int> next(local);
+      for(std::size_t i = 0; i < local; ++i)
+      {
+        columns[std::size_t(starts[i])] = first + HYPRE_Int(i);
+        next[i] = starts[i] + 1;
+      }
+      for(std::size_t k = 0; k < weights.size(); ++k)
+        for(int side = 0; side < 2; ++side)
+        {
+          const HYPRE_Int r = ends[2 * k + side], c = ends[2 * k + 1 - side];
+          if(!is_local(r))
+            continue;
+          const std::size_t i = std::size_t(r - first);
+          values[std::size_t(starts[i])] += weights[k];
+          if(c >= 0)
+          {
+            columns[std::size_t(next[i])] = c;
+            values[std::size_t(next[i]++)] = -weights[k];
+          }
+        }
+      std::vector<HYPRE_Int>().swap(ends); // the edges are summed: their memory goes before hypre's copy
+      std::vector<double>().swap(weights);
+      // Each row's other columns sorted and merged in place: the merged
+      // entries are written at or before the ones still to be read.
+      std::size_t written = 0;
+      std::vector<std::pair<HYPRE_Int, double> > entries;
+      for(std::size_t i = 0; i < local; ++i)
+      {
+        columns[written] = columns[std::size_t(starts[i])];
+        values[written++] = values[std::size_t(starts[i])];
+        entries.clear();
+        for(HYPRE_Int k = starts[i] + 1; k < starts[i + 1]; ++k)
+          entries.emplace_back(columns[std::size_t(k)], values[std::size_t(k)]);
+        std::sort(entries.begin(), entries.end(),
+                  [](const std::pair<HYPRE_Int, double>& a, const std::pair<HYPRE_Int, double>& b) { return a.first < b.first; });
+        for(std::size_t k = 0; k < entries.size(); ++k)
+        {
+          if(k > 0 && entries[k].first == entries[k - 1].first)
+            values[written - 1] += entries[k].second;
+          else
+          {
+            columns[written] = entries[k].first;
+            values[written++] = entries[k].second;
+            ++row_sizes[i];
+          }
         }
       }
-      ok = ok && MPI_Scatter(ranges.data(), 2, MPI_INT, range, 2, MPI_INT, 0, communicator) == MPI_SUCCESS &&
-           MPI_Scatter(entry_counts.data(), 1, MPI_INT, &entries, 1, MPI_INT, 0, communicator) == MPI_SUCCESS;
-      first = range[0];
-      last = range[1];
-      std::vector<HYPRE_Int> my_sizes(std::size_t(std::max(last - first + 1, HYPRE_Int(0))));
-      std::vector<HYPRE_Int> my_columns(static_cast<std::size_t>(entries));
-      std::vector<double> my_values(static_cast<std::size_t>(entries));
-      ok = ok &&
-           MPI_Scatterv(row_sizes.data(), counts.data(), offsets.data(), index_type, my_sizes.data(),
-                        int(my_sizes.size()), index_type, 0, communicator) == MPI_SUCCESS &&
-           MPI_Scatterv(columns.data(), entry_counts.data(), entry_offsets.data(), index_type, my_columns.data(),
-                        entries, index_type, 0, communicator) == MPI_SUCCESS &&
-           MPI_Scatterv(values.data(), entry_counts.data(), entry_offsets.data(), MPI_DOUBLE, my_values.data(),
-                        entries, MPI_DOUBLE, 0, communicator) == MPI_SUCCESS;
-      row_sizes.swap(my_sizes);
-      columns.swap(my_columns);
-      values.swap(my_values);
-      return ok;
+      columns.resize(written);
+      values.resize(written);
+      std::vector<HYPRE_Int>().swap(starts);
+      std::vector<HYPRE_Int>().swap(next);
+      return set_up(n, row_sizes, columns, values, tolerance, max_iterations, settings, true) && ok;
     }
 
     // Collective: rank 0 gives the whole right-hand side b (new numbering)

@@ -35,12 +35,14 @@
 #include <CGAL/Global_conformal_parameterization/internal/second_thread.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Global_conformal_parameterization {
@@ -735,6 +737,16 @@ struct Has_lower_pattern_analysis<SolverTraits, std::void_t<
     decltype(std::declval<SolverTraits&>().solver().analyze_lower_pattern(
       Eigen::Index(), std::declval<const int*>(), std::declval<const int*>()))> >
   : Has_pattern_analysis<SolverTraits> {};
+
+// True when the solver traits assemble the pinned Laplacian themselves from
+// the edges and their weights (`Hypre_amg_solver_traits`, each MPI rank its
+// own rows): the pipeline then builds no matrix.
+template <class SolverTraits, class = void>
+struct Has_pinned_laplacian_assembly : std::false_type {};
+template <class SolverTraits>
+struct Has_pinned_laplacian_assembly<SolverTraits, std::void_t<decltype(std::declval<SolverTraits&>().factor_pinned_laplacian(
+    std::size_t(), std::declval<const std::vector<std::array<int, 2> >&>(), std::declval<const std::vector<double>&>(),
+    int(), std::declval<typename SolverTraits::NT&>()))> > : std::true_type {};
 
 // True when `solver.solver()` solves in place (`Cholmod_supernodal_llt`).
 template <class SolverTraits, class = void>

@@ -147,16 +147,26 @@ bool analyse_laplacian(const Indexed_mesh& m, int pinned, bool from_pattern, Sol
 // Factors the pinned Laplacian: its symbolic analysis (see
 // analyse_laplacian()), then `values_ready()`, which returns once the values
 // of `laplacian` are assembled, then the numeric factorization; a solver
-// without a separate analysis gets one factor() call. Times the symbolic part
-// and the whole into `timings`.
+// without a separate analysis gets one factor() call, and a solver that
+// assembles the Laplacian itself the edges and `star` instead of `laplacian`.
+// Times the symbolic part and the whole into `timings`.
 template <class SolverTraits, class ValuesReady>
 Laplacian_factorization<typename SolverTraits::NT>
 factor_laplacian(const Indexed_mesh& m, int pinned, bool from_pattern, ValuesReady values_ready,
-                 SolverTraits& solver, typename SolverTraits::Matrix& laplacian, Stage_timings& timings)
+                 SolverTraits& solver, typename SolverTraits::Matrix& laplacian, const std::vector<double>& star,
+                 Stage_timings& timings)
 {
   const auto clock = std::chrono::steady_clock::now();
   Laplacian_factorization<typename SolverTraits::NT> result;
-  if constexpr(Has_pattern_analysis<SolverTraits>::value)
+  if constexpr(Has_pinned_laplacian_assembly<SolverTraits>::value)
+  {
+    (void)from_pattern;
+    (void)laplacian;
+    values_ready();
+    result.factored = solver.factor_pinned_laplacian(m.number_of_vertices, m.edge_vertices, star, pinned,
+                                                     result.denominator);
+  }
+  else if constexpr(Has_pattern_analysis<SolverTraits>::value)
   {
     const bool analysed = analyse_laplacian(m, pinned, from_pattern, solver, laplacian);
     timings.symbolic_factorization_ms = elapsed_ms(clock);
@@ -395,7 +405,13 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
   }
   timings.concurrent_topology = concurrent;
   timings.concurrent_assembly = concurrent && analyses_pattern_alone<SolverTraits>;
-  if(!timings.concurrent_assembly)
+  if constexpr(Has_pinned_laplacian_assembly<SolverTraits>::value)
+  {
+    // The solver assembles its rows from the edges: only the star here.
+    if(basis.star.size() != m.number_of_edges)
+      basis.star = hodge_star_1(m);
+  }
+  else if(!timings.concurrent_assembly)
     assemble();
 
   // Stage 2, the analysis from the pattern while the second thread assembles.
@@ -405,7 +421,7 @@ Error_code compute_holomorphic_basis(const Topology_data& topology, SolverTraits
       if(timings.concurrent_assembly)
         assembly_done.get();
     },
-    solver, laplacian, timings);
+    solver, laplacian, basis.star, timings);
 
   // The cocycles, for the right-hand sides.
   auto clock = std::chrono::steady_clock::now();
