@@ -109,6 +109,8 @@ def run(gcparam, mesh, solver, ranks, work):
     subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
     wall, rss = open(timing).read().split()[-2:]
     r = json.load(open(report))
+    os.remove(report)
+    os.remove(timing)
     t = r.get("timings_ms", {})
     return {"status": r.get("status"), "faces": r.get("input", {}).get("faces"), "genus": r.get("input", {}).get("genus"),
             "setup": t.get("factorization", float("nan")), "solves": t.get("solves", float("nan")),
