@@ -1,7 +1,8 @@
 // gcparam: global conformal parameterization of a triangle mesh of any genus.
 //
 //   gcparam INPUT [--report FILE.json] [--uv FILE.obj] [--form K | --form 're,im,...' | --form optimal]
-//           [--atlas] [--atlas-forms N] [--atlas-search-length L] [--geometry-image N PREFIX] [--auto-holes MAX]
+//           [--atlas] [--atlas-forms N] [--atlas-search-length L] [--atlas-separators both|straight|bent]
+//           [--geometry-image N PREFIX] [--auto-holes MAX]
 //           [--render FILE.png] [--render-uv FILE.png] [--picture-size PIXELS]
 //           [--repair] [--merge-points TOL] [--needle-ratio R] [--components largest|all]
 //           [--solver auto|ldlt|cg|cholmod|amg] [--laplacian cotangent|intrinsic-delaunay] [--exact-complex-structure]
@@ -40,8 +41,9 @@
 // refined at the zeros and along the handle separators); --geometry-image
 // resamples every chart on an N x N grid and writes PREFIX_chartK_positions.pfm,
 // _normals.pfm, _mask.pfm and the rebuilt mesh PREFIX_chartK.off. Both use
-// the most uniform form unless --form is given; --atlas-forms and
-// --atlas-search-length set the search's budget (Atlas_options). --auto-holes punches up to MAX
+// the most uniform form unless --form is given; --atlas-forms,
+// --atlas-search-length and --atlas-separators set the search's budget and
+// the shapes of separators it considers (Atlas_options). --auto-holes punches up to MAX
 // small holes where the map shrinks most, while that makes it more uniform
 // (Gu & Yau, section 6.2), and maps the punched mesh. --render draws the mesh
 // with a checkerboard from its UVs (a sphere map from longitude and latitude),
@@ -562,7 +564,8 @@ int run_atlas(const Forms& forms, const Eigen::VectorXcd& coefficients, const Op
   out["search"] = {{"forms_tried", atlas.search.forms_tried}, {"flat_triangles", atlas.search.flat_triangles},
                    {"flat_vertices_left", atlas.search.flat_vertices_left},
                    {"saddle_connections", atlas.search.saddle_connections},
-                   {"separator_pairs", atlas.search.separator_pairs}, {"pairs_tried", atlas.search.pairs_tried},
+                   {"separator_pairs", atlas.search.separator_pairs}, {"bent_pairs", atlas.search.bent_pairs},
+                   {"pairs_tried", atlas.search.pairs_tried},
                    {"search_length", atlas.search.search_length}};
   if(atlas.code != GCP::Error_code::OK)
   {
@@ -585,7 +588,8 @@ int run_atlas(const Forms& forms, const Eigen::VectorXcd& coefficients, const Op
   nlohmann::json separator_list = nlohmann::json::array();
   for(const auto& s : atlas.separators)
     separator_list.push_back({{"zeros", {s.first_zero, s.second_zero}}, {"edges", s.vertices.size()},
-                              {"segment", {s.segment.real(), s.segment.imag()}}, {"length", std::abs(s.segment)}});
+                              {"segment", {s.segment.real(), s.segment.imag()}}, {"length", std::abs(s.segment)},
+                              {"legs", s.legs.size()}});
   out["charts"] = chart_list;
   out["separators"] = separator_list;
   out["transition_residual"] = atlas.transition_residual;
@@ -1162,6 +1166,11 @@ int main(int argc, char** argv)
   app.add_option("--atlas-search-length", options.atlas_options.search_length,
                  "First reach of the atlas search, in square roots of the flat area (default 1; then doubled 3 times)")
     ->check(CLI::Range(1e-6, 1e3));
+  std::string atlas_separators = "both";
+  app.add_option("--atlas-separators", atlas_separators,
+                 "Handle separators the atlas search considers: both (straight, then bent ones where those fail; the "
+                 "default), straight or bent")
+    ->check(CLI::IsMember({"both", "straight", "bent"}));
   std::vector<std::string> geometry_image;
   app.add_option("--geometry-image", geometry_image,
                  "N PREFIX: resample each atlas chart on an N x N grid, write PREFIX_chartK_* files")
@@ -1218,7 +1227,10 @@ int main(int argc, char** argv)
   }
   options.angle_optimization =
     angle_optimization == "always" ? GCP::Angle_optimization::ALWAYS : GCP::Angle_optimization::WHEN_NEEDED;
-  for(const char* name : {"--form", "--atlas", "--atlas-forms", "--atlas-search-length", "--geometry-image",
+  options.atlas_options.separator_shapes = atlas_separators == "straight" ? GCP::Separator_shapes::STRAIGHT_ONLY
+                                           : atlas_separators == "bent"   ? GCP::Separator_shapes::BENT_ONLY
+                                                                          : GCP::Separator_shapes::STRAIGHT_THEN_BENT;
+  for(const char* name : {"--form", "--atlas", "--atlas-forms", "--atlas-search-length", "--atlas-separators", "--geometry-image",
                            "--exact-complex-structure", "--laplacian"})
     if(app.count(name) > 0)
       options.holomorphic_form_options.push_back(name);

@@ -1002,5 +1002,60 @@ TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")
   CHECK(failed.map.triangles.empty());
   INFO(failed.message);
   CHECK(failed.message.find("nor the 2 forms tried near it") != std::string::npos);
-  CHECK(failed.message.find("null-homologous pairs of saddle connections") != std::string::npos);
+  CHECK(failed.message.find("null-homologous pairs (0 of them bent") != std::string::npos);
+  GCP::Atlas_options no_shape;
+  no_shape.separator_shapes = GCP::Separator_shapes(7);
+  CHECK(eight_forms.conformal_atlas(eight_forms.most_uniform_form(), no_shape).code == GCP::Error_code::ERROR_WRONG_PARAMETER);
+}
+
+// Bent separators (two arcs with the same polygonal image) are what the
+// search adds where straight ones fail; on these meshes the straight ones
+// suffice, so the bent ones are tested alone. On botijo.obj they give the
+// atlas of the most uniform form itself, where the straight search needs
+// a second form.
+TEST_CASE("Bent separators alone: the atlas of genus 2, 3 and 5, the same on Polyhedron_3", "[atlas]")
+{
+  std::vector<std::string> paths{std::string(GCP_DATA_DIR) + "/eight.off", std::string(GCP_DATA_DIR) + "/double-torus.obj"};
+  for(const std::string name : {"3holes.off", "botijo.obj"})
+    if(!shared_mesh(name).empty())
+      paths.push_back(shared_mesh(name));
+  GCP::Atlas_options bent;
+  bent.separator_shapes = GCP::Separator_shapes::BENT_ONLY;
+  bent.forms_to_try = 1;
+  for(const std::string& path : paths)
+  {
+    INFO(path);
+    Surface_mesh sm;
+    REQUIRE(read_mesh(path, sm));
+    GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+    REQUIRE(forms.is_valid());
+    const Eigen::VectorXcd form = forms.most_uniform_form();
+    const auto atlas = forms.conformal_atlas(form, bent);
+    check_atlas(sm, atlas, forms.genus());
+    CHECK(atlas.search.bent_pairs == atlas.search.separator_pairs);
+    std::size_t bends = 0;
+    for(const auto& s : atlas.separators)
+    {
+      REQUIRE(s.legs.size() >= 2);
+      bends += s.legs.size() - 1;
+      std::complex<double> sum(0., 0.);
+      for(const auto& leg : s.legs)
+        sum += leg;
+      CHECK(std::abs(sum - s.segment) <= 1e-12 * std::abs(s.segment));
+    }
+    // Each bend of a half is a vertex of the map, beside the crossings.
+    CHECK(bends > 0);
+    if(path.find("3holes") == std::string::npos)
+      continue;
+    Polyhedron poly;
+    REQUIRE(CGAL::IO::read_polygon_mesh(path, poly));
+    GCP::Holomorphic_one_forms<Polyhedron> other(poly);
+    const auto same = other.conformal_atlas(form, GCP::parameters::separator_shapes(GCP::Separator_shapes::BENT_ONLY).forms_to_try(std::size_t(1)));
+    REQUIRE(same.code == GCP::Error_code::OK);
+    CHECK(same.map.triangles == atlas.map.triangles);
+    CHECK(same.map.corner_uv == atlas.map.corner_uv);
+    REQUIRE(same.separators.size() == atlas.separators.size());
+    for(std::size_t k = 0; k < same.separators.size(); ++k)
+      CHECK(same.separators[k].legs == atlas.separators[k].legs);
+  }
 }

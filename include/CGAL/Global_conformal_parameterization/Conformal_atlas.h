@@ -20,6 +20,21 @@ namespace CGAL {
 namespace Global_conformal_parameterization {
 
 /// \ingroup PkgGlobalConformalParameterizationAtlas
+/// Which handle separators the atlas search considers (see
+/// `Handle_separator`).
+enum class Separator_shapes
+{
+  /// Pairs of saddle connections at every search length, then, where they
+  /// give no atlas, bent pairs beside them at the longest length.
+  STRAIGHT_THEN_BENT,
+  /// Pairs of saddle connections only (the search of earlier versions).
+  STRAIGHT_ONLY,
+  /// Bent pairs only (at the longest search length): for comparison, and
+  /// for tests of the bent separators on meshes whose straight ones suffice.
+  BENT_ONLY
+};
+
+/// \ingroup PkgGlobalConformalParameterizationAtlas
 /// Parameters of the search for handle separators, and its budget. The
 /// search is deterministic: the same mesh and form give the same atlas.
 struct Atlas_options
@@ -37,6 +52,8 @@ struct Atlas_options
   /// budget above (or a zero of higher order), the search goes on with forms
   /// near it (see the manual), up to this many in all.
   std::size_t forms_to_try = 13;
+  /// Straight separators, bent ones, or both.
+  Separator_shapes separator_shapes = Separator_shapes::STRAIGHT_THEN_BENT;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -50,6 +67,7 @@ Atlas_options atlas_options(const NamedParameters& np)
   read_parameter(np, parameter_tags::search_doublings_t(), options.search_doublings);
   read_parameter(np, parameter_tags::candidates_per_separator_t(), options.candidates_per_separator);
   read_parameter(np, parameter_tags::forms_to_try_t(), options.forms_to_try);
+  read_parameter(np, parameter_tags::separator_shapes_t(), options.separator_shapes);
   return options;
 }
 } // namespace internal
@@ -83,15 +101,21 @@ struct Atlas_chart
 
 /// \ingroup PkgGlobalConformalParameterizationAtlas
 /// A handle separator: a closed curve through two zeros of the form, made of
-/// two saddle connections (straight segments of the flat metric between
-/// zeros) with the same image, which leave the first zero on its two sheets.
-/// It is cut exactly: its vertices are vertices of the atlas's map.
+/// two arcs from the first zero to the second with the same image point by
+/// point, which leave the first zero on its two sheets. The image is a
+/// straight segment (the arcs are saddle connections of the flat metric) or,
+/// where no straight pair will do, a polygonal line whose bends keep both
+/// arcs away from every zero. It is cut exactly: its vertices are vertices
+/// of the atlas's map.
 struct Handle_separator
 {
   std::size_t first_zero = 0;          ///< Where both halves start (a vertex of `Conformal_atlas::map`).
   std::size_t second_zero = 0;         ///< Where both halves end.
   std::vector<std::size_t> vertices;   ///< The closed path, from `first_zero` through `second_zero` and back.
   std::complex<double> segment;        ///< The image of each half: from the first zero to the second.
+  /// The image of each half as a polygonal line, bend to bend (their sum is
+  /// `segment`); one leg when the separator is straight.
+  std::vector<std::complex<double> > legs;
 };
 
 /// \ingroup PkgGlobalConformalParameterizationAtlas
@@ -108,7 +132,10 @@ struct Atlas_search
   /// triangulation (harmless: the listing passes them by).
   std::size_t flat_vertices_left = 0;
   std::size_t saddle_connections = 0; ///< Saddle connections listed between the zeros (each once).
-  std::size_t separator_pairs = 0;    ///< Null-homologous pairs among them: the candidate separators.
+  std::size_t separator_pairs = 0;    ///< Null-homologous pairs: the candidate separators.
+  /// Of `separator_pairs`, the bent ones (searched once the straight ones,
+  /// to the longest search length, give no atlas).
+  std::size_t bent_pairs = 0;
   std::size_t pairs_tried = 0;        ///< Pairs tried in the depth-first search.
   double search_length = 0.;          ///< The reach of the last search, in units of the square root of the flat area.
 };

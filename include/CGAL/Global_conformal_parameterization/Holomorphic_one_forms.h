@@ -509,7 +509,10 @@ public:
     Conformal_atlas<TriangleMesh> result;
     const bool good_options = options.search_doublings >= 0 && options.search_doublings <= 10 &&
                               options.search_length > 0. && std::isfinite(options.search_length) &&
-                              options.candidates_per_separator >= 1 && options.forms_to_try >= 1;
+                              options.candidates_per_separator >= 1 && options.forms_to_try >= 1 &&
+                              (options.separator_shapes == Separator_shapes::STRAIGHT_THEN_BENT ||
+                               options.separator_shapes == Separator_shapes::STRAIGHT_ONLY ||
+                               options.separator_shapes == Separator_shapes::BENT_ONLY);
     Eigen::VectorXcd form;
     result.code = checked_combination(coefficients, form);
     if(result.code != Error_code::OK)
@@ -522,7 +525,7 @@ public:
       result.code = Error_code::ERROR_WRONG_PARAMETER;
       result.message = is_bordered() ? "the conformal atlas is defined for closed meshes"
                                      : "Atlas_options out of range (search length > 0, search doublings 0 to 10, "
-                                       "candidates >= 1, forms >= 1)";
+                                       "candidates >= 1, forms >= 1, a Separator_shapes value)";
       return result;
     }
     const std::size_t forms = genus() == 1 ? 1 : options.forms_to_try;
@@ -544,6 +547,7 @@ public:
       result.search.flat_vertices_left = atlas.report.flat_vertices_left;
       result.search.saddle_connections = atlas.report.saddle_connections;
       result.search.separator_pairs = atlas.report.pairs;
+      result.search.bent_pairs = atlas.report.bent_pairs;
       result.search.pairs_tried = atlas.report.tried;
       result.search.search_length = atlas.report.search_length;
       if(!failure.empty())
@@ -559,11 +563,12 @@ public:
       for(const internal::Separator_data& s : atlas.separators)
       {
         Handle_separator separator;
-        separator.first_zero = std::size_t(s.halves[0].from);
-        separator.second_zero = std::size_t(s.halves[0].to);
+        separator.first_zero = std::size_t(s.from);
+        separator.second_zero = std::size_t(s.to);
         for(int v : s.vertices)
           separator.vertices.push_back(std::size_t(v));
-        separator.segment = s.halves[0].holonomy;
+        separator.segment = s.holonomy;
+        separator.legs = s.legs;
         result.separators.push_back(separator);
       }
       result.transition_residual = atlas.transition_residual;

@@ -29,6 +29,7 @@
   X(search_doublings_t, search_doublings)                                                                             \
   X(candidates_per_separator_t, candidates_per_separator)                                                             \
   X(forms_to_try_t, forms_to_try)                                                                                     \
+  X(separator_shapes_t, separator_shapes)                                                                             \
   X(angle_optimization_t, angle_optimization)                                                                         \
   X(max_optimization_steps_t, max_optimization_steps)                                                                 \
   X(optimization_tolerance_t, optimization_tolerance)                                                                 \
@@ -130,6 +131,7 @@ void read_parameter(const NamedParameters& np, Tag tag, Field& field)
 /// | `search_doublings` | `int` | 3 | the same |
 /// | `candidates_per_separator` | `std::size_t` | 400 | the same |
 /// | `forms_to_try` | `std::size_t` | 13 | the same |
+/// | `separator_shapes` | `Separator_shapes` | `STRAIGHT_THEN_BENT` | the same |
 /// | `angle_optimization` | `Angle_optimization` | `WHEN_NEEDED` | `conformal_map_to_sphere()`, `conformal_map_to_disk()` |
 /// | `max_optimization_steps` | `int` | 100 | the same |
 /// | `optimization_tolerance` | `double` | 1e-7 | the same |

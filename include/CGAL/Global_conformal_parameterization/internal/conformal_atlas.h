@@ -65,8 +65,10 @@ struct Saddle_connection
 
 struct Separator_data
 {
-  Saddle_connection halves[2];      // both from the first zero to the second
-  std::vector<int> vertices;        // the closed path of the cut map: first zero, ..., second zero, ..., back
+  int from = no_index, to = no_index; // the first zero and the second
+  Complex holonomy;                   // of each half
+  std::vector<Complex> legs;          // the image of each half, bend to bend (one leg when straight)
+  std::vector<int> vertices;          // the closed path of the cut map: first zero, ..., second zero, ..., back
 };
 
 struct Atlas_search_report
@@ -76,6 +78,7 @@ struct Atlas_search_report
   std::size_t flat_vertices_left = 0; // in it, not zeros
   std::size_t saddle_connections = 0; // listed on it, each once
   std::size_t pairs = 0;              // null-homologous pairs (separator candidates)
+  std::size_t bent_pairs = 0;         // of them, pairs of bent arcs (Flat_triangulation::parallel_arcs)
   std::size_t tried = 0;              // pairs tried in the depth-first search
   std::size_t found = 0;              // most separators held at once
   double search_length = 0.;          // in units of the square root of the flat area

@@ -221,6 +221,43 @@ private:
   // ---------------------------------------------------------------------
   // Straight lines.
 
+  // A point of the map inside face `face`: its position in the face's
+  // frame and its barycentric coordinates in the face's parent.
+  struct Map_point
+  {
+    int face = no_index;
+    Complex uv;
+    std::array<double, 3> barycentric{{0., 0., 0.}};
+    double least_weight = 0.; // its smallest barycentric coordinate in `face`
+  };
+
+  Map_point map_point(int f, Complex x) const
+  {
+    Map_point m;
+    m.face = f;
+    m.uv = x;
+    const Complex u0 = map_.uv(3 * f), u1 = map_.uv(3 * f + 1), u2 = map_.uv(3 * f + 2);
+    const double area = cross2(u1 - u0, u2 - u0);
+    const double w[3] = {cross2(u1 - x, u2 - x) / area, cross2(u2 - x, u0 - x) / area, cross2(u0 - x, u1 - x) / area};
+    m.least_weight = std::min({w[0], w[1], w[2]});
+    for(int k = 0; k < 3; ++k)
+    {
+      const std::array<double, 3> c = map_.barycentric(3 * f + k);
+      for(int i = 0; i < 3; ++i)
+        m.barycentric[std::size_t(i)] += w[k] * c[std::size_t(i)];
+    }
+    return m;
+  }
+
+  // A straight piece of a path inside one face: its ends in the face's
+  // frame (x, y) and in barycentric coordinates of the face's parent.
+  struct Face_piece
+  {
+    int face;
+    Complex x, y;
+    std::array<double, 3> bx, by;
+  };
+
   struct Step
   {
     int halfedge;      // crossed, of the face being left (source right of the line, target left)
@@ -236,12 +273,20 @@ private:
   // `near` of b (then *end is its developed position: a long line passes
   // near the same zero more than once), or at any vertex exactly on the line.
   Walk_end walk(int start, Complex b, double length, int target, double near, std::vector<Step>& steps,
-                Complex* end) const
+                Complex* end, Map_point* stop = nullptr) const
   {
     const Complex a = map_.uv(start);
     const int x = map_.target(start), y = map_.source(Indexed_mesh::prev(start));
     const Complex px = map_.uv(Indexed_mesh::next(start)), py = map_.uv(Indexed_mesh::prev(start));
     const int ox = orientation_sign(a, b, px), oy = orientation_sign(a, b, py);
+    // The target at the other end of an edge of the corner: the segment is
+    // that edge (a bend made a vertex in the face of the one before is).
+    for(const std::pair<int, Complex>& end_of_edge : {std::make_pair(x, px), std::make_pair(y, py)})
+      if(end_of_edge.first == target && std::abs(end_of_edge.second - b) <= near)
+      {
+        *end = end_of_edge.second;
+        return TARGET_REACHED;
+      }
     if(ox == 0 || oy == 0)
     {
       const int v = ox == 0 ? x : y;
@@ -254,8 +299,40 @@ private:
     }
     if(!(ox < 0 && oy > 0))
       return STOPPED;
+    return walk_across(a, b, length, target, near, Indexed_mesh::next(start), steps, end, stop);
+  }
+
+  // The same line from point `from` inside its face, towards b (both in the
+  // frame of that face); when the length is reached, *stop is the point
+  // there (if not null).
+  Walk_end walk(const Map_point& from, Complex b, double length, int target, double near, std::vector<Step>& steps,
+                Complex* end, Map_point* stop) const
+  {
+    const Complex a = from.uv;
+    int exit = no_index;
+    for(int h = 3 * from.face; h < 3 * from.face + 3; ++h)
+    {
+      const Complex p = map_.uv(h);
+      const int o = orientation_sign(a, b, p);
+      if(map_.source(h) == target && std::abs(p - b) <= near)
+      {
+        *end = p;
+        return TARGET_REACHED;
+      }
+      if(o == 0)
+        return VERTEX_HIT;
+      if(o < 0 && orientation_sign(a, b, map_.uv(Indexed_mesh::next(h))) > 0)
+        exit = h;
+    }
+    return exit == no_index ? STOPPED : walk_across(a, b, length, target, near, exit, steps, end, stop);
+  }
+
+  // The walk from the face of halfedge `exit`, which the line from a
+  // towards b leaves across it.
+  Walk_end walk_across(Complex a, Complex b, double length, int target, double near, int exit, std::vector<Step>& steps,
+                       Complex* end, Map_point* stop) const
+  {
     const Complex d = (b - a) / std::abs(b - a);
-    int exit = Indexed_mesh::next(start);
     Complex shift(0., 0.);
     for(std::size_t guard = 0; guard < 4 * map_.number_of_faces() + 8; ++guard)
     {
@@ -263,7 +340,11 @@ private:
       const double sp = cross2(d, p - a), sq = cross2(d, q - a);
       const Complex crossing = p + (sp / (sp - sq)) * (q - p);
       if(std::real((crossing - a) * std::conj(d)) >= length)
+      {
+        if(stop != nullptr)
+          *stop = map_point(Indexed_mesh::face_of(exit), a + length * d - shift);
         return LENGTH_REACHED;
+      }
       steps.push_back(Step{exit, p, q});
       const int t = map_.twin(exit);
       if(t == no_index)
@@ -292,15 +373,23 @@ private:
   {
     std::vector<Step> steps;
     Complex end;
-    const Complex a = map_.uv(start);
+    Complex a = map_.uv(start);
     if(walk(start, a + s, std::abs(s) * (1. + 1e-6) + 1e-300, to, 1e-6 * std::abs(s), steps, &end) != TARGET_REACHED)
       return false;
     // The exact check, on the segment from a to the end.
-    const Complex b = end;
+    Complex b = end;
     if(steps.empty())
     {
-      if(orientation_sign(a, b, map_.uv(Indexed_mesh::next(start))) != 0)
-        return false;
+      // An edge: from the corner of the face on its left.
+      if(map_.target(start) != to)
+      {
+        const int t = map_.twin(Indexed_mesh::prev(start));
+        if(t == no_index || map_.target(t) != to)
+          return false;
+        start = t;
+        a = map_.uv(start);
+        b = map_.uv(Indexed_mesh::next(start));
+      }
     }
     else if(!(orientation_sign(a, b, map_.uv(Indexed_mesh::next(start))) < 0 &&
               orientation_sign(a, b, map_.uv(Indexed_mesh::prev(start))) > 0))
@@ -373,9 +462,15 @@ private:
   // ---------------------------------------------------------------------
   // The search.
 
+  // A separator candidate: two halves from the first zero to the second
+  // with the same image, `legs` from bend to bend (one leg: a pair of
+  // saddle connections).
   struct Pair
   {
-    Saddle_connection halves[2];
+    std::vector<Complex> legs;
+    std::vector<Saddle_connection> traced[2]; // each half leg by leg, once its bends are vertices of the map
+    std::vector<Map_point> bends[2];          // where the halves bend, until then
+    std::vector<Face_piece> pieces[2];
     double length;
     std::size_t zeros[2]; // indices into zeros_ of the first and second zero
   };
@@ -385,11 +480,19 @@ private:
     return std::size_t(std::find(zeros_.begin(), zeros_.end(), v) - zeros_.begin());
   }
 
-  // The saddle connections from zero v to `to` with holonomy s (up to
-  // round-off), traced on the map from every corner of v that holds the
-  // direction of s: one per sheet of v (on each sheet, the first corner
-  // that traces it).
-  void trace_on_each_sheet(int v, int to, Complex s, std::vector<Saddle_connection>& out) const
+  // Whether corner h holds direction s (up to round-off).
+  bool holds(int h, Complex s) const
+  {
+    const Complex a = map_.uv(h), e1 = map_.uv(Indexed_mesh::next(h)) - a, e2 = map_.uv(Indexed_mesh::prev(h)) - a;
+    const double slack = 1e-9 * std::abs(s);
+    return !(cross2(e1, s) < -slack * std::abs(e1) || cross2(s, e2) < -slack * std::abs(e2));
+  }
+
+  // Calls leave(h) for the corners of v that hold direction s, in order,
+  // until one per sheet of v has returned true (on each sheet, the first
+  // corner that gets somewhere from there).
+  template <class Leave>
+  void on_each_sheet(int v, Complex s, Leave leave) const
   {
     std::vector<int> corners;
     std::vector<double> position; // where each corner starts, as an angle around v
@@ -398,26 +501,194 @@ private:
     for(std::size_t i = 0; i < corners.size(); ++i)
       position[i + 1] = position[i] + corner_angle(corners[i]);
     const double total = position.back();
-    std::vector<double> sheet; // the angles of the connections found
-    out.clear();
+    std::vector<double> sheet; // the angles of the directions that got somewhere
     for(std::size_t i = 0; i < corners.size(); ++i)
     {
       const int h = corners[i];
-      const Complex a = map_.uv(h), e1 = map_.uv(Indexed_mesh::next(h)) - a, e2 = map_.uv(Indexed_mesh::prev(h)) - a;
-      const double slack = 1e-9 * std::abs(s);
-      if(cross2(e1, s) < -slack * std::abs(e1) || cross2(s, e2) < -slack * std::abs(e2))
+      if(!holds(h, s))
         continue;
-      const double at = position[i] + std::max(0., std::arg(s / e1));
+      const double at = position[i] + std::max(0., std::arg(s / (map_.uv(Indexed_mesh::next(h)) - map_.uv(h))));
       if(std::any_of(sheet.begin(), sheet.end(), [&](double x) {
            const double d = std::fmod(std::abs(x - at), total);
            return std::min(d, total - d) < 1.;
          }))
         continue;
-      Saddle_connection sc;
-      if(trace(h, to, s, sc))
-      {
-        out.push_back(sc);
+      if(leave(h))
         sheet.push_back(at);
+    }
+  }
+
+  // The saddle connections from zero v to `to` with holonomy s (up to
+  // round-off), traced on the map from every corner of v that holds the
+  // direction of s: one per sheet of v.
+  void trace_on_each_sheet(int v, int to, Complex s, std::vector<Saddle_connection>& out) const
+  {
+    out.clear();
+    on_each_sheet(v, s, [&](int h) {
+      Saddle_connection sc;
+      if(!trace(h, to, s, sc))
+        return false;
+      out.push_back(sc);
+      return true;
+    });
+  }
+
+  std::vector<Face_piece> pieces(const Saddle_connection& sc) const
+  {
+    std::vector<Face_piece> out;
+    for_each_piece(sc, [&](int f, const std::array<double, 3>& x, const std::array<double, 3>& y, Complex ux, Complex uy) {
+      out.push_back(Face_piece{f, ux, uy, x, y});
+    });
+    return out;
+  }
+
+  // Walks `legs` from corner `start` (the last to `to`), noting the pieces
+  // of the path, its bends and its cocycle integrals; false where it does
+  // not get there or bends within 1e-9 of an edge.
+  bool walk_legs(int start, const std::vector<Complex>& legs, int to, std::vector<Face_piece>& path,
+                 std::vector<Map_point>& bends, std::vector<double>& homology) const
+  {
+    path.clear();
+    bends.clear();
+    homology.assign(integrals_.size(), 0.);
+    Face_piece in{Indexed_mesh::face_of(start), map_.uv(start), map_.uv(start), map_.barycentric(start),
+                  map_.barycentric(start)};
+    std::vector<Step> steps;
+    for(std::size_t i = 0; i < legs.size(); ++i)
+    {
+      const bool last = i + 1 == legs.size();
+      const double length = std::abs(legs[i]);
+      const Complex a = in.x, b = a + legs[i];
+      steps.clear();
+      Complex end;
+      Map_point stop;
+      const int target = last ? to : no_index;
+      const double reach = last ? length * (1. + 1e-6) : length, near = 1e-6 * length;
+      const Walk_end e = i == 0 ? walk(start, b, reach, target, near, steps, &end, &stop)
+                                : walk(bends.back(), b, reach, target, near, steps, &end, &stop);
+      if(e != (last ? TARGET_REACHED : LENGTH_REACHED))
+        return false;
+      for(const Step& st : steps)
+      {
+        const double sp = cross2(b - a, st.p - a), sq = cross2(b - a, st.q - a), t = sp / (sp - sq);
+        const int h = st.halfedge, n = Indexed_mesh::next(h), w = map_.twin(h);
+        in.y = map_.uv(h) + t * (map_.uv(n) - map_.uv(h));
+        in.by = lerp(map_.barycentric(h), map_.barycentric(n), t);
+        path.push_back(in);
+        in.face = Indexed_mesh::face_of(w);
+        in.x = map_.uv(w) + (1. - t) * (map_.uv(Indexed_mesh::next(w)) - map_.uv(w));
+        in.bx = lerp(map_.barycentric(w), map_.barycentric(Indexed_mesh::next(w)), 1. - t);
+      }
+      if(last)
+      {
+        int corner = no_index;
+        for(int h = 3 * in.face; h < 3 * in.face + 3; ++h)
+          if(map_.source(h) == to)
+            corner = h;
+        if(corner == no_index)
+          return false;
+        in.y = map_.uv(corner);
+        in.by = map_.barycentric(corner);
+      }
+      else
+      {
+        if(stop.face != in.face || !(stop.least_weight > 1e-9))
+          return false;
+        in.y = stop.uv;
+        in.by = stop.barycentric;
+        bends.push_back(stop);
+      }
+      path.push_back(in);
+      in.x = in.y;
+      in.bx = in.by;
+    }
+    for(const Face_piece& piece : path)
+      integrals_.add(map_.parent(piece.face), piece.bx, piece.by, homology);
+    return true;
+  }
+
+  static bool meet(Complex x, Complex y, Complex u, Complex v)
+  {
+    return orientation_sign(x, y, u) * orientation_sign(x, y, v) <= 0 &&
+           orientation_sign(u, v, x) * orientation_sign(u, v, y) <= 0;
+  }
+
+  // Whether the halves of a bent pair meet each other or themselves
+  // (pieces that follow each other, and the first and last pieces of the
+  // two halves, which share a zero, excepted).
+  bool crosses_itself(const Pair& p) const
+  {
+    std::vector<std::tuple<int, int, std::size_t> > order; // (face, half, piece)
+    for(int k = 0; k < 2; ++k)
+      for(std::size_t i = 0; i < p.pieces[k].size(); ++i)
+        order.emplace_back(p.pieces[k][i].face, k, i);
+    std::sort(order.begin(), order.end());
+    for(std::size_t i = 0; i < order.size(); ++i)
+      for(std::size_t j = i + 1; j < order.size() && std::get<0>(order[j]) == std::get<0>(order[i]); ++j)
+      {
+        const int k = std::get<1>(order[i]), l = std::get<1>(order[j]);
+        const std::size_t a = std::get<2>(order[i]), b = std::get<2>(order[j]);
+        if(k == l && (a + 1 == b || b + 1 == a))
+          continue;
+        if(k != l && ((a == 0 && b == 0) || (a + 1 == p.pieces[k].size() && b + 1 == p.pieces[l].size())))
+          continue;
+        const Face_piece &x = p.pieces[k][a], &y = p.pieces[l][b];
+        if(meet(x.x, x.y, y.x, y.y))
+          return true;
+      }
+    return false;
+  }
+
+  // The bent pairs between zeros, up to `reach` (their image's length) and
+  // `max_cells` cells of the search from each zero, null-homologous and
+  // crossing neither each other nor themselves (Flat_triangulation::parallel_arcs).
+  void bent_candidates(const Flat_triangulation& flat, double reach, std::vector<Pair>& pairs,
+                       Atlas_search_report& report) const
+  {
+    std::vector<Flat_triangulation::Parallel_arcs> found;
+    std::vector<Face_piece> path;
+    std::vector<Map_point> bends;
+    std::vector<double> homology;
+    std::vector<long long> n;
+    for(std::size_t z = 0; z < zeros_.size(); ++z)
+    {
+      found.clear();
+      flat.parallel_arcs(zeros_[z], reach, std::sqrt(flat_area_), max_cells,
+                         [&](const Flat_triangulation::Parallel_arcs& arcs) {
+                           if(zero_index(arcs.to) > z)
+                             found.push_back(arcs);
+                         });
+      for(const Flat_triangulation::Parallel_arcs& arcs : found)
+      {
+        Pair p;
+        std::vector<double> halves[2];
+        int count = 0;
+        on_each_sheet(zeros_[z], arcs.legs[0], [&](int h) {
+          if(count == 2 || !walk_legs(h, arcs.legs, arcs.to, path, bends, homology))
+            return false;
+          p.pieces[count] = path;
+          p.bends[count] = bends;
+          halves[count] = homology;
+          ++count;
+          return true;
+        });
+        if(count != 2)
+          continue;
+        std::vector<double> loop(integrals_.size());
+        for(std::size_t k = 0; k < loop.size(); ++k)
+          loop[k] = halves[0][k] - halves[1][k];
+        if(!Cocycle_integrals::round(loop, n) || std::any_of(n.begin(), n.end(), [](long long x) { return x != 0; }))
+          continue;
+        if(crosses_itself(p))
+          continue;
+        p.legs = arcs.legs;
+        p.length = 0.;
+        for(const Complex& leg : arcs.legs)
+          p.length += std::abs(leg);
+        p.zeros[0] = z;
+        p.zeros[1] = zero_index(arcs.to);
+        pairs.push_back(p);
+        ++report.bent_pairs;
       }
     }
   }
@@ -466,8 +737,12 @@ private:
           if(!Cocycle_integrals::round(loop, n) || std::any_of(n.begin(), n.end(), [](long long x) { return x != 0; }))
             continue;
           Pair p;
-          p.halves[0] = traced[0];
-          p.halves[1] = traced[1];
+          p.legs.assign(1, found[i].holonomy);
+          for(int k = 0; k < 2; ++k)
+          {
+            p.traced[k].assign(1, traced[std::size_t(k)]);
+            p.pieces[k] = pieces(traced[std::size_t(k)]);
+          }
           p.length = 0.5 * (traced[0].length() + traced[1].length());
           p.zeros[0] = z;
           p.zeros[1] = zero_index(found[i].to);
@@ -491,10 +766,9 @@ private:
                               pairs[p].zeros[1] == pairs[q].zeros[0] || pairs[p].zeros[1] == pairs[q].zeros[1];
     std::unordered_map<int, std::vector<std::tuple<std::size_t, Complex, Complex> > > chords; // face -> pieces
     for(std::size_t p = 0; p < m; ++p)
-      for(const Saddle_connection& half : pairs[p].halves)
-        for_each_piece(half, [&](int f, const std::array<double, 3>&, const std::array<double, 3>&, Complex x, Complex y) {
-          chords[f].emplace_back(p, x, y);
-        });
+      for(const std::vector<Face_piece>& half : pairs[p].pieces)
+        for(const Face_piece& piece : half)
+          chords[piece.face].emplace_back(p, piece.x, piece.y);
     for(const auto& in_face : chords)
     {
       const auto& c = in_face.second;
@@ -504,9 +778,7 @@ private:
           const std::size_t p = std::get<0>(c[i]), q = std::get<0>(c[j]);
           if(conflict[p * m + q])
             continue;
-          const Complex x = std::get<1>(c[i]), y = std::get<2>(c[i]), u = std::get<1>(c[j]), v = std::get<2>(c[j]);
-          if(orientation_sign(x, y, u) * orientation_sign(x, y, v) <= 0 &&
-             orientation_sign(u, v, x) * orientation_sign(u, v, y) <= 0)
+          if(meet(std::get<1>(c[i]), std::get<2>(c[i]), std::get<1>(c[j]), std::get<2>(c[j])))
             conflict[p * m + q] = conflict[q * m + p] = 1;
         }
     }
@@ -584,11 +856,25 @@ private:
     r.flat_triangles = flat.number_of_faces();
     r.flat_vertices_left = flat.flat_vertices_left();
     const std::vector<char> all(zeros_.size(), 1);
-    double reach = options_.search_length;
-    for(int attempt = 0; attempt <= options_.search_doublings; ++attempt, reach *= 2.)
+    // The straight pairs at every length, then the bent ones with the
+    // straight ones of the longest length (Atlas_options::separator_shapes).
+    const Separator_shapes shapes = options_.separator_shapes;
+    const int doublings = options_.search_doublings;
+    for(int attempt = 0; attempt <= doublings + 1; ++attempt)
     {
+      const bool bent = attempt > doublings;
+      if((bent && shapes == Separator_shapes::STRAIGHT_ONLY) || (!bent && shapes == Separator_shapes::BENT_ONLY))
+        continue;
+      const double reach = std::ldexp(options_.search_length, std::min(attempt, doublings));
       r.saddle_connections = 0;
-      std::vector<Pair> pairs = separator_candidates(flat, reach * unit, all, r);
+      std::vector<Pair> pairs;
+      if(shapes != Separator_shapes::BENT_ONLY)
+        pairs = separator_candidates(flat, reach * unit, all, r);
+      if(bent)
+      {
+        bent_candidates(flat, reach * unit, pairs, r);
+        std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.length < b.length; });
+      }
       if(pairs.size() > max_pairs)
         pairs.resize(max_pairs);
       r.pairs = pairs.size();
@@ -607,36 +893,117 @@ private:
       }
     }
     atlas.failure = "no " + std::to_string(g - 1) + " disjoint handle separators among " + std::to_string(r.pairs) +
-                    " null-homologous pairs of saddle connections (from " + std::to_string(r.saddle_connections) +
+                    " null-homologous pairs (" + std::to_string(r.bent_pairs) + " of them bent; the straight ones from " +
+                    std::to_string(r.saddle_connections) +
                     " saddle connections up to " + std::to_string(r.search_length) +
                     " times the square root of the flat area; " + std::to_string(r.tried) +
                     " pairs tried, at most " + std::to_string(r.found) + " held at once)";
     return false;
   }
 
+  // Makes the bends of the separators found vertices of the map (each
+  // splits the face it is in into three), then traces every separator
+  // again, leg by leg between vertices, with the exact checks of trace().
+  bool make_bends_vertices()
+  {
+    std::unordered_map<int, std::vector<int> > split; // face the bend was found in -> the faces it is now
+    std::vector<int> chain[2];
+    for(Pair& p : accepted_)
+    {
+      for(int k = 0; k < 2; ++k)
+      {
+        chain[k].assign(1, zeros_[p.zeros[0]]);
+        for(const Map_point& bend : p.bends[k])
+        {
+          std::vector<int>& faces = split[bend.face];
+          if(faces.empty())
+            faces.push_back(bend.face);
+          auto inside = std::find_if(faces.begin(), faces.end(), [&](int f) {
+            for(int h = 3 * f; h < 3 * f + 3; ++h)
+              if(orientation_sign(map_.uv(h), map_.uv(Indexed_mesh::next(h)), bend.uv) <= 0)
+                return false;
+            return true;
+          });
+          if(inside == faces.end())
+          return false;
+          const int f = *inside;
+          const Map_point at = map_point(f, bend.uv);
+          const int v = map_.add_vertex();
+          std::vector<Refined_map::Triangle> triangles;
+          for(int h = 3 * f; h < 3 * f + 3; ++h)
+          {
+            const int n = Indexed_mesh::next(h);
+            triangles.push_back(Refined_map::Triangle{{{map_.source(h), map_.source(n), v}},
+                                                      {{map_.uv(h), map_.uv(n), bend.uv}},
+                                                      {{map_.barycentric(h), map_.barycentric(n), at.barycentric}},
+                                                      map_.parent(f)});
+          }
+          faces.erase(inside);
+          for(int g : map_.retriangulate(std::vector<int>(1, f), triangles))
+            faces.push_back(g);
+          chain[k].push_back(v);
+        }
+        chain[k].push_back(zeros_[p.zeros[1]]);
+      }
+      p.bends[0].clear();
+      p.bends[1].clear();
+      p.traced[0].clear();
+      p.traced[1].clear();
+      std::vector<int> corners;
+      for(int k = 0; k < 2; ++k)
+        for(std::size_t i = 0; i < p.legs.size(); ++i)
+        {
+          map_.corners_around(chain[k][i], corners);
+          bool traced = false;
+          for(std::size_t c = 0; c < corners.size() && !traced; ++c)
+          {
+            const int h = corners[c];
+            if(!holds(h, p.legs[i]) || (k == 1 && i == 0 && h == p.traced[0].front().start))
+              continue;
+            Saddle_connection sc;
+            traced = trace(h, chain[k][i + 1], p.legs[i], sc);
+            if(traced)
+              p.traced[k].push_back(sc);
+          }
+          if(!traced)
+          return false;
+        }
+    }
+    return true;
+  }
+
   // Cuts the map exactly along both halves of every separator and blocks
   // the edges of the cut.
   bool cut_separators(Atlas_data& atlas)
   {
+    if(std::any_of(accepted_.begin(), accepted_.end(), [](const Pair& p) { return p.legs.size() > 1; }) &&
+       !make_bends_vertices())
+    {
+      atlas.failure = "a bent handle separator cannot be traced again through its bends";
+      return false;
+    }
     Segment_cutter cutter(map_);
     std::vector<std::vector<int> > paths;
+    int k = 0;
     for(std::size_t i = 0; i < accepted_.size(); ++i)
       for(int half = 0; half < 2; ++half)
       {
-        const Saddle_connection& sc = accepted_[i].halves[half];
-        const int k = int(2 * i) + half;
-        std::vector<int> path(1, sc.from);
-        int entry = sc.from;
-        for(std::size_t c = 0; c < sc.crossed.size(); ++c)
+        std::vector<int> path(1, zeros_[accepted_[i].zeros[0]]);
+        for(const Saddle_connection& sc : accepted_[i].traced[half])
         {
-          const int x = cutter.crossing(sc.crossed[c], sc.parameter[c], k);
-          cutter.chord(Indexed_mesh::face_of(sc.crossed[c]), entry, x);
-          path.push_back(x);
-          entry = x;
+          int entry = sc.from;
+          for(std::size_t c = 0; c < sc.crossed.size(); ++c)
+          {
+            const int x = cutter.crossing(sc.crossed[c], sc.parameter[c], k);
+            cutter.chord(Indexed_mesh::face_of(sc.crossed[c]), entry, x);
+            path.push_back(x);
+            entry = x;
+          }
+          if(!sc.crossed.empty()) // else the leg is an edge already
+            cutter.chord(Indexed_mesh::face_of(map_.twin(sc.crossed.back())), entry, sc.to);
+          path.push_back(sc.to);
+          ++k;
         }
-        if(!sc.crossed.empty())
-          cutter.chord(Indexed_mesh::face_of(map_.twin(sc.crossed.back())), entry, sc.to);
-        path.push_back(sc.to);
         paths.push_back(path);
       }
     if(!cutter.cut([&](int h) { return map_.uv(h); }))
@@ -649,8 +1016,11 @@ private:
     for(std::size_t i = 0; i < accepted_.size(); ++i)
     {
       Separator_data s;
-      s.halves[0] = accepted_[i].halves[0];
-      s.halves[1] = accepted_[i].halves[1];
+      s.from = zeros_[accepted_[i].zeros[0]];
+      s.to = zeros_[accepted_[i].zeros[1]];
+      s.legs = accepted_[i].legs;
+      for(const Complex& leg : s.legs)
+        s.holonomy += leg;
       const std::vector<int>& first = paths[2 * i];
       const std::vector<int>& second = paths[2 * i + 1];
       s.vertices = first;
@@ -862,12 +1232,12 @@ private:
     std::vector<int> corners;
     for(const Separator_data& s : atlas.separators)
     {
-      map_.corners_around(s.halves[0].from, corners);
+      map_.corners_around(s.from, corners);
       for(int h : corners)
         if(!centred && region[std::size_t(Indexed_mesh::face_of(h))] == r)
         {
           const Complex zero = map_.uv(h) + offset[std::size_t(Indexed_mesh::face_of(h))];
-          domain.origin = zero + 0.5 * s.halves[0].holonomy - 0.5 * (domain.first_side + domain.second_side);
+          domain.origin = zero + 0.5 * s.holonomy - 0.5 * (domain.first_side + domain.second_side);
           centred = true;
         }
     }
@@ -912,6 +1282,8 @@ private:
   std::vector<Pair> accepted_;      // the separators found
   // The shortest pairs kept for the search (their conflicts are a square table).
   static constexpr std::size_t max_pairs = 3000;
+  // The cells of the search for bent pairs from each zero.
+  static constexpr std::size_t max_cells = 30000;
   std::vector<char> blocked_;       // per halfedge of the cut map: on a separator
 };
 

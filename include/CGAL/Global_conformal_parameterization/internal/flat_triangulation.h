@@ -9,7 +9,11 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <array>
 #include <functional>
+#include <map>
+#include <set>
+#include <tuple>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -61,6 +65,7 @@ public:
     for(std::size_t v = 0; v < out_.size(); ++v)
       out_[v] = map.vertex_out(int(v));
     remove_flat_vertices();
+    make_delaunay();
   }
 
   // Whether the map had no border (the triangulation is only built then).
@@ -125,8 +130,232 @@ public:
     }
   }
 
+  /// Two arcs with the same development point by point: from `from`, leaving
+  /// it on its two sheets, to `to`, arriving on two of its sheets; `legs` are
+  /// the straight pieces of their common image (two or more: one leg is a
+  /// saddle connection, listed by saddle_connections()).
+  struct Parallel_arcs
+  {
+    int from, to;
+    std::vector<Complex> legs;
+  };
+
+  // Calls found(arcs) for pairs of parallel arcs from kept vertex `from` to
+  // another kept vertex, whose image has length at most `reach`, exploring at
+  // most `max_cells` cells. A pair of points moving in parallel (p in
+  // triangle A, q in triangle B, at the same developed point) lives in a flat
+  // surface whose cells are the overlaps of A with B developed beside it;
+  // the cells are explored from those of the two sheets of `from`, shortest
+  // first, and each arrival at a kept vertex of both A and B at one point is
+  // a pair of arcs. Their common image is the shortest path through the
+  // cells' shared sides with a tenth of each side left out at both ends, so
+  // that neither arc comes near a vertex on the way (a zero inside an arc
+  // would make a cone where the parts are glued). `scale` is the square root
+  // of the flat area (the tolerance of coincidence is 1e-9 of it).
+  void parallel_arcs(int from, double reach, double scale, std::size_t max_cells,
+                     const std::function<void(const Parallel_arcs&)>& found) const
+  {
+    if(!closed_ || out_[std::size_t(from)] == no_index)
+      return;
+    const double tolerance = 1e-9 * scale;
+    struct Cell
+    {
+      std::array<int, 3> a, b;       // the halfedges of A and B, counterclockwise
+      std::array<Complex, 3> pa, pb; // the positions of their sources
+      int parent;
+      Complex left, right;           // the side entered by, as seen going in
+      double cost;
+    };
+    std::vector<Cell> cells;
+    std::vector<Complex> polygon;
+    auto overlap = [&](const Cell& c) {
+      polygon.assign(c.pa.begin(), c.pa.end());
+      for(int j = 0; j < 3 && !polygon.empty(); ++j)
+      {
+        const Complex u = c.pb[std::size_t(j)], w = c.pb[std::size_t((j + 1) % 3)] - u;
+        std::vector<Complex> clipped;
+        for(std::size_t i = 0; i < polygon.size(); ++i)
+        {
+          const Complex x = polygon[i], y = polygon[(i + 1) % polygon.size()];
+          const double sx = cross2(w, x - u), sy = cross2(w, y - u);
+          if(sx >= 0.)
+            clipped.push_back(x);
+          if((sx >= 0.) != (sy >= 0.))
+            clipped.push_back(x + (sx / (sx - sy)) * (y - x));
+        }
+        polygon.clear();
+        for(const Complex& x : clipped)
+          if(polygon.empty() || std::abs(x - polygon.back()) > tolerance)
+            polygon.push_back(x);
+        while(polygon.size() > 1 && std::abs(polygon.front() - polygon.back()) <= tolerance)
+          polygon.pop_back();
+      }
+      double area = 0.;
+      for(std::size_t i = 0; i < polygon.size(); ++i)
+        area += cross2(polygon[i], polygon[(i + 1) % polygon.size()]);
+      return polygon.size() >= 3 && area > tolerance * scale;
+    };
+    auto develop = [&](int h, Complex at, std::array<int, 3>& t, std::array<Complex, 3>& p) {
+      t = {{h, next_[std::size_t(h)], prev(h)}};
+      p = {{at, at + vector_[std::size_t(h)], at + vector_[std::size_t(h)] + vector_[std::size_t(t[1])]}};
+    };
+    auto face_of = [&](const std::array<int, 3>& t) { return std::min_element(t.begin(), t.end()) - t.begin(); };
+    std::map<std::tuple<int, int, long long, long long>, char> visited;
+    auto first_visit = [&](const Cell& c) {
+      const std::ptrdiff_t i = face_of(c.a), j = face_of(c.b);
+      const Complex offset = c.pb[std::size_t(j)] - c.pa[std::size_t(i)];
+      if(c.a[std::size_t(i)] == c.b[std::size_t(j)] && std::abs(offset) <= tolerance)
+        return false; // both points at one place: the diagonal
+      return visited.emplace(std::make_tuple(c.a[std::size_t(i)], c.b[std::size_t(j)],
+                                             std::llround(offset.real() / tolerance / 16.),
+                                             std::llround(offset.imag() / tolerance / 16.)), 1).second;
+    };
+    typedef std::pair<double, int> Entry;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+    const std::vector<int> star = spokes(from);
+    for(std::size_t i = 0; i < star.size(); ++i)
+      for(std::size_t j = i + 1; j < star.size(); ++j)
+      {
+        Cell c;
+        develop(star[i], Complex(0., 0.), c.a, c.pa);
+        develop(star[j], Complex(0., 0.), c.b, c.pb);
+        c.parent = -1;
+        c.cost = 0.;
+        if(overlap(c) && first_visit(c))
+        {
+          cells.push_back(c);
+          queue.emplace(0., int(cells.size()) - 1);
+        }
+      }
+    std::set<std::tuple<int, long long, long long> > arrivals;
+    std::vector<std::pair<Complex, Complex> > portals;
+    while(!queue.empty() && cells.size() < max_cells)
+    {
+      const int index = queue.top().second;
+      queue.pop();
+      const Cell c = cells[std::size_t(index)];
+      // Arrivals: a kept vertex of A and of B at one point.
+      for(int i = 0; i < 3; ++i)
+        for(int j = 0; j < 3; ++j)
+        {
+          const int v = source_[std::size_t(c.a[std::size_t(i)])];
+          const Complex x = c.pa[std::size_t(i)];
+          if(v == from || !keep_[std::size_t(v)] || source_[std::size_t(c.b[std::size_t(j)])] != v ||
+             std::abs(x - c.pb[std::size_t(j)]) > tolerance || std::abs(x) > reach || c.parent < 0 ||
+             !arrivals.emplace(v, std::llround(x.real() / tolerance), std::llround(x.imag() / tolerance)).second)
+            continue;
+          portals.clear();
+          for(int k = index; cells[std::size_t(k)].parent >= 0; k = cells[std::size_t(k)].parent)
+            portals.emplace_back(cells[std::size_t(k)].left, cells[std::size_t(k)].right);
+          std::reverse(portals.begin(), portals.end());
+          Parallel_arcs arcs{from, v, shortest_path(portals, x)};
+          if(arcs.legs.size() >= 2)
+            found(arcs);
+        }
+      if(!overlap(c))
+        continue;
+      const std::vector<Complex> sides = polygon;
+      const Complex entry = c.parent < 0 ? Complex(0., 0.) : 0.5 * (c.left + c.right);
+      for(std::size_t i = 0; i < sides.size(); ++i)
+      {
+        const Complex x = sides[i], y = sides[(i + 1) % sides.size()], middle = 0.5 * (x + y);
+        if(std::abs(y - x) <= 10. * tolerance || std::abs(middle) > reach)
+          continue;
+        Cell d = c;
+        bool crossed = false;
+        for(int k = 0; k < 3; ++k)
+        {
+          auto on_side = [&](const std::array<Complex, 3>& p) {
+            const Complex u = p[std::size_t(k)], w = p[std::size_t((k + 1) % 3)] - u;
+            return std::abs(cross2(w, x - u)) <= tolerance * std::abs(w) && std::abs(cross2(w, y - u)) <= tolerance * std::abs(w);
+          };
+          if(on_side(c.pa))
+          {
+            develop(twin_[std::size_t(c.a[std::size_t(k)])], c.pa[std::size_t((k + 1) % 3)], d.a, d.pa);
+            crossed = true;
+          }
+          if(on_side(c.pb))
+          {
+            develop(twin_[std::size_t(c.b[std::size_t(k)])], c.pb[std::size_t((k + 1) % 3)], d.b, d.pb);
+            crossed = true;
+          }
+        }
+        d.parent = index;
+        d.left = y; // going out across x -> y (the cell on its left), y is on the left
+        d.right = x;
+        d.cost = c.cost + std::abs(middle - entry);
+        if(!crossed || d.cost > 2. * reach || !overlap(d) || !first_visit(d))
+          continue;
+        cells.push_back(d);
+        queue.emplace(d.cost, int(cells.size()) - 1);
+      }
+    }
+  }
+
 private:
   int prev(int h) const { return next_[std::size_t(next_[std::size_t(h)])]; }
+
+  // The shortest path from the origin to `end` through the portals (each
+  // seen from the origin's side: left end, right end), with a tenth of each
+  // portal left out at both ends; its legs, from bend to bend.
+  static std::vector<Complex> shortest_path(const std::vector<std::pair<Complex, Complex> >& portals, Complex end)
+  {
+    std::vector<Complex> left, right;
+    for(const auto& p : portals)
+    {
+      left.push_back(p.first + 0.1 * (p.second - p.first));
+      right.push_back(p.second + 0.1 * (p.first - p.second));
+    }
+    left.push_back(end);
+    right.push_back(end);
+    std::vector<Complex> path(1, Complex(0., 0.));
+    Complex apex(0., 0.), funnel_left = left[0], funnel_right = right[0];
+    std::size_t left_index = 0, right_index = 0;
+    for(std::size_t i = 1; i < left.size(); ++i)
+    {
+      // The right side moves in unless it crosses the left one.
+      if(cross2(funnel_right - apex, right[i] - apex) >= 0.)
+      {
+        if(apex == funnel_right || cross2(funnel_left - apex, right[i] - apex) < 0.)
+        {
+          funnel_right = right[i];
+          right_index = i;
+        }
+        else
+        {
+          apex = funnel_left;
+          path.push_back(apex);
+          funnel_right = apex;
+          right_index = left_index;
+          i = left_index;
+          continue;
+        }
+      }
+      if(cross2(funnel_left - apex, left[i] - apex) <= 0.)
+      {
+        if(apex == funnel_left || cross2(funnel_right - apex, left[i] - apex) > 0.)
+        {
+          funnel_left = left[i];
+          left_index = i;
+        }
+        else
+        {
+          apex = funnel_right;
+          path.push_back(apex);
+          funnel_left = apex;
+          left_index = right_index;
+          i = right_index;
+          continue;
+        }
+      }
+    }
+    if(path.back() != end)
+      path.push_back(end);
+    std::vector<Complex> legs;
+    for(std::size_t i = 1; i < path.size(); ++i)
+      legs.push_back(path[i] - path[i - 1]);
+    return legs;
+  }
 
   // The halfedges leaving v, counterclockwise.
   std::vector<int> spokes(int v) const
@@ -196,6 +425,41 @@ private:
       deferred.clear();
     }
     flat_left_ = queue.size();
+  }
+
+  // Flips edges until the triangulation is Delaunay in the flat metric
+  // (the angles facing each edge add up to at most pi): the thin triangles
+  // left by ear clipping have long edges, which the search for parallel
+  // arcs would cross many times over.
+  void make_delaunay()
+  {
+    std::vector<int> stack;
+    std::vector<char> queued(source_.size(), 0);
+    for(std::size_t v = 0; v < out_.size(); ++v)
+      if(out_[v] != no_index)
+        for(int h : spokes(int(v)))
+        {
+          stack.push_back(h);
+          queued[std::size_t(h)] = 1;
+        }
+    const double pi = 3.14159265358979323846;
+    for(std::size_t guard = 0; guard < 100 * source_.size() && !stack.empty(); ++guard)
+    {
+      const int h = stack.back();
+      stack.pop_back();
+      queued[std::size_t(h)] = 0;
+      const int t = twin_[std::size_t(h)], h1 = next_[std::size_t(h)], t1 = next_[std::size_t(t)];
+      const Complex b = vector_[std::size_t(h)], c = b + vector_[std::size_t(h1)], d = vector_[std::size_t(t1)];
+      const double facing = std::abs(std::arg(-c / (b - c))) + std::abs(std::arg((b - d) / -d));
+      if(!(facing > pi * (1. + 1e-12)) || !flip(h))
+        continue;
+      for(int e : {next_[std::size_t(h)], prev(h), next_[std::size_t(t)], prev(t)})
+        if(!queued[std::size_t(e)])
+        {
+          stack.push_back(e);
+          queued[std::size_t(e)] = 1;
+        }
+    }
   }
 
   // Flips the edge of halfedge h (from a to b, in triangle a b c, its twin
