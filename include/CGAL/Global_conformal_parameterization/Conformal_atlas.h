@@ -88,7 +88,7 @@ struct Atlas_chart
   double flat_area = 0.;
   /// `flat_area` over the area of `domain`: 1 when the chart covers its
   /// parallelogram exactly once (the separators are cut exactly, along the
-  /// straight segments, so it is 1 up to round-off).
+  /// straight pieces of the separators, so it is 1 up to round-off).
   double covering = 0.;
   /// Faces mapped with reversed orientation.
   std::size_t flipped_faces = 0;

@@ -488,7 +488,11 @@ public:
   /// wedges of directions from each zero; the null-homologous pairs are traced
   /// on the mesh and tried in a depth-first search with backtracking, the zero
   /// with the fewest candidates left first, a pair being refused where it
-  /// meets an accepted one. Each of the g parts is then developed, its period
+  /// meets an accepted one. Where these give no atlas, pairs of bent arcs
+  /// with the same polygonal image are added (`Atlas_options::separator_shapes`):
+  /// they are found over the cells of pairs of points moving in parallel on
+  /// that triangulation, and their bends become vertices of the map before
+  /// the cut. Each of the g parts is then developed, its period
   /// lattice read off its loops with exact intersection numbers (rank 2 and
   /// intersection \f$\pm 1\f$, or the atlas fails), and every triangle is
   /// translated by a period of its chart into the chart's parallelogram,
