@@ -308,47 +308,33 @@ private:
     }
     left.push_back(end);
     right.push_back(end);
+    // The funnel's sides, right (0) and left (1), move in one after the
+    // other; a side that would cross the other makes the other's end the
+    // next bend, from which the scan starts again.
     std::vector<Complex> path(1, Complex(0., 0.));
-    Complex apex(0., 0.), funnel_left = left[0], funnel_right = right[0];
-    std::size_t left_index = 0, right_index = 0;
+    const std::vector<Complex>* ends[2] = {&right, &left};
+    Complex apex(0., 0.), side[2] = {right[0], left[0]};
+    std::size_t at[2] = {0, 0};
     for(std::size_t i = 1; i < left.size(); ++i)
-    {
-      // The right side moves in unless it crosses the left one.
-      if(cross2(funnel_right - apex, right[i] - apex) >= 0.)
+      for(int k = 0; k < 2; ++k)
       {
-        if(apex == funnel_right || cross2(funnel_left - apex, right[i] - apex) < 0.)
+        const double inwards = k == 0 ? 1. : -1.; // left of the right side, right of the left one
+        const Complex p = (*ends[k])[i];
+        if(inwards * cross2(side[k] - apex, p - apex) < 0.)
+          continue;
+        if(apex == side[k] || inwards * cross2(side[1 - k] - apex, p - apex) < 0.)
         {
-          funnel_right = right[i];
-          right_index = i;
-        }
-        else
-        {
-          apex = funnel_left;
-          path.push_back(apex);
-          funnel_right = apex;
-          right_index = left_index;
-          i = left_index;
+          side[k] = p;
+          at[k] = i;
           continue;
         }
+        apex = side[1 - k];
+        path.push_back(apex);
+        side[k] = apex;
+        at[k] = at[1 - k];
+        i = at[1 - k];
+        break;
       }
-      if(cross2(funnel_left - apex, left[i] - apex) <= 0.)
-      {
-        if(apex == funnel_left || cross2(funnel_right - apex, left[i] - apex) > 0.)
-        {
-          funnel_left = left[i];
-          left_index = i;
-        }
-        else
-        {
-          apex = funnel_right;
-          path.push_back(apex);
-          funnel_left = apex;
-          left_index = right_index;
-          i = right_index;
-          continue;
-        }
-      }
-    }
     if(path.back() != end)
       path.push_back(end);
     std::vector<Complex> legs;
