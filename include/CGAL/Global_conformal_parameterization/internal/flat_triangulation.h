@@ -310,7 +310,8 @@ private:
     right.push_back(end);
     // The funnel's sides, right (0) and left (1), move in one after the
     // other; a side that would cross the other makes the other's end the
-    // next bend, from which the scan starts again.
+    // next bend, from which the scan starts again (a side still at the apex
+    // cannot be crossed, so each bend is further along than the one before).
     std::vector<Complex> path(1, Complex(0., 0.));
     const std::vector<Complex>* ends[2] = {&right, &left};
     Complex apex(0., 0.), side[2] = {right[0], left[0]};
@@ -322,7 +323,7 @@ private:
         const Complex p = (*ends[k])[i];
         if(inwards * cross2(side[k] - apex, p - apex) < 0.)
           continue;
-        if(apex == side[k] || inwards * cross2(side[1 - k] - apex, p - apex) < 0.)
+        if(apex == side[k] || apex == side[1 - k] || inwards * cross2(side[1 - k] - apex, p - apex) < 0.)
         {
           side[k] = p;
           at[k] = i;
