@@ -815,6 +815,48 @@ TEST_CASE("Branched maps of a mirror-symmetric pretzel, whose zeros lie on its m
   }
 }
 
+// boot.obj (genus 12) has an atlas on the 41st form that
+// `gcparam data/boot.obj --atlas --atlas-forms 60` tries near its most
+// uniform one (245 s for the 41 forms; 5 of its 11 separators straight, 6
+// bent): its coefficients, as gcparam's report gives them, make the input
+// here. Read by CGAL's OBJ reader instead of gcparam's polygon soup, the
+// same form finds 11 separators but fails to cut them ("a handle separator
+// cannot be cut in round-off"): a known failure of the cut of bent
+// separators, hidden (`gcp_tests "[known_failure]"`) until it is fixed.
+TEST_CASE("Known failure: the atlas of boot.obj on a form near its most uniform one, with bent separators",
+          "[.][known_failure]")
+{
+  Surface_mesh sm;
+  REQUIRE(read_mesh(std::string(GCP_DATA_DIR) + "/boot.obj", sm));
+  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
+  REQUIRE(forms.is_valid());
+  const std::vector<std::complex<double> > coefficients{
+      {-0.3458000628556619, -0.10949065098011186},
+      {-0.304545973560225, 0.11384167187189423},
+      {0.1536662664241247, 0.06950763686747037},
+      {0.0890236724456281, 0.32365864305161807},
+      {-0.006215387172895115, 0.13039268864378323},
+      {0.08772444587457509, -0.03771093121110671},
+      {-0.1455291308572178, -0.08207910940973563},
+      {0.13028624909985242, -0.04383637344760099},
+      {-0.31155000815425177, 0.17480408796493854},
+      {-0.3151913409307473, 0.1315800525556535},
+      {0.26674824247641854, -0.3155652517351028},
+      {0.24631480850552512, -0.27008322306552907}};
+  REQUIRE(coefficients.size() == forms.number_of_forms());
+  Eigen::VectorXcd form(Eigen::Index(coefficients.size()));
+  for(std::size_t k = 0; k < coefficients.size(); ++k)
+    form[Eigen::Index(k)] = coefficients[k];
+  GCP::Atlas_options one_form;
+  one_form.forms_to_try = 1;
+  const auto atlas = forms.conformal_atlas(form, one_form);
+  check_atlas(sm, atlas, 12);
+  std::size_t bent = 0;
+  for(const auto& s : atlas.separators)
+    bent += s.legs.size() > 1 ? 1 : 0;
+  CHECK(bent > 0);
+}
+
 // Targets of issue 21 not met today (hidden: run with
 // `gcp_tests "[known_failure]"`): no set of g - 1 disjoint handle
 // separators is found on boot.obj (genus 12) within the default budget.
