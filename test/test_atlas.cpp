@@ -617,12 +617,11 @@ void check_atlas(const Surface_mesh& input, const GCP::Conformal_atlas<Surface_m
   CHECK(largest_jump < 1e-9);
 }
 
-// The closed meshes of genus 2 to 12 of data/ and ../shared/data/meshes
-// whose atlas is found today; boot.obj, whose atlas is not, is in the
-// hidden test "[.][known_failure]".
+// The closed meshes of genus 2 to 12 of data/ and ../shared/data/meshes.
 std::vector<std::string> closed_higher_genus_meshes()
 {
-  std::vector<std::string> paths{std::string(GCP_DATA_DIR) + "/eight.off", std::string(GCP_DATA_DIR) + "/double-torus.obj"};
+  std::vector<std::string> paths{std::string(GCP_DATA_DIR) + "/eight.off", std::string(GCP_DATA_DIR) + "/double-torus.obj",
+                                 std::string(GCP_DATA_DIR) + "/boot.obj"};
   for(const std::string name : {"3holes.off", "fertility.off", "botijo.obj"})
     if(!shared_mesh(name).empty())
       paths.push_back(shared_mesh(name));
@@ -817,14 +816,14 @@ TEST_CASE("Branched maps of a mirror-symmetric pretzel, whose zeros lie on its m
 
 // boot.obj (genus 12) has an atlas on the 41st form that
 // `gcparam data/boot.obj --atlas --atlas-forms 60` tries near its most
-// uniform one (245 s for the 41 forms; 5 of its 11 separators straight, 6
-// bent): its coefficients, as gcparam's report gives them, make the input
-// here. Read by CGAL's OBJ reader instead of gcparam's polygon soup, the
-// same form finds 11 separators but fails to cut them ("a handle separator
-// cannot be cut in round-off"): a known failure of the cut of bent
-// separators, hidden (`gcp_tests "[known_failure]"`) until it is fixed.
-TEST_CASE("Known failure: the atlas of boot.obj on a form near its most uniform one, with bent separators",
-          "[.][known_failure]")
+// uniform one (5 of its 11 separators straight, 6 bent): its coefficients,
+// as gcparam's report gives them, make the input here. Read by CGAL's OBJ
+// reader instead of gcparam's polygon soup, the cut once failed there: the
+// bends of one separator split faces that an earlier one had been traced
+// through.
+TEST_CASE("The atlas of boot.obj (genus 12) on a form near its most uniform one, with bent separators, the same on "
+          "Polyhedron_3",
+          "[atlas]")
 {
   Surface_mesh sm;
   REQUIRE(read_mesh(std::string(GCP_DATA_DIR) + "/boot.obj", sm));
@@ -855,18 +854,16 @@ TEST_CASE("Known failure: the atlas of boot.obj on a form near its most uniform 
   for(const auto& s : atlas.separators)
     bent += s.legs.size() > 1 ? 1 : 0;
   CHECK(bent > 0);
-}
-
-// Targets of issue 21 not met today (hidden: run with
-// `gcp_tests "[known_failure]"`): no set of g - 1 disjoint handle
-// separators is found on boot.obj (genus 12) within the default budget.
-TEST_CASE("Known failure: the atlas of the most uniform form of boot", "[.][known_failure]")
-{
-  Surface_mesh sm;
-  REQUIRE(read_mesh(std::string(GCP_DATA_DIR) + "/boot.obj", sm));
-  GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
-  REQUIRE(forms.is_valid());
-  check_atlas(sm, forms.conformal_atlas(forms.most_uniform_form()), forms.genus());
+  Polyhedron poly;
+  REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/boot.obj", poly));
+  GCP::Holomorphic_one_forms<Polyhedron> other(poly);
+  const auto same = other.conformal_atlas(form, one_form);
+  REQUIRE(same.code == GCP::Error_code::OK);
+  CHECK(same.map.triangles == atlas.map.triangles);
+  CHECK(same.map.corner_uv == atlas.map.corner_uv);
+  REQUIRE(same.separators.size() == atlas.separators.size());
+  for(std::size_t k = 0; k < same.separators.size(); ++k)
+    CHECK(same.separators[k].legs == atlas.separators[k].legs);
 }
 
 // The last resort of the branched map: every face split into four at its

@@ -1277,7 +1277,7 @@ private:
           u = through;
           break;
         }
-        const int x = cutter.crossing(exit, s, k);
+        const int x = cutter.crossing(exit, s);
         mark(x);
         cutter.chord(f, entry, x);
         // Into the face across, entering at x.

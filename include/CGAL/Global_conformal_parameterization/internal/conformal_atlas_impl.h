@@ -904,15 +904,20 @@ private:
   // Makes the bends of the separators found vertices of the map (each
   // splits the face it is in into three), then traces every separator
   // again, leg by leg between vertices, with the exact checks of trace().
+  // All the bends are inserted before any separator is traced: a split
+  // reuses the slot of the face it replaces, so a trace made before a
+  // later split would name faces that are no longer there.
   bool make_bends_vertices()
   {
     std::unordered_map<int, std::vector<int> > split; // face the bend was found in -> the faces it is now
-    std::vector<int> chain[2];
-    for(Pair& p : accepted_)
+    std::vector<std::array<std::vector<int>, 2> > chains(accepted_.size()); // each half's vertices, zero to zero
+    for(std::size_t i = 0; i < accepted_.size(); ++i)
     {
+      Pair& p = accepted_[i];
       for(int k = 0; k < 2; ++k)
       {
-        chain[k].assign(1, zeros_[p.zeros[0]]);
+        std::vector<int>& chain = chains[i][std::size_t(k)];
+        chain.assign(1, zeros_[p.zeros[0]]);
         for(const Map_point& bend : p.bends[k])
         {
           std::vector<int>& faces = split[bend.face];
@@ -925,7 +930,7 @@ private:
             return true;
           });
           if(inside == faces.end())
-          return false;
+            return false;
           const int f = *inside;
           const Map_point at = map_point(f, bend.uv);
           const int v = map_.add_vertex();
@@ -941,19 +946,24 @@ private:
           faces.erase(inside);
           for(int g : map_.retriangulate(std::vector<int>(1, f), triangles))
             faces.push_back(g);
-          chain[k].push_back(v);
+          chain.push_back(v);
         }
-        chain[k].push_back(zeros_[p.zeros[1]]);
+        chain.push_back(zeros_[p.zeros[1]]);
       }
+    }
+    std::vector<int> corners;
+    for(std::size_t j = 0; j < accepted_.size(); ++j)
+    {
+      Pair& p = accepted_[j];
       p.bends[0].clear();
       p.bends[1].clear();
       p.traced[0].clear();
       p.traced[1].clear();
-      std::vector<int> corners;
       for(int k = 0; k < 2; ++k)
         for(std::size_t i = 0; i < p.legs.size(); ++i)
         {
-          map_.corners_around(chain[k][i], corners);
+          const std::vector<int>& chain = chains[j][std::size_t(k)];
+          map_.corners_around(chain[i], corners);
           bool traced = false;
           for(std::size_t c = 0; c < corners.size() && !traced; ++c)
           {
@@ -961,12 +971,12 @@ private:
             if(!holds(h, p.legs[i]) || (k == 1 && i == 0 && h == p.traced[0].front().start))
               continue;
             Saddle_connection sc;
-            traced = trace(h, chain[k][i + 1], p.legs[i], sc);
+            traced = trace(h, chain[i + 1], p.legs[i], sc);
             if(traced)
               p.traced[k].push_back(sc);
           }
           if(!traced)
-          return false;
+            return false;
         }
     }
     return true;
@@ -984,7 +994,6 @@ private:
     }
     Segment_cutter cutter(map_);
     std::vector<std::vector<int> > paths;
-    int k = 0;
     for(std::size_t i = 0; i < accepted_.size(); ++i)
       for(int half = 0; half < 2; ++half)
       {
@@ -994,7 +1003,7 @@ private:
           int entry = sc.from;
           for(std::size_t c = 0; c < sc.crossed.size(); ++c)
           {
-            const int x = cutter.crossing(sc.crossed[c], sc.parameter[c], k);
+            const int x = cutter.crossing(sc.crossed[c], sc.parameter[c]);
             cutter.chord(Indexed_mesh::face_of(sc.crossed[c]), entry, x);
             path.push_back(x);
             entry = x;
@@ -1002,7 +1011,6 @@ private:
           if(!sc.crossed.empty()) // else the leg is an edge already
             cutter.chord(Indexed_mesh::face_of(map_.twin(sc.crossed.back())), entry, sc.to);
           path.push_back(sc.to);
-          ++k;
         }
         paths.push_back(path);
       }

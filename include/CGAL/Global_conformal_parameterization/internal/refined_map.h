@@ -493,9 +493,10 @@ class Segment_cutter
 public:
   explicit Segment_cutter(Refined_map& map) : map_(map) {}
 
-  // The vertex where segment k crosses the edge of halfedge h at parameter
-  // s from source(h) (made once per edge and segment), and s there.
-  int crossing(int h, double s, int k)
+  // A new vertex where a segment crosses the edge of halfedge h at
+  // parameter s from source(h): one per crossing, since a long segment may
+  // cross an edge more than once.
+  int crossing(int h, double s)
   {
     int u = map_.source(h), v = map_.target(h);
     if(u > v)
@@ -503,13 +504,9 @@ public:
       std::swap(u, v);
       s = 1. - s;
     }
-    const auto found = points_.emplace(Key{u, v, k}, std::make_pair(no_index, s));
-    if(found.second)
-    {
-      found.first->second.first = map_.add_vertex();
-      on_edge_.emplace(found.first->second.first, Key{u, v, k});
-    }
-    return found.first->second.first;
+    const int x = map_.add_vertex();
+    crossings_.emplace(x, Crossing{u, v, s});
+    return x;
   }
 
   // A chord of face f between two of its points (corners or crossings).
@@ -520,8 +517,8 @@ public:
   template <class Function>
   void for_each_crossing(Function f) const
   {
-    for(const auto& p : points_)
-      f(p.second.first, p.first.u, p.first.v, p.second.second);
+    for(const auto& c : crossings_)
+      f(c.first, c.second.u, c.second.v, c.second.s);
   }
 
   // Cuts the faces with chords; `coordinates(h)` is the position of corner
@@ -543,17 +540,10 @@ public:
   }
 
 private:
-  struct Key
+  struct Crossing
   {
-    int u, v, k;
-    bool operator==(const Key& o) const { return u == o.u && v == o.v && k == o.k; }
-  };
-  struct Key_hash
-  {
-    std::size_t operator()(const Key& key) const
-    {
-      return std::hash<long long>()((long long)(key.u) * 1000003LL + key.v) ^ (std::size_t(key.k) * 0x9e3779b97f4a7c15ULL);
-    }
+    int u, v;  // the ends of the edge, smaller first
+    double s;  // from u
   };
   struct Corner
   {
@@ -579,11 +569,10 @@ private:
       for(const auto& chord : face_chords)
         for(int x : {chord.first, chord.second})
         {
-          const auto e = on_edge_.find(x);
-          if(e == on_edge_.end() || !((e->second.u == p && e->second.v == q) || (e->second.u == q && e->second.v == p)))
+          const auto e = crossings_.find(x);
+          if(e == crossings_.end() || !((e->second.u == p && e->second.v == q) || (e->second.u == q && e->second.v == p)))
             continue;
-          const double s = points_.at(e->second).second;
-          on_edge.emplace_back(e->second.u == p ? s : 1. - s, x);
+          on_edge.emplace_back(e->second.u == p ? e->second.s : 1. - e->second.s, x);
         }
       std::sort(on_edge.begin(), on_edge.end());
       on_edge.erase(std::unique(on_edge.begin(), on_edge.end()), on_edge.end());
@@ -645,8 +634,7 @@ private:
   }
 
   Refined_map& map_;
-  std::unordered_map<Key, std::pair<int, double>, Key_hash> points_; // -> (vertex, s from u)
-  std::unordered_map<int, Key> on_edge_;                             // crossing vertex -> its edge
+  std::unordered_map<int, Crossing> crossings_; // crossing vertex -> its edge and parameter
   std::unordered_map<int, std::vector<std::pair<int, int> > > chords_;
 };
 
