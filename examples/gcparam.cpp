@@ -1195,6 +1195,9 @@ int main(int argc, char** argv)
                  "largest: map the largest connected component; all: map each one on its own")
     ->check(CLI::IsMember({"largest", "all"}));
   app.add_flag("--verbose", options.verbose, "Print the stage timings");
+  bool one_thread = false;
+  app.add_flag("--one-thread", one_thread,
+               "Run the library on the calling thread only (a Sequential_scope: the same results, no second thread)");
   std::string max_memory;
   app.add_option("--max-memory", max_memory,
                  "SIZE (bytes, or with a K, M, G or T suffix; 0: no limit): refuse an input estimated to need more "
@@ -1213,6 +1216,9 @@ int main(int argc, char** argv)
   {
     return app.exit(e) == 0 ? Exit::success : Exit::usage; // --help prints and succeeds
   }
+  std::optional<GCP::Sequential_scope> alone;
+  if(one_thread)
+    alone.emplace();
   std::string error;
   options.input.max_memory = gcparam::Memory::default_limit();
   if(app.count("--max-memory") != 0 && !gcparam::Memory::parse_size(max_memory, options.input.max_memory))

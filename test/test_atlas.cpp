@@ -617,6 +617,19 @@ void check_atlas(const Surface_mesh& input, const GCP::Conformal_atlas<Surface_m
   CHECK(largest_jump < 1e-9);
 }
 
+// The same atlas, bit for bit, from two computations on one input.
+template <class Atlas, class Other_atlas>
+void check_same_atlas(const Atlas& a, const Other_atlas& b)
+{
+  REQUIRE(a.code == GCP::Error_code::OK);
+  REQUIRE(b.code == GCP::Error_code::OK);
+  CHECK(a.map.triangles == b.map.triangles);
+  CHECK(a.map.corner_uv == b.map.corner_uv);
+  REQUIRE(a.separators.size() == b.separators.size());
+  for(std::size_t k = 0; k < a.separators.size(); ++k)
+    CHECK(a.separators[k].legs == b.separators[k].legs);
+}
+
 // The closed meshes of genus 2 to 12 of data/ and ../shared/data/meshes.
 std::vector<std::string> closed_higher_genus_meshes()
 {
@@ -857,13 +870,7 @@ TEST_CASE("The atlas of boot.obj (genus 12) on a form near its most uniform one,
   Polyhedron poly;
   REQUIRE(CGAL::IO::read_polygon_mesh(std::string(GCP_DATA_DIR) + "/boot.obj", poly));
   GCP::Holomorphic_one_forms<Polyhedron> other(poly);
-  const auto same = other.conformal_atlas(form, one_form);
-  REQUIRE(same.code == GCP::Error_code::OK);
-  CHECK(same.map.triangles == atlas.map.triangles);
-  CHECK(same.map.corner_uv == atlas.map.corner_uv);
-  REQUIRE(same.separators.size() == atlas.separators.size());
-  for(std::size_t k = 0; k < same.separators.size(); ++k)
-    CHECK(same.separators[k].legs == atlas.separators[k].legs);
+  check_same_atlas(other.conformal_atlas(form, one_form), atlas);
 }
 
 // The last resort of the branched map: every face split into four at its
@@ -1052,7 +1059,7 @@ TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")
 // suffice, so the bent ones are tested alone. On botijo.obj they give the
 // atlas of the most uniform form itself, where the straight search needs
 // a second form.
-TEST_CASE("Bent separators alone: the atlas of genus 2, 3 and 5, the same on Polyhedron_3", "[atlas]")
+TEST_CASE("Bent separators alone: the atlas of genus 2, 3 and 5, the same on Polyhedron_3 and on one thread", "[atlas]")
 {
   std::vector<std::string> paths{std::string(GCP_DATA_DIR) + "/eight.off", std::string(GCP_DATA_DIR) + "/double-torus.obj"};
   for(const std::string name : {"3holes.off", "botijo.obj"})
@@ -1089,12 +1096,12 @@ TEST_CASE("Bent separators alone: the atlas of genus 2, 3 and 5, the same on Pol
     Polyhedron poly;
     REQUIRE(CGAL::IO::read_polygon_mesh(path, poly));
     GCP::Holomorphic_one_forms<Polyhedron> other(poly);
-    const auto same = other.conformal_atlas(form, GCP::parameters::separator_shapes(GCP::Separator_shapes::BENT_ONLY).forms_to_try(std::size_t(1)));
-    REQUIRE(same.code == GCP::Error_code::OK);
-    CHECK(same.map.triangles == atlas.map.triangles);
-    CHECK(same.map.corner_uv == atlas.map.corner_uv);
-    REQUIRE(same.separators.size() == atlas.separators.size());
-    for(std::size_t k = 0; k < same.separators.size(); ++k)
-      CHECK(same.separators[k].legs == atlas.separators[k].legs);
+    check_same_atlas(other.conformal_atlas(form, GCP::parameters::separator_shapes(GCP::Separator_shapes::BENT_ONLY)
+                                                   .forms_to_try(std::size_t(1))),
+                     atlas);
+    // The candidates of half of the zeros are listed on a second thread:
+    // on the calling thread alone, the same atlas.
+    const GCP::Sequential_scope alone;
+    check_same_atlas(forms.conformal_atlas(form, bent), atlas);
   }
 }

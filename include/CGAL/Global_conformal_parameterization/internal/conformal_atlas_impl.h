@@ -14,11 +14,14 @@
 #include <CGAL/Global_conformal_parameterization/internal/Topology_data.h>
 #include <CGAL/Global_conformal_parameterization/internal/flat_triangulation.h>
 #include <CGAL/Global_conformal_parameterization/internal/refined_map.h>
+#include <CGAL/Global_conformal_parameterization/internal/second_thread.h>
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <future>
+#include <iterator>
 #include <string>
 #include <tuple>
 #include <unordered_map>
@@ -639,115 +642,146 @@ private:
     return false;
   }
 
-  // The bent pairs between zeros, up to `reach` (their image's length) and
-  // `max_cells` cells of the search from each zero, null-homologous and
+  // Calls task(z) for every zero z, the odd ones on a second thread where
+  // one can be started (internal::start_beside()); the tasks of two zeros
+  // must not share what they write.
+  template <class Task>
+  void for_each_zero(Task task) const
+  {
+    std::future<void> odd = start_beside([&task, this] {
+      for(std::size_t z = 1; z < zeros_.size(); z += 2)
+        task(z);
+    });
+    for(std::size_t z = 0; z < zeros_.size(); z += 2)
+      task(z);
+    odd.get();
+  }
+
+  // The bent pairs from zero z to zeros after it, up to `reach` (their
+  // image's length) and `max_cells` cells of the search, null-homologous and
   // crossing neither each other nor themselves (Flat_triangulation::parallel_arcs).
-  void bent_candidates(const Flat_triangulation& flat, double reach, std::vector<Pair>& pairs,
-                       Atlas_search_report& report) const
+  void bent_pairs_from(const Flat_triangulation& flat, std::size_t z, double reach, std::vector<Pair>& pairs) const
   {
     std::vector<Flat_triangulation::Parallel_arcs> found;
     std::vector<Face_piece> path;
     std::vector<Map_point> bends;
     std::vector<double> homology;
     std::vector<long long> n;
-    for(std::size_t z = 0; z < zeros_.size(); ++z)
+    flat.parallel_arcs(zeros_[z], reach, std::sqrt(flat_area_), max_cells,
+                       [&](const Flat_triangulation::Parallel_arcs& arcs) {
+                         if(zero_index(arcs.to) > z)
+                           found.push_back(arcs);
+                       });
+    for(const Flat_triangulation::Parallel_arcs& arcs : found)
     {
-      found.clear();
-      flat.parallel_arcs(zeros_[z], reach, std::sqrt(flat_area_), max_cells,
-                         [&](const Flat_triangulation::Parallel_arcs& arcs) {
-                           if(zero_index(arcs.to) > z)
-                             found.push_back(arcs);
-                         });
-      for(const Flat_triangulation::Parallel_arcs& arcs : found)
-      {
-        Pair p;
-        std::vector<double> halves[2];
-        int count = 0;
-        on_each_sheet(zeros_[z], arcs.legs[0], [&](int h) {
-          if(count == 2 || !walk_legs(h, arcs.legs, arcs.to, path, bends, homology))
-            return false;
-          p.pieces[count] = path;
-          p.bends[count] = bends;
-          halves[count] = homology;
-          ++count;
-          return true;
-        });
-        if(count != 2)
-          continue;
-        std::vector<double> loop(integrals_.size());
-        for(std::size_t k = 0; k < loop.size(); ++k)
-          loop[k] = halves[0][k] - halves[1][k];
-        if(!Cocycle_integrals::round(loop, n) || std::any_of(n.begin(), n.end(), [](long long x) { return x != 0; }))
-          continue;
-        if(crosses_itself(p))
-          continue;
-        p.legs = arcs.legs;
-        p.length = 0.;
-        for(const Complex& leg : arcs.legs)
-          p.length += std::abs(leg);
-        p.zeros[0] = z;
-        p.zeros[1] = zero_index(arcs.to);
-        pairs.push_back(p);
-        ++report.bent_pairs;
-      }
+      Pair p;
+      std::vector<double> halves[2];
+      int count = 0;
+      on_each_sheet(zeros_[z], arcs.legs[0], [&](int h) {
+        if(count == 2 || !walk_legs(h, arcs.legs, arcs.to, path, bends, homology))
+          return false;
+        p.pieces[count] = path;
+        p.bends[count] = bends;
+        halves[count] = homology;
+        ++count;
+        return true;
+      });
+      if(count != 2)
+        continue;
+      std::vector<double> loop(integrals_.size());
+      for(std::size_t k = 0; k < loop.size(); ++k)
+        loop[k] = halves[0][k] - halves[1][k];
+      if(!Cocycle_integrals::round(loop, n) || std::any_of(n.begin(), n.end(), [](long long x) { return x != 0; }))
+        continue;
+      if(crosses_itself(p))
+        continue;
+      p.legs = arcs.legs;
+      p.length = 0.;
+      for(const Complex& leg : arcs.legs)
+        p.length += std::abs(leg);
+      p.zeros[0] = z;
+      p.zeros[1] = zero_index(arcs.to);
+      pairs.push_back(p);
     }
   }
 
-  // The null-homologous pairs of saddle connections between zeros flagged
-  // in `free`, up to `reach`, shortest first: the flat triangulation lists
-  // the saddle connections; two with the same ends and holonomy (the same
-  // segment on both sheets of the first zero) are traced on the map, and
-  // kept when the integer cocycles integrate to zero along their closed curve.
-  std::vector<Pair> separator_candidates(const Flat_triangulation& flat, double reach, const std::vector<char>& free,
-                                         Atlas_search_report& report) const
+  // The bent pairs between zeros (bent_pairs_from() for every zero), added
+  // to `pairs` in the order of their first zero.
+  void bent_candidates(const Flat_triangulation& flat, double reach, std::vector<Pair>& pairs,
+                       Atlas_search_report& report) const
+  {
+    std::vector<std::vector<Pair> > from(zeros_.size());
+    for_each_zero([&](std::size_t z) { bent_pairs_from(flat, z, reach, from[z]); });
+    for(std::vector<Pair>& some : from)
+    {
+      report.bent_pairs += some.size();
+      std::move(some.begin(), some.end(), std::back_inserter(pairs));
+    }
+  }
+
+  // The null-homologous pairs of saddle connections from zero z to zeros
+  // after it, up to `reach`: the flat triangulation lists the saddle
+  // connections; two with the same ends and holonomy (the same segment on
+  // both sheets of the first zero) are traced on the map, and kept when the
+  // integer cocycles integrate to zero along their closed curve. Returns
+  // the number of saddle connections listed.
+  std::size_t straight_pairs_from(const Flat_triangulation& flat, std::size_t z, double reach,
+                                  std::vector<Pair>& pairs) const
   {
     typedef Flat_triangulation::Connection Connection;
     const double tolerance = 1e-9 * std::sqrt(flat_area_);
-    std::vector<Pair> pairs;
     std::vector<Connection> found;
     std::vector<Saddle_connection> traced;
     std::vector<long long> n;
+    flat.saddle_connections(zeros_[z], reach, [&](const Connection& c) {
+      if(zero_index(c.to) > z)
+        found.push_back(c);
+    });
+    std::sort(found.begin(), found.end(), [](const Connection& a, const Connection& b) {
+      return a.to < b.to || (a.to == b.to && a.holonomy.real() < b.holonomy.real());
+    });
+    for(std::size_t i = 0; i < found.size(); ++i)
+      for(std::size_t j = i + 1; j < found.size() && found[j].to == found[i].to &&
+                                 found[j].holonomy.real() - found[i].holonomy.real() <= tolerance;
+          ++j)
+      {
+        if(std::abs(found[j].holonomy - found[i].holonomy) > tolerance)
+          continue;
+        trace_on_each_sheet(zeros_[z], found[i].to, found[i].holonomy, traced);
+        if(traced.size() != 2)
+          continue;
+        std::vector<double> loop(integrals_.size());
+        for(std::size_t k = 0; k < loop.size(); ++k)
+          loop[k] = traced[0].homology[k] - traced[1].homology[k];
+        if(!Cocycle_integrals::round(loop, n) || std::any_of(n.begin(), n.end(), [](long long x) { return x != 0; }))
+          continue;
+        Pair p;
+        p.legs.assign(1, found[i].holonomy);
+        for(int k = 0; k < 2; ++k)
+        {
+          p.traced[k].assign(1, traced[std::size_t(k)]);
+          p.pieces[k] = pieces(traced[std::size_t(k)]);
+        }
+        p.length = 0.5 * (traced[0].length() + traced[1].length());
+        p.zeros[0] = z;
+        p.zeros[1] = zero_index(found[i].to);
+        pairs.push_back(p);
+      }
+    return found.size();
+  }
+
+  // The null-homologous pairs of saddle connections between zeros, up to
+  // `reach` (straight_pairs_from() for every zero), shortest first.
+  std::vector<Pair> separator_candidates(const Flat_triangulation& flat, double reach, Atlas_search_report& report) const
+  {
+    std::vector<std::vector<Pair> > from(zeros_.size());
+    std::vector<std::size_t> listed(zeros_.size(), 0);
+    for_each_zero([&](std::size_t z) { listed[z] = straight_pairs_from(flat, z, reach, from[z]); });
+    std::vector<Pair> pairs;
     for(std::size_t z = 0; z < zeros_.size(); ++z)
     {
-      if(!free[z])
-        continue;
-      found.clear();
-      flat.saddle_connections(zeros_[z], reach, [&](const Connection& c) {
-        const std::size_t w = zero_index(c.to);
-        if(w > z && free[w])
-          found.push_back(c);
-      });
-      report.saddle_connections += found.size();
-      std::sort(found.begin(), found.end(), [](const Connection& a, const Connection& b) {
-        return a.to < b.to || (a.to == b.to && a.holonomy.real() < b.holonomy.real());
-      });
-      for(std::size_t i = 0; i < found.size(); ++i)
-        for(std::size_t j = i + 1; j < found.size() && found[j].to == found[i].to &&
-                                   found[j].holonomy.real() - found[i].holonomy.real() <= tolerance;
-            ++j)
-        {
-          if(std::abs(found[j].holonomy - found[i].holonomy) > tolerance)
-            continue;
-          trace_on_each_sheet(zeros_[z], found[i].to, found[i].holonomy, traced);
-          if(traced.size() != 2)
-            continue;
-          std::vector<double> loop(integrals_.size());
-          for(std::size_t k = 0; k < loop.size(); ++k)
-            loop[k] = traced[0].homology[k] - traced[1].homology[k];
-          if(!Cocycle_integrals::round(loop, n) || std::any_of(n.begin(), n.end(), [](long long x) { return x != 0; }))
-            continue;
-          Pair p;
-          p.legs.assign(1, found[i].holonomy);
-          for(int k = 0; k < 2; ++k)
-          {
-            p.traced[k].assign(1, traced[std::size_t(k)]);
-            p.pieces[k] = pieces(traced[std::size_t(k)]);
-          }
-          p.length = 0.5 * (traced[0].length() + traced[1].length());
-          p.zeros[0] = z;
-          p.zeros[1] = zero_index(found[i].to);
-          pairs.push_back(p);
-        }
+      report.saddle_connections += listed[z];
+      std::move(from[z].begin(), from[z].end(), std::back_inserter(pairs));
     }
     std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.length < b.length; });
     return pairs;
@@ -855,25 +889,30 @@ private:
     }
     r.flat_triangles = flat.number_of_faces();
     r.flat_vertices_left = flat.flat_vertices_left();
-    const std::vector<char> all(zeros_.size(), 1);
     // The straight pairs at every length, then the bent ones with the
     // straight ones of the longest length (Atlas_options::separator_shapes).
     const Separator_shapes shapes = options_.separator_shapes;
     const int doublings = options_.search_doublings;
+    std::vector<Pair> longest; // the straight pairs of the longest length, for the bent attempt
     for(int attempt = 0; attempt <= doublings + 1; ++attempt)
     {
       const bool bent = attempt > doublings;
       if((bent && shapes == Separator_shapes::STRAIGHT_ONLY) || (!bent && shapes == Separator_shapes::BENT_ONLY))
         continue;
       const double reach = std::ldexp(options_.search_length, std::min(attempt, doublings));
-      r.saddle_connections = 0;
       std::vector<Pair> pairs;
-      if(shapes != Separator_shapes::BENT_ONLY)
-        pairs = separator_candidates(flat, reach * unit, all, r);
       if(bent)
       {
+        pairs = std::move(longest);
         bent_candidates(flat, reach * unit, pairs, r);
         std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.length < b.length; });
+      }
+      else
+      {
+        r.saddle_connections = 0;
+        pairs = separator_candidates(flat, reach * unit, r);
+        if(attempt == doublings && shapes == Separator_shapes::STRAIGHT_THEN_BENT)
+          longest = pairs;
       }
       if(pairs.size() > max_pairs)
         pairs.resize(max_pairs);

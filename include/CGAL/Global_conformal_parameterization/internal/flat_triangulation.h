@@ -109,7 +109,7 @@ public:
     {
       const Wedge w = stack.back();
       stack.pop_back();
-      if(distance_to_segment(w.p, w.q) > reach)
+      if(!seen_within(w.p, w.q, w.right, w.left, reach))
         continue;
       const int t = twin_[std::size_t(w.crossing)];
       const int after = next_[std::size_t(t)], before = next_[std::size_t(after)]; // p -> r, r -> q
@@ -118,7 +118,7 @@ public:
       if(right_of_left && left_of_right)
       {
         const int apex = source_[std::size_t(before)];
-        if(keep_[std::size_t(apex)] && std::abs(r) <= reach)
+        if(keep_[std::size_t(apex)] && std::norm(r) <= reach * reach)
           found(Connection{from, apex, r});
         stack.push_back(Wedge{after, w.p, r, w.right, r});
         stack.push_back(Wedge{before, r, w.q, r, w.left});
@@ -165,15 +165,19 @@ public:
       int parent;
       Complex left, right;           // the side entered by, as seen going in
       double cost;
+      std::array<Complex, 6> sides;  // the overlap of A and B, counterclockwise (a triangle clipped three times)
+      std::size_t number_of_sides;
     };
+    const double tolerance2 = tolerance * tolerance;
     std::vector<Cell> cells;
-    std::vector<Complex> polygon;
-    auto overlap = [&](const Cell& c) {
+    std::vector<Complex> polygon, clipped;
+    // Whether A and B of c overlap (in more than round-off), noting the overlap in c.
+    auto overlap = [&](Cell& c) {
       polygon.assign(c.pa.begin(), c.pa.end());
       for(int j = 0; j < 3 && !polygon.empty(); ++j)
       {
         const Complex u = c.pb[std::size_t(j)], w = c.pb[std::size_t((j + 1) % 3)] - u;
-        std::vector<Complex> clipped;
+        clipped.clear();
         for(std::size_t i = 0; i < polygon.size(); ++i)
         {
           const Complex x = polygon[i], y = polygon[(i + 1) % polygon.size()];
@@ -185,15 +189,19 @@ public:
         }
         polygon.clear();
         for(const Complex& x : clipped)
-          if(polygon.empty() || std::abs(x - polygon.back()) > tolerance)
+          if(polygon.empty() || std::norm(x - polygon.back()) > tolerance2)
             polygon.push_back(x);
-        while(polygon.size() > 1 && std::abs(polygon.front() - polygon.back()) <= tolerance)
+        while(polygon.size() > 1 && std::norm(polygon.front() - polygon.back()) <= tolerance2)
           polygon.pop_back();
       }
       double area = 0.;
       for(std::size_t i = 0; i < polygon.size(); ++i)
         area += cross2(polygon[i], polygon[(i + 1) % polygon.size()]);
-      return polygon.size() >= 3 && area > tolerance * scale;
+      if(polygon.size() < 3 || polygon.size() > c.sides.size() || !(area > tolerance * scale))
+        return false;
+      std::copy(polygon.begin(), polygon.end(), c.sides.begin());
+      c.number_of_sides = polygon.size();
+      return true;
     };
     auto develop = [&](int h, Complex at, std::array<int, 3>& t, std::array<Complex, 3>& p) {
       t = {{h, next_[std::size_t(h)], prev(h)}};
@@ -241,7 +249,7 @@ public:
           const int v = source_[std::size_t(c.a[std::size_t(i)])];
           const Complex x = c.pa[std::size_t(i)];
           if(v == from || !keep_[std::size_t(v)] || source_[std::size_t(c.b[std::size_t(j)])] != v ||
-             std::abs(x - c.pb[std::size_t(j)]) > tolerance || std::abs(x) > reach || c.parent < 0 ||
+             std::norm(x - c.pb[std::size_t(j)]) > tolerance2 || std::norm(x) > reach * reach || c.parent < 0 ||
              !arrivals.emplace(v, std::llround(x.real() / tolerance), std::llround(x.imag() / tolerance)).second)
             continue;
           portals.clear();
@@ -252,14 +260,11 @@ public:
           if(arcs.legs.size() >= 2)
             found(arcs);
         }
-      if(!overlap(c))
-        continue;
-      const std::vector<Complex> sides = polygon;
       const Complex entry = c.parent < 0 ? Complex(0., 0.) : 0.5 * (c.left + c.right);
-      for(std::size_t i = 0; i < sides.size(); ++i)
+      for(std::size_t i = 0; i < c.number_of_sides; ++i)
       {
-        const Complex x = sides[i], y = sides[(i + 1) % sides.size()], middle = 0.5 * (x + y);
-        if(std::abs(y - x) <= 10. * tolerance || std::abs(middle) > reach)
+        const Complex x = c.sides[i], y = c.sides[(i + 1) % c.number_of_sides], middle = 0.5 * (x + y);
+        if(std::norm(y - x) <= 100. * tolerance2 || std::norm(middle) > reach * reach)
           continue;
         Cell d = c;
         bool crossed = false;
@@ -267,7 +272,8 @@ public:
         {
           auto on_side = [&](const std::array<Complex, 3>& p) {
             const Complex u = p[std::size_t(k)], w = p[std::size_t((k + 1) % 3)] - u;
-            return std::abs(cross2(w, x - u)) <= tolerance * std::abs(w) && std::abs(cross2(w, y - u)) <= tolerance * std::abs(w);
+            const double slack = tolerance * std::abs(w);
+            return std::abs(cross2(w, x - u)) <= slack && std::abs(cross2(w, y - u)) <= slack;
           };
           if(on_side(c.pa))
           {
@@ -358,12 +364,35 @@ private:
     return out;
   }
 
-  static double distance_to_segment(Complex p, Complex q)
+  // Whether the part of segment pq between the directions `right` and
+  // `left` (counterclockwise, seen from the origin) comes within `reach` of
+  // the origin: everything seen through that part is farther. Where round-off
+  // leaves the part empty, the whole segment is measured instead.
+  static bool seen_within(Complex p, Complex q, Complex right, Complex left, double reach)
   {
     const Complex d = q - p;
+    double lo = 0., hi = 1.;
+    bool empty = false;
+    // Each side keeps the s where a + b s >= 0.
+    for(const std::pair<double, double>& side : {std::make_pair(cross2(right, p), cross2(right, d)),
+                                                 std::make_pair(cross2(p, left), cross2(d, left))})
+    {
+      const double a = side.first, b = side.second;
+      if(b > 0.)
+        lo = std::max(lo, -a / b);
+      else if(b < 0.)
+        hi = std::min(hi, -a / b);
+      else if(a < 0.)
+        empty = true;
+    }
+    if(empty || !(lo <= hi))
+    {
+      lo = 0.;
+      hi = 1.;
+    }
     const double n = std::norm(d);
-    const double s = n > 0. ? std::clamp(-std::real(p * std::conj(d)) / n, 0., 1.) : 0.;
-    return std::abs(p + s * d);
+    const double s = n > 0. ? std::clamp(-std::real(p * std::conj(d)) / n, lo, hi) : lo;
+    return std::norm(p + s * d) <= reach * reach;
   }
 
   // Takes out the flat vertices, fewest spokes first (so that the stars
