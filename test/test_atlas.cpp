@@ -751,8 +751,15 @@ TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of ge
     GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
     REQUIRE(forms.is_valid());
     const Eigen::VectorXcd c = forms.most_uniform_form();
+    // As gcparam does: the branched map, then the atlas. The most uniform
+    // form of boot.obj folds on the input and is solved again on its
+    // refinement; the object keeps that map for the atlas of the same form.
+    const std::size_t refinements = forms.branched_map(c).refinements;
+    CHECK(refinements == (entry.first.find("boot.obj") != std::string::npos ? 1u : 0u));
     const auto atlas = forms.conformal_atlas(c);
     check_atlas(sm, atlas, forms.genus());
+    if(atlas.coefficients == c)
+      CHECK(atlas.map.refinements == refinements);
     // A chart bounded by k separators is a torus with k slits.
     int slits = 0;
     double area = 0.;

@@ -451,8 +451,10 @@ public:
   /// `Solver_traits`) is solved again on the mesh with every face split into
   /// four at the midpoints of its edges, twice at most and to at most 4
   /// million faces, and the map of that finer form is returned
-  /// (`Branched_map::refinements`). On a bordered mesh the folds must be
-  /// away from the border.
+  /// (`Branched_map::refinements`). The object keeps the last map solved
+  /// again so (the memory of one map on the input's faces), so that
+  /// `conformal_atlas()` of the same coefficients does not solve it again. On
+  /// a bordered mesh the folds must be away from the border.
   /// \param coefficients `number_of_forms()` complex coefficients.
   /// \return the map, or an error code (`Error_code::ERROR_FOLDED_MAP` when a fold cannot
   ///         be mapped again, on a refinement either) and a message.
@@ -787,10 +789,20 @@ private:
 
   // The map of the form with its folds mapped again (see branched_map()),
   // on the input mesh or, where a fold cannot be mapped again there, on its
-  // midpoint refinements (`refinements` of them).
+  // midpoint refinements (`refinements` of them). The last map that needed
+  // a refinement is kept (refined_map_): branched_map() and then
+  // conformal_atlas() of the same form, as gcparam calls them, solve once.
   internal::Refined_map unfolded_map(const Eigen::VectorXcd& coefficients, std::size_t& folded, std::size_t& refinements,
                                      std::string& failure) const
   {
+    const std::shared_ptr<const Mapped_form> kept = refined_map_;
+    if(kept && kept->coefficients.size() == coefficients.size() && kept->coefficients == coefficients)
+    {
+      folded = kept->folded;
+      refinements = kept->refinements;
+      failure.clear();
+      return kept->map;
+    }
     const internal::Indexed_mesh& m = topology_.data().mesh;
     internal::Refined_map map(m, corner_coordinates(coefficients));
     const internal::Fold_repair_result repair = internal::repair_folds(map);
@@ -799,6 +811,8 @@ private:
     refinements = 0;
     if(!failure.empty() && !is_bordered())
       map_on_refinements(coefficients, map, refinements, failure);
+    if(refinements > 0 && failure.empty())
+      refined_map_ = std::make_shared<const Mapped_form>(Mapped_form{coefficients, map, folded, refinements});
     return map;
   }
 
@@ -993,6 +1007,14 @@ private:
   static constexpr std::size_t max_refined_faces = 4000000;
   std::size_t intrinsic_flips_ = 0;
   mutable std::shared_ptr<internal::Uniformity_measure> uniformity_; // built on first use
+  // A form whose map was solved again on a refinement, and that map (see unfolded_map()).
+  struct Mapped_form
+  {
+    Eigen::VectorXcd coefficients;
+    internal::Refined_map map;
+    std::size_t folded, refinements;
+  };
+  mutable std::shared_ptr<const Mapped_form> refined_map_;
 };
 
 } // namespace Global_conformal_parameterization
