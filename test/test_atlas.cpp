@@ -402,9 +402,10 @@ typedef CGAL::Polyhedron_3<Kernel> Polyhedron;
 
 std::complex<double> to_complex(const Point_2& p) { return std::complex<double>(p.x(), p.y()); }
 
-bool read_mesh(const std::string& path, Surface_mesh& sm)
+template <class Mesh>
+bool read_mesh(const std::string& path, Mesh& mesh)
 {
-  return CGAL::IO::read_polygon_mesh(path, sm) && !is_empty(sm);
+  return CGAL::IO::read_polygon_mesh(path, mesh) && !is_empty(mesh);
 }
 
 // Meshes of ../shared/data/meshes, when the folder is there.
@@ -728,26 +729,45 @@ TEST_CASE("Genus 1: one chart covers the period parallelogram once", "[atlas]")
   CHECK(std::abs(std::abs(c.domain.first_side) - 1.) < 1e-9); // the shortest period of the basis form is its a-period
 }
 
-TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of genus 2 to 8", "[atlas]")
+namespace {
+
+// A mesh of the atlas tests: a file, or a pretzel of `genus` handles and
+// `segments` segments around each.
+struct Higher_genus_input
 {
-  std::vector<std::pair<std::string, Surface_mesh> > meshes;
-  for(const std::string& path : closed_higher_genus_meshes())
+  std::string path;
+  int genus = 0;
+  std::size_t segments = 0;
+
+  std::string name() const
   {
-    Surface_mesh sm;
-    REQUIRE(read_mesh(path, sm));
-    meshes.emplace_back(path, std::move(sm));
+    return path.empty() ? "pretzel of genus " + std::to_string(genus) + ", " + std::to_string(segments) + " segments"
+                        : path;
   }
+
+  template <class Mesh>
+  bool make(Mesh& mesh) const
+  {
+    return path.empty() ? GCP::make_pretzel(genus, segments, segments / 2, mesh) : read_mesh(path, mesh);
+  }
+};
+
+} // namespace
+
+TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of genus 2 to 8, the same on Polyhedron_3",
+          "[atlas]")
+{
+  std::vector<Higher_genus_input> inputs;
+  for(const std::string& path : closed_higher_genus_meshes())
+    inputs.push_back(Higher_genus_input{path});
   for(int g = 2; g <= 8; ++g)
     for(std::size_t n : {std::size_t(8), std::size_t(16)})
-    {
-      Surface_mesh sm;
-      REQUIRE(GCP::make_pretzel(g, n, n / 2, sm));
-      meshes.emplace_back("pretzel of genus " + std::to_string(g) + ", " + std::to_string(n) + " segments", std::move(sm));
-    }
-  for(auto& entry : meshes)
+      inputs.push_back(Higher_genus_input{std::string(), g, n});
+  for(const Higher_genus_input& input : inputs)
   {
-    INFO(entry.first);
-    Surface_mesh& sm = entry.second;
+    INFO(input.name());
+    Surface_mesh sm;
+    REQUIRE(input.make(sm));
     GCP::Holomorphic_one_forms<Surface_mesh> forms(sm);
     REQUIRE(forms.is_valid());
     const Eigen::VectorXcd c = forms.most_uniform_form();
@@ -755,7 +775,7 @@ TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of ge
     // form of boot.obj folds on the input and is solved again on its
     // refinement; the object keeps that map for the atlas of the same form.
     const std::size_t refinements = forms.branched_map(c).refinements;
-    CHECK(refinements == (entry.first.find("boot.obj") != std::string::npos ? 1u : 0u));
+    CHECK(refinements == (input.path.find("boot.obj") != std::string::npos ? 1u : 0u));
     const auto atlas = forms.conformal_atlas(c);
     check_atlas(sm, atlas, forms.genus());
     if(atlas.coefficients == c)
@@ -780,6 +800,14 @@ TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of ge
                                      (to_complex(get(global, next(h, sm))) - to_complex(get(global, prev(h, sm)))));
     }
     CHECK(std::abs(area - global_area) < 1e-9 * global_area);
+    sm.remove_property_map(global);
+    // The same bits on Polyhedron_3, whose atlas is asked for without the
+    // branched map before it (so with no kept map to reuse).
+    Polyhedron poly;
+    REQUIRE(input.make(poly));
+    GCP::Holomorphic_one_forms<Polyhedron> other(poly);
+    REQUIRE((other.most_uniform_form() - c).norm() == 0.);
+    check_same_atlas(other.conformal_atlas(c), atlas);
   }
 }
 

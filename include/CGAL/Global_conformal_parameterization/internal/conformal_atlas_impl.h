@@ -151,6 +151,17 @@ public:
     return true;
   }
 
+  // Whether two paths with the same ends, given by their integrals (add()),
+  // are homologous: the integrals over the loop they make round to zero.
+  static bool homologous(const std::vector<double>& first, const std::vector<double>& second)
+  {
+    std::vector<double> loop(first.size());
+    for(std::size_t k = 0; k < loop.size(); ++k)
+      loop[k] = first[k] - second[k];
+    std::vector<long long> n;
+    return round(loop, n) && std::all_of(n.begin(), n.end(), [](long long x) { return x == 0; });
+  }
+
 private:
   const Topology_data& topology_;
 };
@@ -666,7 +677,6 @@ private:
     std::vector<Face_piece> path;
     std::vector<Map_point> bends;
     std::vector<double> homology;
-    std::vector<long long> n;
     flat.parallel_arcs(zeros_[z], reach, std::sqrt(flat_area_), max_cells,
                        [&](const Flat_triangulation::Parallel_arcs& arcs) {
                          if(zero_index(arcs.to) > z)
@@ -688,12 +698,7 @@ private:
       });
       if(count != 2)
         continue;
-      std::vector<double> loop(integrals_.size());
-      for(std::size_t k = 0; k < loop.size(); ++k)
-        loop[k] = halves[0][k] - halves[1][k];
-      if(!Cocycle_integrals::round(loop, n) || std::any_of(n.begin(), n.end(), [](long long x) { return x != 0; }))
-        continue;
-      if(crosses_itself(p))
+      if(!Cocycle_integrals::homologous(halves[0], halves[1]) || crosses_itself(p))
         continue;
       p.legs = arcs.legs;
       p.length = 0.;
@@ -732,7 +737,6 @@ private:
     const double tolerance = 1e-9 * std::sqrt(flat_area_);
     std::vector<Connection> found;
     std::vector<Saddle_connection> traced;
-    std::vector<long long> n;
     flat.saddle_connections(zeros_[z], reach, [&](const Connection& c) {
       if(zero_index(c.to) > z)
         found.push_back(c);
@@ -750,10 +754,7 @@ private:
         trace_on_each_sheet(zeros_[z], found[i].to, found[i].holonomy, traced);
         if(traced.size() != 2)
           continue;
-        std::vector<double> loop(integrals_.size());
-        for(std::size_t k = 0; k < loop.size(); ++k)
-          loop[k] = traced[0].homology[k] - traced[1].homology[k];
-        if(!Cocycle_integrals::round(loop, n) || std::any_of(n.begin(), n.end(), [](long long x) { return x != 0; }))
+        if(!Cocycle_integrals::homologous(traced[0].homology, traced[1].homology))
           continue;
         Pair p;
         p.legs.assign(1, found[i].holonomy);

@@ -491,7 +491,7 @@ private:
 class Segment_cutter
 {
 public:
-  explicit Segment_cutter(Refined_map& map) : map_(map) {}
+  explicit Segment_cutter(Refined_map& map) : map_(map), first_new_vertex_(int(map.number_of_vertices())) {}
 
   // A new vertex where a segment crosses the edge of halfedge h at
   // parameter s from source(h): one per crossing, since a long segment may
@@ -505,7 +505,8 @@ public:
       s = 1. - s;
     }
     const int x = map_.add_vertex();
-    crossings_.emplace(x, Crossing{u, v, s});
+    crossings_.resize(std::size_t(x - first_new_vertex_) + 1, Crossing{no_index, no_index, 0.});
+    crossings_.back() = Crossing{u, v, s};
     return x;
   }
 
@@ -517,8 +518,9 @@ public:
   template <class Function>
   void for_each_crossing(Function f) const
   {
-    for(const auto& c : crossings_)
-      f(c.first, c.second.u, c.second.v, c.second.s);
+    for(std::size_t k = 0; k < crossings_.size(); ++k)
+      if(crossings_[k].u != no_index)
+        f(first_new_vertex_ + int(k), crossings_[k].u, crossings_[k].v, crossings_[k].s);
   }
 
   // Cuts the faces with chords; `coordinates(h)` is the position of corner
@@ -545,6 +547,13 @@ private:
     int u, v;  // the ends of the edge, smaller first
     double s;  // from u
   };
+  // The crossing at vertex x, or null if x is not one.
+  const Crossing* crossing_at(int x) const
+  {
+    const std::size_t k = std::size_t(x - first_new_vertex_);
+    return x >= first_new_vertex_ && k < crossings_.size() && crossings_[k].u != no_index ? &crossings_[k] : nullptr;
+  }
+
   struct Corner
   {
     Complex uv, position;
@@ -569,10 +578,10 @@ private:
       for(const auto& chord : face_chords)
         for(int x : {chord.first, chord.second})
         {
-          const auto e = crossings_.find(x);
-          if(e == crossings_.end() || !((e->second.u == p && e->second.v == q) || (e->second.u == q && e->second.v == p)))
+          const Crossing* e = crossing_at(x);
+          if(e == nullptr || !((e->u == p && e->v == q) || (e->u == q && e->v == p)))
             continue;
-          on_edge.emplace_back(e->second.u == p ? e->second.s : 1. - e->second.s, x);
+          on_edge.emplace_back(e->u == p ? e->s : 1. - e->s, x);
         }
       std::sort(on_edge.begin(), on_edge.end());
       on_edge.erase(std::unique(on_edge.begin(), on_edge.end()), on_edge.end());
@@ -634,7 +643,8 @@ private:
   }
 
   Refined_map& map_;
-  std::unordered_map<int, Crossing> crossings_; // crossing vertex -> its edge and parameter
+  const int first_new_vertex_;
+  std::vector<Crossing> crossings_; // of vertex first_new_vertex_ + k (u = no_index: not a crossing)
   std::unordered_map<int, std::vector<std::pair<int, int> > > chords_;
 };
 
