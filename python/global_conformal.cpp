@@ -699,11 +699,26 @@ py::dict map_to_disk(const py::object& V, const py::object& F, std::int64_t cent
   return out;
 }
 
+// gcparam's names of the Separator_shapes (--atlas-separators).
+GCP::Separator_shapes parse_separator_shapes(const std::string& name)
+{
+  if(name == "both")
+    return GCP::Separator_shapes::STRAIGHT_THEN_BENT;
+  if(name == "straight")
+    return GCP::Separator_shapes::STRAIGHT_ONLY;
+  if(name == "bent")
+    return GCP::Separator_shapes::BENT_ONLY;
+  raise_error(GCP::Error_code::ERROR_WRONG_PARAMETER,
+              "separators must be 'both', 'straight' or 'bent', not '" + name + "'");
+}
+
 py::dict conformal_atlas(const py::object& V, const py::object& F, const py::object& coefficients_object,
-                         const std::string& solver_name, double search_length, std::size_t forms_to_try)
+                         const std::string& solver_name, double search_length, std::size_t forms_to_try,
+                         const std::string& separator_shapes)
 {
   const auto start = std::chrono::steady_clock::now();
   const Solver solver = parse_solver(solver_name);
+  const GCP::Separator_shapes shapes = parse_separator_shapes(separator_shapes);
   Eigen::VectorXcd coefficients;
   const bool given = read_coefficients(coefficients_object, coefficients);
   const std::unique_ptr<Input> input = load(V, F);
@@ -720,6 +735,7 @@ py::dict conformal_atlas(const py::object& V, const py::object& F, const py::obj
         GCP::Atlas_options options;
         options.search_length = search_length;
         options.forms_to_try = forms_to_try;
+        options.separator_shapes = shapes;
         atlas = forms->conformal_atlas(given ? coefficients : forms->most_uniform_form(), options);
       }
     }
@@ -778,6 +794,7 @@ py::dict conformal_atlas(const py::object& V, const py::object& F, const py::obj
       d["second_zero"] = s.second_zero;
       d["vertices"] = vector_array(std::vector<std::int64_t>(s.vertices.begin(), s.vertices.end()));
       d["segment"] = s.segment;
+      d["legs"] = vector_array(s.legs);
       separators.append(d);
     }
     py::dict out;
@@ -900,16 +917,20 @@ PYBIND11_MODULE(global_conformal, m)
         "for another topology or a centre on the boundary.");
   m.def("conformal_atlas", &conformal_atlas, py::arg("V"), py::arg("F") = py::none(),
         py::arg("coefficients") = py::none(), py::arg("solver") = "default", py::arg("search_length") = 1.,
-        py::arg("forms_to_try") = 13,
-        "conformal_atlas(V, F, coefficients=None, solver='default', search_length=1.0, forms_to_try=13) -> dict\n\n"
+        py::arg("forms_to_try") = 13, py::arg("separators") = "both",
+        "conformal_atlas(V, F, coefficients=None, solver='default', search_length=1.0, forms_to_try=13, "
+        "separators='both') -> dict\n\n"
         "The conformal atlas of a closed surface (Holomorphic_one_forms::conformal_atlas): genus 1 in its period "
         "parallelogram, genus g >= 2 cut along g - 1 handle separators into g charts. It lives on a refinement "
         "of the mesh: 'points' (N, 3), whose first 'input_vertices' rows are V; 'triangles' (T, 3); "
         "'triangle_faces', the face of F each lies in; 'triangle_charts'; 'corner_uv' (T, 3, 2), each corner's "
         "coordinates in its chart. 'charts', one dict per chart ('faces', 'covering' (1 when it covers its "
         "parallelogram once), 'flipped_faces', 'flat_area', 'boundary_loops', 'intersection_number', "
-        "'closure_residual', and the parallelogram 'origin', 'first_side', 'second_side'); 'separators'; "
-        "'transition_residual'; 'distortion'; 'coefficients' of the form used (the most uniform one when None); "
-        "'forms_tried'; 'timings'. search_length and forms_to_try are the Atlas_options. Raises Error with "
+        "'closure_residual', and the parallelogram 'origin', 'first_side', 'second_side'); 'separators', one dict "
+        "per separator ('first_zero', 'second_zero', 'vertices', 'segment', and 'legs', the straight pieces of "
+        "its image: one for a pair of saddle connections, more for a bent pair); 'transition_residual'; "
+        "'distortion'; 'coefficients' of the form used (the most uniform one when None); 'forms_tried'; "
+        "'timings'. search_length, forms_to_try and separators ('both': straight ones, then bent ones where "
+        "those fail; 'straight'; 'bent') are the Atlas_options, as gcparam's --atlas-separators. Raises Error with "
         "ERROR_WRONG_PARAMETER on a bordered mesh, ERROR_ATLAS_FAILED when no atlas was found.");
 }

@@ -140,6 +140,15 @@ def test_atlas_of_the_double_torus():
     assert set(a["triangle_charts"].tolist()) == {0, 1}
     V, _ = mesh("double-torus.obj")
     assert np.array_equal(a["points"][: a["input_vertices"]], V)
+    assert all(len(s["legs"]) == 1 for s in a["separators"])
+
+
+def test_atlas_with_bent_separators_only():
+    a = gc.conformal_atlas(data("double-torus.obj"), separators="bent")
+    assert len(a["charts"]) == 2 and len(a["separators"]) == 1
+    s = a["separators"][0]
+    assert len(s["legs"]) >= 2 and abs(s["legs"].sum() - s["segment"]) <= 1e-12 * abs(s["segment"])
+    assert all(chart["flipped_faces"] == 0 for chart in a["charts"])
 
 
 def test_two_threads_at_once_give_the_results_of_one():
@@ -214,6 +223,7 @@ def test_invalid_arrays_raise_error_with_their_code(make, code):
     (lambda: gc.map_to_sphere(data("torus.obj")), gc.ErrorCode.ERROR_WRONG_PARAMETER),
     (lambda: gc.map_to_disk(data("spot.obj")), gc.ErrorCode.ERROR_WRONG_PARAMETER),
     (lambda: gc.conformal_atlas(data("chipped-torus.obj")), gc.ErrorCode.ERROR_WRONG_PARAMETER),
+    (lambda: gc.conformal_atlas(data("double-torus.obj"), separators="curved"), gc.ErrorCode.ERROR_WRONG_PARAMETER),
     (lambda: gc.conformal_map(data("eight.off"), coefficients=[1, 0, 0]),
      gc.ErrorCode.ERROR_WRONG_NUMBER_OF_COEFFICIENTS),
     (lambda: gc.conformal_map(data("eight.off"), coefficients=[0, 0]), gc.ErrorCode.ERROR_INVALID_COEFFICIENTS),
