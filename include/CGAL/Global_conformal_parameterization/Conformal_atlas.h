@@ -24,8 +24,11 @@ namespace Global_conformal_parameterization {
 /// `Handle_separator`).
 enum class Separator_shapes
 {
-  /// Pairs of saddle connections at every search length, then, where they
-  /// give no atlas, bent pairs beside them at the longest length.
+  /// Pairs of saddle connections to the search length and twice as far;
+  /// where they give no atlas, bent pairs beside those; then straight pairs
+  /// four and eight times as far (up to `Atlas_options::search_doublings`),
+  /// and last the bent pairs beside all of them. The bent pairs are short,
+  /// so they come before the long straight ones.
   STRAIGHT_THEN_BENT,
   /// Pairs of saddle connections only (the search of earlier versions).
   STRAIGHT_ONLY,

@@ -869,10 +869,14 @@ private:
     return false;
   }
 
-  // The search: every zero to the search length, then twice, four and
-  // eight times as far (up to Atlas_options::search_doublings), each with
-  // the budget of tries of Atlas_options::candidates_per_separator per
-  // separator, on the flat triangulation of the map with the zeros as its
+  // The search: every zero to the search length, then twice as far; then
+  // the bent pairs beside those straight ones; then straight ones four and
+  // eight times as far (up to Atlas_options::search_doublings), and the bent
+  // pairs beside all of them. Each step has the budget of tries of
+  // Atlas_options::candidates_per_separator per separator. The bent pairs
+  // come before the long straight ones because they are short, and a short
+  // separator crosses fewer others; they are listed once, to the longest
+  // reach. All on the flat triangulation of the map with the zeros as its
   // only vertices.
   bool find_separators(Atlas_data& atlas)
   {
@@ -890,33 +894,49 @@ private:
     }
     r.flat_triangles = flat.number_of_faces();
     r.flat_vertices_left = flat.flat_vertices_left();
-    // The straight pairs at every length, then the bent ones with the
-    // straight ones of the longest length (Atlas_options::separator_shapes).
     const Separator_shapes shapes = options_.separator_shapes;
     const int doublings = options_.search_doublings;
-    std::vector<Pair> longest; // the straight pairs of the longest length, for the bent attempt
-    for(int attempt = 0; attempt <= doublings + 1; ++attempt)
+    // The steps: (doublings of the reach, whether the bent pairs are added).
+    std::vector<std::pair<int, bool> > steps;
+    const int before_bent = std::min(1, doublings);
+    for(int d = 0; d <= doublings; ++d)
     {
-      const bool bent = attempt > doublings;
-      if((bent && shapes == Separator_shapes::STRAIGHT_ONLY) || (!bent && shapes == Separator_shapes::BENT_ONLY))
-        continue;
-      const double reach = std::ldexp(options_.search_length, std::min(attempt, doublings));
-      std::vector<Pair> pairs;
-      if(bent)
-      {
-        pairs = std::move(longest);
-        bent_candidates(flat, reach * unit, pairs, r);
-        std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.length < b.length; });
-      }
-      else
+      if(shapes != Separator_shapes::BENT_ONLY)
+        steps.emplace_back(d, false);
+      if(shapes == Separator_shapes::STRAIGHT_THEN_BENT && (d == before_bent || d == doublings))
+        steps.emplace_back(d, true);
+    }
+    if(shapes == Separator_shapes::BENT_ONLY)
+      steps.emplace_back(doublings, true);
+    std::vector<Pair> straight, bent; // the straight pairs of the last reach; the bent ones, once listed
+    bool bent_listed = false;
+    for(const std::pair<int, bool>& step : steps)
+    {
+      const double reach = std::ldexp(options_.search_length, step.first);
+      if(!step.second)
       {
         r.saddle_connections = 0;
-        pairs = separator_candidates(flat, reach * unit, r);
-        if(attempt == doublings && shapes == Separator_shapes::STRAIGHT_THEN_BENT)
-          longest = pairs;
+        straight = separator_candidates(flat, reach * unit, r);
       }
-      if(pairs.size() > max_pairs)
-        pairs.resize(max_pairs);
+      else if(!bent_listed)
+      {
+        bent_candidates(flat, std::ldexp(options_.search_length, doublings) * unit, bent, r);
+        bent_listed = true;
+      }
+      // The candidates, shortest first and at most max_pairs: the straight
+      // pairs themselves where they are few enough and no bent ones join them.
+      std::vector<Pair> some;
+      if(step.second)
+      {
+        some = straight;
+        some.insert(some.end(), bent.begin(), bent.end());
+        std::stable_sort(some.begin(), some.end(), [](const Pair& a, const Pair& b) { return a.length < b.length; });
+      }
+      else if(straight.size() > max_pairs)
+        some.assign(straight.begin(), straight.begin() + std::ptrdiff_t(max_pairs));
+      if(some.size() > max_pairs)
+        some.resize(max_pairs);
+      const std::vector<Pair>& pairs = step.second || straight.size() > max_pairs ? some : straight;
       r.pairs = pairs.size();
       r.search_length = reach;
       const std::vector<char> conflict = conflicts(pairs);
