@@ -474,7 +474,14 @@ private:
 
   // Maps the disk of faces labelled `label` again, keeping its border's
   // images; on success appends the winding of each part to `windings`.
-  bool remap(int label, int depth, std::vector<int>& windings, std::string& why)
+  // `parent_border` is the border length of the disk this one was cut from
+  // by a chord: a disk without a kernel is cut along a chord with a kernel
+  // on one side only if it is smaller than its parent, since such cuts need
+  // not shrink the side without one, and a chain of them that does not
+  // shrink costs a search over all chords at every level for nothing
+  // (seconds on a disk of 80 border vertices, helmet.off of CGAL's data).
+  bool remap(int label, int depth, std::vector<int>& windings, std::string& why,
+             std::size_t parent_border = std::numeric_limits<std::size_t>::max())
   {
     Disk disk;
     disk.label = label;
@@ -490,11 +497,11 @@ private:
     if(kernel_point(disk.polygon, z, nullptr))
     {
       // Two zeros or more inside: as simple zeros on two sides of a chord if possible.
-      if(winding_around(disk.polygon, z) > 2 && depth < max_chord_depth && choose_chord(disk, depth, true, i, j))
+      if(winding_around(disk.polygon, z) > 2 && depth < max_chord_depth && choose_chord(disk, depth, true, false, i, j))
         return split_along_chord(disk, depth, i, j, windings, why);
       return fan(disk, z, windings, why);
     }
-    if(depth < max_chord_depth && choose_chord(disk, depth, false, i, j))
+    if(depth < max_chord_depth && choose_chord(disk, depth, false, disk.polygon.size() < parent_border, i, j))
       return split_along_chord(disk, depth, i, j, windings, why);
     why = "no point, nor any two points on either side of a chord, see the border of the disk counterclockwise";
     return false;
@@ -834,11 +841,13 @@ private:
   // border vertices whose two sides both have a kernel, maps the chord onto
   // the segment between the two images, and maps each side with fan().
   // The chord (i, j) of the disk's border whose worse side has the largest
-  // kernel, relative to the side's size; failing that (unless
-  // `simple_zeros`), the one whose better side has. With `simple_zeros`,
-  // both sides must turn at most twice around their kernels (so that two
-  // zeros in a disk stay two simple zeros). False if there is none.
-  bool choose_chord(const Disk& disk, int depth, bool simple_zeros, std::size_t& best_i, std::size_t& best_j) const
+  // kernel, relative to the side's size; failing that (with
+  // `one_sided`, and unless `simple_zeros`), the one whose better side has.
+  // With `simple_zeros`, both sides must turn at most twice around their
+  // kernels (so that two zeros in a disk stay two simple zeros). False if
+  // there is none.
+  bool choose_chord(const Disk& disk, int depth, bool simple_zeros, bool one_sided, std::size_t& best_i,
+                    std::size_t& best_j) const
   {
     const std::vector<Complex>& polygon = disk.polygon;
     const std::size_t n = polygon.size();
@@ -878,7 +887,7 @@ private:
           one_j = j;
         }
       }
-    if(best_i == n && !simple_zeros && depth + 1 < max_chord_depth)
+    if(best_i == n && one_sided && !simple_zeros && depth + 1 < max_chord_depth)
     {
       best_i = one_i;
       best_j = one_j;
@@ -952,7 +961,7 @@ private:
       if(orientation_sign(a, b, centroid) > 0)
         label_[f] = other;
     }
-    return remap(disk.label, depth + 1, windings, why) && remap(other, depth + 1, windings, why);
+    return remap(disk.label, depth + 1, windings, why, n) && remap(other, depth + 1, windings, why, n);
   }
 
   static double perimeter_squared(const std::vector<Complex>& polygon)
