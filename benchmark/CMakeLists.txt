@@ -14,9 +14,10 @@ else()
 endif()
 target_compile_definitions(gcp_benchmark PRIVATE GCP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Measured at -O2 whatever the build type's flags (-g for perf, no effect on the code).
+# Measured at -O2 whatever the build type's flags (-g1: the line tables perf needs,
+# no effect on the code, and a faster compile than -g).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(gcp_benchmark PRIVATE $<$<CONFIG:Release>:-O2 -g>)
+  target_compile_options(gcp_benchmark PRIVATE $<$<CONFIG:Release>:-O2 -g1>)
 endif()
 
 # gcp_genus_zero_benchmark: conformal_map_to_sphere() / conformal_map_to_disk()
@@ -31,5 +32,5 @@ else()
   target_compile_definitions(gcp_genus_zero_benchmark PRIVATE CGAL_EIGEN3_ENABLED)
 endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(gcp_genus_zero_benchmark PRIVATE $<$<CONFIG:Release>:-O2 -g>)
+  target_compile_options(gcp_genus_zero_benchmark PRIVATE $<$<CONFIG:Release>:-O2 -g1>)
 endif()

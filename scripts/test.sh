@@ -24,7 +24,11 @@ if [[ "${GCP_SKIP_SANITIZER_STAGE:-0}" != 1 ]]; then
   start=$(date +%s)
   unit_tests=OFF
   [[ "${GCP_SANITIZE_UNIT_TESTS:-0}" == 1 ]] && unit_tests=ON
-  cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGCP_SANITIZE=ON \
+  # -O1 -g1 (line tables: the reports still name files and lines):
+  # gcparam.cpp compiles in 395 s instead of 547 s at -O2 -g1, and more at
+  # RelWithDebInfo's -O2 -g (about 13 minutes).
+  cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+    -DGCP_SANITIZE=ON \
     -DGCP_BUILD_TESTS=$unit_tests -DGCP_BUILD_BENCHMARKS=OFF -DGCP_BUILD_DOC=OFF
   targets=(gcparam)
   [[ $unit_tests == ON ]] && targets+=(gcp_tests)

@@ -1103,6 +1103,15 @@ TEST_CASE("CHOLMOD solves the two halves of many right-hand sides on two threads
     CHECK((A * x_two - B).norm() < 1e-12 * B.norm());
     CHECK((x_two - x_one).norm() < 1e-14 * x_one.norm());
   }
+  {
+    // Under a Sequential_scope the halves are solved one after the other,
+    // with the bits of the two threads (one block of 21 columns may differ
+    // in the last digits: on a genus-9 mesh a zero moved to another vertex).
+    const GCP::Sequential_scope alone;
+    Eigen::MatrixXd x_alone(B.rows(), B.cols());
+    REQUIRE(two.solve_in_place(B, x_alone));
+    CHECK(x_alone == x_two);
+  }
   // Narrower blocks than the workspaces were made for: 16 columns (halves of
   // 8), then 15 (below the bound, on one thread).
   for(Eigen::Index columns : {16, 15})

@@ -406,8 +406,8 @@ inline Process_wide_settings default_process_wide_settings()
 /// second half on a second thread at the same time, each with its own
 /// CHOLMOD workspace and `cholmod_common`, with OpenBLAS on one thread: where
 /// OpenBLAS is loaded, only with `Process_wide_settings::openblas_threads`
-/// allowed (two threaded solves at once would oversubscribe the cores), and
-/// never under a `Sequential_scope`. The factor is read once per half, but
+/// allowed (two threaded solves at once would oversubscribe the cores). The
+/// factor is read once per half, but
 /// both cores work through the whole solve, where OpenBLAS's threads only
 /// share the kernels of the larger supernodes. The solutions agree with
 /// those of one solve of all the columns to round-off (OpenBLAS's kernels
@@ -417,8 +417,11 @@ inline Process_wide_settings default_process_wide_settings()
 /// `set_two_thread_solve_columns(0)` keeps every solve on the calling thread.
 ///
 /// Under a `Sequential_scope` every call runs on the calling thread: CHOLMOD's
-/// OpenMP loops serially whatever `serial_openmp_loops()` says, and no second
-/// solve thread; OpenBLAS keeps its threads unless `openblas_threads` is allowed.
+/// OpenMP loops serially whatever `serial_openmp_loops()` says, and the two
+/// halves of a solve one after the other, so that the solutions have the
+/// same bits as with the second thread (on a genus-9 mesh, solving the 18
+/// columns at once instead moved a zero of the most uniform form to another
+/// vertex); OpenBLAS keeps its threads unless `openblas_threads` is allowed.
 class Cholmod_supernodal_llt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> >
 {
   typedef Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > Base;
@@ -564,7 +567,7 @@ public:
     const bool contiguous = B.outerStride() == B.rows() && X.outerStride() == X.rows(); // column-major blocks
     const bool blas_threads_allowed = process_wide_settings_.openblas_threads;
     const bool two_halves = contiguous && two_thread_solve_columns_ > 0 &&
-                            std::size_t(columns) >= two_thread_solve_columns_ && !Sequential_scope::is_active() &&
+                            std::size_t(columns) >= two_thread_solve_columns_ &&
                             (blas_threads_allowed || !internal::Openblas_threads::available());
     const internal::Single_blas_thread_scope single_blas(
       blas_threads_allowed && (two_halves || analysis_flops_ < single_blas_thread_below_flops_));
