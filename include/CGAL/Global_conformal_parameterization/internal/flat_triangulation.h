@@ -11,10 +11,10 @@
 #include <complex>
 #include <array>
 #include <functional>
-#include <map>
 #include <set>
 #include <tuple>
 #include <queue>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -208,15 +208,27 @@ public:
       p = {{at, at + vector_[std::size_t(h)], at + vector_[std::size_t(h)] + vector_[std::size_t(t[1])]}};
     };
     auto face_of = [&](const std::array<int, 3>& t) { return std::min_element(t.begin(), t.end()) - t.begin(); };
-    std::map<std::tuple<int, int, long long, long long>, char> visited;
+    // A cell is the pair of triangles (named by their least halfedge) and the
+    // offset of B from A, rounded to 16 times the tolerance.
+    typedef std::tuple<int, int, long long, long long> Cell_key;
+    struct Cell_key_hash
+    {
+      std::size_t operator()(const Cell_key& k) const
+      {
+        std::size_t h = std::hash<long long>()(std::get<3>(k));
+        for(long long part : {(long long)std::get<0>(k), (long long)std::get<1>(k), std::get<2>(k)})
+          h = h * 1000003u ^ std::hash<long long>()(part);
+        return h;
+      }
+    };
+    std::unordered_set<Cell_key, Cell_key_hash> visited;
     auto first_visit = [&](const Cell& c) {
       const std::ptrdiff_t i = face_of(c.a), j = face_of(c.b);
       const Complex offset = c.pb[std::size_t(j)] - c.pa[std::size_t(i)];
-      if(c.a[std::size_t(i)] == c.b[std::size_t(j)] && std::abs(offset) <= tolerance)
+      if(c.a[std::size_t(i)] == c.b[std::size_t(j)] && std::norm(offset) <= tolerance2)
         return false; // both points at one place: the diagonal
-      return visited.emplace(std::make_tuple(c.a[std::size_t(i)], c.b[std::size_t(j)],
-                                             std::llround(offset.real() / tolerance / 16.),
-                                             std::llround(offset.imag() / tolerance / 16.)), 1).second;
+      return visited.emplace(c.a[std::size_t(i)], c.b[std::size_t(j)], std::llround(offset.real() / tolerance / 16.),
+                             std::llround(offset.imag() / tolerance / 16.)).second;
     };
     typedef std::pair<double, int> Entry;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
@@ -266,31 +278,32 @@ public:
         const Complex x = c.sides[i], y = c.sides[(i + 1) % c.number_of_sides], middle = 0.5 * (x + y);
         if(std::norm(y - x) <= 100. * tolerance2 || std::norm(middle) > reach * reach)
           continue;
-        Cell d = c;
-        bool crossed = false;
+        // The sides of A and of B that x -> y lies on (squared: |cross| <= tolerance |w|).
+        int side_of_a = -1, side_of_b = -1;
         for(int k = 0; k < 3; ++k)
         {
           auto on_side = [&](const std::array<Complex, 3>& p) {
             const Complex u = p[std::size_t(k)], w = p[std::size_t((k + 1) % 3)] - u;
-            const double slack = tolerance * std::abs(w);
-            return std::abs(cross2(w, x - u)) <= slack && std::abs(cross2(w, y - u)) <= slack;
+            const double slack2 = tolerance2 * std::norm(w), sx = cross2(w, x - u), sy = cross2(w, y - u);
+            return sx * sx <= slack2 && sy * sy <= slack2;
           };
           if(on_side(c.pa))
-          {
-            develop(twin_[std::size_t(c.a[std::size_t(k)])], c.pa[std::size_t((k + 1) % 3)], d.a, d.pa);
-            crossed = true;
-          }
+            side_of_a = k;
           if(on_side(c.pb))
-          {
-            develop(twin_[std::size_t(c.b[std::size_t(k)])], c.pb[std::size_t((k + 1) % 3)], d.b, d.pb);
-            crossed = true;
-          }
+            side_of_b = k;
         }
+        if(side_of_a < 0 && side_of_b < 0)
+          continue;
+        Cell d = c;
+        if(side_of_a >= 0)
+          develop(twin_[std::size_t(c.a[std::size_t(side_of_a)])], c.pa[std::size_t((side_of_a + 1) % 3)], d.a, d.pa);
+        if(side_of_b >= 0)
+          develop(twin_[std::size_t(c.b[std::size_t(side_of_b)])], c.pb[std::size_t((side_of_b + 1) % 3)], d.b, d.pb);
         d.parent = index;
         d.left = y; // going out across x -> y (the cell on its left), y is on the left
         d.right = x;
         d.cost = c.cost + std::abs(middle - entry);
-        if(!crossed || d.cost > 2. * reach || !overlap(d) || !first_visit(d))
+        if(d.cost > 2. * reach || !overlap(d) || !first_visit(d))
           continue;
         cells.push_back(d);
         queue.emplace(d.cost, int(cells.size()) - 1);
