@@ -790,33 +790,56 @@ private:
 
   // Which pairs cannot both be separators (row-major, pairs.size() squared):
   // those with a common zero, and those whose segments meet (touching
-  // counts), decided exactly in each face crossed by both.
-  std::vector<char> conflicts(const std::vector<Pair>& pairs) const
+  // counts), decided exactly in each face crossed by both. `known` is the
+  // matrix of the first `known_count` straight pairs (the candidates of the
+  // step before, listed in the same order); `straight_index[p]` is the index
+  // of pairs[p] among the straight pairs (not_straight for a bent one). Between two
+  // known pairs the answer is copied; only the pieces of the others are
+  // compared, with all pieces in their faces.
+  std::vector<char> conflicts(const std::vector<const Pair*>& pairs, const std::vector<std::size_t>& straight_index,
+                              const std::vector<char>& known, std::size_t known_count) const
   {
     const std::size_t m = pairs.size();
-    std::vector<char> conflict(m * m, 0);
+    std::vector<char> conflict(m * m, 0), is_new(m, 1);
+    for(std::size_t p = 0; p < m; ++p)
+      is_new[p] = straight_index[p] >= known_count;
     for(std::size_t p = 0; p < m; ++p)
       for(std::size_t q = 0; q < m; ++q)
-        conflict[p * m + q] = p == q || pairs[p].zeros[0] == pairs[q].zeros[0] || pairs[p].zeros[0] == pairs[q].zeros[1] ||
-                              pairs[p].zeros[1] == pairs[q].zeros[0] || pairs[p].zeros[1] == pairs[q].zeros[1];
-    std::unordered_map<int, std::vector<std::tuple<std::size_t, Complex, Complex> > > chords; // face -> pieces
+      {
+        const Pair &a = *pairs[p], &b = *pairs[q];
+        conflict[p * m + q] = !is_new[p] && !is_new[q]
+                                ? known[straight_index[p] * known_count + straight_index[q]]
+                                : p == q || a.zeros[0] == b.zeros[0] || a.zeros[0] == b.zeros[1] ||
+                                    a.zeros[1] == b.zeros[0] || a.zeros[1] == b.zeros[1];
+      }
+    auto test = [&](std::size_t p, Complex x, Complex y, std::size_t q, Complex u, Complex v) {
+      if(!conflict[p * m + q] && meet(x, y, u, v))
+        conflict[p * m + q] = conflict[q * m + p] = 1;
+    };
+    std::unordered_map<int, std::vector<std::tuple<std::size_t, Complex, Complex> > > chords; // face -> new pieces
     for(std::size_t p = 0; p < m; ++p)
-      for(const std::vector<Face_piece>& half : pairs[p].pieces)
-        for(const Face_piece& piece : half)
-          chords[piece.face].emplace_back(p, piece.x, piece.y);
+      if(is_new[p])
+        for(const std::vector<Face_piece>& half : pairs[p]->pieces)
+          for(const Face_piece& piece : half)
+            chords[piece.face].emplace_back(p, piece.x, piece.y);
     for(const auto& in_face : chords)
     {
       const auto& c = in_face.second;
       for(std::size_t i = 0; i < c.size(); ++i)
         for(std::size_t j = i + 1; j < c.size(); ++j)
-        {
-          const std::size_t p = std::get<0>(c[i]), q = std::get<0>(c[j]);
-          if(conflict[p * m + q])
-            continue;
-          if(meet(std::get<1>(c[i]), std::get<2>(c[i]), std::get<1>(c[j]), std::get<2>(c[j])))
-            conflict[p * m + q] = conflict[q * m + p] = 1;
-        }
+          test(std::get<0>(c[i]), std::get<1>(c[i]), std::get<2>(c[i]), std::get<0>(c[j]), std::get<1>(c[j]),
+               std::get<2>(c[j]));
     }
+    for(std::size_t p = 0; p < m && !chords.empty(); ++p)
+      if(!is_new[p])
+        for(const std::vector<Face_piece>& half : pairs[p]->pieces)
+          for(const Face_piece& piece : half)
+          {
+            const auto in_face = chords.find(piece.face);
+            if(in_face != chords.end())
+              for(const auto& c : in_face->second)
+                test(p, piece.x, piece.y, std::get<0>(c), std::get<1>(c), std::get<2>(c));
+          }
     return conflict;
   }
 
@@ -825,7 +848,7 @@ private:
   // with the fewest open pairs is paired first, each way in turn, so that a
   // zero left without a pair ends the branch at once. Each try costs one
   // unit of `budget`; the deepest set held is kept in `deepest`.
-  bool depth_first(const std::vector<Pair>& pairs, const std::vector<char>& conflict, const std::vector<std::size_t>& open,
+  bool depth_first(const std::vector<const Pair*>& pairs, const std::vector<char>& conflict, const std::vector<std::size_t>& open,
                    std::vector<char>& used, int remaining, std::size_t& budget, std::vector<std::size_t>& held,
                    std::vector<std::size_t>& deepest, Atlas_search_report& report) const
   {
@@ -834,8 +857,8 @@ private:
     std::vector<std::size_t> count(zeros_.size(), 0);
     for(std::size_t p : open)
     {
-      ++count[pairs[p].zeros[0]];
-      ++count[pairs[p].zeros[1]];
+      ++count[pairs[p]->zeros[0]];
+      ++count[pairs[p]->zeros[1]];
     }
     std::size_t zero = zeros_.size();
     for(std::size_t z = 0; z < zeros_.size(); ++z)
@@ -846,7 +869,7 @@ private:
     const std::size_t m = pairs.size();
     for(std::size_t p : open)
     {
-      if(pairs[p].zeros[0] != zero && pairs[p].zeros[1] != zero)
+      if(pairs[p]->zeros[0] != zero && pairs[p]->zeros[1] != zero)
         continue;
       if(budget == 0)
         return false;
@@ -860,10 +883,10 @@ private:
       for(std::size_t q : open)
         if(!conflict[p * m + q])
           rest.push_back(q);
-      used[pairs[p].zeros[0]] = used[pairs[p].zeros[1]] = 1;
+      used[pairs[p]->zeros[0]] = used[pairs[p]->zeros[1]] = 1;
       if(depth_first(pairs, conflict, rest, used, remaining - 1, budget, held, deepest, report))
         return true;
-      used[pairs[p].zeros[0]] = used[pairs[p].zeros[1]] = 0;
+      used[pairs[p]->zeros[0]] = used[pairs[p]->zeros[1]] = 0;
       held.pop_back();
     }
     return false;
@@ -910,6 +933,8 @@ private:
       steps.emplace_back(doublings, true);
     std::vector<Pair> straight, bent; // the straight pairs of the last reach; the bent ones, once listed
     bool bent_listed = false;
+    std::vector<char> straight_conflict; // the conflicts of the first straight_known straight pairs
+    std::size_t straight_known = 0;
     for(const std::pair<int, bool>& step : steps)
     {
       const double reach = std::ldexp(options_.search_length, step.first);
@@ -917,29 +942,43 @@ private:
       {
         r.saddle_connections = 0;
         straight = separator_candidates(flat, reach * unit, r);
+        straight_known = 0;
       }
       else if(!bent_listed)
       {
         bent_candidates(flat, std::ldexp(options_.search_length, doublings) * unit, bent, r);
         bent_listed = true;
       }
-      // The candidates, shortest first and at most max_pairs: the straight
-      // pairs themselves where they are few enough and no bent ones join them.
-      std::vector<Pair> some;
-      if(step.second)
+      // The candidates, shortest first and at most max_pairs; the straight
+      // pairs' conflicts are kept from their own step for the bent step that
+      // follows, which only compares the bent pairs with the others.
+      // Candidate k is straight[k] below straight.size(), else a bent pair.
+      const std::size_t with_bent = straight.size() + (step.second ? bent.size() : 0);
+      std::vector<std::size_t> order(with_bent);
+      for(std::size_t k = 0; k < with_bent; ++k)
+        order[k] = k;
+      auto candidate = [&](std::size_t k) -> const Pair& {
+        return k < straight.size() ? straight[k] : bent[k - straight.size()];
+      };
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t a, std::size_t b) { return candidate(a).length < candidate(b).length; });
+      if(order.size() > max_pairs)
+        order.resize(max_pairs);
+      std::vector<const Pair*> pairs;
+      std::vector<std::size_t> straight_index;
+      for(std::size_t k : order)
       {
-        some = straight;
-        some.insert(some.end(), bent.begin(), bent.end());
-        std::stable_sort(some.begin(), some.end(), [](const Pair& a, const Pair& b) { return a.length < b.length; });
+        pairs.push_back(&candidate(k));
+        straight_index.push_back(k < straight.size() ? k : not_straight);
       }
-      else if(straight.size() > max_pairs)
-        some.assign(straight.begin(), straight.begin() + std::ptrdiff_t(max_pairs));
-      if(some.size() > max_pairs)
-        some.resize(max_pairs);
-      const std::vector<Pair>& pairs = step.second || straight.size() > max_pairs ? some : straight;
       r.pairs = pairs.size();
       r.search_length = reach;
-      const std::vector<char> conflict = conflicts(pairs);
+      const std::vector<char> conflict = conflicts(pairs, straight_index, straight_conflict, straight_known);
+      if(!step.second)
+      {
+        straight_conflict = conflict;
+        straight_known = pairs.size();
+      }
       std::vector<std::size_t> open(pairs.size()), held, deepest;
       for(std::size_t p = 0; p < open.size(); ++p)
         open[p] = p;
@@ -948,7 +987,7 @@ private:
       if(depth_first(pairs, conflict, open, used, g - 1, budget, held, deepest, r))
       {
         for(std::size_t p : held)
-          accepted_.push_back(pairs[p]);
+          accepted_.push_back(*pairs[p]);
         return true;
       }
     }
@@ -1350,6 +1389,7 @@ private:
   std::vector<Pair> accepted_;      // the separators found
   // The shortest pairs kept for the search (their conflicts are a square table).
   static constexpr std::size_t max_pairs = 3000;
+  static constexpr std::size_t not_straight = std::size_t(-1);
   // The cells of the search for bent pairs from each zero.
   static constexpr std::size_t max_cells = 30000;
   std::vector<char> blocked_;       // per halfedge of the cut map: on a separator
