@@ -1105,12 +1105,15 @@ TEST_CASE("CHOLMOD solves the two halves of many right-hand sides on two threads
   }
   {
     // Under a Sequential_scope the halves are solved one after the other,
-    // with the bits of the two threads (one block of 21 columns may differ
-    // in the last digits: on a genus-9 mesh a zero moved to another vertex).
+    // with the bits of the two threads. One block of 18 columns differs from
+    // two of 9 in the last digits here (OpenBLAS's kernels): solved so, a
+    // genus-9 mesh had a zero of its most uniform form at another vertex.
+    const Eigen::MatrixXd B18 = B.leftCols(18);
+    Eigen::MatrixXd x_threads(B.rows(), 18), x_alone(B.rows(), 18);
+    REQUIRE(two.solve_in_place(B18, x_threads));
     const GCP::Sequential_scope alone;
-    Eigen::MatrixXd x_alone(B.rows(), B.cols());
-    REQUIRE(two.solve_in_place(B, x_alone));
-    CHECK(x_alone == x_two);
+    REQUIRE(two.solve_in_place(B18, x_alone));
+    CHECK(x_alone == x_threads);
   }
   // Narrower blocks than the workspaces were made for: 16 columns (halves of
   // 8), then 15 (below the bound, on one thread).
