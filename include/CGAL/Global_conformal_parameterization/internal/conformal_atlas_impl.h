@@ -1390,10 +1390,11 @@ private:
   // The shortest pairs kept for the search (their conflicts are a square table).
   static constexpr std::size_t max_pairs = 3000;
   static constexpr std::size_t not_straight = std::size_t(-1);
-  // The cells of the search for bent pairs from each zero: 15000 gives the
-  // atlases of 30000 on every mesh tried (botijo, boot, couplingdown, botijo
-  // and boot Loop-subdivided once), in about half the time; 10000 changes
-  // boot's (benchmark/RESULTS.md).
+  // The cells of the search for bent pairs from each zero: 15000 find an
+  // atlas on the same form as 30000 on every mesh tried (botijo, boot,
+  // couplingdown, botijo and boot Loop-subdivided once; the same atlas but
+  // on boot L1), in about half the time; 10000 change boot's
+  // (benchmark/RESULTS.md).
   static constexpr std::size_t max_cells = 15000;
   std::vector<char> blocked_;       // per halfedge of the cut map: on a separator
 };
