@@ -500,7 +500,10 @@ public:
   /// translated by a period of its chart into the chart's parallelogram,
   /// centred on a slit. When the form has no atlas within the budget of
   /// `options`, forms near it are tried (up to `Atlas_options::forms_to_try`
-  /// in all, in a fixed order). Every decision is an exact predicate or an
+  /// in all, in a fixed order): each first with the search to twice
+  /// `search_length` (the bent pairs included), and only where all of those
+  /// fail, each again with the straight pairs farther than that, the
+  /// costliest steps. Every decision is an exact predicate or an
   /// integer, so the same mesh gives the same atlas, whatever its data
   /// structure.
   /// \param coefficients `number_of_forms()` complex coefficients.
@@ -535,9 +538,23 @@ public:
       return result;
     }
     const std::size_t forms = genus() == 1 ? 1 : options.forms_to_try;
+    // The given form with every step of the search; the forms near it with
+    // the near steps, and where those all fail, with the far ones (each map
+    // made again): those cost the most and seldom give an atlas.
+    typedef internal::Search_steps Steps;
+    const bool far_steps = internal::has_far_steps(options);
+    std::vector<std::pair<std::size_t, Steps> > attempts(1, std::make_pair(std::size_t(0), Steps::ALL));
+    for(std::size_t t = 1; t < forms; ++t)
+      attempts.emplace_back(t, far_steps ? Steps::NEAR : Steps::ALL);
+    for(std::size_t t = 1; t < forms && far_steps; ++t)
+      attempts.emplace_back(t, Steps::FAR);
+    std::vector<char> no_map(forms, 0);
     std::string tried;
-    for(std::size_t t = 0; t < forms; ++t)
+    for(const std::pair<std::size_t, Steps>& attempt : attempts)
     {
+      const std::size_t t = attempt.first;
+      if(no_map[t])
+        continue;
       const Eigen::VectorXcd c = nearby_form(coefficients, t);
       std::size_t folded = 0, refinements = 0;
       std::string failure;
@@ -545,10 +562,12 @@ public:
       internal::Atlas_data atlas;
       if(failure.empty())
       {
-        atlas = internal::build_conformal_atlas(topology_.data(), map, options);
+        atlas = internal::build_conformal_atlas(topology_.data(), map, options, attempt.second);
         failure = atlas.failure;
       }
-      result.search.forms_tried = t + 1;
+      else
+        no_map[t] = 1;
+      result.search.forms_tried = std::max(result.search.forms_tried, t + 1);
       result.search.flat_triangles = atlas.report.flat_triangles;
       result.search.flat_vertices_left = atlas.report.flat_vertices_left;
       result.search.saddle_connections = atlas.report.saddle_connections;
@@ -558,7 +577,9 @@ public:
       result.search.search_length = atlas.report.search_length;
       if(!failure.empty())
       {
-        tried += (t == 0 ? "the given form: " : "; form " + std::to_string(t + 1) + ": ") + failure;
+        tried += (t == 0 ? "the given form: "
+                         : "; form " + std::to_string(t + 1) + (attempt.second == Steps::FAR ? " farther: " : ": ")) +
+                 failure;
         continue;
       }
       result.coefficients = c;

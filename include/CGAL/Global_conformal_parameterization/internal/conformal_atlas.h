@@ -95,10 +95,23 @@ struct Atlas_data
   Atlas_search_report report;
 };
 
+// Which steps of the separator search to run (Atlas_builder::find_separators()):
+// all of them, those up to twice the search length (with the bent pairs
+// beside them), or the straight pairs farther than that (and the bent pairs
+// beside them). With bent separators only, the one step is a near one.
+enum class Search_steps { ALL, NEAR, FAR };
+
+// Whether the options have far steps at all.
+inline bool has_far_steps(const Atlas_options& options)
+{
+  return options.separator_shapes != Separator_shapes::BENT_ONLY && options.search_doublings > 1;
+}
+
 // The atlas of a form from its map, whose triangles are all positive (the
-// search above); `map` is cut along the separators found.
+// search above, its `steps`); `map` is cut along the separators found.
 CGAL_GCP_INLINE_FUNCTION
-Atlas_data build_conformal_atlas(const Topology_data& topology, Refined_map& map, const Atlas_options& options);
+Atlas_data build_conformal_atlas(const Topology_data& topology, Refined_map& map, const Atlas_options& options,
+                                 Search_steps steps);
 
 } // namespace internal
 } // namespace Global_conformal_parameterization

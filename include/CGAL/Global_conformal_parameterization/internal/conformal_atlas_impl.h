@@ -175,8 +175,8 @@ inline std::array<double, 3> lerp(const std::array<double, 3>& a, const std::arr
 class Atlas_builder
 {
 public:
-  Atlas_builder(const Topology_data& topology, Refined_map& map, const Atlas_options& options)
-    : topo_(topology), map_(map), options_(options), integrals_(topology)
+  Atlas_builder(const Topology_data& topology, Refined_map& map, const Atlas_options& options, Search_steps steps)
+    : topo_(topology), map_(map), options_(options), steps_(steps), integrals_(topology)
   {}
 
   Atlas_data run()
@@ -920,16 +920,21 @@ private:
     const Separator_shapes shapes = options_.separator_shapes;
     const int doublings = options_.search_doublings;
     // The steps: (doublings of the reach, whether the bent pairs are added).
+    // The near steps reach twice the search length, the far ones farther
+    // (has_far_steps()); steps_ says which run.
     std::vector<std::pair<int, bool> > steps;
     const int before_bent = std::min(1, doublings);
+    const bool near = steps_ != Search_steps::FAR, far = steps_ != Search_steps::NEAR;
     for(int d = 0; d <= doublings; ++d)
     {
+      if(!(d <= before_bent ? near : far))
+        continue;
       if(shapes != Separator_shapes::BENT_ONLY)
         steps.emplace_back(d, false);
       if(shapes == Separator_shapes::STRAIGHT_THEN_BENT && (d == before_bent || d == doublings))
         steps.emplace_back(d, true);
     }
-    if(shapes == Separator_shapes::BENT_ONLY)
+    if(shapes == Separator_shapes::BENT_ONLY && near)
       steps.emplace_back(doublings, true);
     std::vector<Pair> straight, bent; // the straight pairs of the last reach; the bent ones, once listed
     bool bent_listed = false;
@@ -1383,6 +1388,7 @@ private:
   const Topology_data& topo_;
   Refined_map& map_;
   Atlas_options options_;
+  Search_steps steps_;
   Cocycle_integrals integrals_;
   double flat_area_ = 0.;
   std::vector<int> zeros_;
@@ -1400,9 +1406,10 @@ private:
 };
 
 CGAL_GCP_INLINE_FUNCTION
-Atlas_data build_conformal_atlas(const Topology_data& topology, Refined_map& map, const Atlas_options& options)
+Atlas_data build_conformal_atlas(const Topology_data& topology, Refined_map& map, const Atlas_options& options,
+                                 Search_steps steps)
 {
-  return Atlas_builder(topology, map, options).run();
+  return Atlas_builder(topology, map, options, steps).run();
 }
 
 } // namespace internal
