@@ -793,9 +793,9 @@ private:
   // counts), decided exactly in each face crossed by both. `known` is the
   // matrix of the first `known_count` straight pairs (the candidates of the
   // step before, listed in the same order); `straight_index[p]` is the index
-  // of pairs[p] among the straight pairs (not_straight for a bent one). Between two
-  // known pairs the answer is copied; only the pieces of the others are
-  // compared, with all pieces in their faces.
+  // of pairs[p] among the straight pairs (not_straight for a bent one).
+  // Between two known pairs the answer is copied; only the pieces of the
+  // others are compared, with all pieces in their faces.
   std::vector<char> conflicts(const std::vector<const Pair*>& pairs, const std::vector<std::size_t>& straight_index,
                               const std::vector<char>& known, std::size_t known_count) const
   {
@@ -848,9 +848,9 @@ private:
   // with the fewest open pairs is paired first, each way in turn, so that a
   // zero left without a pair ends the branch at once. Each try costs one
   // unit of `budget`; the deepest set held is kept in `deepest`.
-  bool depth_first(const std::vector<const Pair*>& pairs, const std::vector<char>& conflict, const std::vector<std::size_t>& open,
-                   std::vector<char>& used, int remaining, std::size_t& budget, std::vector<std::size_t>& held,
-                   std::vector<std::size_t>& deepest, Atlas_search_report& report) const
+  bool depth_first(const std::vector<const Pair*>& pairs, const std::vector<char>& conflict,
+                   const std::vector<std::size_t>& open, std::vector<char>& used, int remaining, std::size_t& budget,
+                   std::vector<std::size_t>& held, std::vector<std::size_t>& deepest, Atlas_search_report& report) const
   {
     if(remaining == 0)
       return true;
