@@ -595,7 +595,8 @@ int run_atlas(const Forms& forms, const Eigen::VectorXcd& coefficients, const Op
   out["transition_residual"] = atlas.transition_residual;
   out["map"] = branched_map_json(atlas.map);
   std::cout << "atlas: " << atlas.charts.size() << " charts, " << atlas.separators.size() << " handle separators ("
-            << atlas_ms << " ms, form " << atlas.search.forms_tried << " tried); covering of each parallelogram:";
+            << atlas_ms << " ms, " << atlas.search.forms_tried << (atlas.search.forms_tried == 1 ? " form" : " forms")
+            << " tried); covering of each parallelogram:";
   for(const GCP::Atlas_chart& c : atlas.charts)
     std::cout << " " << c.covering;
   std::cout << "\n";
