@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <future>
 #include <iterator>
 #include <string>
@@ -653,17 +654,19 @@ private:
     return false;
   }
 
-  // Calls task(z) for every zero z, the odd ones on a second thread where
-  // one can be started (internal::start_beside()); the tasks of two zeros
-  // must not share what they write.
+  // Calls task(z) for every zero z but the last (a pair is listed from its
+  // first zero, and no zero comes after the last), the odd ones on a second
+  // thread where one can be started (internal::start_beside()); the tasks
+  // of two zeros must not share what they write.
   template <class Task>
-  void for_each_zero(Task task) const
+  void for_each_first_zero(Task task) const
   {
-    std::future<void> odd = start_beside([&task, this] {
-      for(std::size_t z = 1; z < zeros_.size(); z += 2)
+    const std::size_t end = zeros_.empty() ? 0 : zeros_.size() - 1;
+    std::future<void> odd = start_beside([&task, end] {
+      for(std::size_t z = 1; z < end; z += 2)
         task(z);
     });
-    for(std::size_t z = 0; z < zeros_.size(); z += 2)
+    for(std::size_t z = 0; z < end; z += 2)
       task(z);
     odd.get();
   }
@@ -710,13 +713,13 @@ private:
     }
   }
 
-  // The bent pairs between zeros (bent_pairs_from() for every zero), added
-  // to `pairs` in the order of their first zero.
+  // The bent pairs between zeros (bent_pairs_from() for every zero but the
+  // last), added to `pairs` in the order of their first zero.
   void bent_candidates(const Flat_triangulation& flat, double reach, std::vector<Pair>& pairs,
                        Atlas_search_report& report) const
   {
     std::vector<std::vector<Pair> > from(zeros_.size());
-    for_each_zero([&](std::size_t z) { bent_pairs_from(flat, z, reach, from[z]); });
+    for_each_first_zero([&](std::size_t z) { bent_pairs_from(flat, z, reach, from[z]); });
     for(std::vector<Pair>& some : from)
     {
       report.bent_pairs += some.size();
@@ -772,12 +775,13 @@ private:
   }
 
   // The null-homologous pairs of saddle connections between zeros, up to
-  // `reach` (straight_pairs_from() for every zero), shortest first.
+  // `reach` (straight_pairs_from() for every zero but the last), shortest
+  // first.
   std::vector<Pair> separator_candidates(const Flat_triangulation& flat, double reach, Atlas_search_report& report) const
   {
     std::vector<std::vector<Pair> > from(zeros_.size());
     std::vector<std::size_t> listed(zeros_.size(), 0);
-    for_each_zero([&](std::size_t z) { listed[z] = straight_pairs_from(flat, z, reach, from[z]); });
+    for_each_first_zero([&](std::size_t z) { listed[z] = straight_pairs_from(flat, z, reach, from[z]); });
     std::vector<Pair> pairs;
     for(std::size_t z = 0; z < zeros_.size(); ++z)
     {
@@ -794,53 +798,111 @@ private:
   // matrix of the first `known_count` straight pairs (the candidates of the
   // step before, listed in the same order); `straight_index[p]` is the index
   // of pairs[p] among the straight pairs (not_straight for a bent one).
-  // Between two known pairs the answer is copied; only the pieces of the
-  // others are compared, with all pieces in their faces.
+  // Between two known pairs the answer is copied; each new pair is compared
+  // with the pairs in the faces it crosses, but only with those not yet in
+  // conflict with it (rows of bits, 64 pairs at a time): long pairs share
+  // many faces, and most of them are in conflict after the first few.
   std::vector<char> conflicts(const std::vector<const Pair*>& pairs, const std::vector<std::size_t>& straight_index,
                               const std::vector<char>& known, std::size_t known_count) const
   {
-    const std::size_t m = pairs.size();
-    std::vector<char> conflict(m * m, 0), is_new(m, 1);
+    typedef std::uint64_t Word;
+    const std::size_t m = pairs.size(), words = (m + 63) / 64;
+    std::vector<Word> rows(m * words, 0);
+    auto in_conflict = [&](std::size_t p, std::size_t q) {
+      rows[p * words + q / 64] |= Word(1) << (q % 64);
+      rows[q * words + p / 64] |= Word(1) << (p % 64);
+    };
+    std::vector<char> is_new(m);
     for(std::size_t p = 0; p < m; ++p)
       is_new[p] = straight_index[p] >= known_count;
     for(std::size_t p = 0; p < m; ++p)
-      for(std::size_t q = 0; q < m; ++q)
+      for(std::size_t q = p; q < m; ++q)
       {
         const Pair &a = *pairs[p], &b = *pairs[q];
-        conflict[p * m + q] = !is_new[p] && !is_new[q]
-                                ? known[straight_index[p] * known_count + straight_index[q]]
-                                : p == q || a.zeros[0] == b.zeros[0] || a.zeros[0] == b.zeros[1] ||
-                                    a.zeros[1] == b.zeros[0] || a.zeros[1] == b.zeros[1];
+        if(!is_new[p] && !is_new[q] ? known[straight_index[p] * known_count + straight_index[q]] != 0
+                                    : p == q || a.zeros[0] == b.zeros[0] || a.zeros[0] == b.zeros[1] ||
+                                        a.zeros[1] == b.zeros[0] || a.zeros[1] == b.zeros[1])
+          in_conflict(p, q);
       }
-    auto test = [&](std::size_t p, Complex x, Complex y, std::size_t q, Complex u, Complex v) {
-      if(!conflict[p * m + q] && meet(x, y, u, v))
-        conflict[p * m + q] = conflict[q * m + p] = 1;
+    // The pieces in each face that a new pair crosses, in the order of their
+    // pairs: those of face f are chords[start[f]] to chords[start[f + 1]].
+    struct Chord
+    {
+      std::size_t pair;
+      Complex x, y;
     };
-    std::unordered_map<int, std::vector<std::tuple<std::size_t, Complex, Complex> > > chords; // face -> new pieces
+    const std::size_t faces = map_.number_of_faces();
+    std::vector<char> crossed(faces, 0);
     for(std::size_t p = 0; p < m; ++p)
       if(is_new[p])
         for(const std::vector<Face_piece>& half : pairs[p]->pieces)
           for(const Face_piece& piece : half)
-            chords[piece.face].emplace_back(p, piece.x, piece.y);
-    for(const auto& in_face : chords)
+            crossed[std::size_t(piece.face)] = 1;
+    std::vector<std::size_t> start(faces + 1, 0);
+    for(std::size_t p = 0; p < m; ++p)
+      for(const std::vector<Face_piece>& half : pairs[p]->pieces)
+        for(const Face_piece& piece : half)
+          start[std::size_t(piece.face) + 1] += crossed[std::size_t(piece.face)];
+    for(std::size_t f = 0; f < faces; ++f)
+      start[f + 1] += start[f];
+    std::vector<Chord> chords(start[faces]);
+    std::vector<std::size_t> end(start.begin(), start.end() - 1);
+    for(std::size_t p = 0; p < m; ++p)
+      for(const std::vector<Face_piece>& half : pairs[p]->pieces)
+        for(const Face_piece& piece : half)
+          if(crossed[std::size_t(piece.face)])
+            chords[end[std::size_t(piece.face)]++] = Chord{p, piece.x, piece.y};
+    std::vector<Word> present(words), compared(words); // the pairs in the face; the new ones compared already
+    std::vector<std::size_t> first(m);                 // where the chords of a pair in the face start
+    for(std::size_t f = 0; f < faces; ++f)
     {
-      const auto& c = in_face.second;
-      for(std::size_t i = 0; i < c.size(); ++i)
-        for(std::size_t j = i + 1; j < c.size(); ++j)
-          test(std::get<0>(c[i]), std::get<1>(c[i]), std::get<2>(c[i]), std::get<0>(c[j]), std::get<1>(c[j]),
-               std::get<2>(c[j]));
-    }
-    for(std::size_t p = 0; p < m && !chords.empty(); ++p)
-      if(!is_new[p])
-        for(const std::vector<Face_piece>& half : pairs[p]->pieces)
-          for(const Face_piece& piece : half)
+      if(start[f] == start[f + 1])
+        continue;
+      const Chord *c = chords.data() + start[f], *c_end = chords.data() + start[f + 1];
+      std::fill(present.begin(), present.end(), Word(0));
+      std::fill(compared.begin(), compared.end(), Word(0));
+      for(const Chord* i = c_end; i-- != c;)
+      {
+        present[i->pair / 64] |= Word(1) << (i->pair % 64);
+        first[i->pair] = std::size_t(i - c);
+      }
+      for(const Chord* i = c; i != c_end; ++i)
+      {
+        const std::size_t p = i->pair;
+        if(!is_new[p] || first[p] != std::size_t(i - c))
+          continue;
+        for(std::size_t w = 0; w < words; ++w)
+          for(Word open = present[w] & ~compared[w] & ~rows[p * words + w]; open != 0; open &= open - 1)
           {
-            const auto in_face = chords.find(piece.face);
-            if(in_face != chords.end())
-              for(const auto& c : in_face->second)
-                test(p, piece.x, piece.y, std::get<0>(c), std::get<1>(c), std::get<2>(c));
+            const std::size_t q = 64 * w + lowest_bit(open);
+            bool touch = false;
+            for(const Chord* a = i; a != c_end && a->pair == p && !touch; ++a)
+              for(const Chord* b = c + first[q]; b != c_end && b->pair == q && !touch; ++b)
+                touch = meet(a->x, a->y, b->x, b->y);
+            if(touch)
+              in_conflict(p, q);
           }
+        compared[p / 64] |= Word(1) << (p % 64);
+      }
+    }
+    std::vector<char> conflict(m * m);
+    for(std::size_t p = 0; p < m; ++p)
+      for(std::size_t q = 0; q < m; ++q)
+        conflict[p * m + q] = char((rows[p * words + q / 64] >> (q % 64)) & 1);
     return conflict;
+  }
+
+  // The index of the lowest bit set in w (not 0).
+  static int lowest_bit(std::uint64_t w)
+  {
+#if defined(__GNUC__)
+    return __builtin_ctzll(w);
+#else
+    int i = 0;
+    for(; (w & 1) == 0; w >>= 1)
+      ++i;
+    return i;
+#endif
   }
 
   // Depth-first search for `remaining` more separators among the pairs
