@@ -96,15 +96,17 @@ struct Atlas_data
 };
 
 // Which steps of the separator search to run (Atlas_builder::find_separators()):
-// all of them, those up to twice the search length (with the bent pairs
-// beside them), or the straight pairs farther than that (and the bent pairs
-// beside them). With bent separators only, the one step is a near one.
+// all of them, those up to 2^near_doublings times the search length (with
+// the bent pairs beside them), or the straight pairs farther than that (and
+// the bent pairs beside them). With bent separators only, the one step is a
+// near one.
 enum class Search_steps { ALL, NEAR, FAR };
+constexpr int near_doublings = 1;
 
 // Whether the options have far steps at all.
 inline bool has_far_steps(const Atlas_options& options)
 {
-  return options.separator_shapes != Separator_shapes::BENT_ONLY && options.search_doublings > 1;
+  return options.separator_shapes != Separator_shapes::BENT_ONLY && options.search_doublings > near_doublings;
 }
 
 // The atlas of a form from its map, whose triangles are all positive (the

@@ -727,25 +727,37 @@ private:
     }
   }
 
+  // The saddle connections from a zero to zeros after it, listed so far,
+  // and where their listing stopped (straight_pairs_from()).
+  struct Straight_listing
+  {
+    Flat_triangulation::Listing listing;
+    std::vector<Flat_triangulation::Connection> found;
+  };
+
   // The null-homologous pairs of saddle connections from zero z to zeros
   // after it, up to `reach`: the flat triangulation lists the saddle
-  // connections; two with the same ends and holonomy (the same segment on
-  // both sheets of the first zero) are traced on the map, and kept when the
-  // integer cocycles integrate to zero along their closed curve. Returns
-  // the number of saddle connections listed.
+  // connections (going on from where `listed` stopped, at a shorter reach);
+  // two with the same ends and holonomy (the same segment on both sheets of
+  // the first zero) are traced on the map, and kept when the integer
+  // cocycles integrate to zero along their closed curve. Returns the number
+  // of saddle connections listed.
   std::size_t straight_pairs_from(const Flat_triangulation& flat, std::size_t z, double reach,
-                                  std::vector<Pair>& pairs) const
+                                  Straight_listing& listed, std::vector<Pair>& pairs) const
   {
     typedef Flat_triangulation::Connection Connection;
     const double tolerance = 1e-9 * std::sqrt(flat_area_);
-    std::vector<Connection> found;
+    std::vector<Connection>& found = listed.found;
     std::vector<Saddle_connection> traced;
-    flat.saddle_connections(zeros_[z], reach, [&](const Connection& c) {
+    listed.listing.from = zeros_[z];
+    flat.saddle_connections(listed.listing, reach, [&](const Connection& c) {
       if(zero_index(c.to) > z)
         found.push_back(c);
     });
+    // A total order: the pairs do not depend on the order of the listing.
     std::sort(found.begin(), found.end(), [](const Connection& a, const Connection& b) {
-      return a.to < b.to || (a.to == b.to && a.holonomy.real() < b.holonomy.real());
+      return std::make_tuple(a.to, a.holonomy.real(), a.holonomy.imag()) <
+             std::make_tuple(b.to, b.holonomy.real(), b.holonomy.imag());
     });
     for(std::size_t i = 0; i < found.size(); ++i)
       for(std::size_t j = i + 1; j < found.size() && found[j].to == found[i].to &&
@@ -777,15 +789,16 @@ private:
   // The null-homologous pairs of saddle connections between zeros, up to
   // `reach` (straight_pairs_from() for every zero but the last), shortest
   // first.
-  std::vector<Pair> separator_candidates(const Flat_triangulation& flat, double reach, Atlas_search_report& report) const
+  std::vector<Pair> separator_candidates(const Flat_triangulation& flat, double reach,
+                                         std::vector<Straight_listing>& listed, Atlas_search_report& report) const
   {
     std::vector<std::vector<Pair> > from(zeros_.size());
-    std::vector<std::size_t> listed(zeros_.size(), 0);
-    for_each_first_zero([&](std::size_t z) { listed[z] = straight_pairs_from(flat, z, reach, from[z]); });
+    std::vector<std::size_t> count(zeros_.size(), 0);
+    for_each_first_zero([&](std::size_t z) { count[z] = straight_pairs_from(flat, z, reach, listed[z], from[z]); });
     std::vector<Pair> pairs;
     for(std::size_t z = 0; z < zeros_.size(); ++z)
     {
-      report.saddle_connections += listed[z];
+      report.saddle_connections += count[z];
       std::move(from[z].begin(), from[z].end(), std::back_inserter(pairs));
     }
     std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.length < b.length; });
@@ -982,10 +995,10 @@ private:
     const Separator_shapes shapes = options_.separator_shapes;
     const int doublings = options_.search_doublings;
     // The steps: (doublings of the reach, whether the bent pairs are added).
-    // The near steps reach twice the search length, the far ones farther
-    // (has_far_steps()); steps_ says which run.
+    // The near steps reach 2^near_doublings times the search length, the
+    // far ones farther (has_far_steps()); steps_ says which run.
     std::vector<std::pair<int, bool> > steps;
-    const int before_bent = std::min(1, doublings);
+    const int before_bent = std::min(near_doublings, doublings);
     const bool near = steps_ != Search_steps::FAR, far = steps_ != Search_steps::NEAR;
     for(int d = 0; d <= doublings; ++d)
     {
@@ -998,6 +1011,7 @@ private:
     }
     if(shapes == Separator_shapes::BENT_ONLY && near)
       steps.emplace_back(doublings, true);
+    std::vector<Straight_listing> listed(zeros_.size()); // from each zero, taken farther at each straight step
     std::vector<Pair> straight, bent; // the straight pairs of the last reach; the bent ones, once listed
     bool bent_listed = false;
     std::vector<char> straight_conflict; // the conflicts of the first straight_known straight pairs
@@ -1008,7 +1022,7 @@ private:
       if(!step.second)
       {
         r.saddle_connections = 0;
-        straight = separator_candidates(flat, reach * unit, r);
+        straight = separator_candidates(flat, reach * unit, listed, r);
         straight_known = 0;
       }
       else if(!bent_listed)
@@ -1027,8 +1041,9 @@ private:
       auto candidate = [&](std::size_t k) -> const Pair& {
         return k < straight.size() ? straight[k] : bent[k - straight.size()];
       };
-      std::stable_sort(order.begin(), order.end(),
-                       [&](std::size_t a, std::size_t b) { return candidate(a).length < candidate(b).length; });
+      if(step.second) // the straight pairs alone are sorted already
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return candidate(a).length < candidate(b).length; });
       if(order.size() > max_pairs)
         order.resize(max_pairs);
       std::vector<const Pair*> pairs;

@@ -82,35 +82,76 @@ public:
     return halfedges / 3;
   }
 
-  // Calls found(connection) for every saddle connection from kept vertex
-  // `from` to a kept vertex, of length at most `reach`, once per direction
-  // on each sheet of `from`. A guard of 10^8 triangles crossed stops the
-  // unfolding should round-off have made some triangle degenerate.
-  void saddle_connections(int from, double reach, const std::function<void(const Connection&)>& found) const
+  /// A wedge of directions from the vertex listed from, open, crossing a
+  /// halfedge (saddle_connections()).
+  struct Wedge
   {
-    if(!closed_ || out_[std::size_t(from)] == no_index)
+    int crossing;        // the halfedge being crossed, from its right end p to its left end q
+    Complex p, q;        // developed, with the vertex listed from at the origin
+    Complex right, left; // the directions bounding the wedge
+  };
+
+  /// A listing of the saddle connections from one vertex, to be taken
+  /// farther: the reach it went to, the wedges it stopped at, and the
+  /// connections it saw beyond that reach.
+  struct Listing
+  {
+    int from = -1;
+    double reach = -1.; // nothing listed yet
+    std::vector<Wedge> frontier;
+    std::vector<Connection> beyond;
+  };
+
+  // Calls found(connection) for every saddle connection from kept vertex
+  // `listing.from` to a kept vertex, of length at most `reach` and more
+  // than the reach of the listing's last call, once per direction on each
+  // sheet of `from`: the first call starts from the spokes of `from`, the
+  // next ones go on from the wedges the last one stopped at, so that
+  // listing to 2, 4 and 8 times a length costs about as much as listing to
+  // 8 times at once (the wedges seen, and so the connections found, are the
+  // same; only their order differs). A guard of 10^8 triangles crossed per
+  // call stops the unfolding should round-off have made some triangle
+  // degenerate.
+  void saddle_connections(Listing& listing, double reach, const std::function<void(const Connection&)>& found) const
+  {
+    const int from = listing.from;
+    if(!closed_ || from < 0 || out_[std::size_t(from)] == no_index || !(reach > listing.reach))
       return;
-    struct Wedge
-    {
-      int crossing;      // the halfedge being crossed, from its right end p to its left end q
-      Complex p, q;      // developed, with `from` at the origin
-      Complex right, left; // the directions bounding the wedge (open)
-    };
+    const double reach2 = reach * reach;
     std::vector<Wedge> stack;
-    for(int h : spokes(from))
+    std::vector<Connection> beyond;
+    auto seen = [&](const Connection& c) {
+      if(std::norm(c.holonomy) <= reach2)
+        found(c);
+      else
+        beyond.push_back(c);
+    };
+    if(listing.reach < 0.)
+      for(int h : spokes(from))
+      {
+        const int to = source_[std::size_t(next_[std::size_t(h)])];
+        const Complex p = vector_[std::size_t(h)], q = p + vector_[std::size_t(next_[std::size_t(h)])];
+        if(keep_[std::size_t(to)])
+          seen(Connection{from, to, p});
+        stack.push_back(Wedge{next_[std::size_t(h)], p, q, p, q});
+      }
+    else
     {
-      const int to = source_[std::size_t(next_[std::size_t(h)])];
-      const Complex p = vector_[std::size_t(h)], q = p + vector_[std::size_t(next_[std::size_t(h)])];
-      if(keep_[std::size_t(to)] && std::abs(p) <= reach)
-        found(Connection{from, to, p});
-      stack.push_back(Wedge{next_[std::size_t(h)], p, q, p, q});
+      for(const Connection& c : listing.beyond)
+        seen(c);
+      stack.swap(listing.frontier);
     }
+    listing.reach = reach;
+    listing.frontier.clear();
     for(std::size_t guard = 0; guard < 100000000 && !stack.empty(); ++guard)
     {
       const Wedge w = stack.back();
       stack.pop_back();
       if(!seen_within(w.p, w.q, w.right, w.left, reach))
+      {
+        listing.frontier.push_back(w);
         continue;
+      }
       const int t = twin_[std::size_t(w.crossing)];
       const int after = next_[std::size_t(t)], before = next_[std::size_t(after)]; // p -> r, r -> q
       const Complex r = w.p + vector_[std::size_t(after)];
@@ -118,8 +159,8 @@ public:
       if(right_of_left && left_of_right)
       {
         const int apex = source_[std::size_t(before)];
-        if(keep_[std::size_t(apex)] && std::norm(r) <= reach * reach)
-          found(Connection{from, apex, r});
+        if(keep_[std::size_t(apex)])
+          seen(Connection{from, apex, r});
         stack.push_back(Wedge{after, w.p, r, w.right, r});
         stack.push_back(Wedge{before, r, w.q, r, w.left});
       }
@@ -128,6 +169,7 @@ public:
       else
         stack.push_back(Wedge{before, r, w.q, w.right, w.left}); // r is right of the wedge
     }
+    listing.beyond.swap(beyond);
   }
 
   /// Two arcs with the same development point by point: from `from`, leaving
@@ -222,13 +264,18 @@ public:
       }
     };
     std::unordered_set<Cell_key, Cell_key_hash> visited;
-    auto first_visit = [&](const Cell& c) {
+    // Whether c is new (its key not visited, and not on the diagonal, where
+    // both points are at one place), noting its key; the overlap, which
+    // costs more, is only computed for a new cell.
+    Cell_key key;
+    auto is_new = [&](const Cell& c) {
       const std::ptrdiff_t i = face_of(c.a), j = face_of(c.b);
       const Complex offset = c.pb[std::size_t(j)] - c.pa[std::size_t(i)];
       if(c.a[std::size_t(i)] == c.b[std::size_t(j)] && std::norm(offset) <= tolerance2)
-        return false; // both points at one place: the diagonal
-      return visited.emplace(c.a[std::size_t(i)], c.b[std::size_t(j)], std::llround(offset.real() / tolerance / 16.),
-                             std::llround(offset.imag() / tolerance / 16.)).second;
+        return false;
+      key = Cell_key(c.a[std::size_t(i)], c.b[std::size_t(j)], std::llround(offset.real() / tolerance / 16.),
+                     std::llround(offset.imag() / tolerance / 16.));
+      return visited.count(key) == 0;
     };
     typedef std::pair<double, int> Entry;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
@@ -241,8 +288,9 @@ public:
         develop(star[j], Complex(0., 0.), c.b, c.pb);
         c.parent = -1;
         c.cost = 0.;
-        if(overlap(c) && first_visit(c))
+        if(is_new(c) && overlap(c))
         {
+          visited.insert(key);
           cells.push_back(c);
           queue.emplace(0., int(cells.size()) - 1);
         }
@@ -303,8 +351,9 @@ public:
         d.left = y; // going out across x -> y (the cell on its left), y is on the left
         d.right = x;
         d.cost = c.cost + std::abs(middle - entry);
-        if(d.cost > 2. * reach || !overlap(d) || !first_visit(d))
+        if(d.cost > 2. * reach || !is_new(d) || !overlap(d))
           continue;
+        visited.insert(key);
         cells.push_back(d);
         queue.emplace(d.cost, int(cells.size()) - 1);
       }
