@@ -5,6 +5,7 @@
 // separators).
 
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
+#include <CGAL/Global_conformal_parameterization/internal/flat_triangulation.h>
 #include <CGAL/Global_conformal_parameterization/internal/lattice.h>
 #include <CGAL/Global_conformal_parameterization/Surface_topology.h>
 #include <CGAL/Global_conformal_parameterization/geometry_image.h>
@@ -21,6 +22,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstdint>
@@ -33,6 +35,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace GCP = CGAL::Global_conformal_parameterization;
@@ -1042,6 +1045,65 @@ TEST_CASE("A chart of a genus-2 atlas resamples into a geometry image", "[atlas]
     // The charts cover their parallelograms: every pixel is valid.
     CHECK(image.number_of_valid_pixels == 32 * 32);
   }
+}
+
+TEST_CASE("Saddle connections listed farther step by step are those listed at once", "[atlas]")
+{
+  // A flat torus, an n x n grid on the lattice of 1 and 0.31 + 0.87 i, with
+  // three vertices kept: every other one is taken out of the triangulation.
+  namespace I = GCP::internal;
+  const int n = 12;
+  auto vertex = [n](int i, int j) { return (i % n) * n + j % n; };
+  const std::complex<double> e1(1. / n, 0.), e2(0.31 / n, 0.87 / n);
+  I::Indexed_mesh m;
+  m.number_of_vertices = std::size_t(n * n);
+  m.number_of_faces = std::size_t(2 * n * n);
+  std::vector<std::complex<double> > uv;
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j)
+      for(const std::array<std::array<int, 2>, 3>& face :
+          {std::array<std::array<int, 2>, 3>{{{{i, j}}, {{i + 1, j}}, {{i + 1, j + 1}}}},
+           std::array<std::array<int, 2>, 3>{{{{i, j}}, {{i + 1, j + 1}}, {{i, j + 1}}}}})
+        for(const std::array<int, 2>& corner : face)
+        {
+          m.face_vertex.push_back(vertex(corner[0], corner[1]));
+          uv.push_back(double(corner[0]) * e1 + double(corner[1]) * e2);
+        }
+  std::map<std::pair<int, int>, int> halfedge;
+  for(int h = 0; h < int(m.face_vertex.size()); ++h)
+    halfedge[std::make_pair(m.source(h), m.target(h))] = h;
+  for(int h = 0; h < int(m.face_vertex.size()); ++h)
+    m.twin.push_back(halfedge.at(std::make_pair(m.target(h), m.source(h))));
+  std::vector<char> keep(m.number_of_vertices, 0);
+  const int from = vertex(0, 0);
+  keep[std::size_t(from)] = keep[std::size_t(vertex(4, 3))] = keep[std::size_t(vertex(7, 9))] = 1;
+  const I::Refined_map map(m, uv);
+  const I::Flat_triangulation flat(map, keep);
+  REQUIRE(flat.closed());
+  CHECK(flat.number_of_faces() == 2 * (3 + flat.flat_vertices_left())); // Euler: F = 2V on a torus
+  auto list = [&](const std::vector<double>& reaches) {
+    I::Flat_triangulation::Listing listing;
+    listing.from = from;
+    std::vector<std::tuple<int, double, double> > found;
+    double shorter = 0.;
+    for(double reach : reaches)
+    {
+      flat.saddle_connections(listing, reach, [&](const I::Flat_triangulation::Connection& c) {
+        CHECK(c.from == from);
+        CHECK(keep[std::size_t(c.to)] == 1);
+        CHECK(std::abs(c.holonomy) > shorter * (1. - 1e-12));
+        CHECK(std::abs(c.holonomy) <= reach * (1. + 1e-12));
+        found.emplace_back(c.to, c.holonomy.real(), c.holonomy.imag());
+      });
+      shorter = reach;
+    }
+    std::sort(found.begin(), found.end());
+    return found;
+  };
+  const std::vector<std::tuple<int, double, double> > at_once = list({3.}), in_steps = list({0.75, 1.5, 3.});
+  CHECK(at_once.size() > 30);
+  CHECK(std::adjacent_find(at_once.begin(), at_once.end()) == at_once.end());
+  CHECK(in_steps == at_once);
 }
 
 TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")

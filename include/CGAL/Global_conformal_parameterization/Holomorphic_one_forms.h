@@ -468,7 +468,8 @@ public:
       result.message = coefficient_message(result.code, coefficients);
       return result;
     }
-    internal::Refined_map map = unfolded_map(coefficients, result.folded_faces, result.refinements, result.message);
+    Refined_bases bases;
+    internal::Refined_map map = unfolded_map(coefficients, result.folded_faces, result.refinements, result.message, bases);
     if(!result.message.empty())
     {
       result.code = Error_code::ERROR_FOLDED_MAP;
@@ -549,6 +550,7 @@ public:
     for(std::size_t t = 1; t < forms && far_steps; ++t)
       attempts.emplace_back(t, Steps::FAR);
     std::vector<char> no_map(forms, 0);
+    Refined_bases bases; // solved once for all the forms mapped on a refinement
     std::string tried;
     for(const std::pair<std::size_t, Steps>& attempt : attempts)
     {
@@ -558,7 +560,7 @@ public:
       const Eigen::VectorXcd c = nearby_form(coefficients, t);
       std::size_t folded = 0, refinements = 0;
       std::string failure;
-      internal::Refined_map map = unfolded_map(c, folded, refinements, failure);
+      internal::Refined_map map = unfolded_map(c, folded, refinements, failure, bases);
       internal::Atlas_data atlas;
       if(failure.empty())
       {
@@ -729,6 +731,19 @@ public:
   /// @}
 
 private:
+  // A midpoint refinement of the mesh and the basis of forms solved on it.
+  struct Refined_basis
+  {
+    internal::Midpoint_refinement refinement;
+    internal::Holomorphic_basis basis;
+  };
+  // The refinements solved so far, level 1 first; no_more once one could not be.
+  struct Refined_bases
+  {
+    std::vector<Refined_basis> levels;
+    bool no_more = false;
+  };
+
   // The harmonic basis with the Laplacian of the intrinsic Delaunay
   // triangulation of a closed mesh. The homology comes first (no second
   // thread): its cocycles are carried onto the flipped edges. The potentials
@@ -812,9 +827,11 @@ private:
   // on the input mesh or, where a fold cannot be mapped again there, on its
   // midpoint refinements (`refinements` of them). The last map that needed
   // a refinement is kept (refined_map_): branched_map() and then
-  // conformal_atlas() of the same form, as gcparam calls them, solve once.
+  // conformal_atlas() of the same form, as gcparam calls them, solve once;
+  // the forms of `bases`, those of one call of conformal_atlas(), are solved
+  // once on each refinement.
   internal::Refined_map unfolded_map(const Eigen::VectorXcd& coefficients, std::size_t& folded, std::size_t& refinements,
-                                     std::string& failure) const
+                                     std::string& failure, Refined_bases& bases) const
   {
     const std::shared_ptr<const Mapped_form> kept = refined_map_;
     if(kept && kept->coefficients.size() == coefficients.size() && kept->coefficients == coefficients)
@@ -831,7 +848,7 @@ private:
     failure = repair.failure;
     refinements = 0;
     if(!failure.empty() && !is_bordered())
-      map_on_refinements(coefficients, map, refinements, failure);
+      map_on_refinements(coefficients, map, refinements, failure, bases);
     if(refinements > 0 && failure.empty())
       refined_map_ = std::make_shared<const Mapped_form>(Mapped_form{coefficients, map, folded, refinements});
     return map;
@@ -843,52 +860,69 @@ private:
   // hence the coefficients, carried over exactly, see midpoint_refinement.h),
   // up to `max_refinements` times, until its folds can all be mapped again.
   // The form's digits then differ from the input's by the discretization
-  // error; Branched_map::refinements says so.
+  // error; Branched_map::refinements says so. The basis of each refinement
+  // is solved once and kept in `bases`.
   void map_on_refinements(const Eigen::VectorXcd& coefficients, internal::Refined_map& map, std::size_t& refinements,
-                          std::string& failure) const
+                          std::string& failure, Refined_bases& bases) const
   {
     const std::string on_input = failure;
-    internal::Midpoint_refinement coarse, refined;
     for(std::size_t level = 1; level <= max_refinements; ++level)
     {
-      if((std::size_t(1) << (2 * level)) * topology_.number_of_faces() > max_refined_faces)
-        return; // the memory of a whole pipeline on that many faces is not the caller's to spend unasked
-      const internal::Topology_data& from = level == 1 ? topology_.data() : coarse.topology;
-      if(!internal::refine_at_midpoints(from, coarse.input_face, coarse.corners, refined))
+      if(bases.levels.size() < level && !solve_next_refinement(bases))
         return;
-      internal::Holomorphic_basis basis;
-      internal::Topology_data flipped;
-      const internal::Topology_data* solved = &refined.topology;
-      std::size_t flips = 0;
-      if(laplacian_ == Laplacian_discretization::INTRINSIC_DELAUNAY)
-      {
-        if(!internal::intrinsic_delaunay_homology(refined.topology, flipped, basis.star, flips))
-          return;
-        solved = &flipped;
-      }
-      // A solver of its own: a copy of solver_ would share its factorization
-      // with the caller's traits and with other threads calling this.
-      Solver_traits solver;
-      std::string message;
-      if(internal::compute_holomorphic_basis(*solved, solver, 0, exact_complex_structure_, [] { return true; }, false,
-                                             basis, message) != Error_code::OK)
-        return;
+      const Refined_basis& r = bases.levels[level - 1];
       const Eigen::VectorXcd values =
-        internal::combine_harmonic_forms(basis, refined.topology, basis.normalization * coefficients);
-      internal::Refined_map fine(refined.topology.mesh, internal::integrate_over_fundamental_domain(
-                                                          refined.topology.mesh, refined.topology.cut, values));
+        internal::combine_harmonic_forms(r.basis, r.refinement.topology, r.basis.normalization * coefficients);
+      internal::Refined_map fine(r.refinement.topology.mesh, internal::integrate_over_fundamental_domain(
+                                                               r.refinement.topology.mesh, r.refinement.topology.cut, values));
       const internal::Fold_repair_result repair = internal::repair_folds(fine);
       if(repair.failure.empty())
       {
-        map = internal::map_on_input(topology_.data().mesh, refined, fine);
+        map = internal::map_on_input(topology_.data().mesh, r.refinement, fine);
         refinements = level;
         failure.clear();
         return;
       }
       failure = on_input + "; nor on the mesh with each face split into " + std::to_string(std::size_t(1) << (2 * level)) +
                 " (" + repair.failure + ")";
-      std::swap(coarse, refined);
     }
+  }
+
+  // Refines the last level of `bases` (or the input mesh) and solves the
+  // basis of forms there; false, and no more levels, where the refinement
+  // would have more than max_refined_faces faces or cannot be solved.
+  bool solve_next_refinement(Refined_bases& bases) const
+  {
+    const std::size_t level = bases.levels.size() + 1;
+    // The memory of a whole pipeline on that many faces is not the caller's to spend unasked.
+    if(bases.no_more || (std::size_t(1) << (2 * level)) * topology_.number_of_faces() > max_refined_faces)
+      return false;
+    bases.no_more = true;
+    Refined_basis r;
+    const internal::Midpoint_refinement input; // level 0: no input faces or corners to carry
+    const internal::Midpoint_refinement& coarse = level == 1 ? input : bases.levels.back().refinement;
+    if(!internal::refine_at_midpoints(level == 1 ? topology_.data() : coarse.topology, coarse.input_face, coarse.corners,
+                                      r.refinement))
+      return false;
+    internal::Topology_data flipped;
+    const internal::Topology_data* solved = &r.refinement.topology;
+    std::size_t flips = 0;
+    if(laplacian_ == Laplacian_discretization::INTRINSIC_DELAUNAY)
+    {
+      if(!internal::intrinsic_delaunay_homology(r.refinement.topology, flipped, r.basis.star, flips))
+        return false;
+      solved = &flipped;
+    }
+    // A solver of its own: a copy of solver_ would share its factorization
+    // with the caller's traits and with other threads calling this.
+    Solver_traits solver;
+    std::string message;
+    if(internal::compute_holomorphic_basis(*solved, solver, 0, exact_complex_structure_, [] { return true; }, false,
+                                           r.basis, message) != Error_code::OK)
+      return false;
+    bases.levels.push_back(std::move(r));
+    bases.no_more = false;
+    return true;
   }
 
   // Fills `out` from a refined map with corner coordinates `uv` (and charts).
