@@ -541,7 +541,8 @@ public:
     const std::size_t forms = genus() == 1 ? 1 : options.forms_to_try;
     // The given form with every step of the search; the forms near it with
     // the near steps, and where those all fail, with the far ones (each map
-    // made again): those cost the most and seldom give an atlas.
+    // made again, the same, and its bent pairs kept from the near steps):
+    // those cost the most and seldom give an atlas.
     typedef internal::Search_steps Steps;
     const bool far_steps = internal::has_far_steps(options);
     std::vector<std::pair<std::size_t, Steps> > attempts(1, std::make_pair(std::size_t(0), Steps::ALL));
@@ -550,6 +551,7 @@ public:
     for(std::size_t t = 1; t < forms && far_steps; ++t)
       attempts.emplace_back(t, Steps::FAR);
     std::vector<char> no_map(forms, 0);
+    std::vector<std::shared_ptr<internal::Bent_pairs> > bent_pairs(forms); // of a form's near steps, for its far ones
     Refined_bases bases; // solved once for all the forms mapped on a refinement
     std::string tried;
     for(const std::pair<std::size_t, Steps>& attempt : attempts)
@@ -564,7 +566,7 @@ public:
       internal::Atlas_data atlas;
       if(failure.empty())
       {
-        atlas = internal::build_conformal_atlas(topology_.data(), map, options, attempt.second);
+        atlas = internal::build_conformal_atlas(topology_.data(), map, options, attempt.second, bent_pairs[t]);
         failure = atlas.failure;
       }
       else

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <complex>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -109,11 +110,17 @@ inline bool has_far_steps(const Atlas_options& options)
   return options.separator_shapes != Separator_shapes::BENT_ONLY && options.search_doublings > near_doublings;
 }
 
+// The bent pairs listed by the search of a form (conformal_atlas_impl.h),
+// kept by the caller for the far steps of the same form on the same map.
+struct Bent_pairs;
+
 // The atlas of a form from its map, whose triangles are all positive (the
 // search above, its `steps`); `map` is cut along the separators found.
+// `bent_pairs` is where the search keeps the bent pairs it lists, or finds
+// those listed by an earlier search of the same form and map.
 CGAL_GCP_INLINE_FUNCTION
 Atlas_data build_conformal_atlas(const Topology_data& topology, Refined_map& map, const Atlas_options& options,
-                                 Search_steps steps);
+                                 Search_steps steps, std::shared_ptr<Bent_pairs>& bent_pairs);
 
 } // namespace internal
 } // namespace Global_conformal_parameterization

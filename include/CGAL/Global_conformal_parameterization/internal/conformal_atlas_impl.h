@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <future>
 #include <iterator>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <unordered_map>
@@ -175,9 +176,12 @@ inline std::array<double, 3> lerp(const std::array<double, 3>& a, const std::arr
 // The atlas builder; one object per form. The map is cut along the separators.
 class Atlas_builder
 {
+  friend struct Bent_pairs;
+
 public:
-  Atlas_builder(const Topology_data& topology, Refined_map& map, const Atlas_options& options, Search_steps steps)
-    : topo_(topology), map_(map), options_(options), steps_(steps), integrals_(topology)
+  Atlas_builder(const Topology_data& topology, Refined_map& map, const Atlas_options& options, Search_steps steps,
+                std::shared_ptr<Bent_pairs>& bent_pairs)
+    : topo_(topology), map_(map), options_(options), steps_(steps), integrals_(topology), kept_bent_(bent_pairs)
   {}
 
   Atlas_data run()
@@ -727,6 +731,11 @@ private:
     }
   }
 
+  // The bent pairs of bent_candidates(), or those an earlier search of this
+  // form on the same map kept in kept_bent_ (defined below Bent_pairs).
+  void listed_or_kept_bent_pairs(const Flat_triangulation& flat, double reach, std::vector<Pair>& pairs,
+                                 Atlas_search_report& report) const;
+
   // The saddle connections from a zero to zeros after it, listed so far,
   // and where their listing stopped (straight_pairs_from()).
   struct Straight_listing
@@ -1027,7 +1036,7 @@ private:
       }
       else if(!bent_listed)
       {
-        bent_candidates(flat, std::ldexp(options_.search_length, doublings) * unit, bent, r);
+        listed_or_kept_bent_pairs(flat, std::ldexp(options_.search_length, doublings) * unit, bent, r);
         bent_listed = true;
       }
       // The candidates, shortest first and at most max_pairs; the straight
@@ -1467,6 +1476,7 @@ private:
   Atlas_options options_;
   Search_steps steps_;
   Cocycle_integrals integrals_;
+  std::shared_ptr<Bent_pairs>& kept_bent_;
   double flat_area_ = 0.;
   std::vector<int> zeros_;
   std::vector<Pair> accepted_;      // the separators found
@@ -1482,11 +1492,37 @@ private:
   std::vector<char> blocked_;       // per halfedge of the cut map: on a separator
 };
 
+struct Bent_pairs
+{
+  std::vector<Atlas_builder::Pair> pairs;
+  // What they were listed on: the zeros, the faces of the map and the reach.
+  std::vector<int> zeros;
+  std::size_t faces = 0;
+  double reach = 0.;
+};
+
+inline void Atlas_builder::listed_or_kept_bent_pairs(const Flat_triangulation& flat, double reach,
+                                                     std::vector<Pair>& pairs, Atlas_search_report& report) const
+{
+  if(kept_bent_ && kept_bent_->zeros == zeros_ && kept_bent_->faces == map_.number_of_faces() &&
+     kept_bent_->reach == reach)
+    report.bent_pairs += kept_bent_->pairs.size();
+  else
+  {
+    kept_bent_ = std::make_shared<Bent_pairs>();
+    bent_candidates(flat, reach, kept_bent_->pairs, report);
+    kept_bent_->zeros = zeros_;
+    kept_bent_->faces = map_.number_of_faces();
+    kept_bent_->reach = reach;
+  }
+  pairs.insert(pairs.end(), kept_bent_->pairs.begin(), kept_bent_->pairs.end());
+}
+
 CGAL_GCP_INLINE_FUNCTION
 Atlas_data build_conformal_atlas(const Topology_data& topology, Refined_map& map, const Atlas_options& options,
-                                 Search_steps steps)
+                                 Search_steps steps, std::shared_ptr<Bent_pairs>& bent_pairs)
 {
-  return Atlas_builder(topology, map, options, steps).run();
+  return Atlas_builder(topology, map, options, steps, bent_pairs).run();
 }
 
 } // namespace internal
