@@ -1162,7 +1162,7 @@ int main(int argc, char** argv)
                "Use the exact complex structure Lambda(-Lambda^2)^(-1/2)");
   app.add_flag("--atlas", options.atlas, "Cut a closed mesh into one parallelogram chart per handle");
   app.add_option("--atlas-forms", options.atlas_options.forms_to_try,
-                 "Forms the atlas search tries, the given one first (default 13)")
+                 "Forms the atlas search tries, the given one first (default 20)")
     ->check(CLI::Range(1, 1000));
   app.add_option("--atlas-search-length", options.atlas_options.search_length,
                  "First reach of the atlas search, in square roots of the flat area (default 1; then doubled 3 times)")

@@ -917,8 +917,8 @@ PYBIND11_MODULE(global_conformal, m)
         "for another topology or a centre on the boundary.");
   m.def("conformal_atlas", &conformal_atlas, py::arg("V"), py::arg("F") = py::none(),
         py::arg("coefficients") = py::none(), py::arg("solver") = "default", py::arg("search_length") = 1.,
-        py::arg("forms_to_try") = 13, py::arg("separators") = "both",
-        "conformal_atlas(V, F, coefficients=None, solver='default', search_length=1.0, forms_to_try=13, "
+        py::arg("forms_to_try") = 20, py::arg("separators") = "both",
+        "conformal_atlas(V, F, coefficients=None, solver='default', search_length=1.0, forms_to_try=20, "
         "separators='both') -> dict\n\n"
         "The conformal atlas of a closed surface (Holomorphic_one_forms::conformal_atlas): genus 1 in its period "
         "parallelogram, genus g >= 2 cut along g - 1 handle separators into g charts. It lives on a refinement "

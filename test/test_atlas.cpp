@@ -1146,13 +1146,17 @@ TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")
   INFO(failed.message);
   CHECK(failed.message.find("nor the 2 forms tried near it") != std::string::npos);
   CHECK(failed.message.find("null-homologous pairs (0 of them bent") != std::string::npos);
-  // The nearby forms get the far steps (straight pairs 4 and 8 times as far)
-  // only once all of them have failed the near ones.
-  const std::size_t near_third = failed.message.find("; form 3: "), far_second = failed.message.find("; form 2 farther: ");
+  // Only the given form gets the far steps (straight pairs 4 and 8 times as
+  // far), after the near steps of the second form and before those of the third.
+  const std::string far_label = "; the given form farther: ";
+  const std::size_t near_second = failed.message.find("; form 2: "), near_third = failed.message.find("; form 3: "),
+                    far_given = failed.message.find(far_label);
+  CHECK(near_second != std::string::npos);
+  CHECK(far_given != std::string::npos);
   CHECK(near_third != std::string::npos);
-  CHECK(far_second != std::string::npos);
-  CHECK(near_third < far_second);
-  CHECK(failed.message.find("; form 3 farther: ") != std::string::npos);
+  CHECK(near_second < far_given);
+  CHECK(far_given < near_third);
+  CHECK(failed.message.find("farther", far_given + far_label.size()) == std::string::npos);
   GCP::Atlas_options no_shape;
   no_shape.separator_shapes = GCP::Separator_shapes(7);
   CHECK(eight_forms.conformal_atlas(eight_forms.most_uniform_form(), no_shape).code == GCP::Error_code::ERROR_WRONG_PARAMETER);

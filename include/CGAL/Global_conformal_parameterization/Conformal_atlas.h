@@ -53,8 +53,9 @@ struct Atlas_options
   std::size_t candidates_per_separator = 400;
   /// Forms tried, the given one first: when a form has no atlas within the
   /// budget above (or a zero of higher order), the search goes on with forms
-  /// near it (see the manual), up to this many in all.
-  std::size_t forms_to_try = 13;
+  /// near it (see the manual), up to this many in all; only the given form
+  /// is searched beyond twice `search_length`.
+  std::size_t forms_to_try = 20;
   /// Straight separators, bent ones, or both.
   Separator_shapes separator_shapes = Separator_shapes::STRAIGHT_THEN_BENT;
 };

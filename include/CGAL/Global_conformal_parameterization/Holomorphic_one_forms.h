@@ -501,10 +501,10 @@ public:
   /// translated by a period of its chart into the chart's parallelogram,
   /// centred on a slit. When the form has no atlas within the budget of
   /// `options`, forms near it are tried (up to `Atlas_options::forms_to_try`
-  /// in all, in a fixed order): each first with the search to twice
-  /// `search_length` (the bent pairs included), and only where all of those
-  /// fail, each again with the straight pairs farther than that, the
-  /// costliest steps. Every decision is an exact predicate or an
+  /// in all, in a fixed order), each with the search to twice
+  /// `search_length` (the bent pairs included); the straight pairs farther
+  /// than that, the costliest steps, are searched for the given form only,
+  /// after the first form near it. Every decision is an exact predicate or an
   /// integer, so the same mesh gives the same atlas, whatever its data
   /// structure.
   /// \param coefficients `number_of_forms()` complex coefficients.
@@ -539,38 +539,65 @@ public:
       return result;
     }
     const std::size_t forms = genus() == 1 ? 1 : options.forms_to_try;
-    // The given form with every step of the search; the forms near it with
-    // the near steps, and where those all fail, with the far ones (each map
-    // made again, the same, and its bent pairs kept from the near steps):
-    // those cost the most and seldom give an atlas.
+    // The near steps of the given form, then those of the nearest form, then
+    // the far steps of the given form (on its map and bent pairs, kept), then
+    // the near steps of the other forms. The far steps cost the most and,
+    // on every mesh measured, gave an atlas only on the given form; the
+    // forms near it get none, so the budget goes to more forms.
     typedef internal::Search_steps Steps;
     const bool far_steps = internal::has_far_steps(options);
-    std::vector<std::pair<std::size_t, Steps> > attempts(1, std::make_pair(std::size_t(0), Steps::ALL));
-    for(std::size_t t = 1; t < forms; ++t)
+    std::vector<std::pair<std::size_t, Steps> > attempts;
+    for(std::size_t t = 0; t < forms; ++t)
+    {
       attempts.emplace_back(t, far_steps ? Steps::NEAR : Steps::ALL);
-    for(std::size_t t = 1; t < forms && far_steps; ++t)
-      attempts.emplace_back(t, Steps::FAR);
-    std::vector<char> no_map(forms, 0);
-    std::vector<std::shared_ptr<internal::Bent_pairs> > bent_pairs(forms); // of a form's near steps, for its far ones
+      if(far_steps && t + 1 == std::min(forms, std::size_t(2)))
+        attempts.emplace_back(0, Steps::FAR);
+    }
+    // The given form's map, its fold counts and its bent pairs, kept from
+    // its near steps for its far ones (build_conformal_atlas() cuts the map
+    // it is given, so the kept one is a copy).
+    bool given_mapped = false;
+    internal::Refined_map given_map;
+    std::size_t given_folded = 0, given_refinements = 0;
+    std::shared_ptr<internal::Bent_pairs> given_bent_pairs;
     Refined_bases bases; // solved once for all the forms mapped on a refinement
     std::string tried;
     for(const std::pair<std::size_t, Steps>& attempt : attempts)
     {
       const std::size_t t = attempt.first;
-      if(no_map[t])
+      const bool far = attempt.second == Steps::FAR; // of the given form
+      if(far && !given_mapped)
         continue;
       const Eigen::VectorXcd c = nearby_form(coefficients, t);
       std::size_t folded = 0, refinements = 0;
       std::string failure;
-      internal::Refined_map map = unfolded_map(c, folded, refinements, failure, bases);
+      internal::Refined_map map;
+      std::shared_ptr<internal::Bent_pairs> bent_pairs;
+      if(far)
+      {
+        map = std::move(given_map);
+        folded = given_folded;
+        refinements = given_refinements;
+        bent_pairs = given_bent_pairs;
+      }
+      else
+        map = unfolded_map(c, folded, refinements, failure, bases);
+      const bool keep = far_steps && t == 0 && failure.empty();
+      if(keep)
+      {
+        given_mapped = true;
+        given_map = map;
+        given_folded = folded;
+        given_refinements = refinements;
+      }
       internal::Atlas_data atlas;
       if(failure.empty())
       {
-        atlas = internal::build_conformal_atlas(topology_.data(), map, options, attempt.second, bent_pairs[t]);
+        atlas = internal::build_conformal_atlas(topology_.data(), map, options, attempt.second, bent_pairs);
         failure = atlas.failure;
       }
-      else
-        no_map[t] = 1;
+      if(keep)
+        given_bent_pairs = bent_pairs;
       result.search.forms_tried = std::max(result.search.forms_tried, t + 1);
       result.search.flat_triangles = atlas.report.flat_triangles;
       result.search.flat_vertices_left = atlas.report.flat_vertices_left;
@@ -581,8 +608,8 @@ public:
       result.search.search_length = atlas.report.search_length;
       if(!failure.empty())
       {
-        tried += (t == 0 ? "the given form: "
-                         : "; form " + std::to_string(t + 1) + (attempt.second == Steps::FAR ? " farther: " : ": ")) +
+        tried += (t == 0 ? std::string(far ? "; the given form farther: " : "the given form: ")
+                         : "; form " + std::to_string(t + 1) + ": ") +
                  failure;
         continue;
       }

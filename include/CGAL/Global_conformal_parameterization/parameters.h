@@ -130,7 +130,7 @@ void read_parameter(const NamedParameters& np, Tag tag, Field& field)
 /// | `search_length` | `double` | 1 | `Holomorphic_one_forms::conformal_atlas()` |
 /// | `search_doublings` | `int` | 3 | the same |
 /// | `candidates_per_separator` | `std::size_t` | 400 | the same |
-/// | `forms_to_try` | `std::size_t` | 13 | the same |
+/// | `forms_to_try` | `std::size_t` | 20 | the same |
 /// | `separator_shapes` | `Separator_shapes` | `STRAIGHT_THEN_BENT` | the same |
 /// | `angle_optimization` | `Angle_optimization` | `WHEN_NEEDED` | `conformal_map_to_sphere()`, `conformal_map_to_disk()` |
 /// | `max_optimization_steps` | `int` | 100 | the same |
