@@ -875,6 +875,8 @@ int run_forms(Mesh& mesh, const Options& options, const Solver& solver, nlohmann
                         std::to_string(std::size_t(1) << (2 * branched.refinements)) + ")")
               << ", flipped faces " << branched.distortion.flipped_faces << ", mean angle error "
               << branched.distortion.angle_mean_deg << " deg\n";
+  else if(options.atlas) // without --atlas, the failure ends the run below
+    std::cout << "branched at its zeros: none (" << branched.message << ")\n";
   if(options.verbose)
     std::cout << "timings (ms): validation " << t.validation_ms << ", topology " << t.topology_ms << " (homology "
               << t.homology_ms << (t.concurrent_topology ? ", beside the factorization" : "") << "), assembly "

@@ -1047,37 +1047,40 @@ TEST_CASE("A chart of a genus-2 atlas resamples into a geometry image", "[atlas]
   }
 }
 
-TEST_CASE("Saddle connections listed farther step by step are those listed at once", "[atlas]")
+TEST_CASE("Saddle connections listed farther step by step are those listed at once, within a budget", "[atlas]")
 {
-  // A flat torus, an n x n grid on the lattice of 1 and 0.31 + 0.87 i, with
-  // three vertices kept: every other one is taken out of the triangulation.
+  // A flat torus, an n x n grid on the lattice of 1 and e2 n, with three
+  // vertices kept: every other one is taken out of the triangulation.
   namespace I = GCP::internal;
   const int n = 12;
   auto vertex = [n](int i, int j) { return (i % n) * n + j % n; };
-  const std::complex<double> e1(1. / n, 0.), e2(0.31 / n, 0.87 / n);
-  I::Indexed_mesh m;
-  m.number_of_vertices = std::size_t(n * n);
-  m.number_of_faces = std::size_t(2 * n * n);
-  std::vector<std::complex<double> > uv;
-  for(int i = 0; i < n; ++i)
-    for(int j = 0; j < n; ++j)
-      for(const std::array<std::array<int, 2>, 3>& face :
-          {std::array<std::array<int, 2>, 3>{{{{i, j}}, {{i + 1, j}}, {{i + 1, j + 1}}}},
-           std::array<std::array<int, 2>, 3>{{{{i, j}}, {{i + 1, j + 1}}, {{i, j + 1}}}}})
-        for(const std::array<int, 2>& corner : face)
-        {
-          m.face_vertex.push_back(vertex(corner[0], corner[1]));
-          uv.push_back(double(corner[0]) * e1 + double(corner[1]) * e2);
-        }
-  std::map<std::pair<int, int>, int> halfedge;
-  for(int h = 0; h < int(m.face_vertex.size()); ++h)
-    halfedge[std::make_pair(m.source(h), m.target(h))] = h;
-  for(int h = 0; h < int(m.face_vertex.size()); ++h)
-    m.twin.push_back(halfedge.at(std::make_pair(m.target(h), m.source(h))));
-  std::vector<char> keep(m.number_of_vertices, 0);
+  auto torus = [&](std::complex<double> e2) {
+    const std::complex<double> e1(1. / n, 0.);
+    I::Indexed_mesh m;
+    m.number_of_vertices = std::size_t(n * n);
+    m.number_of_faces = std::size_t(2 * n * n);
+    std::vector<std::complex<double> > uv;
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < n; ++j)
+        for(const std::array<std::array<int, 2>, 3>& face :
+            {std::array<std::array<int, 2>, 3>{{{{i, j}}, {{i + 1, j}}, {{i + 1, j + 1}}}},
+             std::array<std::array<int, 2>, 3>{{{{i, j}}, {{i + 1, j + 1}}, {{i, j + 1}}}}})
+          for(const std::array<int, 2>& corner : face)
+          {
+            m.face_vertex.push_back(vertex(corner[0], corner[1]));
+            uv.push_back(double(corner[0]) * e1 + double(corner[1]) * e2);
+          }
+    std::map<std::pair<int, int>, int> halfedge;
+    for(int h = 0; h < int(m.face_vertex.size()); ++h)
+      halfedge[std::make_pair(m.source(h), m.target(h))] = h;
+    for(int h = 0; h < int(m.face_vertex.size()); ++h)
+      m.twin.push_back(halfedge.at(std::make_pair(m.target(h), m.source(h))));
+    return I::Refined_map(m, uv);
+  };
+  std::vector<char> keep(std::size_t(n * n), 0);
   const int from = vertex(0, 0);
   keep[std::size_t(from)] = keep[std::size_t(vertex(4, 3))] = keep[std::size_t(vertex(7, 9))] = 1;
-  const I::Refined_map map(m, uv);
+  const I::Refined_map map = torus(std::complex<double>(0.31 / n, 0.87 / n));
   const I::Flat_triangulation flat(map, keep);
   REQUIRE(flat.closed());
   CHECK(flat.number_of_faces() == 2 * (3 + flat.flat_vertices_left())); // Euler: F = 2V on a torus
@@ -1097,6 +1100,7 @@ TEST_CASE("Saddle connections listed farther step by step are those listed at on
       });
       shorter = reach;
     }
+    CHECK_FALSE(listing.over_budget);
     std::sort(found.begin(), found.end());
     return found;
   };
@@ -1104,6 +1108,23 @@ TEST_CASE("Saddle connections listed farther step by step are those listed at on
   CHECK(at_once.size() > 30);
   CHECK(std::adjacent_find(at_once.begin(), at_once.end()) == at_once.end());
   CHECK(in_steps == at_once);
+
+  // A thin torus (area 1e-3): millions of connections within 30 of
+  // `from`, where the listing stops at its budget, and lists nothing farther.
+  const I::Refined_map thin_map = torus(std::complex<double>(0.31 / n, 1e-3 / n));
+  const I::Flat_triangulation thin(thin_map, keep);
+  REQUIRE(thin.closed());
+  I::Flat_triangulation::Listing listing;
+  listing.from = from;
+  std::size_t count = 0;
+  thin.saddle_connections(listing, 30., [&](const I::Flat_triangulation::Connection&) { ++count; });
+  CHECK(listing.over_budget);
+  CHECK(listing.vertices_seen <= I::Flat_triangulation::max_vertices_seen + 1);
+  CHECK(listing.crossings <= I::Flat_triangulation::max_crossings + 1);
+  CHECK(count <= listing.vertices_seen + 3 * thin.number_of_faces()); // the spokes of `from` besides
+  CHECK(listing.frontier.empty());
+  thin.saddle_connections(listing, 60., [&](const I::Flat_triangulation::Connection&) { ++count; });
+  CHECK(count <= listing.vertices_seen + 3 * thin.number_of_faces());
 }
 
 TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")

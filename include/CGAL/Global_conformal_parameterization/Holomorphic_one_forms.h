@@ -597,7 +597,14 @@ public:
         failure = atlas.failure;
       }
       if(keep)
+      {
         given_bent_pairs = bent_pairs;
+        if(atlas.report.listing_over_budget) // farther, it would list more
+        {
+          given_mapped = false;
+          given_map = internal::Refined_map();
+        }
+      }
       result.search.forms_tried = std::max(result.search.forms_tried, t + 1);
       result.search.flat_triangles = atlas.report.flat_triangles;
       result.search.flat_vertices_left = atlas.report.flat_vertices_left;
@@ -904,7 +911,7 @@ private:
         internal::combine_harmonic_forms(r.basis, r.refinement.topology, r.basis.normalization * coefficients);
       internal::Refined_map fine(r.refinement.topology.mesh, internal::integrate_over_fundamental_domain(
                                                                r.refinement.topology.mesh, r.refinement.topology.cut, values));
-      const internal::Fold_repair_result repair = internal::repair_folds(fine);
+      const internal::Fold_repair_result repair = internal::repair_folds(fine, &r.refinement.input_face);
       if(repair.failure.empty())
       {
         map = internal::map_on_input(topology_.data().mesh, r.refinement, fine);

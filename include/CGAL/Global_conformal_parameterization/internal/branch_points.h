@@ -58,8 +58,10 @@ struct Fold_repair_result
 };
 
 // Maps every fold of `map` again, as above (the map is refined in place).
+// A failure names the input face near the fold: the face of the map's mesh,
+// or where that mesh is a refinement of the input, `input_face` of it.
 CGAL_GCP_INLINE_FUNCTION
-Fold_repair_result repair_folds(Refined_map& map);
+Fold_repair_result repair_folds(Refined_map& map, const std::vector<int>* input_face = nullptr);
 
 } // namespace internal
 } // namespace Global_conformal_parameterization

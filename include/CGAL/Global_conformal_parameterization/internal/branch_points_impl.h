@@ -36,7 +36,7 @@ public:
   static constexpr int max_chord_depth = 12;
   static constexpr int max_pinch_rounds = 8;
 
-  explicit Fold_repair(Refined_map& map) : map_(map) {}
+  Fold_repair(Refined_map& map, const std::vector<int>* input_face) : map_(map), input_face_(input_face) {}
 
   Fold_repair_result run()
   {
@@ -65,7 +65,9 @@ public:
       {
         if(folds[c])
         {
-          result.failure = "the map folds near input face " + std::to_string(map_.parent(clusters[c].front())) +
+          const int face = map_.parent(clusters[c].front());
+          result.failure = "the map folds near input face " +
+                           std::to_string(input_face_ ? (*input_face_)[std::size_t(face)] : face) +
                            ", and no disk of faces around it (up to " + std::to_string(max_rings) +
                            " rings) can be mapped again without a fold: " + why;
           return result;
@@ -854,24 +856,39 @@ private:
     std::size_t one_i = n, one_j = n;
     best_i = best_j = n;
     double best = 0., best_one = 0.;
-    std::vector<Complex> side;
+    // A side's kernel is that of the border edges it has, clipped by the
+    // chord: the first, going on from one chord to the next, costs one clip
+    // per chord instead of one per edge of the side.
+    const std::vector<Complex> box = bounding_square(polygon);
+    std::vector<Complex> side, chain, kernel;
+    std::vector<double> quality_after(n, 0.); // of side 1, polygon[j..i], for each j
     for(std::size_t i = 0; i < n; ++i)
+    {
+      // Side 1 of (i, j) from j = n - 1 (or n - 2 for i = 0) down: the edges j -> ... -> i.
+      chain = box;
+      std::fill(quality_after.begin(), quality_after.end(), 0.);
+      for(std::size_t k = (i + n - 1) % n; k != i + 1 && k != (i + 1) % n && chain.size() >= 3; k = (k + n - 1) % n)
+      {
+        clip(chain, polygon[k], polygon[(k + 1) % n]);
+        const std::size_t j = k;
+        if(j < i + 2 || (i == 0 && j + 1 == n))
+          continue;
+        kernel = chain;
+        clip(kernel, polygon[i], polygon[j]);
+        quality_after[j] = side_quality(polygon, j, i, kernel, simple_zeros, side);
+      }
+      // Side 0 from j = i + 2 up: the edges i -> ... -> j.
+      chain = box;
+      clip(chain, polygon[i], polygon[(i + 1) % n]);
       for(std::size_t j = i + 2; j < n && (i > 0 || j + 1 < n); ++j)
       {
-        std::array<double, 2> quality{{0., 0.}};
-        for(int s = 0; s < 2; ++s)
+        clip(chain, polygon[j - 1], polygon[j]);
+        std::array<double, 2> quality{{0., quality_after[j]}};
+        if(chain.size() >= 3)
         {
-          side.clear();
-          for(std::size_t k = s == 0 ? i : j; ; k = (k + 1) % n)
-          {
-            side.push_back(polygon[k]);
-            if(k == (s == 0 ? j : i))
-              break;
-          }
-          double area = 0.;
-          Complex z;
-          if(kernel_point(side, z, &area) && (!simple_zeros || winding_around(side, z) <= 2))
-            quality[std::size_t(s)] = area / perimeter_squared(side);
+          kernel = chain;
+          clip(kernel, polygon[j], polygon[i]);
+          quality[0] = side_quality(polygon, i, j, kernel, simple_zeros, side);
         }
         const double worse = std::min(quality[0], quality[1]), better = std::max(quality[0], quality[1]);
         if(worse > best)
@@ -887,12 +904,34 @@ private:
           one_j = j;
         }
       }
+    }
     if(best_i == n && one_sided && !simple_zeros && depth + 1 < max_chord_depth)
     {
       best_i = one_i;
       best_j = one_j;
     }
     return best_i != n;
+  }
+
+  // The quality of the side polygon[from], polygon[from + 1], ...,
+  // polygon[to] of a chord, given its kernel: the kernel's area over the
+  // side's perimeter squared, 0 where it has no kernel_point() (or, with
+  // `simple_zeros`, turns more than twice around it).
+  static double side_quality(const std::vector<Complex>& polygon, std::size_t from, std::size_t to,
+                             const std::vector<Complex>& kernel, bool simple_zeros, std::vector<Complex>& side)
+  {
+    side.clear();
+    for(std::size_t k = from;; k = (k + 1) % polygon.size())
+    {
+      side.push_back(polygon[k]);
+      if(k == to)
+        break;
+    }
+    double area = 0.;
+    Complex z;
+    if(!point_in_kernel(side, kernel, z, &area) || (simple_zeros && winding_around(side, z) > 2))
+      return 0.;
+    return area / perimeter_squared(side);
   }
 
   static int winding_around(const std::vector<Complex>& polygon, Complex z)
@@ -977,6 +1016,16 @@ private:
   // given, receives the kernel's area.
   static bool kernel_point(const std::vector<Complex>& polygon, Complex& z, double* area)
   {
+    std::vector<Complex> kernel = bounding_square(polygon);
+    for(std::size_t i = 0; i < polygon.size() && kernel.size() >= 3; ++i)
+      clip(kernel, polygon[i], polygon[(i + 1) % polygon.size()]);
+    return point_in_kernel(polygon, kernel, z, area);
+  }
+
+  // A square around the polygon, padded by its size: what its kernel is
+  // clipped from.
+  static std::vector<Complex> bounding_square(const std::vector<Complex>& polygon)
+  {
     double x0 = polygon[0].real(), x1 = x0, y0 = polygon[0].imag(), y1 = y0;
     for(const Complex& p : polygon)
     {
@@ -984,24 +1033,34 @@ private:
       y0 = std::min(y0, p.imag()); y1 = std::max(y1, p.imag());
     }
     const double pad = (x1 - x0) + (y1 - y0);
-    std::vector<Complex> kernel{{x0 - pad, y0 - pad}, {x1 + pad, y0 - pad}, {x1 + pad, y1 + pad}, {x0 - pad, y1 + pad}};
-    const std::size_t n = polygon.size();
+    return {{x0 - pad, y0 - pad}, {x1 + pad, y0 - pad}, {x1 + pad, y1 + pad}, {x0 - pad, y1 + pad}};
+  }
+
+  // Clips the convex polygon `kernel` to the left of the line a -> b (in doubles).
+  static void clip(std::vector<Complex>& kernel, Complex a, Complex b)
+  {
+    if(kernel.size() < 3)
+      return;
+    const Complex d = b - a;
     std::vector<Complex> clipped;
-    for(std::size_t i = 0; i < n && kernel.size() >= 3; ++i)
+    for(std::size_t k = 0; k < kernel.size(); ++k)
     {
-      const Complex a = polygon[i], d = polygon[(i + 1) % n] - a;
-      clipped.clear();
-      for(std::size_t k = 0; k < kernel.size(); ++k)
-      {
-        const Complex p = kernel[k], q = kernel[(k + 1) % kernel.size()];
-        const double sp = cross2(d, p - a), sq = cross2(d, q - a);
-        if(sp >= 0.)
-          clipped.push_back(p);
-        if((sp >= 0.) != (sq >= 0.))
-          clipped.push_back(p + (sp / (sp - sq)) * (q - p));
-      }
-      kernel.swap(clipped);
+      const Complex p = kernel[k], q = kernel[(k + 1) % kernel.size()];
+      const double sp = cross2(d, p - a), sq = cross2(d, q - a);
+      if(sp >= 0.)
+        clipped.push_back(p);
+      if((sp >= 0.) != (sq >= 0.))
+        clipped.push_back(p + (sp / (sp - sq)) * (q - p));
     }
+    kernel.swap(clipped);
+  }
+
+  // The centroid z of `kernel`, the polygon's kernel as clipped in doubles,
+  // when it has an area and z sees every edge of the polygon
+  // counterclockwise (exact predicates), with the kernel's area.
+  static bool point_in_kernel(const std::vector<Complex>& polygon, const std::vector<Complex>& kernel, Complex& z,
+                              double* area)
+  {
     if(kernel.size() < 3)
       return false;
     double doubled_area = 0.;
@@ -1016,6 +1075,7 @@ private:
     if(!(doubled_area > 0.))
       return false;
     z = kernel[0] + centroid / doubled_area;
+    const std::size_t n = polygon.size();
     for(std::size_t i = 0; i < n; ++i)
       if(orientation_sign(polygon[i], polygon[(i + 1) % n], z) <= 0)
         return false;
@@ -1344,6 +1404,7 @@ private:
   }
 
   Refined_map& map_;
+  const std::vector<int>* input_face_; // per face of the map's mesh, where it is a refinement of the input
   Refined_map patch_;            // the disk being mapped again
   std::vector<int> patch_vertices_; // per patch vertex: the vertex of the map (extract())
   std::vector<int> across_;      // per patch vertex on its border: the map's halfedge across
@@ -1351,9 +1412,9 @@ private:
 };
 
 CGAL_GCP_INLINE_FUNCTION
-Fold_repair_result repair_folds(Refined_map& map)
+Fold_repair_result repair_folds(Refined_map& map, const std::vector<int>* input_face)
 {
-  return Fold_repair(map).run();
+  return Fold_repair(map, input_face).run();
 }
 
 } // namespace internal

@@ -83,6 +83,7 @@ struct Atlas_search_report
   std::size_t tried = 0;              // pairs tried in the depth-first search
   std::size_t found = 0;              // most separators held at once
   double search_length = 0.;          // in units of the square root of the flat area
+  bool listing_over_budget = false;   // a listing of saddle connections went past its budget (Flat_triangulation::Listing)
 };
 
 struct Atlas_data

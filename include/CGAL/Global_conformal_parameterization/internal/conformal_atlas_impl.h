@@ -1033,6 +1033,17 @@ private:
         r.saddle_connections = 0;
         straight = separator_candidates(flat, reach * unit, listed, r);
         straight_known = 0;
+        for(std::size_t z = 0; z < listed.size(); ++z)
+          if(listed[z].listing.over_budget)
+          {
+            r.listing_over_budget = true;
+            atlas.failure = "the listing of saddle connections from the zero near input face " +
+                            std::to_string(map_.location(zeros_[z]).face) + " went past its budget (" +
+                            std::to_string(Flat_triangulation::max_vertices_seen) + " vertices seen or " +
+                            std::to_string(Flat_triangulation::max_crossings) + " triangles crossed) within " +
+                            std::to_string(reach) + " times the square root of the flat area";
+            return false;
+          }
       }
       else if(!bent_listed)
       {

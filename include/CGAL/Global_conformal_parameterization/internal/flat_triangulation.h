@@ -14,7 +14,7 @@
 #include <set>
 #include <tuple>
 #include <queue>
-#include <unordered_set>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -93,14 +93,31 @@ public:
 
   /// A listing of the saddle connections from one vertex, to be taken
   /// farther: the reach it went to, the wedges it stopped at, and the
-  /// connections it saw beyond that reach.
+  /// connections it saw beyond that reach; and the work it has done, which
+  /// its budget bounds.
   struct Listing
   {
     int from = -1;
     double reach = -1.; // nothing listed yet
     std::vector<Wedge> frontier;
     std::vector<Connection> beyond;
+    std::size_t vertices_seen = 0; // where the wedges split: the connections and the flat vertices left
+    std::size_t crossings = 0;     // triangles crossed
+    bool over_budget = false;      // stopped by max_vertices_seen or max_crossings: farther calls list nothing
   };
+
+  /// The budget of one listing, over all its calls. A flat metric with a
+  /// thin cylinder (a form nearly zero on a handle) has saddle connections
+  /// winding around it in numbers that grow as the reach over the
+  /// cylinder's width, and wedges crossing it at a shallow angle cross as
+  /// many triangles: without a bound, the listing's memory grew to 15 GB on
+  /// a mesh of genus 8. The wedges kept for the next call, and the
+  /// connections, are at most the vertices seen, so the memory of a listing
+  /// stays below 30 MB. The largest listings measured stay far below: 1.42
+  /// million connections from the 59 first zeros of the soccer ball (genus
+  /// 31) to zeros after them, to 8 times the search length.
+  static constexpr std::size_t max_vertices_seen = std::size_t(1) << 18;
+  static constexpr std::size_t max_crossings = std::size_t(1) << 25;
 
   // Calls found(connection) for every saddle connection from kept vertex
   // `listing.from` to a kept vertex, of length at most `reach` and more
@@ -109,13 +126,14 @@ public:
   // next ones go on from the wedges the last one stopped at, so that
   // listing to 2, 4 and 8 times a length costs about as much as listing to
   // 8 times at once (the wedges seen, and so the connections found, are the
-  // same; only their order differs). A guard of 10^8 triangles crossed per
-  // call stops the unfolding should round-off have made some triangle
-  // degenerate.
+  // same; only their order differs). Past its budget (max_vertices_seen,
+  // max_crossings, which also stops the unfolding should round-off have
+  // made some triangle degenerate) the listing stops, over_budget.
   void saddle_connections(Listing& listing, double reach, const std::function<void(const Connection&)>& found) const
   {
     const int from = listing.from;
-    if(!closed_ || from < 0 || out_[std::size_t(from)] == no_index || !(reach > listing.reach))
+    if(!closed_ || from < 0 || out_[std::size_t(from)] == no_index || !(reach > listing.reach) ||
+       listing.over_budget)
       return;
     const double reach2 = reach * reach;
     std::vector<Wedge> stack;
@@ -143,8 +161,15 @@ public:
     }
     listing.reach = reach;
     listing.frontier.clear();
-    for(std::size_t guard = 0; guard < 100000000 && !stack.empty(); ++guard)
+    while(!stack.empty())
     {
+      if(listing.vertices_seen > max_vertices_seen || ++listing.crossings > max_crossings)
+      {
+        listing.over_budget = true;
+        listing.frontier.clear();
+        listing.beyond.clear();
+        return;
+      }
       const Wedge w = stack.back();
       stack.pop_back();
       if(!seen_within(w.p, w.q, w.right, w.left, reach))
@@ -159,6 +184,7 @@ public:
       if(right_of_left && left_of_right)
       {
         const int apex = source_[std::size_t(before)];
+        ++listing.vertices_seen;
         if(keep_[std::size_t(apex)])
           seen(Connection{from, apex, r});
         stack.push_back(Wedge{after, w.p, r, w.right, r});
@@ -252,30 +278,19 @@ public:
     auto face_of = [&](const std::array<int, 3>& t) { return std::min_element(t.begin(), t.end()) - t.begin(); };
     // A cell is the pair of triangles (named by their least halfedge) and the
     // offset of B from A, rounded to 16 times the tolerance.
-    typedef std::tuple<int, int, long long, long long> Cell_key;
-    struct Cell_key_hash
-    {
-      std::size_t operator()(const Cell_key& k) const
-      {
-        std::size_t h = std::hash<long long>()(std::get<3>(k));
-        for(long long part : {(long long)std::get<0>(k), (long long)std::get<1>(k), std::get<2>(k)})
-          h = h * 1000003u ^ std::hash<long long>()(part);
-        return h;
-      }
-    };
-    std::unordered_set<Cell_key, Cell_key_hash> visited;
+    Cell_keys visited(max_cells);
     // Whether c is new (its key not visited, and not on the diagonal, where
     // both points are at one place), noting its key; the overlap, which
     // costs more, is only computed for a new cell.
-    Cell_key key;
+    Cell_keys::Key key;
     auto is_new = [&](const Cell& c) {
       const std::ptrdiff_t i = face_of(c.a), j = face_of(c.b);
       const Complex offset = c.pb[std::size_t(j)] - c.pa[std::size_t(i)];
       if(c.a[std::size_t(i)] == c.b[std::size_t(j)] && std::norm(offset) <= tolerance2)
         return false;
-      key = Cell_key(c.a[std::size_t(i)], c.b[std::size_t(j)], std::llround(offset.real() / tolerance / 16.),
-                     std::llround(offset.imag() / tolerance / 16.));
-      return visited.count(key) == 0;
+      key = Cell_keys::Key{c.a[std::size_t(i)], c.b[std::size_t(j)], std::llround(offset.real() / tolerance / 16.),
+                           std::llround(offset.imag() / tolerance / 16.)};
+      return !visited.contains(key);
     };
     typedef std::pair<double, int> Entry;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
@@ -361,6 +376,77 @@ public:
   }
 
 private:
+  // The keys of the cells parallel_arcs() has seen, in a table of open
+  // addressing (linear probing, at most half full): with a node per key,
+  // as in std::unordered_set, the keys took 8.6% of an atlas of boot.obj L1,
+  // the rest of the search 21%.
+  class Cell_keys
+  {
+  public:
+    struct Key
+    {
+      int a, b;       // the least halfedges of the two triangles
+      long long x, y; // the offset of the second from the first, rounded
+      bool operator==(const Key& k) const { return a == k.a && b == k.b && x == k.x && y == k.y; }
+    };
+    explicit Cell_keys(std::size_t expected) : slots_(table_size(expected)), used_(slots_.size(), 0) {}
+    bool contains(const Key& k) const { return used_[slot(k)] != 0; }
+    void insert(const Key& k)
+    {
+      if(2 * (size_ + 1) > slots_.size())
+        grow();
+      const std::size_t s = slot(k);
+      if(!used_[s])
+      {
+        slots_[s] = k;
+        used_[s] = 1;
+        ++size_;
+      }
+    }
+
+  private:
+    static std::size_t table_size(std::size_t expected)
+    {
+      std::size_t n = 16;
+      while(n < 2 * expected)
+        n *= 2;
+      return n;
+    }
+    // splitmix64's finalizer over the four parts.
+    static std::uint64_t mix(std::uint64_t h)
+    {
+      h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      h = (h ^ (h >> 27)) * 0x94d049bb133111ebULL;
+      return h ^ (h >> 31);
+    }
+    std::size_t slot(const Key& k) const
+    {
+      std::uint64_t h = mix(std::uint64_t(std::uint32_t(k.a)) << 32 | std::uint32_t(k.b));
+      h = mix(h ^ std::uint64_t(k.x));
+      h = mix(h ^ std::uint64_t(k.y));
+      const std::size_t mask = slots_.size() - 1;
+      std::size_t s = std::size_t(h) & mask;
+      while(used_[s] && !(slots_[s] == k))
+        s = (s + 1) & mask;
+      return s;
+    }
+    void grow()
+    {
+      std::vector<Key> keys;
+      for(std::size_t s = 0; s < slots_.size(); ++s)
+        if(used_[s])
+          keys.push_back(slots_[s]);
+      slots_.assign(2 * slots_.size(), Key());
+      used_.assign(slots_.size(), 0);
+      size_ = 0;
+      for(const Key& k : keys)
+        insert(k);
+    }
+    std::vector<Key> slots_;
+    std::vector<char> used_;
+    std::size_t size_ = 0;
+  };
+
   int prev(int h) const { return next_[std::size_t(next_[std::size_t(h)])]; }
 
   // The shortest path from the origin to `end` through the portals (each
