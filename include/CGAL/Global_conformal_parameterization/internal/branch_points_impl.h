@@ -1041,17 +1041,8 @@ private:
   {
     if(kernel.size() < 3)
       return;
-    const Complex d = b - a;
     std::vector<Complex> clipped;
-    for(std::size_t k = 0; k < kernel.size(); ++k)
-    {
-      const Complex p = kernel[k], q = kernel[(k + 1) % kernel.size()];
-      const double sp = cross2(d, p - a), sq = cross2(d, q - a);
-      if(sp >= 0.)
-        clipped.push_back(p);
-      if((sp >= 0.) != (sq >= 0.))
-        clipped.push_back(p + (sp / (sp - sq)) * (q - p));
-    }
+    clip_to_left(kernel, a, b - a, clipped);
     kernel.swap(clipped);
   }
 

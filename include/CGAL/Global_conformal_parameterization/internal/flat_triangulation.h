@@ -244,17 +244,8 @@ public:
       polygon.assign(c.pa.begin(), c.pa.end());
       for(int j = 0; j < 3 && !polygon.empty(); ++j)
       {
-        const Complex u = c.pb[std::size_t(j)], w = c.pb[std::size_t((j + 1) % 3)] - u;
-        clipped.clear();
-        for(std::size_t i = 0; i < polygon.size(); ++i)
-        {
-          const Complex x = polygon[i], y = polygon[(i + 1) % polygon.size()];
-          const double sx = cross2(w, x - u), sy = cross2(w, y - u);
-          if(sx >= 0.)
-            clipped.push_back(x);
-          if((sx >= 0.) != (sy >= 0.))
-            clipped.push_back(x + (sx / (sx - sy)) * (y - x));
-        }
+        const Complex u = c.pb[std::size_t(j)];
+        clip_to_left(polygon, u, c.pb[std::size_t((j + 1) % 3)] - u, clipped);
         polygon.clear();
         for(const Complex& x : clipped)
           if(polygon.empty() || std::norm(x - polygon.back()) > tolerance2)

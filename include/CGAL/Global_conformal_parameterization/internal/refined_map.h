@@ -29,6 +29,22 @@ typedef std::complex<double> Complex;
 
 inline double cross2(Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); }
 
+// The part of the convex polygon `polygon` on the left of the line through
+// a along d (the line included), in doubles, into `clipped`.
+inline void clip_to_left(const std::vector<Complex>& polygon, Complex a, Complex d, std::vector<Complex>& clipped)
+{
+  clipped.clear();
+  for(std::size_t k = 0; k < polygon.size(); ++k)
+  {
+    const Complex p = polygon[k], q = polygon[(k + 1) % polygon.size()];
+    const double sp = cross2(d, p - a), sq = cross2(d, q - a);
+    if(sp >= 0.)
+      clipped.push_back(p);
+    if((sp >= 0.) != (sq >= 0.))
+      clipped.push_back(p + (sp / (sp - sq)) * (q - p));
+  }
+}
+
 // The sign of the orientation of three plane points, exactly (the doubles
 // as given, no round-off in the decision): the determinant in doubles when
 // it exceeds Shewchuk's bound on its error (orient2d's first stage), CGAL's
