@@ -860,7 +860,7 @@ private:
     // chord: the first, going on from one chord to the next, costs one clip
     // per chord instead of one per edge of the side.
     const std::vector<Complex> box = bounding_square(polygon);
-    std::vector<Complex> side, chain, kernel;
+    std::vector<Complex> side, chain, kernel, scratch;
     std::vector<double> quality_after(n, 0.); // of side 1, polygon[j..i], for each j
     for(std::size_t i = 0; i < n; ++i)
     {
@@ -869,25 +869,25 @@ private:
       std::fill(quality_after.begin(), quality_after.end(), 0.);
       for(std::size_t k = (i + n - 1) % n; k != i + 1 && k != (i + 1) % n && chain.size() >= 3; k = (k + n - 1) % n)
       {
-        clip(chain, polygon[k], polygon[(k + 1) % n]);
+        clip(chain, polygon[k], polygon[(k + 1) % n], scratch);
         const std::size_t j = k;
         if(j < i + 2 || (i == 0 && j + 1 == n))
           continue;
         kernel = chain;
-        clip(kernel, polygon[i], polygon[j]);
+        clip(kernel, polygon[i], polygon[j], scratch);
         quality_after[j] = side_quality(polygon, j, i, kernel, simple_zeros, side);
       }
       // Side 0 from j = i + 2 up: the edges i -> ... -> j.
       chain = box;
-      clip(chain, polygon[i], polygon[(i + 1) % n]);
+      clip(chain, polygon[i], polygon[(i + 1) % n], scratch);
       for(std::size_t j = i + 2; j < n && (i > 0 || j + 1 < n); ++j)
       {
-        clip(chain, polygon[j - 1], polygon[j]);
+        clip(chain, polygon[j - 1], polygon[j], scratch);
         std::array<double, 2> quality{{0., quality_after[j]}};
         if(chain.size() >= 3)
         {
           kernel = chain;
-          clip(kernel, polygon[j], polygon[i]);
+          clip(kernel, polygon[j], polygon[i], scratch);
           quality[0] = side_quality(polygon, i, j, kernel, simple_zeros, side);
         }
         const double worse = std::min(quality[0], quality[1]), better = std::max(quality[0], quality[1]);
@@ -1016,9 +1016,9 @@ private:
   // given, receives the kernel's area.
   static bool kernel_point(const std::vector<Complex>& polygon, Complex& z, double* area)
   {
-    std::vector<Complex> kernel = bounding_square(polygon);
+    std::vector<Complex> kernel = bounding_square(polygon), scratch;
     for(std::size_t i = 0; i < polygon.size() && kernel.size() >= 3; ++i)
-      clip(kernel, polygon[i], polygon[(i + 1) % polygon.size()]);
+      clip(kernel, polygon[i], polygon[(i + 1) % polygon.size()], scratch);
     return point_in_kernel(polygon, kernel, z, area);
   }
 
@@ -1036,14 +1036,15 @@ private:
     return {{x0 - pad, y0 - pad}, {x1 + pad, y0 - pad}, {x1 + pad, y1 + pad}, {x0 - pad, y1 + pad}};
   }
 
-  // Clips the convex polygon `kernel` to the left of the line a -> b (in doubles).
-  static void clip(std::vector<Complex>& kernel, Complex a, Complex b)
+  // Clips the convex polygon `kernel` to the left of the line a -> b (in
+  // doubles); `scratch` is working space, kept by the caller so that a loop
+  // of clips allocates nothing once the two vectors are large enough.
+  static void clip(std::vector<Complex>& kernel, Complex a, Complex b, std::vector<Complex>& scratch)
   {
     if(kernel.size() < 3)
       return;
-    std::vector<Complex> clipped;
-    clip_to_left(kernel, a, b - a, clipped);
-    kernel.swap(clipped);
+    clip_to_left(kernel, a, b - a, scratch);
+    kernel.swap(scratch);
   }
 
   // The centroid z of `kernel`, the polygon's kernel as clipped in doubles,

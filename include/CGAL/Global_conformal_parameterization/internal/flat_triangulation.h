@@ -238,6 +238,7 @@ public:
     };
     const double tolerance2 = tolerance * tolerance;
     std::vector<Cell> cells;
+    cells.reserve(max_cells + 6); // a cell explored adds at most one per side of its overlap
     std::vector<Complex> polygon, clipped;
     // Whether A and B of c overlap (in more than round-off), noting the overlap in c.
     auto overlap = [&](Cell& c) {
