@@ -783,6 +783,11 @@ TEST_CASE("The atlas of every closed mesh of genus 2 to 12 and of pretzels of ge
     check_atlas(sm, atlas, forms.genus());
     if(atlas.coefficients == c)
       CHECK(atlas.map.refinements == refinements);
+    else // the attempts after the given form's near steps ran two at a time: the same bits one at a time
+    {
+      const GCP::Sequential_scope alone;
+      check_same_atlas(forms.conformal_atlas(c), atlas);
+    }
     // A chart bounded by k separators is a torus with k slits.
     int slits = 0;
     double area = 0.;
@@ -1178,6 +1183,15 @@ TEST_CASE("The atlas reports what it cannot do, and what it tried", "[atlas]")
   CHECK(near_second < far_given);
   CHECK(far_given < near_third);
   CHECK(failed.message.find("farther", far_given + far_label.size()) == std::string::npos);
+  {
+    // The attempts after the given form's near steps, two at a time or one
+    // at a time, tell the same story.
+    const GCP::Sequential_scope alone;
+    const auto again = eight_forms.conformal_atlas(eight_forms.most_uniform_form(), short_search);
+    CHECK(again.message == failed.message);
+    CHECK(again.search.saddle_connections == failed.search.saddle_connections);
+    CHECK(again.search.separator_pairs == failed.search.separator_pairs);
+  }
   GCP::Atlas_options no_shape;
   no_shape.separator_shapes = GCP::Separator_shapes(7);
   CHECK(eight_forms.conformal_atlas(eight_forms.most_uniform_form(), no_shape).code == GCP::Error_code::ERROR_WRONG_PARAMETER);

@@ -6,6 +6,7 @@
 
 #include <CGAL/Global_conformal_parameterization/Branched_map.h>
 #include <CGAL/Global_conformal_parameterization/Conformal_atlas.h>
+#include <CGAL/Global_conformal_parameterization/Sequential_scope.h>
 #include <CGAL/Global_conformal_parameterization/Surface_topology.h>
 #include <CGAL/Global_conformal_parameterization/quality_measures.h>
 #include <CGAL/Global_conformal_parameterization/sparse_solvers.h>
@@ -16,6 +17,7 @@
 #include <CGAL/Global_conformal_parameterization/internal/intrinsic_delaunay.h>
 #include <CGAL/Global_conformal_parameterization/internal/lattice.h>
 #include <CGAL/Global_conformal_parameterization/internal/midpoint_refinement.h>
+#include <CGAL/Global_conformal_parameterization/internal/second_thread.h>
 #include <CGAL/Global_conformal_parameterization/internal/uv_map.h>
 #include <CGAL/Global_conformal_parameterization/internal/uniformity.h>
 #include <CGAL/Global_conformal_parameterization/internal/zeros.h>
@@ -24,11 +26,15 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <complex>
 #include <cstdint>
+#include <functional>
+#include <future>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <random>
 #include <string>
 #include <vector>
@@ -504,9 +510,12 @@ public:
   /// in all, in a fixed order), each with the search to twice
   /// `search_length` (the bent pairs included); the straight pairs farther
   /// than that, the costliest steps, are searched for the given form only,
-  /// after the first form near it. Every decision is an exact predicate or an
-  /// integer, so the same mesh gives the same atlas, whatever its data
-  /// structure.
+  /// after the first form near it. Once the given form's near steps have
+  /// failed, the attempts run two at a time, one on a second thread (not
+  /// under a `Sequential_scope`), and the atlas is that of the first in
+  /// order that has one: the same as one attempt at a time. Every decision
+  /// is an exact predicate or an integer, so the same mesh gives the same
+  /// atlas, whatever its data structure.
   /// \param coefficients `number_of_forms()` complex coefficients.
   /// \param options search parameters and budget.
   /// \return the charts, the separators, the triangles and their chart
@@ -554,57 +563,101 @@ public:
         attempts.emplace_back(0, Steps::FAR);
     }
     // The given form's map, its fold counts and its bent pairs, kept from
-    // its near steps for its far ones (build_conformal_atlas() cuts the map
-    // it is given, so the kept one is a copy).
+    // its near steps for its far ones.
     bool given_mapped = false;
     internal::Refined_map given_map;
     std::size_t given_folded = 0, given_refinements = 0;
     std::shared_ptr<internal::Bent_pairs> given_bent_pairs;
     Refined_bases bases; // solved once for all the forms mapped on a refinement
-    std::string tried;
-    for(const std::pair<std::size_t, Steps>& attempt : attempts)
+    std::mutex mapping;  // unfolded_map() and `bases`: one form at a time
+    // What each attempt gave; the atlas is that of the first attempt, in the
+    // order above, that has one, whatever the order they finished in.
+    struct Outcome
     {
-      const std::size_t t = attempt.first;
-      const bool far = attempt.second == Steps::FAR; // of the given form
-      if(far && !given_mapped)
-        continue;
-      const Eigen::VectorXcd c = nearby_form(coefficients, t);
+      bool ran = false;
       std::size_t folded = 0, refinements = 0;
+      internal::Refined_map map; // kept where the attempt has an atlas
+      internal::Atlas_data atlas;
       std::string failure;
+    };
+    std::vector<Outcome> outcomes(attempts.size());
+    std::atomic<std::size_t> first_atlas(attempts.size()); // the least attempt with an atlas so far
+    auto run = [&](std::size_t i) {
+      const std::size_t t = attempts[i].first;
+      const bool far = attempts[i].second == Steps::FAR; // of the given form
+      if(far && !given_mapped)
+        return;
+      Outcome& out = outcomes[i];
+      out.ran = true;
       internal::Refined_map map;
       std::shared_ptr<internal::Bent_pairs> bent_pairs;
       if(far)
       {
         map = std::move(given_map);
-        folded = given_folded;
-        refinements = given_refinements;
-        bent_pairs = given_bent_pairs;
+        out.folded = given_folded;
+        out.refinements = given_refinements;
+        bent_pairs = std::move(given_bent_pairs);
       }
       else
-        map = unfolded_map(c, folded, refinements, failure, bases);
-      const bool keep = far_steps && t == 0 && failure.empty();
-      if(keep)
       {
-        given_mapped = true;
-        given_map = map;
-        given_folded = folded;
-        given_refinements = refinements;
+        const std::lock_guard<std::mutex> lock(mapping);
+        map = unfolded_map(nearby_form(coefficients, t), out.folded, out.refinements, out.failure, bases);
       }
-      internal::Atlas_data atlas;
-      if(failure.empty())
+      if(!out.failure.empty())
+        return;
+      const std::function<bool()> needless = [&first_atlas, i] { return first_atlas.load() < i; };
+      out.atlas = internal::build_conformal_atlas(topology_.data(), map, options, attempts[i].second, bent_pairs,
+                                                  needless);
+      out.failure = out.atlas.failure;
+      if(out.failure.empty())
       {
-        atlas = internal::build_conformal_atlas(topology_.data(), map, options, attempt.second, bent_pairs);
-        failure = atlas.failure;
-      }
-      if(keep)
-      {
-        given_bent_pairs = bent_pairs;
-        if(atlas.report.listing_over_budget) // farther, it would list more
+        out.map = std::move(map);
+        for(std::size_t least = first_atlas.load(); i < least && !first_atlas.compare_exchange_weak(least, i);)
         {
-          given_mapped = false;
-          given_map = internal::Refined_map();
         }
       }
+      // A failed search leaves the map uncut (unless it found separators it
+      // could not cut); past its listing's budget, the far steps would only
+      // list more.
+      else if(far_steps && i == 0 && !out.atlas.map_changed && !out.atlas.report.listing_over_budget)
+      {
+        given_mapped = true;
+        given_map = std::move(map);
+        given_folded = out.folded;
+        given_refinements = out.refinements;
+        given_bent_pairs = std::move(bent_pairs);
+      }
+    };
+    // The given form's near steps alone (most meshes have their atlas
+    // there); then the other attempts on two threads, each taking the next
+    // one in order, while no attempt before it has an atlas. An attempt
+    // after one that has is left at its next step. Each thread runs its
+    // attempts alone (a Sequential_scope of its own, made after the second
+    // thread is started), so that the search has one thread beside the
+    // calling one, as elsewhere. Under the user's Sequential_scope the second
+    // thread's share runs after the first's, which has taken every attempt by
+    // then: the order above, one at a time.
+    run(0);
+    if(first_atlas.load() != 0 && attempts.size() > 1)
+    {
+      std::atomic<std::size_t> next(1);
+      auto take_attempts = [&] {
+        const Sequential_scope alone;
+        for(std::size_t i = next++; i < attempts.size() && i < first_atlas.load(); i = next++)
+          run(i);
+      };
+      std::future<void> beside = internal::start_beside(take_attempts);
+      take_attempts();
+      beside.get();
+    }
+    std::string tried;
+    for(std::size_t i = 0; i < attempts.size() && i <= first_atlas.load(); ++i)
+    {
+      Outcome& out = outcomes[i];
+      if(!out.ran)
+        continue;
+      const std::size_t t = attempts[i].first;
+      const internal::Atlas_data& atlas = out.atlas;
       result.search.forms_tried = std::max(result.search.forms_tried, t + 1);
       result.search.flat_triangles = atlas.report.flat_triangles;
       result.search.flat_vertices_left = atlas.report.flat_vertices_left;
@@ -613,17 +666,17 @@ public:
       result.search.bent_pairs = atlas.report.bent_pairs;
       result.search.pairs_tried = atlas.report.tried;
       result.search.search_length = atlas.report.search_length;
-      if(!failure.empty())
+      if(!out.failure.empty())
       {
-        tried += (t == 0 ? std::string(far ? "; the given form farther: " : "the given form: ")
+        tried += (t == 0 ? std::string(attempts[i].second == Steps::FAR ? "; the given form farther: " : "the given form: ")
                          : "; form " + std::to_string(t + 1) + ": ") +
-                 failure;
+                 out.failure;
         continue;
       }
-      result.coefficients = c;
-      result.map.folded_faces = folded;
-      result.map.refinements = refinements;
-      fill_branched_map(map, atlas.corner_uv, &atlas.face_chart, result.map);
+      result.coefficients = nearby_form(coefficients, t);
+      result.map.folded_faces = out.folded;
+      result.map.refinements = out.refinements;
+      fill_branched_map(out.map, atlas.corner_uv, &atlas.face_chart, result.map);
       result.charts = atlas.charts;
       for(const internal::Separator_data& s : atlas.separators)
       {

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -95,6 +96,7 @@ struct Atlas_data
   std::vector<Separator_data> separators;
   double transition_residual = 0.;  // across separator edges: how far from a translation
   Atlas_search_report report;
+  bool map_changed = false;         // the map was cut, or began to be (separators were found)
 };
 
 // Which steps of the separator search to run (Atlas_builder::find_separators()):
@@ -116,12 +118,17 @@ inline bool has_far_steps(const Atlas_options& options)
 struct Bent_pairs;
 
 // The atlas of a form from its map, whose triangles are all positive (the
-// search above, its `steps`); `map` is cut along the separators found.
-// `bent_pairs` is where the search keeps the bent pairs it lists, or finds
-// those listed by an earlier search of the same form and map.
+// search above, its `steps`); `map` is cut along the separators found, and
+// left as it was when none are (Atlas_data::map_changed). Where `bent_pairs`
+// is empty, the search keeps there the bent pairs it lists; where it is not,
+// it holds those an earlier search listed on this map, uncut, and the search
+// takes them instead (they depend only on the map and the options).
+// `needless` is asked between the steps of the search: once it returns true
+// (another search has the atlas), the search ends with a failure.
 CGAL_GCP_INLINE_FUNCTION
 Atlas_data build_conformal_atlas(const Topology_data& topology, Refined_map& map, const Atlas_options& options,
-                                 Search_steps steps, std::shared_ptr<Bent_pairs>& bent_pairs);
+                                 Search_steps steps, std::shared_ptr<Bent_pairs>& bent_pairs,
+                                 const std::function<bool()>& needless);
 
 } // namespace internal
 } // namespace Global_conformal_parameterization

@@ -180,8 +180,9 @@ class Atlas_builder
 
 public:
   Atlas_builder(const Topology_data& topology, Refined_map& map, const Atlas_options& options, Search_steps steps,
-                std::shared_ptr<Bent_pairs>& bent_pairs)
-    : topo_(topology), map_(map), options_(options), steps_(steps), integrals_(topology), kept_bent_(bent_pairs)
+                std::shared_ptr<Bent_pairs>& bent_pairs, const std::function<bool()>& needless)
+    : topo_(topology), map_(map), options_(options), steps_(steps), integrals_(topology), kept_bent_(bent_pairs),
+      needless_(needless)
   {}
 
   Atlas_data run()
@@ -660,17 +661,18 @@ private:
 
   // Calls task(z) for every zero z but the last (a pair is listed from its
   // first zero, and no zero comes after the last), the odd ones on a second
-  // thread where one can be started (internal::start_beside()); the tasks
-  // of two zeros must not share what they write.
+  // thread where one can be started (internal::start_beside()), and no more
+  // once the search is needless; the tasks of two zeros must not share what
+  // they write.
   template <class Task>
   void for_each_first_zero(Task task) const
   {
     const std::size_t end = zeros_.empty() ? 0 : zeros_.size() - 1;
-    std::future<void> odd = start_beside([&task, end] {
-      for(std::size_t z = 1; z < end; z += 2)
+    std::future<void> odd = start_beside([this, &task, end] {
+      for(std::size_t z = 1; z < end && !needless_(); z += 2)
         task(z);
     });
-    for(std::size_t z = 0; z < end; z += 2)
+    for(std::size_t z = 0; z < end && !needless_(); z += 2)
       task(z);
     odd.get();
   }
@@ -732,7 +734,9 @@ private:
   }
 
   // The bent pairs of bent_candidates(), or those an earlier search of this
-  // form on the same map kept in kept_bent_ (defined below Bent_pairs).
+  // form on the same map kept in kept_bent_ (defined below Bent_pairs): the
+  // reach is the same at every step, and the zeros and the flat
+  // triangulation are those of the map.
   void listed_or_kept_bent_pairs(const Flat_triangulation& flat, double reach, std::vector<Pair>& pairs,
                                  Atlas_search_report& report) const;
 
@@ -987,6 +991,12 @@ private:
   // only vertices.
   bool find_separators(Atlas_data& atlas)
   {
+    const std::string needless = "the search was left: a form tried before this one has an atlas";
+    if(needless_())
+    {
+      atlas.failure = needless;
+      return false;
+    }
     const int g = topo_.genus;
     const double unit = std::sqrt(flat_area_);
     Atlas_search_report& r = atlas.report;
@@ -1027,6 +1037,8 @@ private:
     std::size_t straight_known = 0;
     for(const std::pair<int, bool>& step : steps)
     {
+      if(needless_())
+        break;
       const double reach = std::ldexp(options_.search_length, step.first);
       if(!step.second)
       {
@@ -1086,12 +1098,17 @@ private:
         open[p] = p;
       std::vector<char> used(zeros_.size(), 0);
       std::size_t budget = options_.candidates_per_separator * std::size_t(g - 1);
-      if(depth_first(pairs, conflict, open, used, g - 1, budget, held, deepest, r))
+      if(!needless_() && depth_first(pairs, conflict, open, used, g - 1, budget, held, deepest, r))
       {
         for(std::size_t p : held)
           accepted_.push_back(*pairs[p]);
         return true;
       }
+    }
+    if(needless_())
+    {
+      atlas.failure = needless;
+      return false;
     }
     atlas.failure = "no " + std::to_string(g - 1) + " disjoint handle separators among " + std::to_string(r.pairs) +
                     " null-homologous pairs (" + std::to_string(r.bent_pairs) + " of them bent; the straight ones from " +
@@ -1187,6 +1204,7 @@ private:
   // the edges of the cut.
   bool cut_separators(Atlas_data& atlas)
   {
+    atlas.map_changed = true;
     if(std::any_of(accepted_.begin(), accepted_.end(), [](const Pair& p) { return p.legs.size() > 1; }) &&
        !make_bends_vertices())
     {
@@ -1488,6 +1506,7 @@ private:
   Search_steps steps_;
   Cocycle_integrals integrals_;
   std::shared_ptr<Bent_pairs>& kept_bent_;
+  const std::function<bool()>& needless_;
   double flat_area_ = 0.;
   std::vector<int> zeros_;
   std::vector<Pair> accepted_;      // the separators found
@@ -1506,34 +1525,27 @@ private:
 struct Bent_pairs
 {
   std::vector<Atlas_builder::Pair> pairs;
-  // What they were listed on: the zeros, the faces of the map and the reach.
-  std::vector<int> zeros;
-  std::size_t faces = 0;
-  double reach = 0.;
 };
 
 inline void Atlas_builder::listed_or_kept_bent_pairs(const Flat_triangulation& flat, double reach,
                                                      std::vector<Pair>& pairs, Atlas_search_report& report) const
 {
-  if(kept_bent_ && kept_bent_->zeros == zeros_ && kept_bent_->faces == map_.number_of_faces() &&
-     kept_bent_->reach == reach)
+  if(kept_bent_)
     report.bent_pairs += kept_bent_->pairs.size();
   else
   {
     kept_bent_ = std::make_shared<Bent_pairs>();
     bent_candidates(flat, reach, kept_bent_->pairs, report);
-    kept_bent_->zeros = zeros_;
-    kept_bent_->faces = map_.number_of_faces();
-    kept_bent_->reach = reach;
   }
   pairs.insert(pairs.end(), kept_bent_->pairs.begin(), kept_bent_->pairs.end());
 }
 
 CGAL_GCP_INLINE_FUNCTION
 Atlas_data build_conformal_atlas(const Topology_data& topology, Refined_map& map, const Atlas_options& options,
-                                 Search_steps steps, std::shared_ptr<Bent_pairs>& bent_pairs)
+                                 Search_steps steps, std::shared_ptr<Bent_pairs>& bent_pairs,
+                                 const std::function<bool()>& needless)
 {
-  return Atlas_builder(topology, map, options, steps, bent_pairs).run();
+  return Atlas_builder(topology, map, options, steps, bent_pairs, needless).run();
 }
 
 } // namespace internal
