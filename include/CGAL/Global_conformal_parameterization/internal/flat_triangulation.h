@@ -490,10 +490,10 @@ private:
     return legs;
   }
 
-  // The halfedges leaving v, counterclockwise.
-  std::vector<int> spokes(int v) const
+  // The halfedges leaving v, counterclockwise, into `out`.
+  void spokes(int v, std::vector<int>& out) const
   {
-    std::vector<int> out;
+    out.clear();
     const int first = out_[std::size_t(v)];
     int h = first;
     do
@@ -501,6 +501,12 @@ private:
       out.push_back(h);
       h = twin_[std::size_t(prev(h))];
     } while(h != first && out.size() <= source_.size());
+  }
+
+  std::vector<int> spokes(int v) const
+  {
+    std::vector<int> out;
+    spokes(v, out);
     return out;
   }
 
@@ -544,9 +550,14 @@ private:
   {
     typedef std::pair<std::size_t, int> Entry; // (spokes, vertex)
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+    std::vector<int> star;
     for(std::size_t v = 0; v < out_.size(); ++v)
       if(out_[v] != no_index && !keep_[v])
-        queue.emplace(spokes(int(v)).size(), int(v));
+      {
+        spokes(int(v), star);
+        queue.emplace(star.size(), int(v));
+      }
+    Removal_scratch scratch;
     std::vector<int> deferred;
     for(bool progress = true; progress && !queue.empty();)
     {
@@ -558,7 +569,7 @@ private:
         const int v = e.second;
         if(out_[std::size_t(v)] == no_index)
           continue;
-        std::vector<int> star = spokes(v);
+        spokes(v, star);
         if(star.size() != e.first)
         {
           queue.emplace(star.size(), v); // its star changed since
@@ -568,16 +579,19 @@ private:
         for(std::size_t k = 0; k < star.size(); ++k)
           if(source_[std::size_t(next_[std::size_t(star[k])])] == v && flip(star[k]))
           {
-            star = spokes(v);
+            spokes(v, star);
             k = std::size_t(-1);
           }
-        if(remove(v, star))
+        if(remove(v, star, scratch))
           progress = true;
         else
           deferred.push_back(v);
       }
       for(int v : deferred)
-        queue.emplace(spokes(v).size(), v);
+      {
+        spokes(v, star);
+        queue.emplace(star.size(), v);
+      }
       deferred.clear();
     }
     flat_left_ = queue.size();
@@ -650,16 +664,26 @@ private:
     return true;
   }
 
+  // The working space of remove(), kept from one vertex to the next so
+  // that taking out a vertex allocates nothing.
+  struct Removal_scratch
+  {
+    std::vector<Complex> p;
+    std::vector<int> border, free, edge, faces;
+    std::vector<std::size_t> polygon, ears;
+  };
+
   // Replaces the star of flat vertex v (spokes counterclockwise) by a
   // triangulation of its link polygon, ears clipped in the plane.
-  bool remove(int v, const std::vector<int>& star)
+  bool remove(int v, const std::vector<int>& star, Removal_scratch& scratch)
   {
     const std::size_t n = star.size();
     if(n < 3)
       return false;
-    std::vector<Complex> p(n);
-    std::vector<int> border(n); // border[k]: from the end of spoke k to the end of spoke k + 1
-    double angle = 0.;
+    std::vector<Complex>& p = scratch.p;
+    std::vector<int>& border = scratch.border; // border[k]: from the end of spoke k to the end of spoke k + 1
+    p.resize(n);
+    border.resize(n);
     for(std::size_t k = 0; k < n; ++k)
     {
       if(source_[std::size_t(next_[std::size_t(star[k])])] == v)
@@ -667,19 +691,29 @@ private:
       p[k] = vector_[std::size_t(star[k])];
       border[k] = next_[std::size_t(star[k])];
     }
+    // The star develops into the plane when each spoke turns left from the
+    // one before (exactly) and they go around once: each turn is less than
+    // pi, so the turns add up to 2 pi times the number of times the spokes
+    // pass from below the real axis to on or above its positive half.
+    auto upper = [](Complex z) { return z.imag() > 0. || (z.imag() == 0. && z.real() > 0.); };
+    std::size_t around = 0;
     for(std::size_t k = 0; k < n; ++k)
     {
       const Complex a = p[k], b = p[(k + 1) % n];
       if(orientation_sign(Complex(0., 0.), a, b) <= 0)
         return false;
-      angle += std::arg(b / a);
+      if(!upper(a) && upper(b))
+        ++around;
     }
-    if(std::abs(angle - 2. * 3.14159265358979323846) > 1e-6)
+    if(around != 1)
       return false;
     // The ears first (the star is changed only once they are all found): no
     // ear whose diagonal would be a loop at a flat vertex, which could not
     // be taken out after it.
-    std::vector<std::size_t> polygon(n), ears;
+    std::vector<std::size_t>& polygon = scratch.polygon;
+    std::vector<std::size_t>& ears = scratch.ears;
+    polygon.resize(n);
+    ears.clear();
     for(std::size_t k = 0; k < n; ++k)
       polygon[k] = k;
     while(polygon.size() > 3)
@@ -699,7 +733,8 @@ private:
       polygon.erase(polygon.begin() + std::ptrdiff_t(tip));
     }
     // Free halfedges: the spokes and their twins; 2 (n - 3) are needed for the diagonals.
-    std::vector<int> free;
+    std::vector<int>& free = scratch.free;
+    free.clear();
     for(int h : star)
     {
       free.push_back(h);
@@ -708,8 +743,10 @@ private:
     polygon.resize(n);
     for(std::size_t k = 0; k < n; ++k)
       polygon[k] = k;
-    std::vector<int> edge(border); // edge[i]: the halfedge from polygon[i] to polygon[i + 1]
-    std::vector<int> faces;        // halfedges of the new triangles, three by three
+    std::vector<int>& edge = scratch.edge;   // edge[i]: the halfedge from polygon[i] to polygon[i + 1]
+    std::vector<int>& faces = scratch.faces; // halfedges of the new triangles, three by three
+    edge = border;
+    faces.clear();
     for(std::size_t tip : ears)
     {
       const std::size_t m = polygon.size();
