@@ -5,7 +5,7 @@
 # UndefinedBehaviorSanitizer (build-sanitize/, GCP_SANITIZE), and gcparam's
 # cases and the fuzz corpus run there (any sanitizer report fails), and a
 # ThreadSanitizer build of test/tsan/two_threads.cpp runs two pipelines on
-# two threads at once.
+# two threads at once, and an atlas search whose attempts run two at a time.
 # GCP_SKIP_SANITIZER_STAGE=1 leaves the stage out. The unit tests are left
 # out of this stage to keep CI under 45 minutes on 2 cores: built with the
 # sanitizers they took more than 17 minutes (test_forms.cpp alone more than

@@ -8,7 +8,10 @@
 // of three cases, each compared bitwise with the reference:
 //   A: eight on one thread and double-torus on another, at once;
 //   B: eight on two threads at once, both from the same const mesh;
-//   C: as A, each thread also integrating its first form on its own mesh copy.
+//   C: as A, each thread also integrating its first form on its own mesh copy;
+//   D: eight's conformal atlas with a search too short for any form, whose
+//      attempts after the given form's near steps run on two threads: the
+//      same message and counts as under a Sequential_scope.
 // Exit status 0 when every comparison holds, 1 otherwise.
 #include <CGAL/Global_conformal_parameterization/Holomorphic_one_forms.h>
 
@@ -117,6 +120,18 @@ bool at_once(const Mesh& x, const Result& x_reference, const Mesh& y, const Resu
   return same(a, x_reference, with_uv) && same(b, y_reference, with_uv);
 }
 
+// What an atlas search that fails on every form tried reports.
+std::string atlas_failure(const Forms& forms)
+{
+  GCP::Atlas_options short_search;
+  short_search.search_length = 1e-6;
+  short_search.forms_to_try = 4;
+  const auto atlas = forms.conformal_atlas(forms.most_uniform_form(), short_search);
+  return atlas.message + " / " + std::to_string(atlas.search.forms_tried) + " forms, " +
+         std::to_string(atlas.search.saddle_connections) + " saddle connections, " +
+         std::to_string(atlas.search.separator_pairs) + " pairs";
+}
+
 int main(int argc, char** argv)
 {
   if(argc < 2)
@@ -153,6 +168,17 @@ int main(int argc, char** argv)
     check(round, "A (eight | double-torus)", at_once(eight, eight_ref, dtorus, dtorus_ref, false));
     check(round, "B (eight | eight, same mesh)", at_once(eight, eight_ref, eight, eight_ref, false));
     check(round, "C (with integrate)", at_once(eight, eight_ref, dtorus, dtorus_ref, true));
+  }
+  {
+    const Forms forms(eight);
+    std::string alone;
+    {
+      const GCP::Sequential_scope one_thread;
+      alone = atlas_failure(forms);
+    }
+    std::printf("atlas, one thread: %s\n", alone.c_str());
+    for(int round = 0; round < rounds; ++round)
+      check(round, "D (the atlas's attempts two at a time)", atlas_failure(forms) == alone);
   }
   std::printf("%d failure(s)\n", failures);
   return failures == 0 ? 0 : 1;
