@@ -12,6 +12,7 @@
 #include <CGAL/Global_conformal_parameterization/internal/refined_map.h>
 #include <CGAL/Global_conformal_parameterization/internal/discrete_exterior_calculus.h>
 #include <Eigen/Dense>
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -1078,8 +1079,10 @@ private:
 
   // Tutte embedding of the disk with mean value weights (Floater 2003) from
   // the surface's geometry: the loop's vertices at `circle`, each interior
-  // vertex the weighted mean of its neighbours (a dense solve: a few
-  // vertices per fold). False unless every face comes out positive.
+  // vertex the weighted mean of its neighbours (a sparse LU: the weights
+  // are not symmetric, and a disk grown around many folds has thousands of
+  // vertices, where a dense solve took most of the repair). False unless
+  // every face comes out positive.
   bool embed(const Disk& disk, const std::vector<Complex>& circle, std::vector<Complex>& position) const
   {
     const std::size_t nv = patch_.number_of_vertices();
@@ -1100,7 +1103,7 @@ private:
       position[std::size_t(disk.loop[i])] = circle[i];
     if(n > 0)
     {
-      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+      std::vector<Eigen::Triplet<double> > entries;
       Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 2);
       for(std::size_t f = 0; f < patch_.number_of_faces(); ++f)
         for(int h = int(3 * f); h < int(3 * f + 3) && in_disk(int(f), disk.label); ++h)
@@ -1119,10 +1122,10 @@ private:
           for(const auto& [other, l_other] : {std::make_pair(j, la), std::make_pair(l, lc)})
           {
             const double w = half_tangent / l_other;
-            A(r, r) += w;
+            entries.emplace_back(r, r, w);
             const int s = row[std::size_t(other)];
             if(s >= 0)
-              A(r, s) -= w;
+              entries.emplace_back(r, s, -w);
             else
             {
               b(r, 0) += w * circle[std::size_t(-2 - s)].real();
@@ -1130,7 +1133,14 @@ private:
             }
           }
         }
-      const Eigen::MatrixXd x = Eigen::PartialPivLU<Eigen::MatrixXd>(A).solve(b);
+      Eigen::SparseMatrix<double> A(n, n);
+      A.setFromTriplets(entries.begin(), entries.end()); // duplicates are summed
+      Eigen::SparseLU<Eigen::SparseMatrix<double> > lu;
+      lu.analyzePattern(A);
+      lu.factorize(A); // info() is set by factorize() only
+      if(lu.info() != Eigen::Success)
+        return false;
+      const Eigen::MatrixXd x = lu.solve(b);
       for(int k = 0; k < n; ++k)
       {
         if(!std::isfinite(x(k, 0)) || !std::isfinite(x(k, 1)))
