@@ -490,10 +490,10 @@ private:
     return legs;
   }
 
-  // The halfedges leaving v, counterclockwise, into `out`.
-  void spokes(int v, std::vector<int>& out) const
+  // The halfedges leaving v, counterclockwise.
+  std::vector<int> spokes(int v) const
   {
-    out.clear();
+    std::vector<int> out;
     const int first = out_[std::size_t(v)];
     int h = first;
     do
@@ -501,12 +501,6 @@ private:
       out.push_back(h);
       h = twin_[std::size_t(prev(h))];
     } while(h != first && out.size() <= source_.size());
-  }
-
-  std::vector<int> spokes(int v) const
-  {
-    std::vector<int> out;
-    spokes(v, out);
     return out;
   }
 
@@ -550,14 +544,9 @@ private:
   {
     typedef std::pair<std::size_t, int> Entry; // (spokes, vertex)
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-    std::vector<int> star;
     for(std::size_t v = 0; v < out_.size(); ++v)
       if(out_[v] != no_index && !keep_[v])
-      {
-        spokes(int(v), star);
-        queue.emplace(star.size(), int(v));
-      }
-    Removal_scratch scratch;
+        queue.emplace(spokes(int(v)).size(), int(v));
     std::vector<int> deferred;
     for(bool progress = true; progress && !queue.empty();)
     {
@@ -569,7 +558,7 @@ private:
         const int v = e.second;
         if(out_[std::size_t(v)] == no_index)
           continue;
-        spokes(v, star);
+        std::vector<int> star = spokes(v);
         if(star.size() != e.first)
         {
           queue.emplace(star.size(), v); // its star changed since
@@ -579,19 +568,16 @@ private:
         for(std::size_t k = 0; k < star.size(); ++k)
           if(source_[std::size_t(next_[std::size_t(star[k])])] == v && flip(star[k]))
           {
-            spokes(v, star);
+            star = spokes(v);
             k = std::size_t(-1);
           }
-        if(remove(v, star, scratch))
+        if(remove(v, star))
           progress = true;
         else
           deferred.push_back(v);
       }
       for(int v : deferred)
-      {
-        spokes(v, star);
-        queue.emplace(star.size(), v);
-      }
+        queue.emplace(spokes(v).size(), v);
       deferred.clear();
     }
     flat_left_ = queue.size();
@@ -664,26 +650,15 @@ private:
     return true;
   }
 
-  // The working space of remove(), kept from one vertex to the next so
-  // that taking out a vertex allocates nothing.
-  struct Removal_scratch
-  {
-    std::vector<Complex> p;
-    std::vector<int> border, free, edge, faces;
-    std::vector<std::size_t> polygon, ears;
-  };
-
   // Replaces the star of flat vertex v (spokes counterclockwise) by a
   // triangulation of its link polygon, ears clipped in the plane.
-  bool remove(int v, const std::vector<int>& star, Removal_scratch& scratch)
+  bool remove(int v, const std::vector<int>& star)
   {
     const std::size_t n = star.size();
     if(n < 3)
       return false;
-    std::vector<Complex>& p = scratch.p;
-    std::vector<int>& border = scratch.border; // border[k]: from the end of spoke k to the end of spoke k + 1
-    p.resize(n);
-    border.resize(n);
+    std::vector<Complex> p(n);
+    std::vector<int> border(n); // border[k]: from the end of spoke k to the end of spoke k + 1
     for(std::size_t k = 0; k < n; ++k)
     {
       if(source_[std::size_t(next_[std::size_t(star[k])])] == v)
@@ -710,10 +685,7 @@ private:
     // The ears first (the star is changed only once they are all found): no
     // ear whose diagonal would be a loop at a flat vertex, which could not
     // be taken out after it.
-    std::vector<std::size_t>& polygon = scratch.polygon;
-    std::vector<std::size_t>& ears = scratch.ears;
-    polygon.resize(n);
-    ears.clear();
+    std::vector<std::size_t> polygon(n), ears;
     for(std::size_t k = 0; k < n; ++k)
       polygon[k] = k;
     while(polygon.size() > 3)
@@ -733,8 +705,7 @@ private:
       polygon.erase(polygon.begin() + std::ptrdiff_t(tip));
     }
     // Free halfedges: the spokes and their twins; 2 (n - 3) are needed for the diagonals.
-    std::vector<int>& free = scratch.free;
-    free.clear();
+    std::vector<int> free;
     for(int h : star)
     {
       free.push_back(h);
@@ -743,10 +714,8 @@ private:
     polygon.resize(n);
     for(std::size_t k = 0; k < n; ++k)
       polygon[k] = k;
-    std::vector<int>& edge = scratch.edge;   // edge[i]: the halfedge from polygon[i] to polygon[i + 1]
-    std::vector<int>& faces = scratch.faces; // halfedges of the new triangles, three by three
-    edge = border;
-    faces.clear();
+    std::vector<int> edge(border); // edge[i]: the halfedge from polygon[i] to polygon[i + 1]
+    std::vector<int> faces;        // halfedges of the new triangles, three by three
     for(std::size_t tip : ears)
     {
       const std::size_t m = polygon.size();
